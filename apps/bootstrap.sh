@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for clutterplan and builds it, then runs the demo or the tests.
+#   bash apps/bootstrap.sh demo   install what is missing, build, run the planner app on a scene
+#   bash apps/bootstrap.sh test   install what is missing, build, run the whole test suite
+# Environment: CLUTTERPLAN_BUILD_DIR (default: build/ in the checkout), JOBS (default: nproc).
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${CLUTTERPLAN_BUILD_DIR:-$root/build}
+jobs=${JOBS:-$(nproc)}
+mode=${1:-demo}
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev libfcl-dev libccd-dev libbox2d-dev libyaml-cpp-dev
+  libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libompl-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libxxhash-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin
+)
+
+install_missing() {
+  local missing=()
+  for package in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "bootstrap: installing ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+    "${missing[@]}" >/dev/null
+}
+
+configure_and_build() {
+  local generator=()
+  command -v ninja >/dev/null && generator=(-G Ninja)
+  if [ ! -f "$build_dir/CMakeCache.txt" ]; then
+    cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  fi
+  cmake --build "$build_dir" --parallel "$jobs"
+}
+
+install_missing
+configure_and_build
+app="$build_dir/bin/clutterplan"
+
+case "$mode" in
+  demo)
+    "$app" validate "$root/scenes/shelf.yaml"
+    "$app" render "$root/scenes/shelf.yaml" --svg "$build_dir/shelf.svg"
+    ;;
+  test)
+    ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs"
+    ;;
+  *)
+    echo "usage: bash apps/bootstrap.sh demo|test" >&2
+    exit 2
+    ;;
+esac

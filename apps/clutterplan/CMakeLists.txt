@@ -1,0 +1,7 @@
+file(GLOB app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(clutterplan_app ${app_sources})
+set_target_properties(clutterplan_app PROPERTIES OUTPUT_NAME clutterplan)
+target_compile_options(clutterplan_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+target_link_libraries(clutterplan_app PRIVATE clutterplan::clutterplan CLI11::CLI11 spdlog::spdlog
+                                              fmt::fmt nlohmann_json::nlohmann_json)
+install(TARGETS clutterplan_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

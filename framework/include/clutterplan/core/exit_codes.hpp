@@ -1,0 +1,17 @@
+#pragma once
+// Process exit codes of the clutterplan app, documented in docs/cli.md.
+
+namespace clutterplan {
+
+enum class ExitCode : int {
+  kSuccess = 0,
+  kInternalError = 1,   // a bug or an unexpected system failure
+  kUsageError = 2,      // bad command line
+  kInvalidInput = 3,    // a scene, push or plan file is invalid
+  kNoFeasiblePlan = 4,  // the planner evaluated every candidate and none is feasible
+  kInterrupted = 130,   // SIGINT
+};
+
+constexpr int toInt(ExitCode code) { return static_cast<int>(code); }
+
+}  // namespace clutterplan

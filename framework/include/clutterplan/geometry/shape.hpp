@@ -1,0 +1,103 @@
+#pragma once
+// Planar shapes of object footprints, obstacles and hand parts. Each shape is expressed in its own
+// frame; for an object that frame has its origin at the centre of mass (COM). Shapes validate in
+// their constructors: a box with a negative size or a clockwise polygon cannot exist.
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/pose2.hpp"
+
+namespace clutterplan {
+
+/// Axis-aligned rectangle centred on its frame's origin; size = full extent along x and y.
+class CLUTTERPLAN_API Box {
+ public:
+  explicit Box(const Vec2& size);
+  const Vec2& size() const { return size_; }
+  Vec2 halfExtents() const { return 0.5 * size_; }
+
+ private:
+  Vec2 size_;
+};
+
+/// Disc centred on its frame's origin.
+class CLUTTERPLAN_API Circle {
+ public:
+  explicit Circle(double radius);
+  double radius() const { return radius_; }
+
+ private:
+  double radius_;
+};
+
+/// Convex polygon with counter-clockwise vertices, in its own frame.
+class CLUTTERPLAN_API ConvexPolygon {
+ public:
+  /// Throws InvalidArgument with the reason validate() gives.
+  explicit ConvexPolygon(std::vector<Vec2> vertices);
+
+  /// Why these vertices do not form a valid polygon (≥ 3 finite vertices, counter-clockwise,
+  /// strictly convex, no repeated or collinear vertices, non-zero area), or nullopt if they do.
+  static std::optional<std::string> validate(const std::vector<Vec2>& vertices);
+
+  const std::vector<Vec2>& vertices() const { return vertices_; }
+  std::size_t size() const { return vertices_.size(); }
+
+ private:
+  std::vector<Vec2> vertices_;
+};
+
+enum class ShapeType { kBox, kCircle, kPolygon };
+
+CLUTTERPLAN_API const char* toString(ShapeType type);
+
+/// A footprint: one of Box, Circle, ConvexPolygon. A value type.
+class CLUTTERPLAN_API Shape {
+ public:
+  using Variant = std::variant<Box, Circle, ConvexPolygon>;
+
+  Shape(Box box) : v_(std::move(box)) {}                      // NOLINT(runtime/explicit)
+  Shape(Circle circle) : v_(std::move(circle)) {}             // NOLINT(runtime/explicit)
+  Shape(ConvexPolygon polygon) : v_(std::move(polygon)) {}    // NOLINT(runtime/explicit)
+
+  ShapeType type() const { return static_cast<ShapeType>(v_.index()); }
+  const Variant& variant() const { return v_; }
+  const Box* asBox() const { return std::get_if<Box>(&v_); }
+  const Circle* asCircle() const { return std::get_if<Circle>(&v_); }
+  const ConvexPolygon* asPolygon() const { return std::get_if<ConvexPolygon>(&v_); }
+
+  double area() const;
+  double perimeter() const;
+  /// Area centroid in the shape's frame.
+  Vec2 centroid() const;
+  /// Largest distance from the shape frame's origin to any point of the shape.
+  double boundingRadius() const;
+
+  /// Vertices (counter-clockwise) of a box or polygon; empty for a circle.
+  std::vector<Vec2> vertices() const;
+  /// An inscribed polygon approximating the shape: the exact vertices of a box or polygon; for a
+  /// circle `circleSegments` vertices on its boundary.
+  std::vector<Vec2> polygonApproximation(int circleSegments = 32) const;
+
+  /// ∫ |x − p| dA over the shape's area (exact closed form).
+  double areaMomentAbout(const Vec2& p) const;
+  /// ∫ |x − p| ds along the shape's boundary (exact closed form).
+  double boundaryMomentAbout(const Vec2& p) const;
+
+  /// True if the point (in the shape frame) is inside or on the boundary.
+  bool contains(const Vec2& p, double tolerance = 0.0) const;
+
+ private:
+  Variant v_;
+};
+
+/// A shape placed in a parent frame.
+struct PlacedShape {
+  Shape shape;
+  Pose2 X_PS;  // pose of the shape's frame in the parent frame
+};
+
+}  // namespace clutterplan

@@ -1,0 +1,31 @@
+#pragma once
+// Loads scene files (YAML) into clutterplan::Scene, strictly: every error in the file is
+// reported in one pass, each with its location and key path. The format is documented in
+// docs/scene-format.md.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/io/diagnostics.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+struct SceneLoadResult {
+  std::optional<Scene> scene;  // set only when there is no error
+  Diagnostics diagnostics;     // errors and warnings, in file order
+};
+
+/// Loads a scene from a file. Never throws for bad content; I/O failures are diagnostics too.
+CLUTTERPLAN_API SceneLoadResult loadSceneFile(const std::filesystem::path& file);
+/// Loads a scene from YAML text; `displayName` names it in diagnostics.
+CLUTTERPLAN_API SceneLoadResult loadSceneString(const std::string& yaml,
+                                                const std::string& displayName);
+/// As loadSceneFile, but throws InputError when there is any error.
+CLUTTERPLAN_API Scene loadSceneFileOrThrow(const std::filesystem::path& file);
+
+/// The PR2 preset and any other built-in hand names accepted by `hand: NAME`.
+CLUTTERPLAN_API std::optional<Hand> handPreset(const std::string& name);
+
+}  // namespace clutterplan

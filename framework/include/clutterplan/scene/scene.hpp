@@ -1,0 +1,104 @@
+#pragma once
+// The scene model: a support plane, a hand, movable objects (exactly one is the target), immovable
+// obstacles, physics parameters and the planner's search space. Plain typed structs, filled by the
+// YAML loader (clutterplan/io/scene_loader.hpp) or by code. SI units: metres and radians.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/shape.hpp"
+#include "clutterplan/scene/hand.hpp"
+
+namespace clutterplan {
+
+/// Support pressure distribution between an object and the table (paper, Section II-B).
+enum class PressureDistribution {
+  kUniform,    // pressure spread evenly over the footprint
+  kPeriphery,  // pressure concentrated along the footprint's boundary
+  kCenter,     // pressure concentrated near the centre of mass
+};
+
+CLUTTERPLAN_API const char* toString(PressureDistribution pressure);
+/// Parses "uniform", "periphery" or "center"; nullopt otherwise.
+CLUTTERPLAN_API std::optional<PressureDistribution> pressureFromString(const std::string& text);
+
+/// Standard deviations of an object's pose estimate.
+struct PoseUncertainty {
+  double sigmaX = 0.0;    // [m]
+  double sigmaY = 0.0;    // [m]
+  double sigmaYaw = 0.0;  // [rad]
+};
+
+struct CLUTTERPLAN_API SceneObject {
+  std::string name;
+  Shape shape;
+  Pose2 X_WO;  // pose of the object frame (origin at the COM) in the world
+  bool target = false;
+  std::optional<PoseUncertainty> uncertainty;
+  std::optional<double> friction;  // hand–object friction; overrides physics.hand_object_friction
+};
+
+struct CLUTTERPLAN_API Obstacle {
+  std::string name;
+  Shape shape;
+  Pose2 X_WO;
+};
+
+struct SupportPlane {
+  double friction = 0.5;  // object–support friction μ_s; cancels out of quasi-static predictions
+};
+
+struct CLUTTERPLAN_API PhysicsParams {
+  double handObjectFriction = 0.6;  // μ between hand and objects (the paper's 0.6)
+  std::vector<PressureDistribution> pressure = {PressureDistribution::kCenter,
+                                                PressureDistribution::kPeriphery};
+};
+
+/// An inclusive arithmetic range {from, to, step}.
+struct CLUTTERPLAN_API SampleRange {
+  double from = 0.0;
+  double to = 0.0;
+  double step = 1.0;
+  /// from, from+step, … up to and including `to` (within a tolerance of step·1e-9).
+  std::vector<double> values() const;
+};
+
+struct CLUTTERPLAN_API PlannerParams {
+  SampleRange approachDeg{0.0, 350.0, 10.0};       // approach directions in the world frame [deg]
+  SampleRange lateralOffset{-0.06, 0.06, 0.01};    // relative to the target's COM [m]
+  int uncertaintySamples = 0;                      // pose samples per uncertain object
+  std::uint64_t seed = 1;                          // every random choice flows from it
+};
+
+struct CLUTTERPLAN_API Scene {
+  std::string name;
+  SupportPlane support;
+  Hand hand = Hand::pr2();
+  PhysicsParams physics;
+  std::vector<SceneObject> objects;
+  std::vector<Obstacle> obstacles;
+  PlannerParams planner;
+
+  /// The target object (exactly one in a valid scene). Throws InvalidArgument if there is none.
+  const SceneObject& target() const;
+  /// Hand–object friction for this object: its own, else the scene's.
+  double frictionFor(const SceneObject& object) const;
+  /// Object or obstacle by name, nullptr if absent.
+  const SceneObject* findObject(const std::string& name) const;
+  const Obstacle* findObstacle(const std::string& name) const;
+};
+
+/// A problem with a scene found by semantic validation (after parsing).
+struct SceneProblem {
+  std::string path;     // key path, e.g. "objects[2]"
+  std::string message;  // e.g. "overlaps 'can' (penetration 4.1 mm)"
+};
+
+/// Checks what typed construction cannot: exactly one target, unique names, no overlapping
+/// footprints (objects with objects and with obstacles). Returns every problem found.
+CLUTTERPLAN_API std::vector<SceneProblem> validateScene(const Scene& scene);
+
+}  // namespace clutterplan

@@ -1,0 +1,66 @@
+#pragma once
+// A small dependency-free SVG writer working in world coordinates (metres, y up). Later drawings
+// (pushes, plans, benchmarks) add layers to the same canvas.
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/shape.hpp"
+
+namespace clutterplan {
+
+/// Presentation attributes of one element; empty strings are omitted.
+struct SvgStyle {
+  std::string fill = "none";
+  std::string stroke = "#000000";
+  double strokeWidthPx = 1.0;
+  double opacity = 1.0;
+  std::string dash;  // e.g. "4 2"
+};
+
+class CLUTTERPLAN_API SvgCanvas {
+ public:
+  /// A canvas showing the world rectangle [min, max], `pixelsPerMetre` on screen, with a margin.
+  SvgCanvas(const Vec2& worldMin, const Vec2& worldMax, double pixelsPerMetre = 1000.0,
+            double marginPx = 40.0);
+
+  void polygon(const std::vector<Vec2>& points_W, const SvgStyle& style);
+  void circle(const Vec2& centre_W, double radius, const SvgStyle& style);
+  void shape(const Shape& shape, const Pose2& X_WS, const SvgStyle& style);
+  void line(const Vec2& a_W, const Vec2& b_W, const SvgStyle& style);
+  void polyline(const std::vector<Vec2>& points_W, const SvgStyle& style);
+  /// An arrow from a to b with a head of `headPx` pixels.
+  void arrow(const Vec2& a_W, const Vec2& b_W, const SvgStyle& style, double headPx = 8.0);
+  /// Text anchored at a world point ("start", "middle" or "end"), size in pixels.
+  void text(const Vec2& at_W, const std::string& content, double sizePx = 12.0,
+            const std::string& anchor = "middle", const std::string& colour = "#000000");
+  /// Text at a pixel position (for titles and legends).
+  void textPx(double xPx, double yPx, const std::string& content, double sizePx = 12.0,
+              const std::string& anchor = "start", const std::string& colour = "#000000");
+  /// A scale bar of `length` metres at the bottom left.
+  void scaleBar(double length);
+  void beginGroup(const std::string& id);
+  void endGroup();
+
+  double widthPx() const { return widthPx_; }
+  double heightPx() const { return heightPx_; }
+  /// The complete SVG document.
+  std::string str(const std::string& title = "") const;
+
+ private:
+  Vec2 toPx(const Vec2& p_W) const;
+  std::string styleAttributes(const SvgStyle& style) const;
+
+  Vec2 min_;
+  Vec2 max_;
+  double scale_;
+  double margin_;
+  double widthPx_;
+  double heightPx_;
+  std::vector<std::string> elements_;
+};
+
+/// Escapes &, <, >, " and ' for SVG text and attributes.
+CLUTTERPLAN_API std::string escapeXml(const std::string& text);
+
+}  // namespace clutterplan

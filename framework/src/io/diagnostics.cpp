@@ -1,0 +1,43 @@
+#include "clutterplan/io/diagnostics.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <tuple>
+
+namespace clutterplan {
+
+std::string Diagnostic::format() const {
+  std::string out = file;
+  if (line > 0) out += fmt::format(":{}:{}", line, column);
+  out += severity == Severity::kError ? ": error: " : ": warning: ";
+  if (!path.empty()) out += path + ": ";
+  out += message;
+  return out;
+}
+
+std::size_t Diagnostics::errorCount() const {
+  std::size_t count = 0;
+  for (const auto& d : items_) count += d.severity == Severity::kError ? 1 : 0;
+  return count;
+}
+
+void Diagnostics::sortByLocation() {
+  std::stable_sort(items_.begin(), items_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+  });
+}
+
+std::string Diagnostics::format() const {
+  std::string out;
+  for (const auto& d : items_) out += d.format() + "\n";
+  return out;
+}
+
+InputError::InputError(Diagnostics diagnostics)
+    : diagnostics_(std::move(diagnostics)), text_(diagnostics_.format()) {
+  if (!text_.empty() && text_.back() == '\n') text_.pop_back();
+}
+InputError::~InputError() = default;
+
+}  // namespace clutterplan

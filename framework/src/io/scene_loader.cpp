@@ -1,0 +1,459 @@
+#include "clutterplan/io/scene_loader.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "io/scene_reader.hpp"
+
+namespace clutterplan {
+namespace detail {
+namespace {
+
+// A polygon's area centroid farther than this from its frame origin (taken as the COM) is
+// probably a mistake in the file, so it gets a warning [m].
+constexpr double kCentroidWarningDistance = 1e-3;
+
+std::optional<Shape> readBox(YamlContext& context, MappingReader& reader) {
+  auto size = reader.required("size", "[x, y] extent in metres");
+  if (!size) return std::nullopt;
+  auto values = readNumbers(context, *size, reader.childPath("size"), 2, NumberRule::positive());
+  if (!values) return std::nullopt;
+  return Shape(Box(Vec2((*values)[0], (*values)[1])));
+}
+
+std::optional<Shape> readCircle(YamlContext& context, MappingReader& reader) {
+  auto radius = reader.required("radius", "radius in metres");
+  if (!radius) return std::nullopt;
+  auto value = readNumber(context, *radius, reader.childPath("radius"), NumberRule::positive());
+  if (!value) return std::nullopt;
+  return Shape(Circle(*value));
+}
+
+std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader) {
+  auto points = reader.required("points", "list of [x, y] vertices, counter-clockwise");
+  if (!points) return std::nullopt;
+  const std::string path = reader.childPath("points");
+  std::vector<Vec2> vertices;
+  bool ok = true;
+  ok = readSequence(context, *points, path, [&](const YAML::Node& item, const std::string& p) {
+    auto xy = readNumbers(context, item, p, 2);
+    if (xy) {
+      vertices.emplace_back((*xy)[0], (*xy)[1]);
+    } else {
+      ok = false;
+    }
+  }) && ok;
+  if (!ok) return std::nullopt;
+  if (auto reason = ConvexPolygon::validate(vertices)) {
+    context.error(*points, path, *reason);
+    return std::nullopt;
+  }
+  Shape shape(ConvexPolygon(std::move(vertices)));
+  const Vec2 centroid = shape.centroid();
+  if (centroid.norm() > kCentroidWarningDistance) {
+    context.warning(points->Mark(), path,
+                    fmt::format("area centroid is at ({:.4f}, {:.4f}), {:.1f} mm from the object "
+                                "origin, which is taken as the centre of mass",
+                                centroid.x(), centroid.y(), centroid.norm() * 1e3));
+  }
+  return shape;
+}
+
+std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar()) {
+    auto name = readString(context, node, path);
+    if (!name) return std::nullopt;
+    if (auto preset = handPreset(*name)) return preset;
+    context.error(node, path, fmt::format("unknown hand preset '{}' (known: pr2)", *name));
+    return std::nullopt;
+  }
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  std::optional<Hand> hand;
+  if (auto type = reader.required("type", "gripper or pusher")) {
+    auto typeName = readString(context, *type, reader.childPath("type"));
+    if (typeName == "gripper") {
+      GripperGeometry g = Hand::pr2().gripper() ? *Hand::pr2().gripper() : GripperGeometry{};
+      bool ok = true;
+      const std::pair<const char*, double*> fields[] = {{"opening", &g.opening},
+                                                        {"finger_length", &g.fingerLength},
+                                                        {"finger_width", &g.fingerWidth},
+                                                        {"palm_depth", &g.palmDepth},
+                                                        {"height", &g.height}};
+      for (const auto& [key, field] : fields) {
+        if (auto value = reader.optional(key)) {
+          auto number = readNumber(context, *value, reader.childPath(key), NumberRule::positive());
+          ok = ok && number.has_value();
+          if (number) *field = *number;
+        }
+      }
+      if (ok) hand = Hand("custom", g);
+    } else if (typeName == "pusher") {
+      if (auto shapeNode = reader.required("shape", "the pusher's shape")) {
+        if (auto shape = readShape(context, *shapeNode, reader.childPath("shape"))) {
+          hand = Hand("custom", PusherGeometry{*shape});
+        }
+      }
+    } else if (typeName) {
+      context.error(*type, reader.childPath("type"),
+                    fmt::format("unknown hand type '{}' (expected gripper or pusher)", *typeName));
+    }
+  }
+  reader.finish();
+  return hand;
+}
+
+std::optional<PhysicsParams> readPhysics(YamlContext& context, const YAML::Node& node,
+                                         const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  PhysicsParams physics;
+  bool ok = true;
+  if (auto mu = reader.optional("hand_object_friction")) {
+    auto value = readNumber(context, *mu, reader.childPath("hand_object_friction"), NumberRule::nonNegative());
+    ok = ok && value.has_value();
+    if (value) physics.handObjectFriction = *value;
+  }
+  if (auto pressure = reader.optional("pressure")) {
+    const std::string listPath = reader.childPath("pressure");
+    physics.pressure.clear();
+    ok = readSequence(context, *pressure, listPath,
+                      [&](const YAML::Node& item, const std::string& p) {
+                        auto text = readString(context, item, p);
+                        if (!text) {
+                          ok = false;
+                          return;
+                        }
+                        auto parsed = pressureFromString(*text);
+                        if (!parsed) {
+                          context.error(item, p,
+                                        fmt::format("unknown pressure distribution '{}' "
+                                                    "(expected uniform, periphery or center)",
+                                                    *text));
+                          ok = false;
+                          return;
+                        }
+                        for (auto existing : physics.pressure) {
+                          if (existing == *parsed) {
+                            context.error(item, p, fmt::format("'{}' is listed twice", *text));
+                            ok = false;
+                            return;
+                          }
+                        }
+                        physics.pressure.push_back(*parsed);
+                      }) &&
+         ok;
+    if (pressure->IsSequence() && pressure->size() == 0) {
+      context.error(*pressure, listPath, "list at least one pressure distribution");
+      ok = false;
+    }
+  }
+  reader.finish();
+  if (!ok) return std::nullopt;
+  return physics;
+}
+
+std::optional<SampleRange> readRange(YamlContext& context, const YAML::Node& node,
+                                     const std::string& path, const char* unit) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  SampleRange range;
+  bool ok = true;
+  auto field = [&](const char* key, double& out, NumberRule rule) {
+    auto value = reader.required(key, fmt::format("a number in {}", unit));
+    if (!value) {
+      ok = false;
+      return;
+    }
+    auto number = readNumber(context, *value, reader.childPath(key), rule);
+    ok = ok && number.has_value();
+    if (number) out = *number;
+  };
+  field("from", range.from, NumberRule::any());
+  field("to", range.to, NumberRule::any());
+  field("step", range.step, NumberRule::positive());
+  reader.finish();
+  if (ok && range.to < range.from) {
+    context.error(node, path,
+                  fmt::format("'to' ({}) must not be less than 'from' ({})", range.to, range.from));
+    ok = false;
+  }
+  if (ok && (range.to - range.from) / range.step > 1e6) {
+    context.error(node, path, "more than a million samples; use a larger step");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return range;
+}
+
+std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node& node,
+                                         const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  PlannerParams params;
+  bool ok = true;
+  if (auto value = reader.optional("approach_deg")) {
+    auto range = readRange(context, *value, reader.childPath("approach_deg"), "degrees");
+    ok = ok && range.has_value();
+    if (range) params.approachDeg = *range;
+  }
+  if (auto value = reader.optional("lateral_offset")) {
+    auto range = readRange(context, *value, reader.childPath("lateral_offset"), "metres");
+    ok = ok && range.has_value();
+    if (range) params.lateralOffset = *range;
+  }
+  if (auto value = reader.optional("uncertainty_samples")) {
+    auto count = readInteger(context, *value, reader.childPath("uncertainty_samples"), 0, 10000);
+    ok = ok && count.has_value();
+    if (count) params.uncertaintySamples = static_cast<int>(*count);
+  }
+  if (auto value = reader.optional("seed")) {
+    auto seed = readInteger(context, *value, reader.childPath("seed"), 0,
+                            std::numeric_limits<std::int64_t>::max());
+    ok = ok && seed.has_value();
+    if (seed) params.seed = static_cast<std::uint64_t>(*seed);
+  }
+  reader.finish();
+  if (!ok) return std::nullopt;
+  return params;
+}
+
+std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& node,
+                                        const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  SupportPlane support;
+  bool ok = true;
+  if (auto mu = reader.optional("friction")) {
+    auto value = readNumber(context, *mu, reader.childPath("friction"), NumberRule::positive());
+    ok = value.has_value();
+    if (value) support.friction = *value;
+  }
+  reader.finish();
+  if (!ok) return std::nullopt;
+  return support;
+}
+
+struct ObjectFields {
+  std::optional<std::string> name;
+  std::optional<Shape> shape;
+  std::optional<Pose2> pose;
+  bool ok = true;
+};
+
+// Name, shape and pose, shared by objects and obstacles.
+ObjectFields readCommonFields(YamlContext& context, MappingReader& reader) {
+  ObjectFields fields;
+  if (auto name = reader.required("name", "a unique name")) {
+    fields.name = readString(context, *name, reader.childPath("name"));
+  }
+  if (auto shape = reader.required("shape", "{type: box|circle|polygon, ...}")) {
+    fields.shape = readShape(context, *shape, reader.childPath("shape"));
+  }
+  if (auto pose = reader.required("pose", "[x, y, yaw_deg] in the world frame")) {
+    fields.pose = readPose(context, *pose, reader.childPath("pose"));
+  }
+  fields.ok = fields.name && fields.shape && fields.pose;
+  return fields;
+}
+
+std::optional<SceneObject> readObject(YamlContext& context, const YAML::Node& node,
+                                      const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  ObjectFields common = readCommonFields(context, reader);
+  bool ok = common.ok;
+  bool target = false;
+  if (auto value = reader.optional("target")) {
+    auto flag = readBool(context, *value, reader.childPath("target"));
+    ok = ok && flag.has_value();
+    target = flag.value_or(false);
+  }
+  std::optional<PoseUncertainty> uncertainty;
+  if (auto value = reader.optional("uncertainty")) {
+    auto sigmas =
+        readNumbers(context, *value, reader.childPath("uncertainty"), 3, NumberRule::nonNegative());
+    ok = ok && sigmas.has_value();
+    if (sigmas) {
+      uncertainty = PoseUncertainty{(*sigmas)[0], (*sigmas)[1], degToRad((*sigmas)[2])};
+    }
+  }
+  std::optional<double> friction;
+  if (auto value = reader.optional("friction")) {
+    friction = readNumber(context, *value, reader.childPath("friction"), NumberRule::nonNegative());
+    ok = ok && friction.has_value();
+  }
+  reader.finish();
+  if (!ok) return std::nullopt;
+  return SceneObject{*common.name, *common.shape, *common.pose, target, uncertainty, friction};
+}
+
+std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& node,
+                                     const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  ObjectFields common = readCommonFields(context, reader);
+  reader.finish();
+  if (!common.ok) return std::nullopt;
+  return Obstacle{*common.name, *common.shape, *common.pose};
+}
+
+}  // namespace
+
+std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  std::optional<Shape> shape;
+  if (auto type = reader.required("type", "box, circle or polygon")) {
+    auto typeName = readString(context, *type, reader.childPath("type"));
+    if (typeName == "box") {
+      shape = readBox(context, reader);
+    } else if (typeName == "circle") {
+      shape = readCircle(context, reader);
+    } else if (typeName == "polygon") {
+      shape = readPolygon(context, reader);
+    } else if (typeName) {
+      context.error(*type, reader.childPath("type"),
+                    fmt::format("unknown shape type '{}' (expected box, circle or polygon)",
+                                *typeName));
+    }
+  }
+  reader.finish();
+  return shape;
+}
+
+std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
+                                   const std::string& defaultName) {
+  Scene scene;
+  bool ok = true;
+  scene.name = defaultName;
+  if (auto name = root.optional("name")) {
+    auto text = readString(context, *name, "name");
+    ok = ok && text.has_value();
+    if (text) scene.name = *text;
+  }
+  if (auto support = root.optional("support")) {
+    auto value = readSupport(context, *support, "support");
+    ok = ok && value.has_value();
+    if (value) scene.support = *value;
+  }
+  if (auto hand = root.optional("hand")) {
+    auto value = readHand(context, *hand, "hand");
+    ok = ok && value.has_value();
+    if (value) scene.hand = *value;
+  }
+  if (auto physics = root.optional("physics")) {
+    auto value = readPhysics(context, *physics, "physics");
+    ok = ok && value.has_value();
+    if (value) scene.physics = *value;
+  }
+  if (auto objects = root.required("objects", "a list of movable objects, one of them the target")) {
+    ok = readSequence(context, *objects, "objects",
+                      [&](const YAML::Node& item, const std::string& path) {
+                        auto object = readObject(context, item, path);
+                        if (object) {
+                          scene.objects.push_back(std::move(*object));
+                        } else {
+                          ok = false;
+                        }
+                      }) &&
+         ok;
+  } else {
+    ok = false;
+  }
+  if (auto obstacles = root.optional("obstacles")) {
+    ok = readSequence(context, *obstacles, "obstacles",
+                      [&](const YAML::Node& item, const std::string& path) {
+                        auto obstacle = readObstacle(context, item, path);
+                        if (obstacle) {
+                          scene.obstacles.push_back(std::move(*obstacle));
+                        } else {
+                          ok = false;
+                        }
+                      }) &&
+         ok;
+  }
+  if (auto planner = root.optional("planner")) {
+    auto value = readPlanner(context, *planner, "planner");
+    ok = ok && value.has_value();
+    if (value) scene.planner = *value;
+  }
+  // Semantic checks need every object; with a broken object they would mislead (e.g. "no
+  // target" when the target's entry failed to parse).
+  if (!ok) return std::nullopt;
+  bool valid = true;
+  for (const auto& problem : validateScene(scene)) {
+    context.error(context.markOf(problem.path), problem.path, problem.message);
+    valid = false;
+  }
+  if (!valid) return std::nullopt;
+  return scene;
+}
+
+std::optional<YAML::Node> parseYaml(YamlContext& context, const std::string& text) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    context.error(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
+  } catch (const YAML::Exception& e) {
+    context.error(e.mark, "", fmt::format("cannot read YAML: {}", e.msg));
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> readFileText(YamlContext& context, const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    context.error(YAML::Mark::null_mark(), "",
+                  std::filesystem::exists(file, ec) ? "not a regular file" : "no such file");
+    return std::nullopt;
+  }
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) {
+    context.error(YAML::Mark::null_mark(), "", "cannot read the file");
+    return std::nullopt;
+  }
+  return text.str();
+}
+
+}  // namespace detail
+
+std::optional<Hand> handPreset(const std::string& name) {
+  if (name == "pr2") return Hand::pr2();
+  return std::nullopt;
+}
+
+SceneLoadResult loadSceneString(const std::string& yaml, const std::string& displayName) {
+  SceneLoadResult result;
+  detail::YamlContext context(displayName, result.diagnostics);
+  auto root = detail::parseYaml(context, yaml);
+  if (!root) return result;
+  detail::MappingReader reader(context, *root, "");
+  if (!reader.isMapping()) return result;
+  const std::string stem = std::filesystem::path(displayName).stem().string();
+  auto scene = detail::readSceneBody(context, reader, stem.empty() ? "scene" : stem);
+  reader.finish();
+  if (!result.diagnostics.hasErrors()) result.scene = std::move(scene);
+  result.diagnostics.sortByLocation();
+  return result;
+}
+
+SceneLoadResult loadSceneFile(const std::filesystem::path& file) {
+  SceneLoadResult result;
+  detail::YamlContext context(file.string(), result.diagnostics);
+  auto text = detail::readFileText(context, file);
+  if (!text) return result;
+  return loadSceneString(*text, file.string());
+}
+
+Scene loadSceneFileOrThrow(const std::filesystem::path& file) {
+  auto result = loadSceneFile(file);
+  if (!result.scene) throw InputError(std::move(result.diagnostics));
+  return std::move(*result.scene);
+}
+
+}  // namespace clutterplan

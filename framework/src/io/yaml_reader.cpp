@@ -1,0 +1,295 @@
+#include "io/yaml_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace clutterplan::detail {
+namespace {
+
+bool isQuoted(const YAML::Node& node) { return node.Tag() == "!"; }
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+// A digit right after a leading zero ("012"): YAML 1.1 reads it as octal, so it is ambiguous.
+bool hasAmbiguousLeadingZero(const std::string& text) {
+  std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
+  return text.size() > i + 1 && text[i] == '0' && std::isdigit(static_cast<unsigned char>(text[i + 1]));
+}
+
+std::string formatNumber(double value) { return fmt::format("{}", value); }
+
+Diagnostic makeDiagnostic(Severity severity, const std::string& file, const YAML::Mark& mark,
+                          const std::string& path, const std::string& message) {
+  Diagnostic d;
+  d.severity = severity;
+  d.file = file;
+  if (mark.line >= 0) {
+    d.line = mark.line + 1;
+    d.column = mark.column + 1;
+  }
+  d.path = path;
+  d.message = message;
+  return d;
+}
+
+}  // namespace
+
+void YamlContext::error(const YAML::Mark& mark, const std::string& path,
+                        const std::string& message) {
+  diagnostics_.add(makeDiagnostic(Severity::kError, file_, mark, path, message));
+}
+
+void YamlContext::warning(const YAML::Mark& mark, const std::string& path,
+                          const std::string& message) {
+  diagnostics_.add(makeDiagnostic(Severity::kWarning, file_, mark, path, message));
+}
+
+YAML::Mark YamlContext::markOf(const std::string& path) const {
+  std::string p = path;
+  while (true) {
+    if (auto it = marks_.find(p); it != marks_.end()) return it->second;
+    const auto cut = p.find_last_of(".[");
+    if (cut == std::string::npos || cut == 0) break;
+    p = p.substr(0, cut);
+  }
+  if (auto it = marks_.find(""); it != marks_.end()) return it->second;
+  return YAML::Mark::null_mark();
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Undefined:
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return isQuoted(node) ? fmt::format("the string \"{}\"", node.Scalar())
+                            : fmt::format("'{}'", node.Scalar());
+    case YAML::NodeType::Sequence:
+      return fmt::format("a list of {}", node.size());
+    case YAML::NodeType::Map:
+      return "a mapping";
+  }
+  return "an unknown node";
+}
+
+MappingReader::MappingReader(YamlContext& context, const YAML::Node& node, std::string path)
+    : context_(context), node_(node), path_(std::move(path)) {
+  context_.remember(path_, node.Mark());
+  if (!node.IsMap()) {
+    context_.error(node, path_, fmt::format("expected a mapping, got {}", describe(node)));
+    return;
+  }
+  isMapping_ = true;
+  std::map<std::string, YAML::Mark> firstSeen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    // Copies: the iterator's value is a temporary pair, references into it would dangle.
+    const YAML::Node key = it->first;
+    const YAML::Node value = it->second;
+    if (!key.IsScalar()) {
+      context_.error(key, path_, fmt::format("keys must be plain names, got {}", describe(key)));
+      continue;
+    }
+    const std::string name = key.Scalar();
+    if (auto seen = firstSeen.find(name); seen != firstSeen.end()) {
+      context_.error(key, childPath(name),
+                     fmt::format("duplicate key '{}' (first given at line {})", name,
+                                 seen->second.line + 1));
+      continue;
+    }
+    firstSeen.emplace(name, key.Mark());
+    entries_.emplace_back(name, value);
+    context_.remember(childPath(name), value.Mark().line >= 0 ? value.Mark() : key.Mark());
+  }
+}
+
+std::string MappingReader::childPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::optional<YAML::Node> MappingReader::optional(const std::string& key) {
+  known_.insert(key);
+  for (const auto& [name, value] : entries_) {
+    if (name == key) return value;
+  }
+  return std::nullopt;
+}
+
+std::optional<YAML::Node> MappingReader::required(const std::string& key,
+                                                  const std::string& expected) {
+  auto value = optional(key);
+  if (!value && isMapping_) {
+    context_.error(node_, path_.empty() ? key : childPath(key),
+                   fmt::format("missing required key '{}' ({})", key, expected));
+  }
+  return value;
+}
+
+void MappingReader::finish() {
+  if (!isMapping_) return;
+  std::string allowed;
+  for (const auto& key : known_) allowed += (allowed.empty() ? "" : ", ") + key;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) continue;
+    const std::string name = key.Scalar();
+    if (known_.count(name) == 0) {
+      context_.error(key, childPath(name),
+                     fmt::format("unknown key '{}' (allowed here: {})", name, allowed));
+    }
+  }
+}
+
+std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
+                                 const std::string& path, NumberRule rule) {
+  if (!node.IsScalar() || isQuoted(node)) {
+    context.error(node, path, fmt::format("expected a number, got {}", describe(node)));
+    return std::nullopt;
+  }
+  const std::string text = node.Scalar();
+  const std::string lowered = lower(text);
+  if (lowered.find("nan") != std::string::npos || lowered.find("inf") != std::string::npos) {
+    context.error(node, path, fmt::format("expected a finite number, got '{}'", text));
+    return std::nullopt;
+  }
+  if (hasAmbiguousLeadingZero(text)) {
+    context.error(node, path,
+                  fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it "
+                              "without the zero",
+                              text));
+    return std::nullopt;
+  }
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  double value = 0.0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) {
+    context.error(node, path, fmt::format("expected a number, got '{}'", text));
+    return std::nullopt;
+  }
+  if (!std::isfinite(value)) {
+    context.error(node, path, fmt::format("expected a finite number, got '{}'", text));
+    return std::nullopt;
+  }
+  if (rule.exclusiveMin && !(value > *rule.exclusiveMin)) {
+    context.error(node, path, fmt::format("must be greater than {}, got {}",
+                                          formatNumber(*rule.exclusiveMin), text));
+    return std::nullopt;
+  }
+  if (rule.min && value < *rule.min) {
+    context.error(node, path,
+                  fmt::format("must be at least {}, got {}", formatNumber(*rule.min), text));
+    return std::nullopt;
+  }
+  if (rule.max && value > *rule.max) {
+    context.error(node, path,
+                  fmt::format("must be at most {}, got {}", formatNumber(*rule.max), text));
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::int64_t> readInteger(YamlContext& context, const YAML::Node& node,
+                                        const std::string& path, std::int64_t min,
+                                        std::int64_t max) {
+  if (!node.IsScalar() || isQuoted(node)) {
+    context.error(node, path, fmt::format("expected an integer, got {}", describe(node)));
+    return std::nullopt;
+  }
+  const std::string text = node.Scalar();
+  if (hasAmbiguousLeadingZero(text)) {
+    context.error(node, path,
+                  fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it "
+                              "without the zero",
+                              text));
+    return std::nullopt;
+  }
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  std::int64_t value = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) {
+    context.error(node, path, fmt::format("'{}' is out of range [{}, {}]", text, min, max));
+    return std::nullopt;
+  }
+  if (ec != std::errc() || ptr != end || begin == end) {
+    context.error(node, path, fmt::format("expected an integer, got '{}'", text));
+    return std::nullopt;
+  }
+  if (value < min || value > max) {
+    context.error(node, path, fmt::format("must be in [{}, {}], got {}", min, max, value));
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<bool> readBool(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  if (node.IsScalar() && !isQuoted(node)) {
+    if (node.Scalar() == "true") return true;
+    if (node.Scalar() == "false") return false;
+  }
+  context.error(node, path, fmt::format("expected true or false, got {}", describe(node)));
+  return std::nullopt;
+}
+
+std::optional<std::string> readString(YamlContext& context, const YAML::Node& node,
+                                      const std::string& path) {
+  if (!node.IsScalar() || node.Scalar().empty()) {
+    context.error(node, path, fmt::format("expected a non-empty string, got {}", describe(node)));
+    return std::nullopt;
+  }
+  return node.Scalar();
+}
+
+std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML::Node& node,
+                                               const std::string& path, std::size_t count,
+                                               NumberRule rule) {
+  if (!node.IsSequence()) {
+    context.error(node, path,
+                  fmt::format("expected a list of {} numbers, got {}", count, describe(node)));
+    return std::nullopt;
+  }
+  if (node.size() != count) {
+    context.error(node, path, fmt::format("expected {} numbers, got {}", count, node.size()));
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  for (std::size_t i = 0; i < count; ++i) {
+    auto value = readNumber(context, node[i], fmt::format("{}[{}]", path, i), rule);
+    ok = ok && value.has_value();
+    values.push_back(value.value_or(0.0));
+  }
+  if (!ok) return std::nullopt;
+  return values;
+}
+
+std::optional<Pose2> readPose(YamlContext& context, const YAML::Node& node, const std::string& path) {
+  auto values = readNumbers(context, node, path, 3);
+  if (!values) return std::nullopt;
+  return Pose2::fromDegrees((*values)[0], (*values)[1], (*values)[2]);
+}
+
+bool readSequence(YamlContext& context, const YAML::Node& node, const std::string& path,
+                  const std::function<void(const YAML::Node&, const std::string&)>& item) {
+  if (!node.IsSequence()) {
+    context.error(node, path, fmt::format("expected a list, got {}", describe(node)));
+    return false;
+  }
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string itemPath = fmt::format("{}[{}]", path, i);
+    context.remember(itemPath, node[i].Mark());
+    item(node[i], itemPath);
+  }
+  return true;
+}
+
+}  // namespace clutterplan::detail

@@ -1,0 +1,78 @@
+#include "clutterplan/viz/scene_svg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace clutterplan {
+namespace {
+
+const SvgStyle kObstacleStyle{"#9e9e9e", "#424242", 1.0, 1.0, ""};
+const SvgStyle kObjectStyle{"#90caf9", "#1565c0", 1.2, 1.0, ""};
+const SvgStyle kTargetStyle{"#a5d6a7", "#1b5e20", 2.0, 1.0, ""};
+
+void growBounds(Vec2& lo, Vec2& hi, const Shape& shape, const Pose2& X_WS) {
+  for (const auto& p : shape.polygonApproximation(32)) {
+    const Vec2 q = X_WS * p;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+}
+
+// A short x axis (red) and y axis (green) at the object's frame: the COM and its orientation.
+void drawFrame(SvgCanvas& canvas, const Pose2& X_WO, double length) {
+  const SvgStyle xStyle{"none", "#c62828", 1.2, 1.0, ""};
+  const SvgStyle yStyle{"none", "#2e7d32", 1.2, 1.0, ""};
+  canvas.line(X_WO.translation(), X_WO.translation() + length * X_WO.xAxis(), xStyle);
+  canvas.line(X_WO.translation(), X_WO.translation() + length * X_WO.yAxis(), yStyle);
+}
+
+}  // namespace
+
+std::pair<Vec2, Vec2> sceneBounds(const Scene& scene, double margin) {
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (const auto& o : scene.objects) growBounds(lo, hi, o.shape, o.X_WO);
+  for (const auto& o : scene.obstacles) growBounds(lo, hi, o.shape, o.X_WO);
+  if (!lo.allFinite()) {
+    lo = Vec2::Zero();
+    hi = Vec2(0.1, 0.1);
+  }
+  return {lo - Vec2::Constant(margin), hi + Vec2::Constant(margin)};
+}
+
+void drawScene(SvgCanvas& canvas, const Scene& scene) {
+  canvas.beginGroup("obstacles");
+  for (const auto& o : scene.obstacles) canvas.shape(o.shape, o.X_WO, kObstacleStyle);
+  canvas.endGroup();
+  canvas.beginGroup("objects");
+  for (const auto& o : scene.objects) {
+    canvas.shape(o.shape, o.X_WO, o.target ? kTargetStyle : kObjectStyle);
+    drawFrame(canvas, o.X_WO, 0.4 * std::min(0.05, o.shape.boundingRadius()));
+  }
+  canvas.endGroup();
+  canvas.beginGroup("labels");
+  for (const auto& o : scene.obstacles) canvas.text(o.X_WO.translation(), o.name, 10.0, "middle", "#212121");
+  for (const auto& o : scene.objects) {
+    const Vec2 below = o.X_WO.translation() - Vec2(0.0, std::min(0.6 * o.shape.boundingRadius(), 0.03));
+    canvas.text(below, o.target ? o.name + " (target)" : o.name, 11.0, "middle", "#0d0d0d");
+  }
+  canvas.endGroup();
+}
+
+std::string renderSceneSvg(const Scene& scene) {
+  const auto [lo, hi] = sceneBounds(scene);
+  SvgCanvas canvas(lo, hi, 1500.0, 40.0);
+  drawScene(canvas, scene);
+  canvas.textPx(10.0, 22.0, fmt::format("scene '{}': {} objects, {} obstacles", scene.name,
+                                        scene.objects.size(), scene.obstacles.size()),
+                14.0);
+  const double legendX = canvas.widthPx() - 10.0;
+  canvas.textPx(legendX, 22.0, "target", 11.0, "end", "#1b5e20");
+  canvas.textPx(legendX - 50.0, 22.0, "movable", 11.0, "end", "#1565c0");
+  canvas.textPx(legendX - 110.0, 22.0, "obstacle", 11.0, "end", "#424242");
+  canvas.scaleBar(0.1);
+  return canvas.str("clutterplan scene " + scene.name);
+}
+
+}  // namespace clutterplan

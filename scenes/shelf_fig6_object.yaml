@@ -1,0 +1,37 @@
+# Fig. 6, left: the shelf of Fig. 5 with one more object behind the can. The grasp of Fig. 5
+# pushes the can into it, so clutter_grasp must reject that grasp (pushed object hits another
+# object).
+name: shelf_fig6_object
+hand: pr2
+physics:
+  hand_object_friction: 0.6
+  pressure: [center, periphery]
+objects:
+  - name: juice
+    shape: {type: box, size: [0.06, 0.09]}
+    pose: [0.20, 0.12, 0]
+    target: true
+  - name: can
+    shape: {type: circle, radius: 0.033}
+    pose: [0.283, 0.125, 0]
+  - name: bottle
+    shape: {type: circle, radius: 0.035}
+    pose: [0.117, 0.12, 0]
+  - name: bowl
+    shape: {type: circle, radius: 0.05}
+    pose: [0.29, 0.235, 0]
+obstacles:
+  - name: left_wall
+    shape: {type: box, size: [0.02, 0.37]}
+    pose: [-0.01, 0.175, 0]
+  - name: right_wall
+    shape: {type: box, size: [0.02, 0.37]}
+    pose: [0.41, 0.175, 0]
+  - name: back_wall
+    shape: {type: box, size: [0.44, 0.02]}
+    pose: [0.20, 0.36, 0]
+planner:
+  approach_deg: {from: 0, to: 350, step: 10}
+  lateral_offset: {from: -0.06, to: 0.06, step: 0.01}
+  uncertainty_samples: 0
+  seed: 1

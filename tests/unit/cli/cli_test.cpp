@@ -1,0 +1,112 @@
+// The app as a user runs it: exit codes, messages on stderr, files written.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr together
+};
+
+RunResult run(const std::string& arguments) {
+  const std::string command =
+      (testing::binaryDir() / "bin" / "clutterplan").string() + " " + arguments + " 2>&1";
+  RunResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string scene(const std::string& name) {
+  return (testing::sourceRoot() / "scenes" / name).string();
+}
+
+TEST(Cli, ValidateAcceptsTheShelf) {
+  const auto r = run("validate " + scene("shelf.yaml"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("valid scene 'shelf': 3 objects (target 'juice'), 3 obstacles"));
+}
+
+TEST(Cli, ValidateReportsThreeLocatedErrorsAndExits3) {
+  const auto dir = testing::scratchDir("cli_validate");
+  const auto file = dir / "three_mistakes.yaml";
+  std::ofstream(file) << "objects:\n"
+                         "  - name: juice\n"
+                         "    shape: {type: box, size: [0.06, 0.09]}\n"
+                         "    pose: [0.2, 0.1]\n"
+                         "    target: maybe\n"
+                         "  - name: can\n"
+                         "    shape: {type: circle, radius: 0}\n"
+                         "    pose: [0.4, 0.1, 0]\n";
+  const auto r = run("validate " + file.string());
+  EXPECT_EQ(r.exitCode, 3);
+  const std::string f = file.string();
+  EXPECT_THAT(r.output, HasSubstr(f + ":4:11: error: objects[0].pose: expected 3 numbers, got 2"));
+  EXPECT_THAT(r.output,
+              HasSubstr(f + ":5:13: error: objects[0].target: expected true or false, got 'maybe'"));
+  EXPECT_THAT(r.output, HasSubstr(f + ":7:35: error: objects[1].shape.radius: must be greater than "
+                                      "0, got 0"));
+  EXPECT_THAT(r.output, HasSubstr(f + ": 3 errors"));
+}
+
+TEST(Cli, RenderWritesAnSvg) {
+  const auto dir = testing::scratchDir("cli_render");
+  const auto out = dir / "shelf.svg";
+  const auto r = run("render " + scene("shelf.yaml") + " --svg " + out.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(out);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, R"(<?xml version="1.0" encoding="UTF-8"?>)");
+}
+
+TEST(Cli, RenderOfAnInvalidSceneWritesNothing) {
+  const auto dir = testing::scratchDir("cli_render_invalid");
+  const auto bad = dir / "bad.yaml";
+  std::ofstream(bad) << "objects: 3\n";
+  const auto r = run("render " + bad.string() + " --svg " + (dir / "out.svg").string());
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.svg"));
+}
+
+TEST(Cli, UsageErrorsExit2) {
+  EXPECT_EQ(run("").exitCode, 2);
+  EXPECT_EQ(run("validate").exitCode, 2);
+  EXPECT_EQ(run("validate a.yaml --no-such-flag").exitCode, 2);
+  EXPECT_EQ(run("frobnicate").exitCode, 2);
+}
+
+TEST(Cli, HelpAndVersionOnEveryLevel) {
+  for (const std::string level : {"", "validate ", "render "}) {
+    const auto help = run(level + "--help");
+    EXPECT_EQ(help.exitCode, 0) << level;
+    EXPECT_THAT(help.output, HasSubstr("--help")) << level;
+    const auto version = run(level + "--version");
+    EXPECT_EQ(version.exitCode, 0) << level;
+    EXPECT_THAT(version.output, HasSubstr("clutterplan 0.")) << level;
+  }
+}
+
+TEST(Cli, MissingFileExits3) {
+  const auto r = run("validate /nonexistent/scene.yaml");
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_THAT(r.output, HasSubstr("/nonexistent/scene.yaml: error: no such file"));
+}
+
+}  // namespace
+}  // namespace clutterplan

@@ -1,0 +1,57 @@
+#include "clutterplan/core/atomic_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+std::string readAll(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(AtomicFile, WritesAndReplacesLeavingNoTemporary) {
+  const auto dir = testing::scratchDir("atomic_file");
+  const auto path = dir / "out.txt";
+  writeFileAtomically(path, "first");
+  EXPECT_EQ(readAll(path), "first");
+  writeFileAtomically(path, "second, longer");
+  EXPECT_EQ(readAll(path), "second, longer");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(AtomicFile, FailureLeavesTheOldFileIntact) {
+  const auto dir = testing::scratchDir("atomic_file_fail");
+  const auto path = dir / "out.txt";
+  writeFileAtomically(path, "kept");
+  // Renaming over a directory fails: the original file must stay and no temporary remain.
+  const auto directoryTarget = dir / "subdir";
+  std::filesystem::create_directories(directoryTarget / "child");
+  EXPECT_THROW(writeFileAtomically(directoryTarget, "x"), std::system_error);
+  EXPECT_EQ(readAll(path), "kept");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 2);
+}
+
+TEST(AtomicFile, MissingDirectoryIsAnErrorNamingThePath) {
+  try {
+    writeFileAtomically("/nonexistent-dir-for-clutterplan/out.txt", "x");
+    FAIL() << "expected an exception";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find("nonexistent-dir-for-clutterplan"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace clutterplan

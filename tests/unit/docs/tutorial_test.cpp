@@ -1,0 +1,132 @@
+// Runs every tutorial under docs/tutorials/ as its reader would (see docs/tutorials/README.md).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ConsoleCommand {
+  int line = 0;
+  std::string command;
+  std::vector<std::string> expected;  // lines that must appear in the output
+  int exitCode = 0;
+};
+
+struct Tutorial {
+  std::vector<std::pair<std::string, std::string>> files;  // name, content
+  std::vector<ConsoleCommand> commands;
+};
+
+Tutorial parseTutorial(const fs::path& file) {
+  std::ifstream in(file);
+  Tutorial tutorial;
+  std::string line;
+  int number = 0;
+  enum class Block { kNone, kYaml, kConsole, kOther } block = Block::kNone;
+  std::string yaml;
+  int exitCode = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (block == Block::kNone && line.rfind("```", 0) == 0) {
+      const std::string info = line.substr(3);
+      if (info == "yaml") {
+        block = Block::kYaml;
+        yaml.clear();
+      } else if (info.rfind("console", 0) == 0) {
+        block = Block::kConsole;
+        exitCode = 0;
+        if (auto at = info.find("exit="); at != std::string::npos) exitCode = std::stoi(info.substr(at + 5));
+      } else {
+        block = Block::kOther;
+      }
+      continue;
+    }
+    if (block != Block::kNone && line == "```") {
+      if (block == Block::kYaml) {
+        std::istringstream lines(yaml);
+        std::string first;
+        while (std::getline(lines, first)) {
+          if (first.rfind("# file: ", 0) == 0) {
+            tutorial.files.emplace_back(first.substr(8), yaml);
+            break;
+          }
+          if (first.rfind("#", 0) != 0) break;
+        }
+      }
+      block = Block::kNone;
+      continue;
+    }
+    if (block == Block::kYaml) {
+      yaml += line + "\n";
+    } else if (block == Block::kConsole) {
+      if (line.rfind("$ ", 0) == 0) {
+        tutorial.commands.push_back({number, line.substr(2), {}, exitCode});
+      } else if (!tutorial.commands.empty() && !line.empty()) {
+        tutorial.commands.back().expected.push_back(line);
+      }
+    }
+  }
+  return tutorial;
+}
+
+std::pair<int, std::string> runIn(const fs::path& dir, const std::string& command) {
+  const std::string app = (testing::binaryDir() / "bin" / "clutterplan").string();
+  std::string shell = command;
+  if (shell.rfind("clutterplan ", 0) == 0) shell = app + shell.substr(11);
+  const std::string full = "cd '" + dir.string() + "' && " + shell + " 2>&1";
+  std::string output;
+  FILE* pipe = ::popen(full.c_str(), "r");
+  if (pipe == nullptr) return {-1, ""};
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class Tutorials : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Tutorials, EveryCommandRunsAsShown) {
+  const fs::path file = testing::sourceRoot() / "docs" / "tutorials" / GetParam();
+  const Tutorial tutorial = parseTutorial(file);
+  ASSERT_FALSE(tutorial.commands.empty()) << file << " has no console commands";
+  const fs::path dir = testing::scratchDir("tutorial_" + fs::path(GetParam()).stem().string());
+  fs::create_directory_symlink(testing::sourceRoot() / "scenes", dir / "scenes");
+  for (const auto& [name, content] : tutorial.files) std::ofstream(dir / name) << content;
+  for (const auto& command : tutorial.commands) {
+    const auto [code, output] = runIn(dir, command.command);
+    EXPECT_EQ(code, command.exitCode) << GetParam() << ":" << command.line << ": " << command.command
+                                      << "\n" << output;
+    for (const auto& expected : command.expected) {
+      EXPECT_NE(output.find(expected), std::string::npos)
+          << GetParam() << ":" << command.line << ": output lacks\n  " << expected << "\ngot\n" << output;
+    }
+  }
+}
+
+std::vector<std::string> tutorialFiles() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(testing::sourceRoot() / "docs" / "tutorials")) {
+    const auto name = entry.path().filename().string();
+    if (entry.path().extension() == ".md" && name != "README.md") names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Docs, Tutorials, ::testing::ValuesIn(tutorialFiles()),
+                         [](const auto& info) {
+                           std::string name = fs::path(info.param).stem().string();
+                           for (auto& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+}  // namespace
+}  // namespace clutterplan

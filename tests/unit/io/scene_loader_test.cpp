@@ -1,0 +1,343 @@
+#include "clutterplan/io/scene_loader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "clutterplan/io/scene_writer.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::ElementsAre;
+
+// Every diagnostic of loading `yaml` as the file "s.yaml", formatted.
+std::vector<std::string> messages(const std::string& yaml) {
+  const auto result = loadSceneString(yaml, "s.yaml");
+  std::vector<std::string> out;
+  for (const auto& d : result.diagnostics.items()) out.push_back(d.format());
+  return out;
+}
+
+// A valid scene; tests append or replace lines to make one mistake each.
+const char* const kValid = R"(name: t
+objects:
+  - name: box
+    shape: {type: box, size: [0.06, 0.09]}
+    pose: [0.20, 0.25, 0]
+    target: true
+  - name: can
+    shape: {type: circle, radius: 0.033}
+    pose: [0.10, 0.20, 0]
+)";
+
+TEST(SceneLoader, LoadsTheIssueExample) {
+  const auto result = loadSceneString(R"(name: shelf
+hand: pr2
+physics:
+  hand_object_friction: 0.6
+  pressure: [center, periphery]
+objects:
+  - name: juice
+    shape: {type: box, size: [0.06, 0.09]}
+    pose: [0.20, 0.25, 0]
+    target: true
+  - name: can
+    shape: {type: circle, radius: 0.033}
+    pose: [0.12, 0.20, 0]
+    uncertainty: [0.01, 0.01, 5.7]
+    friction: 0.5
+  - name: cup
+    shape: {type: polygon, points: [[0.03, 0], [0, 0.03], [-0.03, 0], [0, -0.03]]}
+    pose: [0.30, 0.22, 45]
+obstacles:
+  - name: left_wall
+    shape: {type: box, size: [0.02, 0.50]}
+    pose: [0.0, 0.25, 0]
+planner:
+  approach_deg: {from: 0, to: 350, step: 10}
+  lateral_offset: {from: -0.06, to: 0.06, step: 0.01}
+  uncertainty_samples: 0
+  seed: 1
+)",
+                                      "shelf.yaml");
+  ASSERT_TRUE(result.scene.has_value()) << result.diagnostics.format();
+  const Scene& scene = *result.scene;
+  EXPECT_EQ(scene.name, "shelf");
+  EXPECT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.target().name, "juice");
+  EXPECT_NEAR(scene.objects[2].X_WO.yaw(), kPi / 4, 1e-15);
+  ASSERT_TRUE(scene.objects[1].uncertainty.has_value());
+  EXPECT_NEAR(scene.objects[1].uncertainty->sigmaYaw, degToRad(5.7), 1e-15);
+  EXPECT_DOUBLE_EQ(scene.frictionFor(scene.objects[1]), 0.5);
+  EXPECT_DOUBLE_EQ(scene.frictionFor(scene.objects[0]), 0.6);
+  EXPECT_EQ(scene.obstacles[0].name, "left_wall");
+  EXPECT_EQ(scene.physics.pressure.size(), 2u);
+  EXPECT_EQ(scene.hand.presetName(), "pr2");
+  EXPECT_TRUE(result.diagnostics.items().empty());
+}
+
+TEST(SceneLoader, ThreeMistakesGiveThreeLocatedErrors) {
+  EXPECT_THAT(messages(R"(name: t
+objects:
+  - name: box
+    shape: {type: box, size: [0.06, -0.09]}
+    pose: [0.20, 0.25]
+    target: true
+    colour: red
+)"),
+              ElementsAre("s.yaml:4:37: error: objects[0].shape.size[1]: must be greater than 0, "
+                          "got -0.09",
+                          "s.yaml:5:11: error: objects[0].pose: expected 3 numbers, got 2",
+                          "s.yaml:7:5: error: objects[0].colour: unknown key 'colour' (allowed "
+                          "here: friction, name, pose, shape, target, uncertainty)"));
+}
+
+TEST(SceneLoader, UnknownTopLevelKey) {
+  EXPECT_THAT(messages(std::string(kValid) + "planer: {}\n"),
+              ElementsAre("s.yaml:10:1: error: planer: unknown key 'planer' (allowed here: hand, "
+                          "name, objects, obstacles, physics, planner, support)"));
+}
+
+TEST(SceneLoader, DuplicateKey) {
+  EXPECT_THAT(messages(std::string(kValid) + "name: again\n"),
+              ElementsAre("s.yaml:10:1: error: name: duplicate key 'name' (first given at line 1)"));
+}
+
+TEST(SceneLoader, MissingRequiredKeysAreReportedAtTheirMapping) {
+  EXPECT_THAT(messages(R"(objects:
+  - name: box
+    target: true
+)"),
+              ElementsAre("s.yaml:2:5: error: objects[0].shape: missing required key 'shape' "
+                          "({type: box|circle|polygon, ...})",
+                          "s.yaml:2:5: error: objects[0].pose: missing required key 'pose' ([x, "
+                          "y, yaw_deg] in the world frame)"));
+  EXPECT_THAT(messages("name: t\n"),
+              ElementsAre("s.yaml:1:1: error: objects: missing required key 'objects' (a list of "
+                          "movable objects, one of them the target)"));
+}
+
+TEST(SceneLoader, WrongTypes) {
+  EXPECT_THAT(messages(R"(objects:
+  - name: box
+    shape: {type: box, size: 0.06}
+    pose: {x: 1}
+    target: yes
+planner: {seed: 1.5, uncertainty_samples: "3"}
+)"),
+              ElementsAre("s.yaml:3:30: error: objects[0].shape.size: expected a list of 2 "
+                          "numbers, got '0.06'",
+                          "s.yaml:4:11: error: objects[0].pose: expected a list of 3 numbers, got "
+                          "a mapping",
+                          "s.yaml:5:13: error: objects[0].target: expected true or false, got 'yes'",
+                          "s.yaml:6:17: error: planner.seed: expected an integer, got '1.5'",
+                          "s.yaml:6:43: error: planner.uncertainty_samples: expected an integer, "
+                          "got the string \"3\""));
+}
+
+TEST(SceneLoader, NonFiniteAndAmbiguousNumbers) {
+  EXPECT_THAT(messages(R"(objects:
+  - name: box
+    shape: {type: circle, radius: .nan}
+    pose: [.inf, 012, "0"]
+    target: true
+)"),
+              ElementsAre("s.yaml:3:35: error: objects[0].shape.radius: expected a finite number, "
+                          "got '.nan'",
+                          "s.yaml:4:12: error: objects[0].pose[0]: expected a finite number, got "
+                          "'.inf'",
+                          "s.yaml:4:18: error: objects[0].pose[1]: '012' has a leading zero, which "
+                          "YAML 1.1 reads as octal; write it without the zero",
+                          "s.yaml:4:23: error: objects[0].pose[2]: expected a number, got the "
+                          "string \"0\""));
+}
+
+TEST(SceneLoader, NonPositiveSizes) {
+  EXPECT_THAT(messages(R"(objects:
+  - {name: a, shape: {type: box, size: [0, 0.1]}, pose: [0, 0, 0], target: true}
+  - {name: b, shape: {type: circle, radius: -1}, pose: [1, 0, 0]}
+hand: {type: gripper, opening: 0}
+)"),
+              ElementsAre("s.yaml:2:41: error: objects[0].shape.size[0]: must be greater than 0, "
+                          "got 0",
+                          "s.yaml:3:45: error: objects[1].shape.radius: must be greater than 0, "
+                          "got -1",
+                          "s.yaml:4:32: error: hand.opening: must be greater than 0, got 0"));
+}
+
+TEST(SceneLoader, BadPolygons) {
+  EXPECT_THAT(
+      messages(R"(objects:
+  - {name: a, shape: {type: polygon, points: [[0, 0], [0, 1], [1, 0]]}, pose: [0, 0, 0], target: true}
+  - {name: b, shape: {type: polygon, points: [[0, 0], [1, 0], [0.2, 0.2], [0, 1]]}, pose: [3, 0, 0]}
+)"),
+      ElementsAre("s.yaml:2:46: error: objects[0].shape.points: vertices are clockwise; list them "
+                  "counter-clockwise",
+                  "s.yaml:3:46: error: objects[1].shape.points: not convex: the boundary turns "
+                  "clockwise at vertex 2"));
+}
+
+TEST(SceneLoader, TargetCount) {
+  EXPECT_THAT(messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.1}, pose: [0, 0, 0]}
+)"),
+              ElementsAre("s.yaml:2:3: error: objects: no object is the target: mark exactly one "
+                          "with 'target: true'"));
+  EXPECT_THAT(messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.1}, pose: [0, 0, 0], target: true}
+  - {name: b, shape: {type: circle, radius: 0.1}, pose: [1, 0, 0], target: true}
+)"),
+              ElementsAre("s.yaml:2:3: error: objects: 2 objects are targets ('a', 'b'); exactly "
+                          "one may be"));
+}
+
+TEST(SceneLoader, DuplicateNamesAndOverlaps) {
+  EXPECT_THAT(messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.1}, pose: [0, 0, 0], target: true}
+  - {name: a, shape: {type: circle, radius: 0.1}, pose: [0.15, 0, 0]}
+obstacles:
+  - {name: wall, shape: {type: box, size: [0.1, 1]}, pose: [-0.1, 0, 0]}
+)"),
+              ElementsAre("s.yaml:2:5: error: objects[0]: footprint overlaps 'wall' (penetration "
+                          "50.0 mm)",
+                          "s.yaml:3:5: error: objects[1]: footprint overlaps 'a' (penetration "
+                          "50.0 mm)",
+                          "s.yaml:3:12: error: objects[1].name: duplicate name 'a'"));
+}
+
+TEST(SceneLoader, YamlSyntaxError) {
+  const auto out = messages("objects: [\n  - a\n");
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_THAT(out[0], ::testing::StartsWith("s.yaml:"));
+  EXPECT_THAT(out[0], ::testing::HasSubstr("error: YAML syntax error"));
+}
+
+TEST(SceneLoader, TopLevelMustBeAMapping) {
+  EXPECT_THAT(messages("- 1\n- 2\n"),
+              ElementsAre("s.yaml:1:1: error: expected a mapping, got a list of 2"));
+  EXPECT_THAT(messages(""), ElementsAre("s.yaml: error: expected a mapping, got nothing"));
+}
+
+TEST(SceneLoader, PressureListErrors) {
+  EXPECT_THAT(messages(std::string(kValid) + "physics: {pressure: [center, centre, center]}\n"),
+              ElementsAre("s.yaml:10:30: error: physics.pressure[1]: unknown pressure "
+                          "distribution 'centre' (expected uniform, periphery or center)",
+                          "s.yaml:10:38: error: physics.pressure[2]: 'center' is listed twice"));
+}
+
+TEST(SceneLoader, RangeErrors) {
+  EXPECT_THAT(messages(std::string(kValid) +
+                       "planner: {approach_deg: {from: 10, to: 0, step: 10}, lateral_offset: "
+                       "{from: 0, to: 1, step: 0}}\n"),
+              ElementsAre("s.yaml:10:25: error: planner.approach_deg: 'to' (0) must not be less "
+                          "than 'from' (10)",
+                          "s.yaml:10:93: error: planner.lateral_offset.step: must be greater than "
+                          "0, got 0"));
+}
+
+TEST(SceneLoader, PolygonCentroidFarFromOriginWarnsButLoads) {
+  const auto result = loadSceneString(R"(objects:
+  - {name: a, shape: {type: polygon, points: [[0, 0], [0.1, 0], [0, 0.1]]}, pose: [0, 0, 0], target: true}
+)",
+                                      "s.yaml");
+  ASSERT_TRUE(result.scene.has_value());
+  ASSERT_EQ(result.diagnostics.items().size(), 1u);
+  EXPECT_EQ(result.diagnostics.items()[0].severity, Severity::kWarning);
+  EXPECT_THAT(result.diagnostics.items()[0].format(),
+              ::testing::StartsWith("s.yaml:2:46: warning: objects[0].shape.points: area centroid"));
+}
+
+TEST(SceneLoader, CustomHands) {
+  auto gripper = loadSceneString(std::string(kValid) +
+                                     "hand: {type: gripper, opening: 0.08, finger_length: 0.06}\n",
+                                 "s.yaml");
+  ASSERT_TRUE(gripper.scene) << gripper.diagnostics.format();
+  EXPECT_DOUBLE_EQ(gripper.scene->hand.gripper()->opening, 0.08);
+  EXPECT_DOUBLE_EQ(gripper.scene->hand.gripper()->fingerWidth, 0.015);  // from pr2
+  auto pusher = loadSceneString(
+      std::string(kValid) + "hand: {type: pusher, shape: {type: circle, radius: 0.005}}\n", "s.yaml");
+  ASSERT_TRUE(pusher.scene) << pusher.diagnostics.format();
+  EXPECT_FALSE(pusher.scene->hand.isGripper());
+  EXPECT_THAT(messages(std::string(kValid) + "hand: robotiq\n"),
+              ElementsAre("s.yaml:10:7: error: hand: unknown hand preset 'robotiq' (known: pr2)"));
+}
+
+TEST(SceneLoader, MissingFileIsADiagnostic) {
+  const auto result = loadSceneFile("/nonexistent/scene.yaml");
+  EXPECT_FALSE(result.scene.has_value());
+  ASSERT_EQ(result.diagnostics.items().size(), 1u);
+  EXPECT_EQ(result.diagnostics.items()[0].format(), "/nonexistent/scene.yaml: error: no such file");
+}
+
+TEST(SceneLoader, NeverCrashesOnGarbage) {
+  // Random byte strings and mutations of a valid file: loading must only ever give diagnostics.
+  std::mt19937_64 rng(11);
+  const std::string base = kValid;
+  const std::string alphabet = "[]{}:,- \n\t\"'#&*!|>%@`0123456789.eE+-abcxyz";
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string text = base;
+    const int edits = 1 + static_cast<int>(rng() % 6);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % text.size();
+      text[at] = alphabet[rng() % alphabet.size()];
+    }
+    const auto result = loadSceneString(text, "fuzz.yaml");
+    EXPECT_EQ(result.scene.has_value(), !result.diagnostics.hasErrors());
+  }
+}
+
+TEST(SceneWriter, RoundTripsShapesPosesAndEverySection) {
+  Scene scene;
+  scene.name = "round trip";
+  scene.support.friction = 0.37;
+  GripperGeometry g;
+  g.opening = 0.081;
+  scene.hand = Hand("custom", g);
+  scene.physics.handObjectFriction = 0.45;
+  scene.physics.pressure = {PressureDistribution::kUniform};
+  scene.objects.push_back({"box", Box(Vec2(0.0612, 0.0934)), Pose2(0.2, 0.25, 0.1234567), true,
+                           PoseUncertainty{0.01, 0.02, 0.1}, 0.5});
+  scene.objects.push_back({"disc", Circle(0.0333), Pose2(-0.3, 0.1, -2.5), false, {}, {}});
+  scene.objects.push_back(
+      {"kite", ConvexPolygon({{0.03, 0}, {0, 0.02}, {-0.01, 0}, {0, -0.02}}),
+       Pose2(0.5, -0.4, 3.0), false, {}, {}});
+  scene.obstacles.push_back({"wall", Box(Vec2(0.02, 0.5)), Pose2(1.0, 0.0, 0.0)});
+  scene.planner.approachDeg = {-30, 30, 7.5};
+  scene.planner.lateralOffset = {-0.02, 0.02, 0.005};
+  scene.planner.uncertaintySamples = 7;
+  scene.planner.seed = 123456789012345ull;
+
+  const std::string yaml = sceneToYaml(scene);
+  const auto loaded = loadSceneString(yaml, "round_trip.yaml");
+  ASSERT_TRUE(loaded.scene.has_value()) << loaded.diagnostics.format() << "\n" << yaml;
+  const Scene& back = *loaded.scene;
+  EXPECT_EQ(back.name, scene.name);
+  EXPECT_EQ(back.support.friction, scene.support.friction);
+  EXPECT_EQ(back.hand.gripper()->opening, 0.081);
+  EXPECT_EQ(back.physics.handObjectFriction, 0.45);
+  EXPECT_EQ(back.physics.pressure, scene.physics.pressure);
+  ASSERT_EQ(back.objects.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(back.objects[i].name, scene.objects[i].name);
+    EXPECT_EQ(back.objects[i].X_WO.x(), scene.objects[i].X_WO.x());
+    EXPECT_EQ(back.objects[i].X_WO.y(), scene.objects[i].X_WO.y());
+    EXPECT_NEAR(back.objects[i].X_WO.yaw(), scene.objects[i].X_WO.yaw(), 1e-15);
+    EXPECT_EQ(back.objects[i].shape.type(), scene.objects[i].shape.type());
+    EXPECT_EQ(back.objects[i].shape.vertices(), scene.objects[i].shape.vertices());
+    EXPECT_EQ(back.objects[i].shape.area(), scene.objects[i].shape.area());
+  }
+  EXPECT_TRUE(back.objects[0].target);
+  EXPECT_NEAR(back.objects[0].uncertainty->sigmaYaw, 0.1, 1e-15);
+  EXPECT_EQ(back.objects[0].friction, 0.5);
+  EXPECT_EQ(back.obstacles[0].name, "wall");
+  EXPECT_EQ(back.planner.approachDeg.step, 7.5);
+  EXPECT_EQ(back.planner.uncertaintySamples, 7);
+  EXPECT_EQ(back.planner.seed, 123456789012345ull);
+  // Writing the loaded scene again gives the same text.
+  EXPECT_EQ(sceneToYaml(back), yaml);
+}
+
+}  // namespace
+}  // namespace clutterplan

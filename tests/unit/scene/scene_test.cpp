@@ -1,0 +1,81 @@
+#include "clutterplan/scene/scene.hpp"
+
+#include <gtest/gtest.h>
+
+namespace clutterplan {
+namespace {
+
+Scene twoObjects(const Pose2& second) {
+  Scene scene;
+  scene.name = "t";
+  scene.objects.push_back({"a", Box(Vec2(0.1, 0.1)), Pose2(0, 0, 0), true, {}, {}});
+  scene.objects.push_back({"b", Circle(0.05), second, false, {}, {}});
+  return scene;
+}
+
+TEST(ValidateScene, AcceptsSeparatedObjects) {
+  EXPECT_TRUE(validateScene(twoObjects(Pose2(0.2, 0, 0))).empty());
+}
+
+TEST(ValidateScene, NamesTheOverlappingPair) {
+  const auto problems = validateScene(twoObjects(Pose2(0.09, 0, 0)));
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "objects[1]");
+  EXPECT_EQ(problems[0].message, "footprint overlaps 'a' (penetration 10.0 mm)");
+}
+
+TEST(ValidateScene, ObjectInsideObstacle) {
+  Scene scene = twoObjects(Pose2(0.5, 0, 0));
+  scene.obstacles.push_back({"wall", Box(Vec2(0.02, 1.0)), Pose2(0.05, 0, 0)});  // 1 cm deep
+  const auto problems = validateScene(scene);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].path, "objects[0]");
+  EXPECT_NE(problems[0].message.find("'wall'"), std::string::npos);
+}
+
+TEST(ValidateScene, TargetCountAndDuplicateNames) {
+  Scene scene = twoObjects(Pose2(0.5, 0, 0));
+  scene.objects[1].target = true;
+  scene.objects[1].name = "a";
+  const auto problems = validateScene(scene);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].message, "2 objects are targets ('a', 'a'); exactly one may be");
+  EXPECT_EQ(problems[1].path, "objects[1].name");
+  EXPECT_EQ(problems[1].message, "duplicate name 'a'");
+  scene.objects[0].target = scene.objects[1].target = false;
+  EXPECT_EQ(validateScene(scene)[0].message,
+            "no object is the target: mark exactly one with 'target: true'");
+}
+
+TEST(SampleRange, InclusiveValues) {
+  EXPECT_EQ((SampleRange{0, 350, 10}.values().size()), 36u);
+  const auto offsets = SampleRange{-0.06, 0.06, 0.01}.values();
+  ASSERT_EQ(offsets.size(), 13u);
+  EXPECT_NEAR(offsets.back(), 0.06, 1e-12);
+  EXPECT_EQ((SampleRange{1, 1, 5}.values().size()), 1u);
+}
+
+TEST(Hand, Pr2GripperPartsAndFingertips) {
+  const Hand hand = Hand::pr2();
+  ASSERT_EQ(hand.parts().size(), 3u);
+  EXPECT_EQ(hand.parts()[0].name, "palm");
+  const auto [left, right] = hand.fingertipLine();
+  EXPECT_NEAR(left.x(), 0.05, 1e-15);
+  EXPECT_NEAR(left.y(), 0.0525, 1e-15);
+  EXPECT_NEAR(right.y(), -0.0525, 1e-15);
+  // The left finger's inner face is at y = opening / 2.
+  const auto& finger = hand.parts()[1];
+  EXPECT_EQ(finger.name, "left_finger");
+  EXPECT_NEAR(finger.placed.X_PS.y() - 0.5 * finger.placed.shape.asBox()->size().y(), 0.045, 1e-15);
+}
+
+TEST(Pressure, NamesRoundTrip) {
+  for (auto p : {PressureDistribution::kUniform, PressureDistribution::kPeriphery,
+                 PressureDistribution::kCenter}) {
+    EXPECT_EQ(pressureFromString(toString(p)), p);
+  }
+  EXPECT_FALSE(pressureFromString("centre").has_value());
+}
+
+}  // namespace
+}  // namespace clutterplan
