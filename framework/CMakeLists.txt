@@ -10,6 +10,9 @@ foreach(layer IN LISTS CLUTTERPLAN_LAYERS)
   list(APPEND framework_sources ${layer_sources})
 endforeach()
 
+configure_file(include/clutterplan/core/version_config.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/clutterplan/core/version_config.hpp @ONLY)
+
 add_library(clutterplan SHARED ${framework_sources})
 add_library(clutterplan::clutterplan ALIAS clutterplan)
 set_target_properties(clutterplan PROPERTIES
@@ -17,12 +20,11 @@ set_target_properties(clutterplan PROPERTIES
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
 target_compile_features(clutterplan PUBLIC cxx_std_20)
-target_compile_definitions(clutterplan
-  PRIVATE CLUTTERPLAN_BUILDING_FRAMEWORK
-          CLUTTERPLAN_VERSION_STRING="${PROJECT_VERSION}")
+target_compile_definitions(clutterplan PRIVATE CLUTTERPLAN_BUILDING_FRAMEWORK)
 target_compile_options(clutterplan PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 target_include_directories(clutterplan
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public dependencies appear in public headers; the others stay private to the library.
@@ -30,3 +32,35 @@ target_link_libraries(clutterplan
   PUBLIC Eigen3::Eigen
   PRIVATE fcl box2d::box2d yaml-cpp fmt::fmt spdlog::spdlog TBB::tbb nlohmann_json::nlohmann_json
           Boost::headers ${CMAKE_DL_LIBS})
+
+# The app finds plugins relative to itself: <bindir>/<this>/ (the build tree mirrors the install).
+file(RELATIVE_PATH clutterplan_plugin_dir_from_bindir "/${CMAKE_INSTALL_BINDIR}"
+     "/${CMAKE_INSTALL_LIBDIR}/clutterplan/plugins")
+set_property(SOURCE src/planning/plugin_search_path.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             CLUTTERPLAN_PLUGIN_DIR_FROM_BINDIR="${clutterplan_plugin_dir_from_bindir}")
+
+# Install and export, so out-of-tree plugins can find_package(clutterplan) (docs/plugins.md).
+include(CMakePackageConfigHelpers)
+set(CLUTTERPLAN_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/clutterplan")
+set(CLUTTERPLAN_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/clutterplan/plugins")
+set_target_properties(clutterplan PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS clutterplan EXPORT clutterplanTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/ ${CMAKE_CURRENT_BINARY_DIR}/include/
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT clutterplanTargets NAMESPACE clutterplan::
+        DESTINATION ${CLUTTERPLAN_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/clutterplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/clutterplanConfig.cmake
+  INSTALL_DESTINATION ${CLUTTERPLAN_CMAKE_INSTALL_DIR}
+  PATH_VARS CLUTTERPLAN_PLUGIN_INSTALL_DIR CMAKE_INSTALL_INCLUDEDIR)
+# 0.x: minor versions may change the C++ interface plugins compile against.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/clutterplanConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/clutterplanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/clutterplanConfigVersion.cmake
+              cmake/ClutterplanPlugin.cmake
+        DESTINATION ${CLUTTERPLAN_CMAKE_INSTALL_DIR})

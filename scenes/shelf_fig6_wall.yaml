@@ -29,7 +29,8 @@ obstacles:
     shape: {type: box, size: [0.44, 0.02]}
     pose: [0.20, 0.36, 0]
 planner:
-  approach_deg: {from: 0, to: 350, step: 10}
+  # The robot reaches in from the open front: approach directions that point into the shelf.
+  approach_deg: {from: 30, to: 150, step: 10}
   lateral_offset: {from: -0.06, to: 0.06, step: 0.01}
   uncertainty_samples: 0
   seed: 1

@@ -6,6 +6,13 @@ include(GoogleTest)
 set(CLUTTERPLAN_SOURCE_ROOT "${PROJECT_SOURCE_DIR}")
 set(CLUTTERPLAN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
 
+add_library(clutterplan_test_support STATIC support/test_paths.cpp)
+target_include_directories(clutterplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(clutterplan_test_support PRIVATE
+  CLUTTERPLAN_SOURCE_ROOT="${CLUTTERPLAN_SOURCE_ROOT}"
+  CLUTTERPLAN_SHARED_DIR="${CLUTTERPLAN_SHARED_DIR}"
+  CLUTTERPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
 file(GLOB unit_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*")
 foreach(dir IN LISTS unit_dirs)
   if(NOT IS_DIRECTORY "${dir}")
@@ -17,16 +24,14 @@ foreach(dir IN LISTS unit_dirs)
     continue()
   endif()
   set(target clutterplan_tests_${group})
-  add_executable(${target} ${group_sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
-                                               ${PROJECT_SOURCE_DIR}/framework/src)
-  target_compile_definitions(${target} PRIVATE
-    CLUTTERPLAN_SOURCE_ROOT="${CLUTTERPLAN_SOURCE_ROOT}"
-    CLUTTERPLAN_SHARED_DIR="${CLUTTERPLAN_SHARED_DIR}"
-    CLUTTERPLAN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  target_link_libraries(${target} PRIVATE clutterplan::clutterplan GTest::gtest_main GTest::gmock
+  add_executable(${target} ${group_sources})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
+  target_link_libraries(${target} PRIVATE clutterplan_test_support clutterplan::clutterplan
+                                          GTest::gtest_main GTest::gmock
                                           fmt::fmt yaml-cpp nlohmann_json::nlohmann_json)
-  gtest_discover_tests(${target} TEST_PREFIX "${group}." DISCOVERY_TIMEOUT 60)
+  # Tests never touch the user's cache: their push database lives in the build tree.
+  gtest_discover_tests(${target} TEST_PREFIX "${group}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "CLUTTERPLAN_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")
 endforeach()
 
 # Lower layers never include higher ones.
@@ -50,3 +55,42 @@ add_test(NAME architecture.layering_check_detects_violations
                  "-DLAYERS=viz;io;planning;pushdb;mechanics;scene;collision;geometry;core"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(architecture.layering_check_detects_violations PROPERTIES WILL_FAIL TRUE)
+
+# Plugin tests. Test plugins are built like real ones but into a folder of their own (so the app's
+# default search finds none of them) and never installed; see docs/plugins.md.
+include(ClutterplanPlugin)
+set(CLUTTERPLAN_TEST_PLUGIN_DIR "${CMAKE_CURRENT_BINARY_DIR}/plugins")
+clutterplan_add_plugin(clutterplan_test_plugin_reject_all NAME reject_all
+  SOURCES plugins/reject_all/reject_all.cpp
+  OUTPUT_DIRECTORY "${CLUTTERPLAN_TEST_PLUGIN_DIR}" NO_INSTALL)
+clutterplan_add_plugin(clutterplan_test_plugin_no_entry NAME no_entry
+  SOURCES plugins/no_entry/no_entry.cpp
+  OUTPUT_DIRECTORY "${CLUTTERPLAN_TEST_PLUGIN_DIR}" NO_INSTALL)
+set(clutterplan_test_plugins clutterplan_test_plugin_reject_all clutterplan_test_plugin_no_entry)
+foreach(variant abi_mismatch create_throws create_returns_null null_fields wrong_name
+                duplicate_reject_all future_framework checker_kind)
+  clutterplan_add_plugin(clutterplan_test_plugin_${variant} NAME ${variant}
+    SOURCES plugins/broken/broken_plugin.cpp
+    OUTPUT_DIRECTORY "${CLUTTERPLAN_TEST_PLUGIN_DIR}" NO_INSTALL)
+  string(TOUPPER "${variant}" variant_macro)
+  target_compile_definitions(clutterplan_test_plugin_${variant} PRIVATE BROKEN_${variant_macro})
+  list(APPEND clutterplan_test_plugins clutterplan_test_plugin_${variant})
+endforeach()
+if(TARGET clutterplan_tests_plugins)
+  target_compile_definitions(clutterplan_tests_plugins PRIVATE
+    CLUTTERPLAN_TEST_PLUGIN_DIR="${CLUTTERPLAN_TEST_PLUGIN_DIR}")
+  add_dependencies(clutterplan_tests_plugins clutterplan_app ${clutterplan_test_plugins})
+endif()
+
+# An out-of-tree plugin built against the *installed* package and loaded by the installed app.
+# Needs the whole build (it installs it), so run it after building all targets.
+add_test(NAME plugins.out_of_tree
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSAMPLE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/test-scratch/out_of_tree_plugin
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin_test.cmake)
+set_tests_properties(plugins.out_of_tree PROPERTIES TIMEOUT 120)

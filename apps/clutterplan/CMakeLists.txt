@@ -5,3 +5,7 @@ target_compile_options(clutterplan_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow
 target_link_libraries(clutterplan_app PRIVATE clutterplan::clutterplan CLI11::CLI11 spdlog::spdlog
                                               fmt::fmt nlohmann_json::nlohmann_json)
 install(TARGETS clutterplan_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The installed app finds libclutterplan in <prefix>/<libdir>.
+file(RELATIVE_PATH clutterplan_libdir_from_bindir "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(clutterplan_app PROPERTIES
+  INSTALL_RPATH "$ORIGIN/${clutterplan_libdir_from_bindir}")

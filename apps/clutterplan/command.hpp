@@ -19,6 +19,10 @@ struct GlobalOptions {
 /// Registers a subcommand on `app`; when the user picks it, `action` is set.
 void registerValidateCommand(CLI::App& app, CommandAction& action);
 void registerRenderCommand(CLI::App& app, CommandAction& action);
+void registerPrecomputeCommand(CLI::App& app, CommandAction& action);
+void registerSimulateCommand(CLI::App& app, CommandAction& action);
+void registerPlanCommand(CLI::App& app, CommandAction& action);
+void registerPluginsCommand(CLI::App& app, CommandAction& action);
 
 /// Adds the --version flag to a (sub)command.
 void addVersionFlag(CLI::App& command);

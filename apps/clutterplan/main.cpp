@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   clutterplan::app::CommandAction action;
   clutterplan::app::registerValidateCommand(app, action);
   clutterplan::app::registerRenderCommand(app, action);
+  clutterplan::app::registerPrecomputeCommand(app, action);
+  clutterplan::app::registerSimulateCommand(app, action);
+  clutterplan::app::registerPlanCommand(app, action);
+  clutterplan::app::registerPluginsCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -1,11 +1,9 @@
 #include "clutterplan/core/version.hpp"
 
-#ifndef CLUTTERPLAN_VERSION_STRING
-#error "CLUTTERPLAN_VERSION_STRING must be defined by the build"
-#endif
+#include "clutterplan/core/version_config.hpp"
 
 namespace clutterplan {
 
-std::string_view frameworkVersion() { return CLUTTERPLAN_VERSION_STRING; }
+std::string_view frameworkVersion() { return CLUTTERPLAN_FRAMEWORK_VERSION; }
 
 }  // namespace clutterplan

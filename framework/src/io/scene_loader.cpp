@@ -188,6 +188,48 @@ std::optional<SampleRange> readRange(YamlContext& context, const YAML::Node& nod
   return range;
 }
 
+// planner.params: {primitive: {name: scalar, ...}, ...}, validated later against the primitive.
+bool readPrimitiveParams(YamlContext& context, const YAML::Node& node, const std::string& path,
+                         std::map<std::string, std::map<std::string, RawParameter>>& out) {
+  MappingReader byPrimitive(context, node, path);
+  if (!byPrimitive.isMapping()) return false;
+  bool ok = true;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const YAML::Node key = it->first;
+    if (!key.IsScalar()) continue;  // reported by MappingReader
+    const std::string primitive = key.Scalar();
+    auto values = byPrimitive.optional(primitive);
+    if (!values) continue;
+    MappingReader entries(context, *values, byPrimitive.childPath(primitive));
+    if (!entries.isMapping()) {
+      ok = false;
+      continue;
+    }
+    for (auto jt = values->begin(); jt != values->end(); ++jt) {
+      const YAML::Node name = jt->first;
+      const YAML::Node value = jt->second;
+      if (!name.IsScalar()) continue;
+      if (!entries.optional(name.Scalar())) continue;  // a duplicate, already reported
+      if (!value.IsScalar()) {
+        context.error(value, entries.childPath(name.Scalar()),
+                      fmt::format("expected a single value, got {}", describe(value)));
+        ok = false;
+        continue;
+      }
+      auto& slot = out[primitive][name.Scalar()];
+      if (!slot.text.empty() || slot.line != 0) continue;
+      slot.text = value.Scalar();
+      slot.quoted = value.Tag() == "!";
+      slot.file = context.file();
+      slot.line = value.Mark().line + 1;
+      slot.column = value.Mark().column + 1;
+    }
+    entries.finish();
+  }
+  byPrimitive.finish();
+  return ok;
+}
+
 std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node& node,
                                          const std::string& path) {
   MappingReader reader(context, node, path);
@@ -208,6 +250,14 @@ std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node&
     auto count = readInteger(context, *value, reader.childPath("uncertainty_samples"), 0, 10000);
     ok = ok && count.has_value();
     if (count) params.uncertaintySamples = static_cast<int>(*count);
+  }
+  if (auto value = reader.optional("primitive")) {
+    auto name = readString(context, *value, reader.childPath("primitive"));
+    ok = ok && name.has_value();
+    if (name) params.primitive = *name;
+  }
+  if (auto value = reader.optional("params")) {
+    ok = readPrimitiveParams(context, *value, reader.childPath("params"), params.params) && ok;
   }
   if (auto value = reader.optional("seed")) {
     auto seed = readInteger(context, *value, reader.childPath("seed"), 0,

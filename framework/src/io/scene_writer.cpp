@@ -118,6 +118,23 @@ std::string sceneToYaml(const Scene& scene) {
   emitRange(out, scene.planner.lateralOffset);
   out << YAML::Key << "uncertainty_samples" << YAML::Value << scene.planner.uncertaintySamples;
   out << YAML::Key << "seed" << YAML::Value << scene.planner.seed;
+  out << YAML::Key << "primitive" << YAML::Value << scene.planner.primitive;
+  if (!scene.planner.params.empty()) {
+    out << YAML::Key << "params" << YAML::Value << YAML::BeginMap;
+    for (const auto& [primitive, values] : scene.planner.params) {
+      out << YAML::Key << primitive << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (const auto& [name, raw] : values) {
+        out << YAML::Key << name << YAML::Value;
+        if (raw.quoted) {
+          out << YAML::DoubleQuoted << raw.text;
+        } else {
+          out << raw.text;
+        }
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -146,6 +146,44 @@ void MappingReader::finish() {
   }
 }
 
+std::optional<std::string> parseNumberText(const std::string& text, double& value) {
+  const std::string lowered = lower(text);
+  if (lowered.find("nan") != std::string::npos || lowered.find("inf") != std::string::npos) {
+    return fmt::format("expected a finite number, got '{}'", text);
+  }
+  if (hasAmbiguousLeadingZero(text)) {
+    return fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it without "
+                       "the zero",
+                       text);
+  }
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) {
+    return fmt::format("expected a number, got '{}'", text);
+  }
+  if (!std::isfinite(value)) return fmt::format("expected a finite number, got '{}'", text);
+  return std::nullopt;
+}
+
+std::optional<std::string> parseIntegerText(const std::string& text, std::int64_t& value) {
+  if (hasAmbiguousLeadingZero(text)) {
+    return fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it without "
+                       "the zero",
+                       text);
+  }
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec == std::errc::result_out_of_range) return fmt::format("'{}' is out of range", text);
+  if (ec != std::errc() || ptr != end || begin == end) {
+    return fmt::format("expected an integer, got '{}'", text);
+  }
+  return std::nullopt;
+}
+
 std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
                                  const std::string& path, NumberRule rule) {
   if (!node.IsScalar() || isQuoted(node)) {
@@ -153,29 +191,9 @@ std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
     return std::nullopt;
   }
   const std::string text = node.Scalar();
-  const std::string lowered = lower(text);
-  if (lowered.find("nan") != std::string::npos || lowered.find("inf") != std::string::npos) {
-    context.error(node, path, fmt::format("expected a finite number, got '{}'", text));
-    return std::nullopt;
-  }
-  if (hasAmbiguousLeadingZero(text)) {
-    context.error(node, path,
-                  fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it "
-                              "without the zero",
-                              text));
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') ++begin;
   double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || begin == end) {
-    context.error(node, path, fmt::format("expected a number, got '{}'", text));
-    return std::nullopt;
-  }
-  if (!std::isfinite(value)) {
-    context.error(node, path, fmt::format("expected a finite number, got '{}'", text));
+  if (auto problem = parseNumberText(text, value)) {
+    context.error(node, path, *problem);
     return std::nullopt;
   }
   if (rule.exclusiveMin && !(value > *rule.exclusiveMin)) {
@@ -203,25 +221,9 @@ std::optional<std::int64_t> readInteger(YamlContext& context, const YAML::Node& 
     context.error(node, path, fmt::format("expected an integer, got {}", describe(node)));
     return std::nullopt;
   }
-  const std::string text = node.Scalar();
-  if (hasAmbiguousLeadingZero(text)) {
-    context.error(node, path,
-                  fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it "
-                              "without the zero",
-                              text));
-    return std::nullopt;
-  }
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') ++begin;
   std::int64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec == std::errc::result_out_of_range) {
-    context.error(node, path, fmt::format("'{}' is out of range [{}, {}]", text, min, max));
-    return std::nullopt;
-  }
-  if (ec != std::errc() || ptr != end || begin == end) {
-    context.error(node, path, fmt::format("expected an integer, got '{}'", text));
+  if (auto problem = parseIntegerText(node.Scalar(), value)) {
+    context.error(node, path, *problem);
     return std::nullopt;
   }
   if (value < min || value > max) {

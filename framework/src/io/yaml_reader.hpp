@@ -79,6 +79,11 @@ struct NumberRule {
   static NumberRule nonNegative() { return {0.0, std::nullopt, std::nullopt}; }
 };
 
+/// Strict scalar parsing shared by every reader: the reason the text is not a plain decimal
+/// number (or integer), or nullopt with `value` set.
+std::optional<std::string> parseNumberText(const std::string& text, double& value);
+std::optional<std::string> parseIntegerText(const std::string& text, std::int64_t& value);
+
 std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
                                  const std::string& path, NumberRule rule = {});
 std::optional<std::int64_t> readInteger(YamlContext& context, const YAML::Node& node,

@@ -62,15 +62,14 @@ void drawScene(SvgCanvas& canvas, const Scene& scene) {
 
 std::string renderSceneSvg(const Scene& scene) {
   const auto [lo, hi] = sceneBounds(scene);
-  SvgCanvas canvas(lo, hi, 1500.0, 40.0);
+  SvgCanvas canvas(lo, hi, 1500.0, 56.0);
   drawScene(canvas, scene);
   canvas.textPx(10.0, 22.0, fmt::format("scene '{}': {} objects, {} obstacles", scene.name,
                                         scene.objects.size(), scene.obstacles.size()),
                 14.0);
-  const double legendX = canvas.widthPx() - 10.0;
-  canvas.textPx(legendX, 22.0, "target", 11.0, "end", "#1b5e20");
-  canvas.textPx(legendX - 50.0, 22.0, "movable", 11.0, "end", "#1565c0");
-  canvas.textPx(legendX - 110.0, 22.0, "obstacle", 11.0, "end", "#424242");
+  canvas.textPx(10.0, 40.0, "obstacle", 11.0, "start", "#424242");
+  canvas.textPx(70.0, 40.0, "movable", 11.0, "start", "#1565c0");
+  canvas.textPx(130.0, 40.0, "target", 11.0, "start", "#1b5e20");
   canvas.scaleBar(0.1);
   return canvas.str("clutterplan scene " + scene.name);
 }

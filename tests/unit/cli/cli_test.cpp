@@ -110,3 +110,34 @@ TEST(Cli, MissingFileExits3) {
 
 }  // namespace
 }  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+TEST(CliSimulate, JsonHasTheDocumentedFields) {
+  const auto r = run("simulate " + scene("pushes/box_off_centre.yaml") + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::StartsWith(R"({"engine":"quasistatic","source":"pushdb","hand_travel":0.2,"objects":[)"));
+  for (const char* key : {R"("initial_pose":[0.1,0.015,20.0])", R"("final_pose":)", R"("moved":true)",
+                          R"("trajectory":[[0.0,0.1,0.015,20.0],[0.001,)", R"("graspable_at":)",
+                          R"("collisions":[])", R"("pressure":"periphery")"}) {
+    EXPECT_THAT(r.output, HasSubstr(key));
+  }
+}
+
+TEST(CliSimulate, SummaryAndSvg) {
+  const auto dir = testing::scratchDir("cli_simulate");
+  const auto svg = dir / "push.svg";
+  const auto r = run("simulate " + scene("pushes/shelf_grasp.yaml") + " --svg " + svg.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("push of"));
+  EXPECT_TRUE(std::filesystem::exists(svg));
+}
+
+TEST(CliSimulate, InvalidPushFileExits3AndUnknownEngineExits2) {
+  EXPECT_EQ(run("simulate " + scene("shelf.yaml")).exitCode, 3);  // a scene has no push section
+  EXPECT_EQ(run("simulate " + scene("pushes/box_off_centre.yaml") + " --engine magic").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace clutterplan

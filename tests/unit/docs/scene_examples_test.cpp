@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "clutterplan/io/push_file.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "test_paths.hpp"
 
@@ -49,12 +50,38 @@ std::vector<fs::path> filesUnder(const fs::path& dir, const std::string& extensi
   return files;
 }
 
-TEST(Scenes, EveryBundledSceneLoadsWithoutDiagnostics) {
+// A document with a top-level `push:` key is a push file, any other a scene file.
+bool isPushDocument(const std::string& text) {
+  return text.rfind("push:", 0) == 0 || text.find("\npush:") != std::string::npos;
+}
+
+struct Loaded {
+  bool ok = false;
+  Diagnostics diagnostics;
+};
+
+Loaded loadDocument(const std::string& text, const std::string& name) {
+  if (isPushDocument(text)) {
+    auto result = loadPushFileString(text, name);
+    return {result.file.has_value(), std::move(result.diagnostics)};
+  }
+  auto result = loadSceneString(text, name);
+  return {result.scene.has_value(), std::move(result.diagnostics)};
+}
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(Scenes, EveryBundledSceneAndPushLoadsWithoutDiagnostics) {
   const auto files = filesUnder(testing::sourceRoot() / "scenes", ".yaml");
   ASSERT_GE(files.size(), 3u);
   for (const auto& file : files) {
-    const auto result = loadSceneFile(file);
-    EXPECT_TRUE(result.scene.has_value()) << result.diagnostics.format();
+    const auto result = loadDocument(readText(file), file.string());
+    EXPECT_TRUE(result.ok) << result.diagnostics.format();
     EXPECT_TRUE(result.diagnostics.items().empty()) << result.diagnostics.format();
   }
 }
@@ -66,11 +93,11 @@ TEST(Docs, EveryYamlExampleLoadsOrFailsAsAnnounced) {
     for (const auto& block : yamlBlocksIn(file)) {
       ++checked;
       const bool expectInvalid = block.text.rfind("# invalid", 0) == 0;
-      const auto result = loadSceneString(block.text, block.where);
+      const auto result = loadDocument(block.text, block.where);
       if (expectInvalid) {
         EXPECT_TRUE(result.diagnostics.hasErrors()) << block.where << ": example marked invalid loads";
       } else {
-        EXPECT_TRUE(result.scene.has_value()) << block.where << ":\n" << result.diagnostics.format();
+        EXPECT_TRUE(result.ok) << block.where << ":\n" << result.diagnostics.format();
       }
     }
   }

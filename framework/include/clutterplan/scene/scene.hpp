@@ -66,11 +66,24 @@ struct CLUTTERPLAN_API SampleRange {
   std::vector<double> values() const;
 };
 
+/// A value from a scene's `planner.params` section, kept as written: it is checked against the
+/// parameters the named primitive declares once that primitive is loaded.
+struct RawParameter {
+  std::string text;     // the YAML scalar as written
+  bool quoted = false;  // written in quotes: only a string parameter accepts it
+  std::string file;     // where it was written, for diagnostics
+  int line = 0;         // 1-based
+  int column = 0;       // 1-based
+};
+
 struct CLUTTERPLAN_API PlannerParams {
   SampleRange approachDeg{0.0, 350.0, 10.0};       // approach directions in the world frame [deg]
   SampleRange lateralOffset{-0.06, 0.06, 0.01};    // relative to the target's COM [m]
   int uncertaintySamples = 0;                      // pose samples per uncertain object
   std::uint64_t seed = 1;                          // every random choice flows from it
+  std::string primitive = "clutter_grasp";         // what `clutterplan plan` runs by default
+  /// Per-primitive parameter values: primitive name → parameter name → value as written.
+  std::map<std::string, std::map<std::string, RawParameter>> params;
 };
 
 struct CLUTTERPLAN_API Scene {

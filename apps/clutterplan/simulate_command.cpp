@@ -1,0 +1,107 @@
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/io/push_file.hpp"
+#include "clutterplan/io/push_json.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/viz/push_svg.hpp"
+#include "command.hpp"
+#include "push_model_options.hpp"
+#include "scene_input.hpp"
+
+namespace clutterplan::app {
+namespace {
+
+struct SimulateOptions {
+  std::string file;
+  bool json = false;
+  std::string svg;
+  std::string engine = "quasistatic";
+  double step = 1e-3;
+};
+
+// Degrees to one decimal, without a "-0.0".
+double tidyDegrees(double degrees) {
+  const double rounded = std::round(degrees * 10.0) / 10.0;
+  return rounded == 0.0 ? 0.0 : rounded;
+}
+
+void printSummary(const Scene& scene, const ScenePushPrediction& prediction) {
+  std::cout << fmt::format("push of {:.3f} m in '{}'\n", prediction.distance, scene.name);
+  std::cout << fmt::format("{:<16} {:<10} {:>28} {:>28} {:>6} {:>12}\n", "object", "pressure",
+                           "initial [x y yaw_deg]", "final [x y yaw_deg]", "moved", "graspable_at");
+  for (const auto& object : prediction.objects) {
+    const auto& source = scene.objects[object.objectIndex];
+    const Pose2& a = source.X_WO;
+    const Pose2& b = object.trajectory_W.back().X_H0O;
+    std::cout << fmt::format(
+        "{:<16} {:<10} {:>28} {:>28} {:>6} {:>12}\n", source.name, toString(object.pressure),
+        fmt::format("{:.4f} {:.4f} {:.1f}", a.x(), a.y(), tidyDegrees(a.yawDegrees())),
+        fmt::format("{:.4f} {:.4f} {:.1f}", b.x(), b.y(), tidyDegrees(b.yawDegrees())),
+        object.result.moved ? "yes" : "no",
+        object.result.graspableTravel ? fmt::format("{:.3f}", *object.result.graspableTravel) : "-");
+  }
+  if (prediction.targetGraspableAt) {
+    std::cout << fmt::format("target graspable at {:.3f} m under every pressure distribution\n",
+                             *prediction.targetGraspableAt);
+  } else {
+    std::cout << "target not graspable within the push\n";
+  }
+  for (const auto& c : prediction.collisions) {
+    std::cout << fmt::format("collision: '{}' hits '{}' at {:.3f} m ({})\n", c.a, c.b, c.travel,
+                             toString(c.pressure));
+  }
+  if (prediction.collisions.empty()) std::cout << "no predicted collisions\n";
+}
+
+}  // namespace
+
+void registerSimulateCommand(CLI::App& app, CommandAction& action) {
+  auto* command = app.add_subcommand("simulate", "Predict a linear push of the hand through a scene");
+  addVersionFlag(*command);
+  auto options = std::make_shared<SimulateOptions>();
+  command->add_option("PUSH", options->file, "Push file: a scene file plus a 'push:' section")->required();
+  command->add_flag("--json", options->json, "Print the prediction as one JSON object");
+  command->add_option("--svg", options->svg, "Draw the push into this SVG file ('-' for stdout)");
+  command->add_option("--engine", options->engine, "Prediction engine")
+      ->check(CLI::IsMember({"quasistatic"}))
+      ->capture_default_str();
+  command->add_option("--step", options->step, "Integration step and trajectory resolution [m]")
+      ->check(CLI::Range(1e-5, 0.05))
+      ->capture_default_str();
+  auto models = addPushModelOptions(*command);
+  command->callback([&action, options, models] {
+    action = [options, models] {
+      auto loaded = loadPushFile(options->file);
+      std::cerr << loaded.diagnostics.format();
+      if (!loaded.file) {
+        std::cerr << options->file << ": " << loaded.diagnostics.errorCount() << " error(s)\n";
+        return toInt(ExitCode::kInvalidInput);
+      }
+      const Scene& scene = loaded.file->scene;
+      ScenePushRequest request;
+      request.X_WH0 = loaded.file->push.X_WH0;
+      request.distance = loaded.file->push.distance;
+      request.stopWhenGraspable = loaded.file->push.stopWhenGraspable;
+      request.step = options->step;
+      const auto model = makePushModel(*models, scene);
+      const auto prediction = predictScenePush(scene, request, *model);
+      if (options->json) {
+        std::cout << pushPredictionToJson(scene, prediction, options->engine, model->name());
+      } else {
+        printSummary(scene, prediction);
+      }
+      if (!options->svg.empty()) {
+        writeOutput(options->svg, renderPushSvg(scene, request, prediction, options->engine));
+        if (options->svg != "-") spdlog::info("wrote {}", options->svg);
+      }
+      return toInt(ExitCode::kSuccess);
+    };
+  });
+}
+
+}  // namespace clutterplan::app

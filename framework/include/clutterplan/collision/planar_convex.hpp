@@ -1,0 +1,63 @@
+#pragma once
+// A fast, allocation-free planar collision kernel for the planner's hot path: convex polygons
+// rounded by a radius (a disc is a point with a radius, a swept disc a segment with one), with
+// exact separation distance. The FCL-backed functions in collision.hpp answer the same
+// questions for the API and for validation; tests check the two agree.
+#include <array>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/shape.hpp"
+
+namespace clutterplan {
+
+/// An axis-aligned bounding box in the plane.
+struct Aabb {
+  Vec2 min = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 max = Vec2::Constant(-std::numeric_limits<double>::infinity());
+
+  bool overlaps(const Aabb& o, double margin = 0.0) const {
+    return min.x() <= o.max.x() + margin && o.min.x() <= max.x() + margin &&
+           min.y() <= o.max.y() + margin && o.min.y() <= max.y() + margin;
+  }
+  void extend(const Aabb& o) {
+    min = min.cwiseMin(o.min);
+    max = max.cwiseMax(o.max);
+  }
+};
+
+/// The Minkowski sum of a convex polygon (its "core", 1 to kMaxVertices points, counter-
+/// clockwise) and a disc of `radius`.
+class CLUTTERPLAN_API RoundedConvex {
+ public:
+  static constexpr int kMaxVertices = 64;
+
+  RoundedConvex() = default;
+  /// A shape placed in the world. Polygons with more than kMaxVertices / 2 vertices are
+  /// rejected (InvalidArgument), so a swept polygon always fits.
+  static RoundedConvex fromShape(const Shape& shape, const Pose2& X_WS);
+  /// The region swept by `a` translating by `displacement`: hull(core, core + d), same radius.
+  static RoundedConvex swept(const RoundedConvex& a, const Vec2& displacement);
+
+  int size() const { return count_; }
+  const Vec2& vertex(int i) const { return core_[static_cast<std::size_t>(i)]; }
+  double radius() const { return radius_; }
+  const Aabb& bounds() const { return bounds_; }
+
+ private:
+  void finish();
+
+  std::array<Vec2, kMaxVertices> core_{};
+  int count_ = 0;
+  double radius_ = 0.0;
+  Aabb bounds_;
+};
+
+/// Distance between the two regions, ≥ 0; 0 when they touch or overlap.
+CLUTTERPLAN_API double separation(const RoundedConvex& a, const RoundedConvex& b);
+
+/// True if the regions overlap by more than `tolerance`: their cores come closer than
+/// ra + rb − tolerance, or (polygon cores) intersect with penetration deeper than `tolerance`.
+CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b,
+                                        double tolerance);
+
+}  // namespace clutterplan

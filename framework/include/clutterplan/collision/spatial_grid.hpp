@@ -1,0 +1,34 @@
+#pragma once
+// A uniform-grid broad phase over axis-aligned boxes: queries return the ids whose boxes may
+// overlap the query box, so narrow-phase tests stay proportional to what is nearby.
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/core/export.hpp"
+
+namespace clutterplan {
+
+class CLUTTERPLAN_API SpatialGrid {
+ public:
+  explicit SpatialGrid(double cellSize = 0.05);
+
+  /// Ids should be small non-negative integers (they index an array).
+  void insert(int id, const Aabb& box);
+  /// Ids whose boxes overlap `box` (each once, ascending) appended to `out` after clearing it.
+  void query(const Aabb& box, std::vector<int>& out) const;
+  std::size_t size() const { return count_; }
+
+ private:
+  std::int64_t key(std::int64_t ix, std::int64_t iy) const { return (ix << 32) ^ (iy & 0xffffffff); }
+  std::int64_t cell(double v) const { return static_cast<std::int64_t>(std::floor(v / cellSize_)); }
+
+  double cellSize_;
+  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  std::vector<Aabb> boxes_;
+  std::size_t count_ = 0;
+};
+
+}  // namespace clutterplan

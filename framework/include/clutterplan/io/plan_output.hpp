@@ -1,0 +1,49 @@
+#pragma once
+// What `clutterplan plan` writes: the JSON report (docs/cli.md, "plan") and the plan file, a
+// scene file with a `plan:` section that later commands (the cross-checker) read back.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/io/diagnostics.hpp"
+#include "clutterplan/planning/planner.hpp"
+
+namespace clutterplan {
+
+struct JsonOptions {
+  bool listCandidates = false;  // add every evaluated candidate with its verdict
+  int indent = -1;              // < 0: one line
+};
+
+CLUTTERPLAN_API std::string planResultToJson(const Scene& scene, const PlanResult& result,
+                                             const JsonOptions& options = {});
+
+/// The chosen grasp, as stored in a plan file.
+struct PlannedGrasp {
+  std::string primitive;
+  GraspCandidate candidate;
+  Pose2 X_WH_start;
+  double pushDistance = 0.0;
+  std::vector<ObjectOutcome> predicted;  // final poses (paths are not stored)
+};
+
+struct PlanFile {
+  Scene scene;
+  PlannedGrasp grasp;
+};
+
+/// The plan file text: the scene (sceneToYaml) followed by the `plan:` section.
+CLUTTERPLAN_API std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp);
+CLUTTERPLAN_API PlannedGrasp plannedGraspOf(const PlanResult& result);
+
+struct PlanFileLoadResult {
+  std::optional<PlanFile> file;
+  Diagnostics diagnostics;
+};
+
+CLUTTERPLAN_API PlanFileLoadResult loadPlanFile(const std::filesystem::path& file);
+CLUTTERPLAN_API PlanFileLoadResult loadPlanFileString(const std::string& yaml,
+                                                      const std::string& displayName);
+
+}  // namespace clutterplan

@@ -1,0 +1,79 @@
+#pragma once
+// A linear push of the hand through a whole scene, predicted the paper's way: every object moves
+// in isolation (contact with the hand only), and wherever a predicted footprint meets another
+// object or an obstacle, or the hand sweeps through an obstacle, that is reported as a collision,
+// since the isolated predictions no longer hold there (Section II-C, steps 3 and 4).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/mechanics/push_simulator.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+/// Predicts one object's motion under a push of the hand along its +x. Implementations: the
+/// quasi-static engine (DirectPushModel) and the pre-computed database (pushdb layer).
+class CLUTTERPLAN_API ObjectPushModel {
+ public:
+  virtual ~ObjectPushModel();
+  /// Short name for output, e.g. "quasistatic".
+  virtual std::string name() const = 0;
+  /// Trajectory of scene.objects[objectIndex] starting at X_H0O (its pose in the hand's start
+  /// frame), for a push of `options.distance`. Safe to call concurrently.
+  virtual PushResult predict(const Scene& scene, std::size_t objectIndex,
+                             PressureDistribution pressure, const Pose2& X_H0O,
+                             const PushOptions& options) const = 0;
+};
+
+/// Runs the quasi-static engine for every prediction.
+class CLUTTERPLAN_API DirectPushModel final : public ObjectPushModel {
+ public:
+  std::string name() const override { return "quasistatic"; }
+  PushResult predict(const Scene& scene, std::size_t objectIndex, PressureDistribution pressure,
+                     const Pose2& X_H0O, const PushOptions& options) const override;
+};
+
+/// One object's predicted motion under one pressure distribution.
+struct ObjectPushPrediction {
+  std::size_t objectIndex = 0;
+  PressureDistribution pressure = PressureDistribution::kUniform;
+  PushResult result;                     // in the hand's start frame H0
+  std::vector<PushSample> trajectory_W;  // the same samples, poses in the world (X_WO)
+};
+
+/// Where a prediction stops being trustworthy.
+struct PredictedCollision {
+  std::string a;  // the moving object, or "hand"
+  std::string b;  // the object or obstacle it meets
+  PressureDistribution pressure = PressureDistribution::kUniform;
+  double travel = 0.0;  // hand travel at the first overlap [m]
+};
+
+struct ScenePushPrediction {
+  double distance = 0.0;  // hand travel simulated [m] (shorter when stopped at graspable)
+  std::vector<ObjectPushPrediction> objects;  // object-major, then pressure, scene order
+  /// Hand travel at which the target is graspable under every pressure distribution; nullopt if
+  /// it is not under one of them, or the hand is not a gripper.
+  std::optional<double> targetGraspableAt;
+  std::vector<PredictedCollision> collisions;  // ordered by pressure, then travel
+};
+
+struct ScenePushRequest {
+  Pose2 X_WH0;                     // hand start pose in the world
+  double distance = 0.0;           // hand travel [m]
+  bool stopWhenGraspable = false;  // end every pressure's push where the target becomes graspable
+  double step = 1e-3;              // integration step and trajectory resolution [m]
+};
+
+CLUTTERPLAN_API ScenePushPrediction predictScenePush(const Scene& scene,
+                                                     const ScenePushRequest& request,
+                                                     const ObjectPushModel& model);
+
+/// Object pose at hand travel s, interpolated between trajectory samples (yaw along the short
+/// way); before the first sample the first pose, after the last the last pose.
+CLUTTERPLAN_API Pose2 poseAtTravel(const std::vector<PushSample>& trajectory, double s);
+
+}  // namespace clutterplan

@@ -1,0 +1,42 @@
+#pragma once
+// The paper's grasp evaluation (Section II-C, steps 1–5, with the uncertainty of Section II-D),
+// shared by the grasp primitives: a policy says what may move. clutter_grasp lets every object
+// move, push_grasp only the target, static_grasp nothing.
+#include <optional>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/planning/grasp.hpp"
+#include "clutterplan/planning/planning_context.hpp"
+
+namespace clutterplan {
+
+struct GraspPolicy {
+  bool targetMayMove = true;     // false: the target must be graspable where it stands
+  bool othersMayMove = true;     // false: the hand may not touch any other object
+  double maxPushDistance = 0.5;  // longest push, and longest back-up for the start pose [m]
+  double trajectoryStep = 5e-3;  // hand travel between checked trajectory samples [m]
+};
+
+/// The parameters every grasp primitive declares, and the policy they give.
+CLUTTERPLAN_API std::vector<ParameterDecl> graspParameters();
+CLUTTERPLAN_API GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove,
+                                            bool othersMayMove);
+
+/// Predicted footprints may overlap by less than this before it counts as a collision [m]; the
+/// engine itself resolves contact to 0.1 mm.
+inline constexpr double kPredictionOverlapTolerance = 1e-4;
+/// Coarse step of the back-up search for the start pose, refined by bisection [m].
+inline constexpr double kBackupStep = 5e-3;
+
+/// Step 1: the hand on the target at the candidate's approach and offset, backed up along −x
+/// until no part overlaps any object (sample) or obstacle. nullopt if that takes more than
+/// `maxBackup`.
+CLUTTERPLAN_API std::optional<Pose2> graspStartPose(const PlanningContext& context,
+                                                    const GraspCandidate& candidate, double maxBackup);
+
+/// Steps 1–5 for every uncertainty sample and pressure distribution.
+CLUTTERPLAN_API CandidateEvaluation evaluateGrasp(const PlanningContext& context,
+                                                  const GraspCandidate& candidate,
+                                                  const GraspPolicy& policy);
+
+}  // namespace clutterplan

@@ -1,0 +1,46 @@
+#pragma once
+// Runs an action primitive over its candidates the paper's way: in a seeded random order until
+// the first feasible one, or over all of them. Parallel, with results that do not depend on the
+// thread count: evaluations are made in order-preserving batches.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/planning/action_primitive.hpp"
+
+namespace clutterplan {
+
+struct PlanRequest {
+  bool evaluateAll = false;  // false: stop at the first feasible candidate (in random order)
+  int threads = 1;           // worker threads (≥ 1)
+  std::uint64_t seed = 1;    // order of evaluation
+};
+
+struct CLUTTERPLAN_API PlanResult {
+  std::string primitive;
+  /// Evaluations in evaluation order: up to and including the first feasible one, or all.
+  std::vector<CandidateEvaluation> evaluations;
+  std::optional<std::size_t> firstFeasible;  // index into evaluations
+  int candidates = 0;                         // size of the search space
+  int feasibleCount = 0;
+  double timeToFirstS = 0.0;         // wall time until the first feasible one was known (or all)
+  double timePerEvaluationS = 0.0;   // mean wall time per evaluation
+  std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
+
+  const CandidateEvaluation* plan() const {
+    return firstFeasible ? &evaluations[*firstFeasible] : nullptr;
+  }
+};
+
+/// The candidates in the seeded random order (Fisher–Yates with a 64-bit Mersenne Twister and
+/// unbiased bounded draws, so the order is the same on every platform).
+CLUTTERPLAN_API std::vector<GraspCandidate> shuffledCandidates(std::vector<GraspCandidate> candidates,
+                                                               std::uint64_t seed);
+
+CLUTTERPLAN_API PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
+                                      const PlanRequest& request);
+
+}  // namespace clutterplan

@@ -1,0 +1,61 @@
+#pragma once
+// Everything an action primitive needs to evaluate candidates in one scene, prepared once per
+// planning query: the scene, the primitive's parameter values, the push predictions (the
+// pre-computed database or the engine) and the uncertainty samples of every object.
+#include <memory>
+#include <vector>
+
+#include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/collision/spatial_grid.hpp"
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/planning/parameters.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+class CLUTTERPLAN_API PlanningContext {
+ public:
+  /// `model` must be safe to call concurrently (both built-in models are).
+  PlanningContext(const Scene& scene, ParameterSet parameters,
+                  std::shared_ptr<const ObjectPushModel> model);
+
+  const Scene& scene() const { return scene_; }
+  const ParameterSet& parameters() const { return parameters_; }
+  const ObjectPushModel& pushModel() const { return *model_; }
+
+  /// Pose samples of object i: [0] is the nominal pose; objects with `uncertainty` get
+  /// scene.planner.uncertaintySamples more, drawn from N(nominal, σ) with a generator seeded by
+  /// (scene seed, object index), so the samples do not depend on thread count or on the other
+  /// objects.
+  const std::vector<Pose2>& samplesOf(std::size_t objectIndex) const { return samples_[objectIndex]; }
+  std::size_t targetIndex() const { return targetIndex_; }
+
+  /// Footprints at their initial poses, prepared for fast collision tests.
+  const RoundedConvex& obstacleRegion(std::size_t obstacle) const { return obstacleRegions_[obstacle]; }
+  const RoundedConvex& objectRegion(std::size_t object, std::size_t sample) const {
+    return objectRegions_[object][sample];
+  }
+  /// Broad phase over every obstacle and every object sample at its initial pose. An id below
+  /// obstacleCount() is an obstacle; the others decode with sampleOfId().
+  const SpatialGrid& staticGrid() const { return grid_; }
+  int obstacleCount() const { return static_cast<int>(scene_.obstacles.size()); }
+  struct SampleRef {
+    std::size_t object;
+    std::size_t sample;
+  };
+  SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
+
+ private:
+  const Scene& scene_;
+  ParameterSet parameters_;
+  std::shared_ptr<const ObjectPushModel> model_;
+  std::vector<std::vector<Pose2>> samples_;
+  std::size_t targetIndex_ = 0;
+  std::vector<RoundedConvex> obstacleRegions_;
+  std::vector<std::vector<RoundedConvex>> objectRegions_;
+  std::vector<SampleRef> sampleRefs_;
+  SpatialGrid grid_;
+};
+
+}  // namespace clutterplan

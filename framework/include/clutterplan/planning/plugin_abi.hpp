@@ -1,0 +1,53 @@
+#pragma once
+// The C entry point every plugin exports. The host dlopens the library, looks up
+// `clutterplan_plugin_info`, calls it, checks `abiVersion` before reading or calling anything
+// else, then calls `create`. No std:: types cross this boundary; the objects created are
+// framework types (ActionPrimitive, …) whose type information lives in libclutterplan.
+//
+// Frozen across ABI versions, so that any host can reject any plugin cleanly: the symbol name,
+// the entry's signature (no arguments, returns a pointer to a static struct) and `abiVersion`
+// as the struct's first member. Everything after it may change with CLUTTERPLAN_PLUGIN_ABI_VERSION.
+#include <cstdint>
+#include <type_traits>
+
+#include "clutterplan/core/version_config.hpp"
+
+#define CLUTTERPLAN_PLUGIN_ABI_VERSION 1u
+#define CLUTTERPLAN_PLUGIN_ENTRY_SYMBOL "clutterplan_plugin_info"
+#define CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE "primitive"
+
+extern "C" {
+
+struct ClutterplanPluginInfo {
+  std::uint32_t abiVersion;      // CLUTTERPLAN_PLUGIN_ABI_VERSION the plugin was built with
+  const char* kind;              // "primitive" (an ActionPrimitive) or "checker"
+  const char* name;              // unique name, e.g. "clutter_grasp"
+  const char* description;       // one sentence
+  const char* frameworkVersion;  // framework version the plugin was built against
+  void* (*create)();             // a new instance, owned by the host; may throw
+  void (*destroy)(void*);        // destroys an instance made by create
+};
+
+typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();
+}
+
+/// Defines the entry point of a plugin providing one action primitive `Class` (default
+/// constructible, derived from clutterplan::ActionPrimitive, whose name() returns `pluginName`).
+/// Use once per plugin library, at namespace scope.
+#define CLUTTERPLAN_PRIMITIVE_PLUGIN(Class, pluginName, pluginDescription)                    \
+  static_assert(std::is_base_of_v<::clutterplan::ActionPrimitive, Class>,                     \
+                "CLUTTERPLAN_PRIMITIVE_PLUGIN: " #Class " must derive from ActionPrimitive"); \
+  static_assert(std::is_default_constructible_v<Class>,                                       \
+                "CLUTTERPLAN_PRIMITIVE_PLUGIN: " #Class " must be default constructible");    \
+  extern "C" __attribute__((visibility("default"))) const ClutterplanPluginInfo*              \
+  clutterplan_plugin_info() {                                                                 \
+    static const ClutterplanPluginInfo info = {                                               \
+        CLUTTERPLAN_PLUGIN_ABI_VERSION,                                                       \
+        CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE,                                                    \
+        pluginName,                                                                           \
+        pluginDescription,                                                                    \
+        CLUTTERPLAN_FRAMEWORK_VERSION,                                                        \
+        []() -> void* { return static_cast<::clutterplan::ActionPrimitive*>(new Class()); },  \
+        [](void* p) { delete static_cast<::clutterplan::ActionPrimitive*>(p); }};             \
+    return &info;                                                                             \
+  }

@@ -1,0 +1,102 @@
+#pragma once
+// The push database: one PushTable per (object geometry, hand, pressure, friction, grid, engine
+// version), kept as files in a cache directory and in memory. Planners ask it for predictors.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/pushdb/push_table.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+/// The cache directory when none is given: $CLUTTERPLAN_CACHE_DIR, else
+/// $XDG_CACHE_HOME/clutterplan, else $HOME/.cache/clutterplan, else <temp>/clutterplan-cache.
+CLUTTERPLAN_API std::filesystem::path defaultPushCacheDir();
+
+/// The file name of a table in a cache directory: "<shape>-<pressure>-<key hex>.cpdb".
+CLUTTERPLAN_API std::string pushTableFileName(const PushTableInputs& inputs);
+
+/// A cheap, copyable handle on one table: the predictor planners hold (one per object × pressure).
+class CLUTTERPLAN_API PushPredictor {
+ public:
+  explicit PushPredictor(std::shared_ptr<const PushTable> table);
+
+  PushPrediction predict(const Pose2& X_HO, double distance) const {
+    return table_->predict(X_HO, distance);
+  }
+  std::vector<PushSample> trajectory(const Pose2& X_HO, double distance) const {
+    return table_->trajectory(X_HO, distance);
+  }
+  const PushTable& table() const { return *table_; }
+
+ private:
+  std::shared_ptr<const PushTable> table_;
+};
+
+/// How an entry was obtained.
+enum class PushCacheOutcome {
+  kMemory,   // already held by this database
+  kLoaded,   // read from a valid file
+  kBuilt,    // no file: simulated, then written
+  kRebuilt,  // the file was unusable (see diagnostic): simulated, then written
+  kStopped,  // the build's shouldStop fired: no table (nothing is written or held)
+};
+
+CLUTTERPLAN_API const char* toString(PushCacheOutcome outcome);
+
+struct PushCacheEntry {
+  std::shared_ptr<const PushTable> table;  // null only when outcome is kStopped
+  PushCacheOutcome outcome = PushCacheOutcome::kMemory;
+  std::filesystem::path file;  // empty when the database has no directory
+  std::string diagnostic;      // why the file was rebuilt or could not be written; else empty
+  double seconds = 0.0;        // wall time of the load or build
+};
+
+class CLUTTERPLAN_API PushDatabase {
+ public:
+  /// cacheDir empty: tables live in memory only. The directory is created when first written.
+  explicit PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid = {},
+                        PushBuildOptions build = {});
+
+  /// The table for these inputs: held, loaded, or built (and written). Thread-safe; concurrent
+  /// callers for the same entry wait for one build. A bad file is reported once (spdlog warning
+  /// and the entry's diagnostic) and rebuilt. A file that cannot be written is a warning.
+  PushCacheEntry entry(const PushTableInputs& inputs);
+  /// Convenience: inputs from a scene's hand, an object, a pressure and μ with this database's
+  /// grid.
+  PushCacheEntry entry(const Hand& hand, const Shape& object, PressureDistribution pressure,
+                       double friction);
+  PushPredictor predictor(const Hand& hand, const Shape& object, PressureDistribution pressure,
+                          double friction);
+
+  const std::filesystem::path& cacheDir() const { return cacheDir_; }
+  const PushGridSpec& grid() const { return grid_; }
+
+ private:
+  std::filesystem::path cacheDir_;
+  PushGridSpec grid_;
+  PushBuildOptions build_;
+  std::mutex mutex_;
+  std::map<std::pair<std::uint64_t, std::uint64_t>, std::shared_ptr<const PushTable>> tables_;
+};
+
+/// Every table a scene needs: each object × each listed pressure distribution, with the object's
+/// friction. Entries are in scene order (object-major).
+struct ScenePushTables {
+  struct Item {
+    std::string object;
+    PressureDistribution pressure;
+    PushCacheEntry entry;
+  };
+  std::vector<Item> items;
+};
+
+CLUTTERPLAN_API ScenePushTables pushTablesForScene(const Scene& scene, PushDatabase& database);
+
+}  // namespace clutterplan

@@ -1,0 +1,217 @@
+#pragma once
+// Pre-computed push trajectories of one object pushed by one hand (paper, Section II-B), their
+// binary file format and their lookup. See docs/pushdb.md.
+//
+// Parameterisation. For a straight push along the hand's +x, the first contact of an object at
+// (x, y, yaw) in the hand frame H depends only on (y, yaw). The table is a grid over (y, yaw); each
+// row holds the contact pose (x_c(y, yaw), y, yaw) — the object just touching the hand's front —
+// and the trajectory simulated from it. A query pose farther ahead first travels freely for
+// x − x_c (the hand moves, the object does not), then follows the stored trajectory; shorter
+// pushes are prefixes of the long one.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/pose2.hpp"
+#include "clutterplan/geometry/shape.hpp"
+#include "clutterplan/mechanics/push_simulator.hpp"
+#include "clutterplan/scene/hand.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+/// Bumped whenever the mechanics engine or the way tables are filled changes results; part of the
+/// cache key, so old files are never loaded after such a change.
+inline constexpr std::uint32_t kPushEngineVersion = 1;
+/// Version of the binary layout (header and records); see docs/pushdb.md.
+inline constexpr std::uint32_t kPushTableFormatVersion = 1;
+
+/// The discretisation of the contact region and of the trajectories: the knob that trades
+/// pre-computation time and file size against lookup error (docs/pushdb.md has the table).
+struct CLUTTERPLAN_API PushGridSpec {
+  double yStep = 0.005;          // grid step of the object's y in the hand frame [m] (paper: 5 mm)
+  double yawStep = kPi / 18.0;   // grid step of yaw [rad] (paper: 10°); rounded so it divides 2π
+  double distance = 0.5;         // length of the stored push [m] (paper: 0.5 m)
+  double sampleSpacing = 1e-3;   // trajectory resolution in hand travel [m]; divides distance
+  double simulationStep = 1e-3;  // integration step handed to the engine [m]
+
+  /// Throws InvalidArgument (naming the value) unless every field is positive and finite, yawStep
+  /// ≤ π, simulationStep ≤ sampleSpacing and distance is a whole multiple of sampleSpacing.
+  void validate() const;
+  /// Number of yaw rows: round(2π / yawStep).
+  int yawCount() const;
+  /// The yaw step actually used: 2π / yawCount().
+  double effectiveYawStep() const;
+};
+
+/// Everything that determines a table's content.
+struct CLUTTERPLAN_API PushTableInputs {
+  Hand hand = Hand::pr2();
+  Shape object = Circle(0.03);
+  PressureDistribution pressure = PressureDistribution::kCenter;
+  double friction = 0.6;  // hand–object μ
+  PushGridSpec grid;
+};
+
+/// XXH3-128 of the canonical byte encoding of every input that changes a table's content (shape
+/// type and dimensions, hand parts and grasp region, pressure and its limit-surface radius, μ,
+/// grid, engine and format versions, framework version) and a fingerprint of the engine: the end
+/// poses of three short pushes of the object (so an engine change that was not recorded in
+/// kPushEngineVersion still changes the key when it changes those pushes). The hand's preset
+/// name is not part of it.
+struct CLUTTERPLAN_API PushTableKey {
+  std::uint64_t low = 0;
+  std::uint64_t high = 0;
+  std::string hex() const;  // 32 lower-case hex digits, high word first
+  bool operator==(const PushTableKey&) const = default;
+};
+
+CLUTTERPLAN_API PushTableKey pushTableKey(const PushTableInputs& inputs);
+/// The canonical encoding that is hashed (exposed for tests and debugging).
+CLUTTERPLAN_API std::string pushTableKeyBytes(const PushTableInputs& inputs);
+
+/// How a query is answered from a grid row (docs/pushdb.md compares them).
+enum class PushLookupMethod {
+  /// Nearest row; the offset δ = G⁻¹·Q between the row's contact pose G and the query's contact
+  /// pose Q is applied in the object's body frame: X(s) · δ. The default (the more accurate one).
+  kNearestBodyOffset,
+  /// Nearest row; the offset is applied in the hand frame: the trajectory is translated by
+  /// Q − G and every yaw turned by the yaw difference about the object's COM.
+  kNearestHandOffset,
+  /// The four rows around the query, each predicting with its body offset, blended bilinearly
+  /// in (y, yaw) (rows without contact are left out). About 4× the cost of kNearestBodyOffset.
+  kBilinearBodyOffset,
+};
+
+enum class PushOutcome {
+  kPushed,       // the hand reaches the object within the push (it may still not move much)
+  kUntouched,    // the push ends before the hand reaches the object, or it never would
+  kOverlapping,  // the query pose interpenetrates the hand (or hides in a gap of the hand)
+  kBeyondTable,  // the push is longer than the stored one
+};
+
+CLUTTERPLAN_API const char* toString(PushOutcome outcome);
+
+struct PushPrediction {
+  PushOutcome outcome = PushOutcome::kUntouched;
+  Pose2 X_H0O;                 // predicted object pose in the hand's start frame after the push
+  double contactTravel = 0.0;  // hand travel before first contact [m] (∞ if never)
+  std::optional<double> graspableTravel;  // first travel at which the object is graspable
+  int row = -1;                           // grid row used, −1 if none
+};
+
+/// Progress of a build: rows done of rows total (called from worker threads, serialised).
+using PushBuildProgress = std::function<void(std::size_t done, std::size_t total)>;
+
+struct PushBuildOptions {
+  int threads = 1;             // ≥ 1; the result does not depend on it
+  PushBuildProgress progress;  // optional
+  /// Optional termination condition, polled before each row (from worker threads); once it
+  /// returns true the build stops promptly and returns no table.
+  std::function<bool()> shouldStop;
+};
+
+/// One object's table. Immutable after construction; every const method is thread-safe and
+/// allocation-free unless it returns a vector.
+class CLUTTERPLAN_API PushTable {
+ public:
+  ~PushTable();
+  PushTable(const PushTable&) = delete;
+  PushTable& operator=(const PushTable&) = delete;
+
+  /// Simulates every row of the grid. Throws InvalidArgument for invalid inputs; returns nullptr
+  /// if options.shouldStop fired.
+  static std::shared_ptr<const PushTable> build(const PushTableInputs& inputs,
+                                                const PushBuildOptions& options = {});
+
+  /// Why a file could not be used.
+  enum class LoadProblem {
+    kNone,
+    kMissing,    // no such file
+    kIoError,    // it exists but cannot be read or mapped
+    kTruncated,  // shorter than its header or than the header says
+    kNotATable,  // wrong magic: some other file
+    kWrongEndianness,
+    kWrongVersion,    // another format or engine version
+    kCorruptHeader,   // header checksum mismatch or inconsistent sizes
+    kKeyMismatch,     // a table for other inputs
+    kCorruptPayload,  // payload checksum mismatch or inconsistent records
+  };
+  struct LoadResult {
+    std::shared_ptr<const PushTable> table;  // set iff problem == kNone
+    LoadProblem problem = LoadProblem::kMissing;
+    std::string message;  // one sentence naming the file and the problem
+  };
+  /// Maps and validates a file for these inputs; never throws for a bad file.
+  static LoadResult load(const std::filesystem::path& file, const PushTableInputs& inputs);
+
+  /// Writes the table atomically (temporary file, fsync, rename). Throws std::system_error.
+  void save(const std::filesystem::path& file) const;
+  /// The file image: header and payload, identical to what save() writes.
+  std::span<const std::byte> bytes() const;
+
+  /// Predicted pose after the hand travels `distance` from the start, with the object at X_HO.
+  PushPrediction predict(const Pose2& X_HO, double distance,
+                         PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
+  /// The predicted trajectory: the start, every sampleSpacing of hand travel, and `distance`.
+  std::vector<PushSample> trajectory(
+      const Pose2& X_HO, double distance,
+      PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
+
+  /// The exact contact x for an object at height y with this yaw (the largest x at which it
+  /// touches the hand), nullopt if a push along +x never touches it.
+  std::optional<double> contactX(double y, double yaw) const;
+
+  // Grid access.
+  const PushTableInputs& inputs() const { return inputs_; }
+  const PushTableKey& key() const { return key_; }
+  int yCount() const { return yCount_; }
+  int yawCount() const { return yawCount_; }
+  double y(int j) const { return yMin_ + j * yStep_; }
+  double yaw(int k) const { return k * yawStep_; }
+  int rowIndex(int j, int k) const { return j * yawCount_ + k; }
+  /// The contact pose of row (j, k), nullopt if the push never touches the object there.
+  std::optional<Pose2> contactPose(int j, int k) const;
+  /// Stored samples of a row (up to where its tail rule takes over; see docs/pushdb.md).
+  std::size_t storedSamples(int row) const;
+  std::size_t rowsInContact() const;
+
+ private:
+  struct Storage;
+  PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage);
+  Pose2 rowPose(int row, double travel) const;
+
+  PushTableInputs inputs_;
+  PushTableKey key_;
+  std::unique_ptr<Storage> storage_;
+  int yCount_ = 0;
+  int yawCount_ = 0;
+  double yMin_ = 0.0;
+  double yStep_ = 0.0;
+  double yawStep_ = 0.0;
+  double maxHandY_ = 0.0;  // |y| beyond which nothing is touched
+  std::optional<GraspRegion> grasp_;
+};
+
+CLUTTERPLAN_API const char* toString(PushTable::LoadProblem problem);
+
+/// The x-interval [rear, contact] of object poses (x, y, yaw) in the hand frame that touch or
+/// overlap the hand: `contact` is where a push along +x first touches it (the contact pose of its
+/// grid row), at or below `rear` a push never touches it. nullopt: never touched at this (y, yaw).
+/// Exact for boxes, discs and convex polygons. A convenience that prepares the outlines per call;
+/// PushTable::contactX is the fast path.
+struct PushContactInterval {
+  double rear;
+  double contact;
+};
+CLUTTERPLAN_API std::optional<PushContactInterval> pushContactInterval(const Hand& hand,
+                                                                       const Shape& object,
+                                                                       double y, double yaw);
+
+}  // namespace clutterplan

@@ -1,0 +1,18 @@
+#pragma once
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/planning/planner.hpp"
+
+namespace clutterplan {
+
+/// Colour of a rejection reason code in plan pictures.
+CLUTTERPLAN_API const char* reasonColour(const std::string& reasonCode);
+
+/// The scene, the chosen grasp (hand at the start, dashed, and where it closes, solid; the swept
+/// path), the predicted paths and final poses of moved objects, and every other evaluated
+/// candidate as a faint arrow along its approach, coloured by its rejection reason — so the
+/// picture explains a failure as well as a success.
+CLUTTERPLAN_API std::string renderPlanSvg(const Scene& scene, const PlanResult& result);
+
+}  // namespace clutterplan

@@ -1,0 +1,166 @@
+#include "clutterplan/collision/planar_convex.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "clutterplan/core/error.hpp"
+
+namespace clutterplan {
+namespace {
+
+double pointSegmentDistanceSquared(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  double t = length2 > 0 ? (p - a).dot(ab) / length2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return (a + t * ab - p).squaredNorm();
+}
+
+bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(b - a, c - a);
+  const double d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c);
+  const double d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+
+// Separating-axis depth of polygon cores: the largest gap over both polygons' edge normals;
+// negative means the cores overlap by at least −depth along every edge axis (the penetration).
+// Cores with fewer than 3 vertices have no area and use edge-based distance instead.
+double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
+  double best = -std::numeric_limits<double>::infinity();
+  auto axesOf = [&](const RoundedConvex& p, const RoundedConvex& q) {
+    for (int i = 0; i < p.size(); ++i) {
+      const Vec2& v0 = p.vertex(i);
+      const Vec2& v1 = p.vertex((i + 1) % p.size());
+      const Vec2 edge = v1 - v0;
+      const double length = edge.norm();
+      if (length == 0) continue;
+      const Vec2 normal(edge.y() / length, -edge.x() / length);  // outward for CCW
+      double minProjection = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < q.size(); ++j) {
+        minProjection = std::min(minProjection, normal.dot(q.vertex(j) - v0));
+      }
+      best = std::max(best, minProjection);
+    }
+  };
+  axesOf(a, b);
+  axesOf(b, a);
+  return best;
+}
+
+// Distance between the cores as point sets (0 if they intersect).
+double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
+  if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b) <= 0) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  const int na = a.size();
+  const int nb = b.size();
+  // With one core a polygon, a point of the other inside it means intersection.
+  auto inside = [](const RoundedConvex& poly, const Vec2& p) {
+    if (poly.size() < 3) return false;
+    for (int i = 0; i < poly.size(); ++i) {
+      if (cross(poly.vertex((i + 1) % poly.size()) - poly.vertex(i), p - poly.vertex(i)) < 0) return false;
+    }
+    return true;
+  };
+  if (inside(a, b.vertex(0)) || inside(b, a.vertex(0))) return 0.0;
+  for (int i = 0; i < na; ++i) {
+    const Vec2& a0 = a.vertex(i);
+    const Vec2& a1 = a.vertex(na > 1 ? (i + 1) % na : i);
+    for (int j = 0; j < nb; ++j) {
+      const Vec2& b0 = b.vertex(j);
+      const Vec2& b1 = b.vertex(nb > 1 ? (j + 1) % nb : j);
+      if (segmentsCross(a0, a1, b0, b1)) return 0.0;
+      best = std::min({best, pointSegmentDistanceSquared(a0, b0, b1),
+                       pointSegmentDistanceSquared(b0, a0, a1)});
+    }
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace
+
+void RoundedConvex::finish() {
+  bounds_ = Aabb{};
+  for (int i = 0; i < count_; ++i) {
+    bounds_.min = bounds_.min.cwiseMin(core_[static_cast<std::size_t>(i)]);
+    bounds_.max = bounds_.max.cwiseMax(core_[static_cast<std::size_t>(i)]);
+  }
+  bounds_.min -= Vec2::Constant(radius_);
+  bounds_.max += Vec2::Constant(radius_);
+}
+
+RoundedConvex RoundedConvex::fromShape(const Shape& shape, const Pose2& X_WS) {
+  RoundedConvex out;
+  if (const auto* circle = shape.asCircle()) {
+    out.core_[0] = X_WS.translation();
+    out.count_ = 1;
+    out.radius_ = circle->radius();
+  } else {
+    const auto vertices = shape.vertices();
+    if (static_cast<int>(vertices.size()) > kMaxVertices / 2) {
+      throw InvalidArgument(fmt::format("polygons may have at most {} vertices, got {}",
+                                        kMaxVertices / 2, vertices.size()));
+    }
+    for (const auto& v : vertices) out.core_[static_cast<std::size_t>(out.count_++)] = X_WS * v;
+  }
+  out.finish();
+  return out;
+}
+
+RoundedConvex RoundedConvex::swept(const RoundedConvex& a, const Vec2& d) {
+  RoundedConvex out;
+  out.radius_ = a.radius_;
+  if (a.count_ == 1) {
+    out.core_[0] = a.core_[0];
+    out.core_[1] = a.core_[0] + d;
+    out.count_ = d.squaredNorm() > 0 ? 2 : 1;
+    out.finish();
+    return out;
+  }
+  // For a convex polygon translated by d, the hull keeps the vertices whose outgoing or
+  // incoming edge faces away from d (at the start) and those facing along d (at the end): walk
+  // the boundary once and insert the two bridge edges where the edges turn from facing against
+  // d to facing along it.
+  const int n = a.count_;
+  auto facesAlong = [&](int i) {  // edge i → i+1 has outward normal with positive d component
+    const Vec2 edge = a.core_[static_cast<std::size_t>((i + 1) % n)] - a.core_[static_cast<std::size_t>(i)];
+    return cross(edge, d) < 0;  // outward normal (edge.y, −edge.x) · d > 0
+  };
+  if (d.squaredNorm() == 0) return a;
+  for (int i = 0; i < n; ++i) {
+    const bool before = facesAlong((i + n - 1) % n);
+    const bool after = facesAlong(i);
+    const Vec2& v = a.core_[static_cast<std::size_t>(i)];
+    if (!before && !after) {
+      out.core_[static_cast<std::size_t>(out.count_++)] = v;
+    } else if (before && after) {
+      out.core_[static_cast<std::size_t>(out.count_++)] = v + d;
+    } else if (!before && after) {  // leaving the back side: the vertex, then its copy
+      out.core_[static_cast<std::size_t>(out.count_++)] = v;
+      out.core_[static_cast<std::size_t>(out.count_++)] = v + d;
+    } else {  // entering the back side: the copy, then the vertex
+      out.core_[static_cast<std::size_t>(out.count_++)] = v + d;
+      out.core_[static_cast<std::size_t>(out.count_++)] = v;
+    }
+  }
+  out.finish();
+  return out;
+}
+
+double separation(const RoundedConvex& a, const RoundedConvex& b) {
+  return std::max(0.0, coreDistance(a, b) - a.radius() - b.radius());
+}
+
+bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance) {
+  if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
+  const double rounding = a.radius() + b.radius();
+  if (rounding == 0.0 && a.size() >= 3 && b.size() >= 3) {
+    return satDepth(a, b) < -tolerance;
+  }
+  return coreDistance(a, b) < rounding - tolerance;
+}
+
+}  // namespace clutterplan

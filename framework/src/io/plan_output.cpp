@@ -1,0 +1,195 @@
+#include "clutterplan/io/plan_output.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/io/scene_writer.hpp"
+#include "io/scene_reader.hpp"
+
+namespace clutterplan {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Degrees rounded to 1e-9 so that a yaw written as 30 reads back as 30, not 29.999999999999996.
+double cleanDegrees(double degrees) { return std::round(degrees * 1e9) / 1e9; }
+
+Json poseJson(const Pose2& X) { return {X.x(), X.y(), cleanDegrees(X.yawDegrees())}; }
+
+std::string number(double v) { return fmt::format("{}", v); }
+std::string pose(const Pose2& X) {
+  return fmt::format("[{}, {}, {}]", number(X.x()), number(X.y()), number(X.yawDegrees()));
+}
+
+}  // namespace
+
+std::string planResultToJson(const Scene& scene, const PlanResult& result, const JsonOptions& options) {
+  Json out;
+  const CandidateEvaluation* plan = result.plan();
+  out["status"] = plan ? "found" : "none";
+  out["primitive"] = result.primitive;
+  out["scene"] = scene.name;
+  out["grasps_evaluated"] = result.evaluations.size();
+  out["grasps_feasible"] = result.feasibleCount;
+  out["candidates"] = result.candidates;
+  out["time_to_first_s"] = result.timeToFirstS;
+  out["time_per_evaluation_s"] = result.timePerEvaluationS;
+  if (plan) {
+    out["grasp"] = {{"approach_deg", plan->candidate.approachDeg},
+                    {"lateral_offset", plan->candidate.lateralOffset},
+                    {"start_pose", poseJson(plan->X_WH_start)},
+                    {"close_pose", poseJson(plan->X_WH_close())},
+                    {"push_distance", plan->pushDistance}};
+    auto& predicted = out["predicted"] = Json::array();
+    for (const auto& o : plan->predicted) {
+      predicted.push_back({{"name", o.name},
+                           {"pressure", toString(o.pressure)},
+                           {"initial_pose", poseJson(o.initial)},
+                           {"final_pose", poseJson(o.final)},
+                           {"moved", o.moved}});
+    }
+  } else {
+    out["grasp"] = nullptr;
+    out["predicted"] = Json::array();
+  }
+  auto& rejections = out["rejections"] = Json::object();
+  for (const auto& [code, count] : result.rejections) rejections[code] = count;
+  if (options.listCandidates) {
+    auto& list = out["evaluations"] = Json::array();
+    for (const auto& e : result.evaluations) {
+      list.push_back({{"approach_deg", e.candidate.approachDeg},
+                      {"lateral_offset", e.candidate.lateralOffset},
+                      {"feasible", e.feasible},
+                      {"reason_code", e.reasonCode},
+                      {"reason", e.reason}});
+    }
+  }
+  return out.dump(options.indent) + "\n";
+}
+
+PlannedGrasp plannedGraspOf(const PlanResult& result) {
+  const CandidateEvaluation* plan = result.plan();
+  if (plan == nullptr) throw InvalidArgument("the planner found no feasible grasp to store");
+  PlannedGrasp grasp{result.primitive, plan->candidate, plan->X_WH_start, plan->pushDistance, {}};
+  for (const auto& o : plan->predicted) {
+    ObjectOutcome copy = o;
+    copy.path.clear();
+    grasp.predicted.push_back(std::move(copy));
+  }
+  return grasp;
+}
+
+std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp) {
+  std::string out = "# A plan written by `clutterplan plan --out`: the scene, then the chosen grasp.\n";
+  out += sceneToYaml(scene);
+  out += "plan:\n";
+  out += fmt::format("  primitive: {}\n", grasp.primitive);
+  out += fmt::format("  approach_deg: {}\n", number(grasp.candidate.approachDeg));
+  out += fmt::format("  lateral_offset: {}\n", number(grasp.candidate.lateralOffset));
+  out += fmt::format("  start_pose: {}\n", pose(grasp.X_WH_start));
+  out += fmt::format("  push_distance: {}\n", number(grasp.pushDistance));
+  out += "  predicted:\n";
+  for (const auto& o : grasp.predicted) {
+    out += fmt::format("    - {{name: {}, pressure: {}, final_pose: {}, moved: {}}}\n", o.name,
+                       toString(o.pressure), pose(o.final), o.moved ? "true" : "false");
+  }
+  return out;
+}
+
+PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string& displayName) {
+  PlanFileLoadResult result;
+  detail::YamlContext context(displayName, result.diagnostics);
+  auto root = detail::parseYaml(context, yaml);
+  if (!root) return result;
+  detail::MappingReader reader(context, *root, "");
+  if (!reader.isMapping()) return result;
+  const std::string stem = std::filesystem::path(displayName).stem().string();
+  auto scene = detail::readSceneBody(context, reader, stem.empty() ? "plan" : stem);
+  PlannedGrasp grasp;
+  bool ok = scene.has_value();
+  if (auto node = reader.required("plan", "the planned grasp written by `clutterplan plan --out`")) {
+    detail::MappingReader plan(context, *node, "plan");
+    if (plan.isMapping()) {
+      if (auto v = plan.required("primitive", "primitive name")) {
+        auto text = detail::readString(context, *v, "plan.primitive");
+        ok = ok && text.has_value();
+        grasp.primitive = text.value_or("");
+      }
+      auto numberField = [&](const char* key, double& out) {
+        if (auto v = plan.required(key, "a number")) {
+          auto value = detail::readNumber(context, *v, plan.childPath(key));
+          ok = ok && value.has_value();
+          out = value.value_or(0.0);
+        } else {
+          ok = false;
+        }
+      };
+      numberField("approach_deg", grasp.candidate.approachDeg);
+      numberField("lateral_offset", grasp.candidate.lateralOffset);
+      numberField("push_distance", grasp.pushDistance);
+      if (auto v = plan.required("start_pose", "[x, y, yaw_deg]")) {
+        auto value = detail::readPose(context, *v, "plan.start_pose");
+        ok = ok && value.has_value();
+        if (value) grasp.X_WH_start = *value;
+      }
+      if (auto v = plan.optional("predicted")) {
+        ok = detail::readSequence(context, *v, "plan.predicted", [&](const YAML::Node& item, const std::string& path) {
+          detail::MappingReader entry(context, item, path);
+          if (!entry.isMapping()) {
+            ok = false;
+            return;
+          }
+          ObjectOutcome o;
+          if (auto n = entry.required("name", "object name")) o.name = detail::readString(context, *n, entry.childPath("name")).value_or("");
+          if (auto p = entry.required("pressure", "pressure distribution")) {
+            auto text = detail::readString(context, *p, entry.childPath("pressure"));
+            auto parsed = text ? pressureFromString(*text) : std::nullopt;
+            if (!parsed) {
+              context.error(*p, entry.childPath("pressure"), "expected uniform, periphery or center");
+              ok = false;
+            } else {
+              o.pressure = *parsed;
+            }
+          }
+          if (auto f = entry.required("final_pose", "[x, y, yaw_deg]")) {
+            auto value = detail::readPose(context, *f, entry.childPath("final_pose"));
+            ok = ok && value.has_value();
+            if (value) o.final = *value;
+          }
+          if (auto m = entry.optional("moved")) o.moved = detail::readBool(context, *m, entry.childPath("moved")).value_or(false);
+          entry.finish();
+          if (scene) {
+            if (const auto* source = scene->findObject(o.name)) {
+              o.initial = source->X_WO;
+            } else {
+              context.error(item, path, fmt::format("no object '{}' in the scene", o.name));
+              ok = false;
+            }
+          }
+          grasp.predicted.push_back(std::move(o));
+        }) && ok;
+      }
+      plan.finish();
+    } else {
+      ok = false;
+    }
+  }
+  reader.finish();
+  result.diagnostics.sortByLocation();
+  if (ok && !result.diagnostics.hasErrors()) result.file = PlanFile{std::move(*scene), std::move(grasp)};
+  return result;
+}
+
+PlanFileLoadResult loadPlanFile(const std::filesystem::path& file) {
+  PlanFileLoadResult result;
+  detail::YamlContext context(file.string(), result.diagnostics);
+  auto text = detail::readFileText(context, file);
+  if (!text) return result;
+  return loadPlanFileString(*text, file.string());
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,225 @@
+#include "clutterplan/mechanics/push_simulator.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/mechanics/contact_solver.hpp"
+#include "clutterplan/mechanics/limit_surface.hpp"
+
+namespace clutterplan {
+namespace {
+
+// Contacts are looked for within this many steps of travel: the hand closes one step's worth, and
+// a turning object can sweep toward a part faster than the hand moves.
+constexpr double kSpeculativeSteps = 2.0;
+constexpr int kMaxProjectionPasses = 4;
+constexpr double kMovedThreshold = 1e-9;
+
+// The hand frame at travel s, seen from the start frame, is a translation by s along x.
+Pose2 objectInHand(const Pose2& X_H0O, double s) {
+  return Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw());
+}
+
+void validateInputs(double c, double mu) {
+  if (!(std::isfinite(c) && c >= 0.0)) {
+    throw InvalidArgument(fmt::format("push: limit-surface radius c must be >= 0, got {}", c));
+  }
+  if (!(std::isfinite(mu) && mu >= 0.0)) {
+    throw InvalidArgument(fmt::format("push: friction must be >= 0, got {}", mu));
+  }
+}
+
+}  // namespace
+
+std::optional<GraspRegion> graspRegionOf(const Hand& hand) {
+  const GripperGeometry* g = hand.gripper();
+  if (g == nullptr) return std::nullopt;
+  return GraspRegion{g->fingerLength, 0.5 * g->opening};
+}
+
+PushSimulator::PushSimulator(const std::vector<HandPart>& parts, std::optional<GraspRegion> grasp,
+                             const Shape& object, double c, double mu)
+    : finder_(parts, object), grasp_(grasp), c_(c), mu_(mu) {
+  validateInputs(c, mu);
+}
+
+PushSimulator::PushSimulator(const Hand& hand, const Shape& object, double c, double mu)
+    : PushSimulator(hand.parts(), graspRegionOf(hand), object, c, mu) {}
+
+PushSimulator::PushSimulator(const Hand& hand, const Shape& object, PressureDistribution pressure,
+                             double mu)
+    : PushSimulator(hand, object, limitSurfaceRadius(object, pressure), mu) {}
+
+PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
+  if (!(std::isfinite(options.distance) && options.distance > 0.0 && std::isfinite(options.step) &&
+        options.step > 0.0 && std::isfinite(options.sampleSpacing) &&
+        options.sampleSpacing > 0.0)) {
+    throw InvalidArgument(
+        fmt::format("push: distance, step and sample spacing must be positive, got {}, {}, {}",
+                    options.distance, options.step, options.sampleSpacing));
+  }
+  if (!X_HO.isFinite()) throw InvalidArgument("push: the object pose is not finite");
+
+  // Steps land exactly on the sample points: h divides the sample spacing.
+  const int stepsPerSample =
+      std::max(1, static_cast<int>(std::ceil(options.sampleSpacing / options.step - 1e-9)));
+  const double h =
+      options.step >= options.sampleSpacing ? options.step : options.sampleSpacing / stepsPerSample;
+  const int sampleEvery = options.step >= options.sampleSpacing ? 1 : stepsPerSample;
+  const double distance = options.distance;
+  const long fullSteps = static_cast<long>(std::floor(distance / h + 1e-9));
+  const bool partialStep = distance - fullSteps * h > 1e-12;
+  const long totalSteps = fullSteps + (partialStep ? 1 : 0);
+  // The last step is the partial one when the distance is not a whole number of steps.
+  auto travelAt = [&](long i) { return i >= totalSteps ? distance : std::min(distance, i * h); };
+
+  PushResult result;
+  result.trajectory.reserve(static_cast<std::size_t>(totalSteps / sampleEvery + 3));
+  PushDiagnostics& diag = result.diagnostics;
+  diag.minHandPower = std::numeric_limits<double>::infinity();
+
+  Pose2 pose = X_HO;
+  result.trajectory.push_back({0.0, pose});
+  auto graspable = [&](const Pose2& X_H0O, double s) {
+    return grasp_ && grasp_->contains(objectInHand(X_H0O, s).translation());
+  };
+  if (graspable(pose, 0.0)) {
+    result.graspableTravel = 0.0;
+    if (options.stopWhenGraspable) return result;
+  }
+
+  std::array<ContactInput, kMaxSolverContacts> inputs;
+  long i = 0;
+  while (i < totalSteps) {
+    const double s = travelAt(i);
+    const double hStep = travelAt(i + 1) - s;
+    const double maxGap = kSpeculativeSteps * hStep + kContactSlop;
+    HandContactSet set = finder_.find(objectInHand(pose, s), maxGap);
+
+    // Measure, and if needed remove, overlap left by the previous step.
+    for (int pass = 0; pass < kMaxProjectionPasses; ++pass) {
+      int deepest = -1;
+      double deepestGap = 0.0;
+      for (int k = 0; k < set.count; ++k) {
+        if (set.contacts[k].gap < deepestGap) {
+          deepestGap = set.contacts[k].gap;
+          deepest = k;
+        }
+      }
+      if (pass == 0) {
+        double& worst = i == 0 ? diag.initialPenetration : diag.maxPenetration;
+        worst = std::max(worst, -deepestGap);
+      }
+      if (deepest < 0 || deepestGap >= -kPenetrationTolerance) break;
+      const Vec2 shift = -deepestGap * set.contacts[deepest].normal_H;
+      pose = Pose2(pose.translation() + shift, pose.yaw());
+      ++diag.projections;
+      set = finder_.find(objectInHand(pose, s), maxGap);
+    }
+
+    long stepsTaken = 1;
+    Twist V = Twist::Zero();
+    if (set.count == 0) {
+      // Nothing within reach: the object stays put; skip every step the separation allows.
+      const double reach = set.minSeparation - kContactSlop;
+      if (reach > 2.0 * h) stepsTaken = std::max<long>(1, static_cast<long>(reach / h) - 1);
+      stepsTaken = std::min(stepsTaken, totalSteps - i);
+      diag.freeSteps += static_cast<int>(stepsTaken);
+    } else {
+      // Contacts in the object frame. The pusher moves at unit speed along the hand's +x; the
+      // gap enters as a velocity offset so a contact acts only once it would close this step.
+      std::sort(set.contacts.begin(), set.contacts.begin() + set.count,
+                [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
+      const int count = std::min(set.count, kMaxSolverContacts);
+      const Pose2 X_OH = objectInHand(pose, s).inverse();
+      const Vec2 vp_O = X_OH.rotate(Vec2(1.0, 0.0));
+      for (int k = 0; k < count; ++k) {
+        const HandContact& hc = set.contacts[k];
+        const Vec2 n_O = X_OH.rotate(hc.normal_H);
+        inputs[k] = {X_OH * hc.point_H, n_O, vp_O - (hc.gap / hStep) * n_O, mu_};
+      }
+      const ContactSolution sol = solveContacts(c_, std::span(inputs.data(), count));
+      if (sol.status != SolveStatus::kSolved) ++diag.approximateSolves;
+      V = sol.twist;
+      double forceSum = 0.0;
+      double power = 0.0;
+      double largest = 0.0;
+      for (int k = 0; k < count; ++k) {
+        const Vec2 f = sol.force(k, inputs[k].normal);
+        forceSum += f.norm();
+        power += f.dot(vp_O);
+        largest = std::max(largest, f.norm());
+      }
+      if (largest > 0.0) {
+        for (int k = 0; k < count; ++k) {
+          const double fn = sol.normalForce[k];
+          const double ft = sol.tangentialForce[k];
+          diag.maxConeViolation =
+              std::max({diag.maxConeViolation, (std::abs(ft) - mu_ * fn) / largest, -fn / largest});
+        }
+        diag.minHandPower = std::min(diag.minHandPower, power / forceSum);
+      }
+      ++diag.steps;
+    }
+
+    const long next = i + stepsTaken;
+    const double sNext = travelAt(next);
+    Pose2 nextPose = set.count == 0 ? pose : integrateBodyTwist(pose, V, hStep);
+
+    if (grasp_ && !result.graspableTravel && graspable(nextPose, sNext)) {
+      // Interpolate where the COM crossed the fingertip line; the pose is linear within a step.
+      const double before = objectInHand(pose, s).x() - grasp_->fingertipX;
+      const double after = objectInHand(nextPose, sNext).x() - grasp_->fingertipX;
+      double sCross = sNext;
+      if (before >= 0.0 && after < 0.0) sCross = s + (sNext - s) * before / (before - after);
+      result.graspableTravel = sCross;
+      if (options.stopWhenGraspable) {
+        const Pose2 stopPose = set.count == 0 ? pose : integrateBodyTwist(pose, V, sCross - s);
+        // Samples passed during free travel before the crossing.
+        for (long j = i + 1; j < next; ++j) {
+          if (j % sampleEvery == 0 && travelAt(j) < sCross)
+            result.trajectory.push_back({travelAt(j), pose});
+        }
+        result.trajectory.push_back({sCross, stopPose});
+        pose = stopPose;
+        break;
+      }
+    }
+
+    for (long j = i + 1; j <= next; ++j) {
+      if (j % sampleEvery == 0 || j == totalSteps) {
+        result.trajectory.push_back({travelAt(j), j == next ? nextPose : pose});
+      }
+    }
+    pose = nextPose;
+    i = next;
+  }
+
+  // Overlap left after the final step.
+  const double sEnd = result.trajectory.back().travel;
+  const HandContactSet last = finder_.find(objectInHand(pose, sEnd), 0.0);
+  for (int k = 0; k < last.count; ++k) {
+    diag.maxPenetration = std::max(diag.maxPenetration, -last.contacts[k].gap);
+  }
+  if (!std::isfinite(diag.minHandPower)) diag.minHandPower = 0.0;
+  const Pose2& end = result.finalPose();
+  result.moved = (end.translation() - X_HO.translation()).norm() > kMovedThreshold ||
+                 std::abs(wrapAngle(end.yaw() - X_HO.yaw())) > kMovedThreshold;
+  return result;
+}
+
+PushResult simulatePush(const Hand& hand, const Shape& object, PressureDistribution pressure,
+                        double mu, const Pose2& X_HO, const PushOptions& options) {
+  return PushSimulator(hand, object, pressure, mu).push(X_HO, options);
+}
+
+PushResult simulatePush(const Hand& hand, const Shape& object, double c, double mu,
+                        const Pose2& X_HO, const PushOptions& options) {
+  return PushSimulator(hand, object, c, mu).push(X_HO, options);
+}
+
+}  // namespace clutterplan

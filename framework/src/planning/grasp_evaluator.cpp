@@ -1,0 +1,365 @@
+#include "clutterplan/planning/grasp_evaluator.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+
+#include "clutterplan/collision/collision.hpp"
+
+namespace clutterplan {
+namespace {
+
+using Regions = std::array<RoundedConvex, kMaxHandParts>;
+
+int handRegions(const Hand& hand, const Pose2& X_WH, Regions& out) {
+  int n = 0;
+  for (const auto& part : hand.parts()) {
+    out[static_cast<std::size_t>(n++)] = RoundedConvex::fromShape(part.placed.shape, X_WH * part.placed.X_PS);
+  }
+  return n;
+}
+
+Pose2 advanced(const Pose2& X_WH0, double s) {
+  return Pose2(X_WH0.translation() + s * X_WH0.xAxis(), X_WH0.yaw());
+}
+
+std::string sampleSuffix(std::size_t sample) {
+  return sample == 0 ? std::string() : fmt::format(", sample {}", sample);
+}
+
+// True if some hand part at X_WH overlaps an obstacle or an object sample.
+bool handOverlapsAnything(const PlanningContext& context, const Pose2& X_WH, std::vector<int>& ids) {
+  Regions parts;
+  const int n = handRegions(context.scene().hand, X_WH, parts);
+  for (int p = 0; p < n; ++p) {
+    const auto& region = parts[static_cast<std::size_t>(p)];
+    context.staticGrid().query(region.bounds(), ids);
+    for (int id : ids) {
+      const RoundedConvex& other = id < context.obstacleCount()
+                                       ? context.obstacleRegion(static_cast<std::size_t>(id))
+                                       : context.objectRegion(context.sampleOfId(id).object,
+                                                              context.sampleOfId(id).sample);
+      if (overlapsDeeperThan(region, other, kContactTolerance)) return true;
+    }
+  }
+  return false;
+}
+
+// Hand travel in [0, d] at which a part's sweep first overlaps `other` (bisection).
+double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
+                  const RoundedConvex& other, double tolerance) {
+  double lo = 0.0;
+  double hi = d;
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (overlapsDeeperThan(RoundedConvex::swept(part, mid * direction), other, tolerance)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
+struct MovingSample {
+  std::size_t object;
+  std::size_t sample;
+  // Trajectory in the world, per pressure distribution (scene.physics.pressure order).
+  std::vector<std::vector<PushSample>> trajectories;
+  std::vector<bool> moved;
+};
+
+CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string sentence) {
+  e.feasible = false;
+  e.reasonCode = code;
+  e.reason = std::move(sentence);
+  return e;
+}
+
+std::vector<PushSample> toWorld(const Pose2& X_WH0, const PushResult& result) {
+  std::vector<PushSample> out;
+  out.reserve(result.trajectory.size());
+  for (const auto& sample : result.trajectory) out.push_back({sample.travel, X_WH0 * sample.X_H0O});
+  return out;
+}
+
+}  // namespace
+
+std::vector<ParameterDecl> graspParameters() {
+  return {ParameterDecl::real("max_push_distance", 0.5, 0.01, 2.0,
+                              "longest push of a grasp, and longest back-up to a start pose [m]"),
+          ParameterDecl::real("check_step", 5e-3, 1e-4, 0.05,
+                              "hand travel between collision checks of predicted footprints [m]")};
+}
+
+GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, bool othersMayMove) {
+  GraspPolicy policy;
+  policy.targetMayMove = targetMayMove;
+  policy.othersMayMove = othersMayMove;
+  policy.maxPushDistance = parameters.getDouble("max_push_distance");
+  policy.trajectoryStep = parameters.getDouble("check_step");
+  return policy;
+}
+
+std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspCandidate& candidate,
+                                    double maxBackup) {
+  const Scene& scene = context.scene();
+  const double yaw = degToRad(candidate.approachDeg);
+  const Pose2 onTarget(scene.objects[context.targetIndex()].X_WO.translation() +
+                           candidate.lateralOffset * Vec2(-std::sin(yaw), std::cos(yaw)),
+                       yaw);
+  std::vector<int> ids;
+  const double limit = maxBackup;
+  double backup = 0.0;
+  while (handOverlapsAnything(context, advanced(onTarget, -backup), ids)) {
+    backup += kBackupStep;
+    if (backup > limit) return std::nullopt;
+  }
+  if (backup > 0.0) {  // refine between the last overlapping and the first free back-up
+    double lo = backup - kBackupStep;
+    double hi = backup;
+    for (int i = 0; i < 8; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      if (handOverlapsAnything(context, advanced(onTarget, -mid), ids)) {
+        lo = mid;
+      } else {
+        hi = mid;
+      }
+    }
+    backup = hi;
+  }
+  return advanced(onTarget, -backup);
+}
+
+CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCandidate& candidate,
+                                  const GraspPolicy& policy) {
+  const Scene& scene = context.scene();
+  const auto& pressures = scene.physics.pressure;
+  const std::size_t targetIndex = context.targetIndex();
+  const SceneObject& target = scene.objects[targetIndex];
+  CandidateEvaluation e;
+  e.candidate = candidate;
+
+  // Step 1: the start pose.
+  const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
+  if (!start) {
+    return reject(std::move(e), reason::kNoStartPose,
+                  fmt::format("no collision-free start pose within {:.2f} m of the target",
+                              policy.maxPushDistance));
+  }
+  const Pose2 X_WH0 = *start;
+  const Pose2 X_H0W = X_WH0.inverse();
+  e.X_WH_start = X_WH0;
+  const auto region = graspRegionOf(scene.hand);
+  if (!region) {
+    return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
+  }
+
+  // Step 2: the push distance at which the target is graspable, for every sample and pressure.
+  const double maxPush = policy.maxPushDistance;
+  std::vector<MovingSample> moving;  // the target's samples first, when it may move
+  double d = 0.0;
+  if (policy.targetMayMove) {
+    PushOptions options;
+    options.distance = maxPush;
+    for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
+      MovingSample m{targetIndex, k, {}, {}};
+      for (auto pressure : pressures) {
+        const PushResult result = context.pushModel().predict(
+            scene, targetIndex, pressure, X_H0W * context.samplesOf(targetIndex)[k], options);
+        if (!result.graspableTravel) {
+          return reject(std::move(e), reason::kTargetNotGraspable,
+                        fmt::format("target '{}' does not become graspable within {:.2f} m "
+                                    "(pressure {}{})",
+                                    target.name, maxPush, toString(pressure), sampleSuffix(k)));
+        }
+        d = std::max(d, *result.graspableTravel);
+        m.trajectories.push_back(toWorld(X_WH0, result));
+        m.moved.push_back(result.moved);
+      }
+      moving.push_back(std::move(m));
+    }
+  } else {
+    for (const auto& sample : context.samplesOf(targetIndex)) {
+      const Vec2 com_H = X_H0W * sample.translation();
+      if (std::abs(com_H.y()) >= region->halfOpening) {
+        return reject(std::move(e), reason::kTargetNotGraspable,
+                      fmt::format("target '{}' is not between the fingers ({:.3f} m off the hand's "
+                                  "axis, the opening allows {:.3f} m)",
+                                  target.name, std::abs(com_H.y()), region->halfOpening));
+      }
+      d = std::max(d, com_H.x() - region->fingertipX + kPredictionOverlapTolerance);
+    }
+    d = std::max(d, 0.0);
+  }
+  e.pushDistance = d;
+  const Vec2 direction = X_WH0.xAxis();
+  const Vec2 sweep = d * direction;
+
+  // Steps 3 and 4a: what the hand sweeps through on its way.
+  Regions parts;
+  const int partCount = handRegions(scene.hand, X_WH0, parts);
+  std::vector<int> ids;
+  std::vector<std::pair<std::size_t, std::size_t>> touched;  // (object, sample), not the target
+  for (int p = 0; p < partCount; ++p) {
+    const RoundedConvex swept = RoundedConvex::swept(parts[static_cast<std::size_t>(p)], sweep);
+    context.staticGrid().query(swept.bounds(), ids);
+    for (int id : ids) {
+      if (id < context.obstacleCount()) {
+        const auto& obstacle = context.obstacleRegion(static_cast<std::size_t>(id));
+        if (overlapsDeeperThan(swept, obstacle, kContactTolerance)) {
+          const double at = firstTouch(parts[static_cast<std::size_t>(p)], direction, d, obstacle,
+                                       kContactTolerance);
+          return reject(std::move(e), reason::kHandHitsObstacle,
+                        fmt::format("hand hits '{}' after {:.3f} m", scene.obstacles[static_cast<std::size_t>(id)].name, at));
+        }
+        continue;
+      }
+      const auto ref = context.sampleOfId(id);
+      const auto& other = context.objectRegion(ref.object, ref.sample);
+      if (!overlapsDeeperThan(swept, other, kContactTolerance)) continue;
+      if (ref.object == targetIndex) {
+        if (!policy.targetMayMove) {
+          const double at = firstTouch(parts[static_cast<std::size_t>(p)], direction, d, other, kContactTolerance);
+          return reject(std::move(e), reason::kTargetMoves,
+                        fmt::format("hand touches the target '{}' after {:.3f} m{}", target.name,
+                                    at, sampleSuffix(ref.sample)));
+        }
+        continue;
+      }
+      if (!policy.othersMayMove) {
+        const double at = firstTouch(parts[static_cast<std::size_t>(p)], direction, d, other, kContactTolerance);
+        return reject(std::move(e), reason::kTouchesOtherObject,
+                      fmt::format("hand touches '{}' after {:.3f} m{}", scene.objects[ref.object].name,
+                                  at, sampleSuffix(ref.sample)));
+      }
+      touched.emplace_back(ref.object, ref.sample);
+    }
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+
+  // Step 4b: predict every touched object from its trajectories.
+  PushOptions options;
+  options.distance = std::max(d, 1e-6);
+  for (const auto& [object, sample] : touched) {
+    MovingSample m{object, sample, {}, {}};
+    for (auto pressure : pressures) {
+      const PushResult result = context.pushModel().predict(
+          scene, object, pressure, X_H0W * context.samplesOf(object)[sample], options);
+      m.trajectories.push_back(toWorld(X_WH0, result));
+      m.moved.push_back(result.moved);
+    }
+    moving.push_back(std::move(m));
+  }
+
+  // Step 4c: no predicted footprint may meet another object or an obstacle along the push.
+  auto isMoving = [&](std::size_t object, std::size_t sample) {
+    return std::any_of(moving.begin(), moving.end(), [&](const MovingSample& m) {
+      return m.object == object && m.sample == sample;
+    });
+  };
+  const double step = policy.trajectoryStep;
+  const int steps = static_cast<int>(std::ceil(d / step - 1e-9));
+  std::vector<RoundedConvex> placed(moving.size());
+  for (std::size_t p = 0; p < pressures.size(); ++p) {
+    for (int k = 1; k <= steps; ++k) {
+      const double s = std::min(d, k * step);
+      for (std::size_t m = 0; m < moving.size(); ++m) {
+        placed[m] = RoundedConvex::fromShape(scene.objects[moving[m].object].shape,
+                                             poseAtTravel(moving[m].trajectories[p], s));
+      }
+      for (std::size_t m = 0; m < moving.size(); ++m) {
+        if (!moving[m].moved[p]) continue;
+        const auto& mover = moving[m];
+        const std::string& name = scene.objects[mover.object].name;
+        auto collides = [&](const std::string& other) {
+          return reject(std::move(e), reason::kPushedObjectCollides,
+                        fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
+                                    name, other, s, toString(pressures[p]), sampleSuffix(mover.sample)));
+        };
+        context.staticGrid().query(placed[m].bounds(), ids);
+        for (int id : ids) {
+          if (id < context.obstacleCount()) {
+            if (overlapsDeeperThan(placed[m], context.obstacleRegion(static_cast<std::size_t>(id)),
+                                   kPredictionOverlapTolerance)) {
+              return collides(scene.obstacles[static_cast<std::size_t>(id)].name);
+            }
+            continue;
+          }
+          const auto ref = context.sampleOfId(id);
+          if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
+          const auto& other = context.objectRegion(ref.object, ref.sample);
+          // Samples that overlap before the push are inconsistent hypotheses, not a prediction.
+          if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample), other,
+                                 kPredictionOverlapTolerance)) {
+            continue;
+          }
+          if (overlapsDeeperThan(placed[m], other, kPredictionOverlapTolerance)) {
+            return collides(scene.objects[ref.object].name);
+          }
+        }
+        for (std::size_t n = 0; n < moving.size(); ++n) {
+          if (n == m || moving[n].object == mover.object || (moving[n].moved[p] && n < m)) continue;
+          if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample),
+                                 context.objectRegion(moving[n].object, moving[n].sample),
+                                 kPredictionOverlapTolerance)) {
+            continue;
+          }
+          if (overlapsDeeperThan(placed[m], placed[n], kPredictionOverlapTolerance)) {
+            return collides(scene.objects[moving[n].object].name);
+          }
+        }
+      }
+    }
+  }
+
+  // Step 4d: nothing but the target may end between the fingers, where they close.
+  const Pose2 X_WH1 = advanced(X_WH0, d);
+  const auto* g = scene.hand.gripper();
+  const RoundedConvex closing = RoundedConvex::fromShape(
+      Box(Vec2(g->fingerLength, g->opening)), X_WH1 * Pose2(0.5 * g->fingerLength, 0.0, 0.0));
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (i == targetIndex) continue;
+    for (std::size_t k = 0; k < context.samplesOf(i).size(); ++k) {
+      for (std::size_t p = 0; p < pressures.size(); ++p) {
+        RoundedConvex at = context.objectRegion(i, k);
+        for (const auto& m : moving) {
+          if (m.object == i && m.sample == k) {
+            at = RoundedConvex::fromShape(scene.objects[i].shape, poseAtTravel(m.trajectories[p], d));
+          }
+        }
+        if (overlapsDeeperThan(at, closing, kPredictionOverlapTolerance)) {
+          return reject(std::move(e), reason::kHandBlocked,
+                        fmt::format("'{}' ends between the fingers with the target (pressure {}{})",
+                                    scene.objects[i].name, toString(pressures[p]), sampleSuffix(k)));
+        }
+      }
+    }
+  }
+
+  // Step 5: feasible. Report the nominal predictions.
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const MovingSample* m = nullptr;
+    for (const auto& candidateSample : moving) {
+      if (candidateSample.object == i && candidateSample.sample == 0) m = &candidateSample;
+    }
+    for (std::size_t p = 0; p < pressures.size(); ++p) {
+      ObjectOutcome outcome;
+      outcome.name = scene.objects[i].name;
+      outcome.pressure = pressures[p];
+      outcome.initial = scene.objects[i].X_WO;
+      outcome.final = m ? poseAtTravel(m->trajectories[p], d) : outcome.initial;
+      outcome.moved = m != nullptr && m->moved[p];
+      if (outcome.moved) {
+        for (int k = 0; k <= steps; ++k) outcome.path.push_back(poseAtTravel(m->trajectories[p], std::min(d, k * step)));
+      }
+      e.predicted.push_back(std::move(outcome));
+    }
+  }
+  e.feasible = true;
+  return e;
+}
+
+}  // namespace clutterplan

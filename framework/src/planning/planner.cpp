@@ -1,0 +1,90 @@
+#include "clutterplan/planning/planner.hpp"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <random>
+
+#include "clutterplan/core/error.hpp"
+
+namespace clutterplan {
+namespace {
+
+// Unbiased draw in [0, bound) (Lemire's multiply-and-reject).
+std::uint64_t boundedDraw(std::mt19937_64& rng, std::uint64_t bound) {
+  unsigned __int128 m = static_cast<unsigned __int128>(rng()) * bound;
+  auto low = static_cast<std::uint64_t>(m);
+  if (low < bound) {
+    const std::uint64_t threshold = -bound % bound;
+    while (low < threshold) {
+      m = static_cast<unsigned __int128>(rng()) * bound;
+      low = static_cast<std::uint64_t>(m);
+    }
+  }
+  return static_cast<std::uint64_t>(m >> 64);
+}
+
+// Candidates per parallel batch and thread: large enough to keep threads busy, small enough not
+// to evaluate much past the first feasible candidate.
+constexpr int kBatchPerThread = 4;
+
+}  // namespace
+
+std::vector<GraspCandidate> shuffledCandidates(std::vector<GraspCandidate> candidates,
+                                               std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = candidates.size(); i > 1; --i) {
+    std::swap(candidates[i - 1], candidates[boundedDraw(rng, i)]);
+  }
+  return candidates;
+}
+
+PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
+                      const PlanRequest& request) {
+  if (request.threads < 1) throw InvalidArgument("threads must be at least 1");
+  const auto order = shuffledCandidates(primitive.candidates(context), request.seed);
+  PlanResult result;
+  result.primitive = primitive.name();
+  result.candidates = static_cast<int>(order.size());
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  tbb::task_arena arena(request.threads);
+  const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
+  std::size_t done = 0;
+  while (done < order.size()) {
+    const std::size_t end = request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
+    std::vector<CandidateEvaluation> evaluations(end - done);
+    arena.execute([&] {
+      tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
+        evaluations[i] = primitive.evaluate(context, order[done + i]);
+      });
+    });
+    for (auto& evaluation : evaluations) {
+      const bool stop = !request.evaluateAll && result.firstFeasible.has_value();
+      if (stop) break;  // evaluated past the first feasible one: not part of the result
+      if (evaluation.feasible) {
+        ++result.feasibleCount;
+        if (!result.firstFeasible) {
+          result.firstFeasible = result.evaluations.size();
+          result.timeToFirstS = seconds();
+        }
+      } else {
+        ++result.rejections[evaluation.reasonCode];
+      }
+      result.evaluations.push_back(std::move(evaluation));
+    }
+    done = end;
+    if (!request.evaluateAll && result.firstFeasible) break;
+  }
+  const double total = seconds();
+  if (!result.firstFeasible) result.timeToFirstS = total;
+  result.timePerEvaluationS = total / static_cast<double>(std::max<std::size_t>(1, done));
+  return result;
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,807 @@
+#include "clutterplan/pushdb/push_table.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <mutex>
+
+#include "clutterplan/core/atomic_file.hpp"
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/core/version.hpp"
+#include "clutterplan/mechanics/limit_surface.hpp"
+#include "pushdb/contact_region.hpp"
+#include "pushdb/hash.hpp"
+#include "pushdb/table_format.hpp"
+
+namespace clutterplan {
+
+using pushdb_detail::FileHeader;
+using pushdb_detail::RowRecord;
+using pushdb_detail::SampleRecord;
+using pushdb_detail::Tail;
+
+namespace {
+
+// A query this close to (or inside) the contact pose counts as touching it [m].
+constexpr double kContactTolerance = 1e-9;
+// Tail detection: samples within this of the tail rule are not stored [m, rad].
+constexpr double kTailTolerance = 1e-10;
+
+// ---------------------------------------------------------------------------------------------
+// Canonical key encoding: little-endian fixed-width fields, +0.0 for zeros.
+
+class KeyWriter {
+ public:
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+  }
+  void u64(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes_.push_back(static_cast<char>((v >> (8 * i)) & 0xffu));
+  }
+  void f64(double v) { u64(std::bit_cast<std::uint64_t>(v == 0.0 ? 0.0 : v)); }
+  void text(std::string_view s) {
+    u32(static_cast<std::uint32_t>(s.size()));
+    bytes_.append(s);
+  }
+  void shape(const Shape& s) {
+    u32(static_cast<std::uint32_t>(s.type()));
+    if (const Box* box = s.asBox()) {
+      f64(box->size().x());
+      f64(box->size().y());
+    } else if (const Circle* circle = s.asCircle()) {
+      f64(circle->radius());
+    } else {
+      const auto& v = s.asPolygon()->vertices();
+      u32(static_cast<std::uint32_t>(v.size()));
+      for (const Vec2& p : v) {
+        f64(p.x());
+        f64(p.y());
+      }
+    }
+  }
+  void pose(const Pose2& X) {
+    f64(X.x());
+    f64(X.y());
+    f64(X.yaw());
+  }
+  std::string take() { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+struct GridLayout {
+  int yCount;
+  int yawCount;
+  double yMin;
+  double yStep;
+  double yawStep;
+  double reachY;  // |y| beyond which the object cannot touch the hand
+};
+
+GridLayout layoutOf(const PushTableInputs& in, const pushdb_detail::ContactRegion& region) {
+  const double reach = std::max(std::abs(region.handMinY()), std::abs(region.handMaxY())) +
+                       in.object.boundingRadius();
+  const int half = static_cast<int>(std::ceil(reach / in.grid.yStep - 1e-9));
+  return {2 * half + 1,  in.grid.yawCount(),         -half * in.grid.yStep,
+          in.grid.yStep, in.grid.effectiveYawStep(), reach};
+}
+
+std::uint32_t checkedU32(std::size_t n, const char* what) {
+  CLUTTERPLAN_INVARIANT(n <= std::numeric_limits<std::uint32_t>::max(), what);
+  return static_cast<std::uint32_t>(n);
+}
+
+std::string producerString() {
+  return fmt::format("clutterplan {} pushdb engine {}", frameworkVersion(), kPushEngineVersion);
+}
+
+std::uint64_t headerChecksumOf(FileHeader header) {
+  header.headerChecksum = 0;
+  return pushdb_detail::hash64(&header, sizeof header);
+}
+
+// Trims a simulated trajectory: the shortest prefix after which a tail rule reproduces every
+// remaining sample within kTailTolerance.
+struct Trimmed {
+  std::size_t count;
+  Tail tail;
+};
+
+Trimmed trimTrajectory(const std::vector<SampleRecord>& s, double spacing) {
+  const std::size_t n = s.size();
+  if (n <= 1) return {n, Tail::kNone};
+  auto close = [](double a, double b) { return std::abs(a - b) <= kTailTolerance; };
+  auto closeYaw = [](double a, double b) { return std::abs(wrapAngle(a - b)) <= kTailTolerance; };
+  // At rest: every later sample equals the anchor.
+  std::size_t rest = n - 1;
+  while (rest > 0 && close(s[rest - 1].x, s[n - 1].x) && close(s[rest - 1].y, s[n - 1].y) &&
+         closeYaw(s[rest - 1].yaw, s[n - 1].yaw)) {
+    --rest;
+  }
+  // Carried: x advances by the spacing per sample, y and yaw fixed. Verified from the anchor.
+  std::size_t carried = n - 1;
+  while (carried > 0) {
+    const SampleRecord& a = s[carried - 1];
+    const SampleRecord& b = s[n - 1];
+    if (!(close(a.x + static_cast<double>(n - carried) * spacing, b.x) && close(a.y, b.y) &&
+          closeYaw(a.yaw, b.yaw))) {
+      break;
+    }
+    --carried;
+  }
+  for (std::size_t i = carried + 1; i < n; ++i) {
+    if (!close(s[carried].x + static_cast<double>(i - carried) * spacing, s[i].x)) {
+      carried = n - 1;
+      break;
+    }
+  }
+  // Anything that stays within tolerance of the anchor was accepted as "rest".
+  for (std::size_t i = rest + 1; i < n; ++i) {
+    if (!close(s[rest].x, s[i].x) || !close(s[rest].y, s[i].y)) {
+      rest = n - 1;
+      break;
+    }
+  }
+  if (rest == n - 1 && carried == n - 1) return {n, Tail::kNone};
+  if (rest <= carried) return {rest + 1, Tail::kRest};
+  return {carried + 1, Tail::kCarried};
+}
+
+}  // namespace
+
+// -----------------------------------------------------------------------------------------------
+// Grid spec and key.
+
+void PushGridSpec::validate() const {
+  const std::pair<const char*, double> fields[] = {{"y_step", yStep},
+                                                   {"yaw_step", yawStep},
+                                                   {"distance", distance},
+                                                   {"sample_spacing", sampleSpacing},
+                                                   {"simulation_step", simulationStep}};
+  for (const auto& [name, value] : fields) {
+    if (!(std::isfinite(value) && value > 0.0)) {
+      throw InvalidArgument(
+          fmt::format("push grid: {} must be positive and finite, got {}", name, value));
+    }
+  }
+  if (yawStep > kPi) {
+    throw InvalidArgument(
+        fmt::format("push grid: yaw_step must be at most 180 deg, got {} deg", radToDeg(yawStep)));
+  }
+  if (simulationStep > sampleSpacing) {
+    throw InvalidArgument(
+        fmt::format("push grid: simulation_step {} m must not exceed sample_spacing {} m",
+                    simulationStep, sampleSpacing));
+  }
+  const double ratio = distance / sampleSpacing;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio) || ratio > 1e7) {
+    throw InvalidArgument(fmt::format(
+        "push grid: distance {} m must be a whole multiple (at most 1e7) of sample_spacing {} m",
+        distance, sampleSpacing));
+  }
+}
+
+int PushGridSpec::yawCount() const {
+  return std::max(1, static_cast<int>(std::lround(2.0 * kPi / yawStep)));
+}
+
+double PushGridSpec::effectiveYawStep() const { return 2.0 * kPi / yawCount(); }
+
+std::string PushTableKey::hex() const { return fmt::format("{:016x}{:016x}", high, low); }
+
+std::string pushTableKeyBytes(const PushTableInputs& in) {
+  in.grid.validate();
+  KeyWriter w;
+  w.text("clutterplan.pushdb");
+  w.u32(kPushTableFormatVersion);
+  w.u32(kPushEngineVersion);
+  w.text(frameworkVersion());
+  w.f64(kPenetrationTolerance);
+  w.f64(kContactSlop);
+  w.shape(in.object);
+  const auto& parts = in.hand.parts();
+  w.u32(static_cast<std::uint32_t>(parts.size()));
+  for (const HandPart& part : parts) {
+    w.shape(part.placed.shape);
+    w.pose(part.placed.X_PS);
+  }
+  const auto grasp = graspRegionOf(in.hand);
+  w.u32(grasp ? 1u : 0u);
+  if (grasp) {
+    w.f64(grasp->fingertipX);
+    w.f64(grasp->halfOpening);
+  }
+  w.u32(static_cast<std::uint32_t>(in.pressure));
+  w.f64(limitSurfaceRadius(in.object, in.pressure));
+  w.f64(in.friction);
+  w.f64(in.grid.yStep);
+  w.u32(static_cast<std::uint32_t>(in.grid.yawCount()));
+  w.f64(in.grid.distance);
+  w.f64(in.grid.sampleSpacing);
+  w.f64(in.grid.simulationStep);
+  // Engine fingerprint: a few short pushes of this very object, so that a change of the
+  // mechanics that nobody recorded in kPushEngineVersion still changes the key (for the common
+  // case that it changes these pushes).
+  const pushdb_detail::ContactRegion region(in.hand.parts(), in.object);
+  PushSimulator simulator(in.hand.parts(), grasp, in.object,
+                          limitSurfaceRadius(in.object, in.pressure), in.friction);
+  PushOptions probe;
+  probe.distance = 0.04;
+  probe.step = in.grid.simulationStep;
+  probe.sampleSpacing = in.grid.simulationStep;
+  const double edge = 0.6 * std::max(std::abs(region.handMinY()), std::abs(region.handMaxY()));
+  for (const auto& [y, yaw] : {std::pair{0.0, 0.3}, std::pair{edge, 1.9}, std::pair{-edge, -2.6}}) {
+    const auto iv = region.at(y, yaw);
+    if (!iv) continue;
+    const PushResult r = simulator.push(Pose2(iv->hi, y, yaw), probe);
+    w.pose(r.finalPose());
+    w.f64(r.graspableTravel.value_or(-1.0));
+  }
+  return w.take();
+}
+
+PushTableKey pushTableKey(const PushTableInputs& inputs) {
+  const std::string bytes = pushTableKeyBytes(inputs);
+  const auto [low, high] = pushdb_detail::hash128(bytes.data(), bytes.size());
+  return {low, high};
+}
+
+// -----------------------------------------------------------------------------------------------
+// Storage: the file image, owned or mapped.
+
+struct PushTable::Storage {
+  std::vector<std::uint64_t> owned;  // 8-byte aligned image when built or copied
+  void* map = nullptr;
+  std::size_t mapSize = 0;
+  const std::byte* data = nullptr;
+  std::size_t size = 0;
+  const RowRecord* rows = nullptr;
+  const SampleRecord* samples = nullptr;
+  FileHeader header{};
+  pushdb_detail::ContactRegion region;
+
+  explicit Storage(pushdb_detail::ContactRegion r) : region(std::move(r)) {}
+  ~Storage() {
+    if (map != nullptr) ::munmap(map, mapSize);
+  }
+  Storage(const Storage&) = delete;
+  Storage& operator=(const Storage&) = delete;
+
+  void bind() {
+    std::memcpy(&header, data, sizeof header);
+    rows = reinterpret_cast<const RowRecord*>(data + header.rowsOffset);
+    samples = reinterpret_cast<const SampleRecord*>(data + header.samplesOffset);
+  }
+};
+
+PushTable::PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage)
+    : inputs_(inputs), key_(pushTableKey(inputs)), storage_(std::move(storage)) {
+  const FileHeader& h = storage_->header;
+  yCount_ = static_cast<int>(h.yCount);
+  yawCount_ = static_cast<int>(h.yawCount);
+  yMin_ = h.yMin;
+  yStep_ = h.yStep;
+  yawStep_ = h.yawStep;
+  maxHandY_ = layoutOf(inputs_, storage_->region).reachY;
+  grasp_ = graspRegionOf(inputs_.hand);
+}
+
+PushTable::~PushTable() = default;
+
+std::span<const std::byte> PushTable::bytes() const { return {storage_->data, storage_->size}; }
+
+void PushTable::save(const std::filesystem::path& file) const {
+  writeFileAtomically(
+      file, std::string_view(reinterpret_cast<const char*>(storage_->data), storage_->size));
+}
+
+std::optional<Pose2> PushTable::contactPose(int j, int k) const {
+  const RowRecord& r = storage_->rows[rowIndex(j, k)];
+  if ((r.flags & pushdb_detail::kRowContact) == 0) return std::nullopt;
+  return Pose2(r.contactX, y(j), yaw(k));
+}
+
+std::optional<double> PushTable::contactX(double y, double yaw) const {
+  if (std::abs(y) > maxHandY_) return std::nullopt;
+  const auto iv = storage_->region.at(y, yaw);
+  if (!iv) return std::nullopt;
+  return iv->hi;
+}
+
+std::optional<PushContactInterval> pushContactInterval(const Hand& hand, const Shape& object,
+                                                       double y, double yaw) {
+  const pushdb_detail::ContactRegion region(hand.parts(), object);
+  const auto iv = region.at(y, yaw);
+  if (!iv) return std::nullopt;
+  return PushContactInterval{iv->lo, iv->hi};
+}
+
+std::size_t PushTable::storedSamples(int row) const { return storage_->rows[row].sampleCount; }
+
+std::size_t PushTable::rowsInContact() const {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < storage_->header.rowCount; ++i) {
+    n += (storage_->rows[i].flags & pushdb_detail::kRowContact) != 0 ? 1 : 0;
+  }
+  return n;
+}
+
+// -----------------------------------------------------------------------------------------------
+// Build.
+
+std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
+                                                  const PushBuildOptions& options) {
+  in.grid.validate();
+  if (!(std::isfinite(in.friction) && in.friction >= 0.0)) {
+    throw InvalidArgument(fmt::format("push table: friction must be >= 0, got {}", in.friction));
+  }
+  if (options.threads < 1) {
+    throw InvalidArgument(fmt::format("push table: threads must be >= 1, got {}", options.threads));
+  }
+  pushdb_detail::ContactRegion region(in.hand.parts(), in.object);
+  const GridLayout g = layoutOf(in, region);
+  const std::size_t rowCount = static_cast<std::size_t>(g.yCount) * g.yawCount;
+  const double c = limitSurfaceRadius(in.object, in.pressure);
+  const auto grasp = graspRegionOf(in.hand);
+  const long samplesPerPush = std::lround(in.grid.distance / in.grid.sampleSpacing) + 1;
+
+  struct Slot {
+    RowRecord record{};
+    std::vector<SampleRecord> samples;
+  };
+  std::vector<Slot> slots(rowCount);
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> stopped{false};
+  std::mutex progressMutex;
+  std::size_t reported = 0;
+
+  PushOptions push;
+  push.distance = in.grid.distance;
+  push.step = in.grid.simulationStep;
+  push.sampleSpacing = in.grid.sampleSpacing;
+
+  auto work = [&](const tbb::blocked_range<std::size_t>& range) {
+    PushSimulator simulator(in.hand.parts(), grasp, in.object, c, in.friction);
+    for (std::size_t row = range.begin(); row != range.end(); ++row) {
+      if (stopped.load(std::memory_order_relaxed)) return;
+      if (options.shouldStop && options.shouldStop()) {
+        stopped.store(true);
+        return;
+      }
+      const int j = static_cast<int>(row / g.yawCount);
+      const int k = static_cast<int>(row % g.yawCount);
+      const double y = g.yMin + j * g.yStep;
+      const double yaw = k * g.yawStep;
+      Slot& slot = slots[row];
+      if (const auto iv = region.at(y, yaw)) {
+        const PushResult result = simulator.push(Pose2(iv->hi, y, yaw), push);
+        CLUTTERPLAN_INVARIANT(static_cast<long>(result.trajectory.size()) == samplesPerPush,
+                              fmt::format("push table: expected {} samples, the engine gave {}",
+                                          samplesPerPush, result.trajectory.size()));
+        std::vector<SampleRecord> samples;
+        samples.reserve(result.trajectory.size());
+        for (const PushSample& s : result.trajectory) {
+          samples.push_back({s.X_H0O.x(), s.X_H0O.y(), s.X_H0O.yaw()});
+        }
+        const Trimmed t = trimTrajectory(samples, in.grid.sampleSpacing);
+        samples.resize(t.count);
+        slot.samples = std::move(samples);
+        slot.record.contactX = iv->hi;
+        slot.record.rearX = iv->lo;
+        slot.record.graspableTravel = result.graspableTravel ? *result.graspableTravel : -1.0;
+        slot.record.sampleCount = checkedU32(slot.samples.size(), "samples per row");
+        slot.record.tail = static_cast<std::uint8_t>(t.tail);
+        slot.record.flags = static_cast<std::uint8_t>(
+            pushdb_detail::kRowContact | (result.moved ? pushdb_detail::kRowMoved : 0));
+      } else {
+        slot.record.graspableTravel = -1.0;
+      }
+      const std::size_t now = done.fetch_add(1) + 1;
+      if (options.progress) {
+        std::lock_guard lock(progressMutex);
+        if (now > reported) {
+          reported = now;
+          options.progress(now, rowCount);
+        }
+      }
+    }
+  };
+  if (options.threads == 1) {
+    work(tbb::blocked_range<std::size_t>(0, rowCount));
+  } else {
+    tbb::task_arena arena(options.threads);
+    arena.execute(
+        [&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 4), work); });
+  }
+
+  if (stopped.load()) return nullptr;
+  // Serialise in row order: the image does not depend on the thread count.
+  std::uint64_t sampleCount = 0;
+  for (Slot& slot : slots) {
+    slot.record.firstSample = sampleCount;
+    sampleCount += slot.samples.size();
+  }
+  FileHeader h{};
+  std::memcpy(h.magic, pushdb_detail::kMagic, sizeof h.magic);
+  h.formatVersion = kPushTableFormatVersion;
+  h.headerSize = pushdb_detail::kHeaderSize;
+  h.endianProbe = pushdb_detail::kEndianProbe;
+  h.engineVersion = kPushEngineVersion;
+  const PushTableKey key = pushTableKey(in);
+  h.keyLow = key.low;
+  h.keyHigh = key.high;
+  h.yCount = static_cast<std::uint32_t>(g.yCount);
+  h.yawCount = static_cast<std::uint32_t>(g.yawCount);
+  h.yMin = g.yMin;
+  h.yStep = g.yStep;
+  h.yawStep = g.yawStep;
+  h.distance = in.grid.distance;
+  h.sampleSpacing = in.grid.sampleSpacing;
+  h.rowCount = rowCount;
+  h.rowStride = sizeof(RowRecord);
+  h.sampleStride = sizeof(SampleRecord);
+  h.sampleCount = sampleCount;
+  h.rowsOffset = pushdb_detail::kHeaderSize;
+  h.samplesOffset = pushdb_detail::alignUp(h.rowsOffset + rowCount * sizeof(RowRecord));
+  h.payloadOffset = pushdb_detail::kHeaderSize;
+  const std::uint64_t fileSize =
+      pushdb_detail::alignUp(h.samplesOffset + sampleCount * sizeof(SampleRecord));
+  h.payloadSize = fileSize - h.payloadOffset;
+  const std::string producer = producerString();
+  std::memcpy(h.producer, producer.data(), std::min(producer.size(), sizeof h.producer - 1));
+
+  auto storage = std::make_unique<Storage>(std::move(region));
+  storage->owned.assign(fileSize / 8, 0);
+  auto* base = reinterpret_cast<std::byte*>(storage->owned.data());
+  for (std::size_t row = 0; row < rowCount; ++row) {
+    std::memcpy(base + h.rowsOffset + row * sizeof(RowRecord), &slots[row].record,
+                sizeof(RowRecord));
+    if (!slots[row].samples.empty()) {
+      std::memcpy(base + h.samplesOffset + slots[row].record.firstSample * sizeof(SampleRecord),
+                  slots[row].samples.data(), slots[row].samples.size() * sizeof(SampleRecord));
+    }
+  }
+  h.payloadChecksum = pushdb_detail::hash64(base + h.payloadOffset, h.payloadSize);
+  h.headerChecksum = headerChecksumOf(h);
+  std::memcpy(base, &h, sizeof h);
+  storage->data = base;
+  storage->size = fileSize;
+  storage->bind();
+  return std::shared_ptr<const PushTable>(new PushTable(in, std::move(storage)));
+}
+
+// -----------------------------------------------------------------------------------------------
+// Load.
+
+const char* toString(PushTable::LoadProblem problem) {
+  using P = PushTable::LoadProblem;
+  switch (problem) {
+    case P::kNone:
+      return "valid";
+    case P::kMissing:
+      return "missing";
+    case P::kIoError:
+      return "unreadable";
+    case P::kTruncated:
+      return "truncated";
+    case P::kNotATable:
+      return "not a push table";
+    case P::kWrongEndianness:
+      return "of foreign byte order";
+    case P::kWrongVersion:
+      return "of another format or engine version";
+    case P::kCorruptHeader:
+      return "corrupt (header)";
+    case P::kKeyMismatch:
+      return "for other inputs (key mismatch)";
+    case P::kCorruptPayload:
+      return "corrupt (payload)";
+  }
+  return "unknown";
+}
+
+PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
+                                      const PushTableInputs& inputs) {
+  LoadResult out;
+  auto fail = [&](LoadProblem p, const std::string& detail) {
+    out.problem = p;
+    out.table.reset();
+    out.message = fmt::format("push table '{}' is {}{}{}", file.string(), toString(p),
+                              detail.empty() ? "" : ": ", detail);
+    return out;
+  };
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT || errno == ENOTDIR) return fail(LoadProblem::kMissing, "");
+    return fail(LoadProblem::kIoError, std::strerror(errno));
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return fail(LoadProblem::kIoError, "not a regular file");
+  }
+  const auto fileSize = static_cast<std::size_t>(st.st_size);
+  if (fileSize < pushdb_detail::kHeaderSize) {
+    ::close(fd);
+    return fail(LoadProblem::kTruncated, fmt::format("{} bytes, shorter than the {}-byte header",
+                                                     fileSize, pushdb_detail::kHeaderSize));
+  }
+  void* map = ::mmap(nullptr, fileSize, PROT_READ, MAP_PRIVATE, fd, 0);
+  ::close(fd);
+  if (map == MAP_FAILED) return fail(LoadProblem::kIoError, std::strerror(errno));
+
+  pushdb_detail::ContactRegion region(inputs.hand.parts(), inputs.object);
+  auto storage = std::make_unique<Storage>(std::move(region));
+  storage->map = map;
+  storage->mapSize = fileSize;
+  storage->data = static_cast<const std::byte*>(map);
+  storage->size = fileSize;
+  FileHeader h;
+  std::memcpy(&h, storage->data, sizeof h);
+
+  if (std::memcmp(h.magic, pushdb_detail::kMagic, sizeof h.magic) != 0) {
+    return fail(LoadProblem::kNotATable, "bad magic");
+  }
+  if (h.endianProbe != pushdb_detail::kEndianProbe) {
+    return fail(LoadProblem::kWrongEndianness, fmt::format("probe {:#010x}", h.endianProbe));
+  }
+  if (h.formatVersion != kPushTableFormatVersion || h.engineVersion != kPushEngineVersion) {
+    return fail(LoadProblem::kWrongVersion,
+                fmt::format("format {} engine {}, expected format {} engine {}", h.formatVersion,
+                            h.engineVersion, kPushTableFormatVersion, kPushEngineVersion));
+  }
+  if (h.headerSize != pushdb_detail::kHeaderSize || headerChecksumOf(h) != h.headerChecksum) {
+    return fail(LoadProblem::kCorruptHeader, "header checksum mismatch");
+  }
+  const PushTableKey expected = pushTableKey(inputs);
+  if (h.keyLow != expected.low || h.keyHigh != expected.high) {
+    return fail(LoadProblem::kKeyMismatch, fmt::format("key {:016x}{:016x}, expected {}", h.keyHigh,
+                                                       h.keyLow, expected.hex()));
+  }
+  // Sizes: the header is trusted from here on (checksummed), but check its arithmetic anyway.
+  const GridLayout g = layoutOf(inputs, storage->region);
+  const bool shapeOk =
+      h.rowStride == sizeof(RowRecord) && h.sampleStride == sizeof(SampleRecord) &&
+      h.yCount == static_cast<std::uint32_t>(g.yCount) &&
+      h.yawCount == static_cast<std::uint32_t>(g.yawCount) &&
+      h.rowCount == static_cast<std::uint64_t>(g.yCount) * g.yawCount &&
+      h.payloadOffset == pushdb_detail::kHeaderSize && h.rowsOffset == pushdb_detail::kHeaderSize &&
+      h.samplesOffset == pushdb_detail::alignUp(h.rowsOffset + h.rowCount * sizeof(RowRecord)) &&
+      h.sampleCount < (std::uint64_t{1} << 40) &&
+      h.payloadSize ==
+          pushdb_detail::alignUp(h.samplesOffset + h.sampleCount * sizeof(SampleRecord)) -
+              h.payloadOffset;
+  if (!shapeOk) return fail(LoadProblem::kCorruptHeader, "inconsistent sizes");
+  if (h.payloadOffset + h.payloadSize > fileSize) {
+    return fail(LoadProblem::kTruncated, fmt::format("{} bytes, the header says {}", fileSize,
+                                                     h.payloadOffset + h.payloadSize));
+  }
+  if (h.payloadOffset + h.payloadSize < fileSize) {
+    return fail(LoadProblem::kCorruptPayload,
+                fmt::format("{} trailing bytes", fileSize - h.payloadOffset - h.payloadSize));
+  }
+  if (pushdb_detail::hash64(storage->data + h.payloadOffset, h.payloadSize) != h.payloadChecksum) {
+    return fail(LoadProblem::kCorruptPayload, "payload checksum mismatch");
+  }
+  storage->bind();
+  // Records must point inside the sample array (a checksum guards against accidents, this
+  // against a bug in a producer).
+  const std::uint64_t maxSamples =
+      std::lround(inputs.grid.distance / inputs.grid.sampleSpacing) + 1;
+  for (std::uint64_t i = 0; i < h.rowCount; ++i) {
+    const RowRecord& r = storage->rows[i];
+    const bool contact = (r.flags & pushdb_detail::kRowContact) != 0;
+    if (r.firstSample > h.sampleCount || r.sampleCount > h.sampleCount - r.firstSample ||
+        r.sampleCount > maxSamples || (contact && r.sampleCount == 0) || r.tail > 2) {
+      return fail(LoadProblem::kCorruptPayload, fmt::format("row {} is inconsistent", i));
+    }
+  }
+  out.problem = LoadProblem::kNone;
+  out.table = std::shared_ptr<const PushTable>(new PushTable(inputs, std::move(storage)));
+  return out;
+}
+
+// -----------------------------------------------------------------------------------------------
+// Lookup.
+
+const char* toString(PushOutcome outcome) {
+  switch (outcome) {
+    case PushOutcome::kPushed:
+      return "pushed";
+    case PushOutcome::kUntouched:
+      return "untouched";
+    case PushOutcome::kOverlapping:
+      return "overlapping";
+    case PushOutcome::kBeyondTable:
+      return "beyond table";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
+// as raw numbers (no trigonometry).
+SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double spacing,
+                       double travel) {
+  const SampleRecord* s = samples + r.firstSample;
+  const std::uint32_t last = r.sampleCount - 1;
+  auto sample = [&](std::uint64_t i) -> SampleRecord {
+    if (i <= last) return s[i];
+    if (static_cast<Tail>(r.tail) == Tail::kCarried) {
+      return {s[last].x + static_cast<double>(i - last) * spacing, s[last].y, s[last].yaw};
+    }
+    return s[last];
+  };
+  const double t = std::max(0.0, travel / spacing);
+  const double nearest = std::round(t);
+  if (std::abs(t - nearest) <= 1e-9 * std::max(1.0, t)) {
+    return sample(static_cast<std::uint64_t>(nearest));
+  }
+  const auto i = static_cast<std::uint64_t>(std::floor(t));
+  const double f = t - static_cast<double>(i);
+  const SampleRecord a = sample(i);
+  const SampleRecord b = sample(i + 1);
+  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * wrapAngle(b.yaw - a.yaw)};
+}
+
+}  // namespace
+
+Pose2 PushTable::rowPose(int row, double travel) const {
+  const SampleRecord s =
+      rowSample(storage_->rows[row], storage_->samples, storage_->header.sampleSpacing, travel);
+  return Pose2(s.x, s.y, wrapAngle(s.yaw));
+}
+
+PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
+                                  PushLookupMethod method) const {
+  PushPrediction p;
+  p.X_H0O = X_HO;
+  p.contactTravel = std::numeric_limits<double>::infinity();
+  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite()) {
+    throw InvalidArgument(
+        fmt::format("push lookup: distance must be finite and >= 0, got {}", distance));
+  }
+  const double x = X_HO.x();
+  const double y = X_HO.y();
+  const double yaw = X_HO.yaw();
+  // Graspable during free travel: the COM crosses the fingertip line at x − fingertipX.
+  std::optional<double> freeGraspable;
+  if (grasp_ && std::abs(y) < grasp_->halfOpening) {
+    freeGraspable = std::max(0.0, x - grasp_->fingertipX);
+  }
+  std::optional<pushdb_detail::XInterval> iv;
+  if (std::abs(y) <= maxHandY_) iv = storage_->region.at(y, yaw);
+  if (!iv || x <= iv->lo) {
+    // Never touched: it stays put; only the free-travel graspability applies.
+    p.outcome = distance > inputs_.grid.distance + 1e-12 ? PushOutcome::kBeyondTable
+                                                         : PushOutcome::kUntouched;
+    if (freeGraspable && *freeGraspable <= distance) p.graspableTravel = freeGraspable;
+    return p;
+  }
+  if (x < iv->hi - kContactTolerance) {
+    p.outcome = PushOutcome::kOverlapping;
+    return p;
+  }
+  const double freeTravel = std::max(0.0, x - iv->hi);
+  p.contactTravel = freeTravel;
+  if (distance > inputs_.grid.distance + 1e-12) {
+    p.outcome = PushOutcome::kBeyondTable;
+    return p;
+  }
+  if (freeGraspable && *freeGraspable <= freeTravel && *freeGraspable <= distance) {
+    p.graspableTravel = freeGraspable;
+  }
+  if (distance <= freeTravel) {
+    p.outcome = PushOutcome::kUntouched;
+    return p;
+  }
+  p.outcome = PushOutcome::kPushed;
+  int j = static_cast<int>(std::lround((y - yMin_) / yStep_));
+  j = std::clamp(j, 0, yCount_ - 1);
+  int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
+  if (k < 0) k += yawCount_;
+  const int row = rowIndex(j, k);
+  const RowRecord& r = storage_->rows[row];
+  if ((r.flags & pushdb_detail::kRowContact) == 0) return p;  // a graze the grid does not see
+  p.row = row;
+  if (!p.graspableTravel && r.graspableTravel >= 0.0 &&
+      freeTravel + r.graspableTravel <= distance) {
+    p.graspableTravel = freeTravel + r.graspableTravel;
+  }
+  const double contactTravel = distance - freeTravel;
+  const double spacing = storage_->header.sampleSpacing;
+  // The body-offset prediction from a row: X = P · δ with δ = G⁻¹·Q (G the row's contact pose,
+  // Q the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the
+  // free travel is added along x. One sine/cosine per row.
+  struct Raw {
+    double x, y, yaw;
+  };
+  auto fromRow = [&](int jj, int kk, const RowRecord& rr) {
+    const SampleRecord P = rowSample(rr, storage_->samples, spacing, contactTravel);
+    const double turn = P.yaw - this->yaw(kk);
+    const double c = std::cos(turn);
+    const double s = std::sin(turn);
+    const double dx = iv->hi - rr.contactX;
+    const double dy = y - this->y(jj);
+    return Raw{P.x + c * dx - s * dy + freeTravel, P.y + s * dx + c * dy, turn + yaw};
+  };
+  if (method == PushLookupMethod::kNearestHandOffset) {
+    const SampleRecord P = rowSample(r, storage_->samples, spacing, contactTravel);
+    p.X_H0O = Pose2(P.x + freeTravel + (iv->hi - r.contactX), P.y + (y - this->y(j)),
+                    wrapAngle(P.yaw + wrapAngle(yaw - this->yaw(k))));
+  } else if (method == PushLookupMethod::kNearestBodyOffset) {
+    const Raw X = fromRow(j, k, r);
+    p.X_H0O = Pose2(X.x, X.y, wrapAngle(X.yaw));
+  } else {
+    // Bilinear in (y, yaw) over the four surrounding rows that touch the object; each corner's
+    // prediction carries its own offset. Yaws are averaged as unit vectors.
+    const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
+    const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
+    const double ty = fy - j0;
+    const double fk = wrapAngle(yaw) / yawStep_;
+    const int k0 = static_cast<int>(std::floor(fk));
+    const double tk = fk - k0;
+    double wSum = 0.0;
+    double px = 0.0;
+    double py = 0.0;
+    double turnRef = 0.0;  // yaws are averaged as offsets from the first corner's
+    double dTurn = 0.0;
+    for (int a = 0; a < 2; ++a) {
+      const int jj = std::min(j0 + a, yCount_ - 1);
+      for (int b = 0; b < 2; ++b) {
+        int kk = (k0 + b) % yawCount_;
+        if (kk < 0) kk += yawCount_;
+        const RowRecord& rr = storage_->rows[rowIndex(jj, kk)];
+        if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
+        const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
+        if (w <= 0.0) continue;
+        const Raw X = fromRow(jj, kk, rr);
+        if (wSum == 0.0) turnRef = X.yaw;
+        wSum += w;
+        px += w * X.x;
+        py += w * X.y;
+        dTurn += w * wrapAngle(X.yaw - turnRef);
+      }
+    }
+    if (wSum > 0.0) {
+      p.X_H0O = Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
+    } else {
+      const Raw X = fromRow(j, k, r);
+      p.X_H0O = Pose2(X.x, X.y, wrapAngle(X.yaw));
+    }
+  }
+  return p;
+}
+
+std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance,
+                                              PushLookupMethod method) const {
+  const double spacing = inputs_.grid.sampleSpacing;
+  std::vector<PushSample> out;
+  const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
+  out.reserve(n + 2);
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) * spacing;
+    out.push_back({s, predict(X_HO, s, method).X_H0O});
+  }
+  if (distance - static_cast<double>(n) * spacing > 1e-12) {
+    out.push_back({distance, predict(X_HO, distance, method).X_H0O});
+  }
+  return out;
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,1 @@
+clutterplan_add_plugin(clutterplan_clutter_grasp NAME clutter_grasp SOURCES clutter_grasp.cpp)

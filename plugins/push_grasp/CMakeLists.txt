@@ -1,0 +1,1 @@
+clutterplan_add_plugin(clutterplan_push_grasp NAME push_grasp SOURCES push_grasp.cpp)

@@ -1,0 +1,1 @@
+clutterplan_add_plugin(clutterplan_static_grasp NAME static_grasp SOURCES static_grasp.cpp)
