@@ -110,6 +110,35 @@ RoundedConvex RoundedConvex::fromShape(const Shape& shape, const Pose2& X_WS) {
   return out;
 }
 
+ShapeOutline::ShapeOutline(const Shape& shape) {
+  if (const auto* circle = shape.asCircle()) {
+    radius_ = circle->radius();
+    return;
+  }
+  const auto vertices = shape.vertices();
+  if (static_cast<int>(vertices.size()) > RoundedConvex::kMaxVertices / 2) {
+    throw InvalidArgument(fmt::format("polygons may have at most {} vertices, got {}",
+                                      RoundedConvex::kMaxVertices / 2, vertices.size()));
+  }
+  for (const auto& v : vertices) vertices_[static_cast<std::size_t>(count_++)] = v;
+}
+
+void ShapeOutline::placeInto(const Pose2& rotation, const Vec2& p_WS, RoundedConvex& out) const {
+  if (count_ == 0) {
+    out.core_[0] = p_WS;
+    out.count_ = 1;
+    out.radius_ = radius_;
+  } else {
+    for (int i = 0; i < count_; ++i) {  // as Pose2::operator*(Vec2): rotate, then translate
+      out.core_[static_cast<std::size_t>(i)] =
+          rotation.rotate(vertices_[static_cast<std::size_t>(i)]) + p_WS;
+    }
+    out.count_ = count_;
+    out.radius_ = 0.0;
+  }
+  out.finish();
+}
+
 RoundedConvex RoundedConvex::swept(const RoundedConvex& a, const Vec2& d) {
   RoundedConvex out;
   out.radius_ = a.radius_;

@@ -5,11 +5,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "clutterplan/collision/planar_convex.hpp"
 #include "io/scene_reader.hpp"
 
 namespace clutterplan {
 namespace detail {
 namespace {
+
+// The planner's collision kernel keeps a swept polygon's vertices inline: twice this many.
+constexpr std::size_t kMaxScenePolygonVertices = RoundedConvex::kMaxVertices / 2;
 
 // A polygon's area centroid farther than this from its frame origin (taken as the COM) is
 // probably a mistake in the file, so it gets a warning [m].
@@ -48,6 +52,12 @@ std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader) {
   if (!ok) return std::nullopt;
   if (auto reason = ConvexPolygon::validate(vertices)) {
     context.error(*points, path, *reason);
+    return std::nullopt;
+  }
+  if (vertices.size() > kMaxScenePolygonVertices) {
+    context.error(*points, path,
+                  fmt::format("a polygon may have at most {} vertices, got {}",
+                              kMaxScenePolygonVertices, vertices.size()));
     return std::nullopt;
   }
   Shape shape(ConvexPolygon(std::move(vertices)));

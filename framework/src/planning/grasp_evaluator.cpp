@@ -6,16 +6,18 @@
 #include <array>
 
 #include "clutterplan/collision/collision.hpp"
+#include "clutterplan/pushdb/cached_push_model.hpp"
 
 namespace clutterplan {
 namespace {
 
 using Regions = std::array<RoundedConvex, kMaxHandParts>;
 
-int handRegions(const Hand& hand, const Pose2& X_WH, Regions& out) {
+// The hand's parts at X_WH, from the context's outlines (no allocation).
+int handRegions(const PlanningContext& context, const Pose2& X_WH, Regions& out) {
   int n = 0;
-  for (const auto& part : hand.parts()) {
-    out[static_cast<std::size_t>(n++)] = RoundedConvex::fromShape(part.placed.shape, X_WH * part.placed.X_PS);
+  for (const auto& part : context.handOutlines()) {
+    part.outline.placeInto(X_WH * part.X_HS, out[static_cast<std::size_t>(n++)]);
   }
   return n;
 }
@@ -28,23 +30,47 @@ std::string sampleSuffix(std::size_t sample) {
   return sample == 0 ? std::string() : fmt::format(", sample {}", sample);
 }
 
-// True if some hand part at X_WH overlaps an obstacle or an object sample.
-bool handOverlapsAnything(const PlanningContext& context, const Pose2& X_WH, std::vector<int>& ids) {
-  Regions parts;
-  const int n = handRegions(context.scene().hand, X_WH, parts);
-  for (int p = 0; p < n; ++p) {
-    const auto& region = parts[static_cast<std::size_t>(p)];
-    context.staticGrid().query(region.bounds(), ids);
-    for (int id : ids) {
-      const RoundedConvex& other = id < context.obstacleCount()
-                                       ? context.obstacleRegion(static_cast<std::size_t>(id))
-                                       : context.objectRegion(context.sampleOfId(id).object,
-                                                              context.sampleOfId(id).sample);
-      if (overlapsDeeperThan(region, other, kContactTolerance)) return true;
+// The hand's parts at one yaw, to be placed at many translations along the approach (the
+// back-up search): each part's rotation and offset are composed once, with the numbers that
+// composing X_WH * X_HS at every step would give.
+class HandAtYaw {
+ public:
+  HandAtYaw(const PlanningContext& context, const Pose2& X_WH) : context_(context) {
+    for (const auto& part : context.handOutlines()) {
+      parts_[static_cast<std::size_t>(count_++)] = {
+          &part.outline, X_WH.rotate(part.X_HS.translation()),
+          Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw()))};
     }
   }
-  return false;
-}
+
+  /// True if some part with the hand at p_WH overlaps an obstacle or an object sample.
+  bool overlapsAnything(const Vec2& p_WH, std::vector<int>& ids) const {
+    RoundedConvex region;
+    for (int p = 0; p < count_; ++p) {
+      const Part& part = parts_[static_cast<std::size_t>(p)];
+      part.outline->placeInto(part.rotation, part.offset + p_WH, region);
+      context_.staticGrid().query(region.bounds(), ids);
+      for (int id : ids) {
+        const RoundedConvex& other = id < context_.obstacleCount()
+                                         ? context_.obstacleRegion(static_cast<std::size_t>(id))
+                                         : context_.objectRegion(context_.sampleOfId(id).object,
+                                                                 context_.sampleOfId(id).sample);
+        if (overlapsDeeperThan(region, other, kContactTolerance)) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Part {
+    const ShapeOutline* outline;
+    Vec2 offset;     // R_WH · p_HS
+    Pose2 rotation;  // yaw of X_WS
+  };
+  const PlanningContext& context_;
+  std::array<Part, kMaxHandParts> parts_{};
+  int count_ = 0;
+};
 
 // Hand travel in [0, d] at which a part's sweep first overlaps `other` (bisection).
 double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
@@ -62,11 +88,73 @@ double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
   return hi;
 }
 
+// A predicted trajectory in the world. The checks read it every check step (5 mm) of a 1 mm
+// trajectory, so samples are looked up (push database) and moved to the world only when read,
+// with the same numbers as transforming the whole trajectory and interpolating it.
+class WorldTrack {
+ public:
+  WorldTrack(const Pose2& X_WH0, LazyPushResult result)
+      : X_WH0_(X_WH0),
+        result_(std::move(result)),
+        world_(result_.size()),
+        known_(result_.size(), 0) {}
+
+  /// poseAtTravel() of the world trajectory.
+  Pose2 at(double s) const {
+    const std::size_t n = result_.size();
+    if (s <= result_.travel(0)) return sample(0);
+    if (s >= result_.travel(n - 1)) return sample(n - 1);
+    // The first sample with travel ≥ s (std::lower_bound's answer).
+    std::size_t lo = 0;
+    std::size_t count = n;
+    while (count > 0) {
+      const std::size_t half = count / 2;
+      if (result_.travel(lo + half) < s) {
+        lo += half + 1;
+        count -= half + 1;
+      } else {
+        count = half;
+      }
+    }
+    const std::size_t upper = lo;
+    const std::size_t lower = upper - 1;
+    const double span = result_.travel(upper) - result_.travel(lower);
+    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
+    const Pose2& a = sample(lower);
+    const Pose2& b = sample(upper);
+    return Pose2((1 - w) * a.translation() + w * b.translation(),
+                 a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
+  }
+
+ private:
+  const Pose2& sample(std::size_t i) const {
+    if (!known_[i]) {
+      world_[i] = X_WH0_ * result_.pose(i);
+      known_[i] = 1;
+    }
+    return world_[i];
+  }
+
+  Pose2 X_WH0_;
+  LazyPushResult result_;
+  mutable std::vector<Pose2> world_;
+  mutable std::vector<char> known_;
+};
+
+// The model's prediction; sample by sample from the push database.
+LazyPushResult predictPush(const PlanningContext& context, const CachedPushModel* cached,
+                           std::size_t object, PressureDistribution pressure, const Pose2& X_H0O,
+                           const PushOptions& options) {
+  if (cached) return cached->predictLazy(context.scene(), object, pressure, X_H0O, options);
+  return LazyPushResult(
+      context.pushModel().predict(context.scene(), object, pressure, X_H0O, options));
+}
+
 struct MovingSample {
   std::size_t object;
   std::size_t sample;
   // Trajectory in the world, per pressure distribution (scene.physics.pressure order).
-  std::vector<std::vector<PushSample>> trajectories;
+  std::vector<WorldTrack> trajectories;
   std::vector<bool> moved;
 };
 
@@ -77,12 +165,6 @@ CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string 
   return e;
 }
 
-std::vector<PushSample> toWorld(const Pose2& X_WH0, const PushResult& result) {
-  std::vector<PushSample> out;
-  out.reserve(result.trajectory.size());
-  for (const auto& sample : result.trajectory) out.push_back({sample.travel, X_WH0 * sample.X_H0O});
-  return out;
-}
 
 }  // namespace
 
@@ -110,9 +192,12 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
                            candidate.lateralOffset * Vec2(-std::sin(yaw), std::cos(yaw)),
                        yaw);
   std::vector<int> ids;
+  const HandAtYaw hand(context, onTarget);
+  // advanced(onTarget, s).translation(), without building the pose.
+  auto at = [&](double s) -> Vec2 { return onTarget.translation() + s * onTarget.xAxis(); };
   const double limit = maxBackup;
   double backup = 0.0;
-  while (handOverlapsAnything(context, advanced(onTarget, -backup), ids)) {
+  while (hand.overlapsAnything(at(-backup), ids)) {
     backup += kBackupStep;
     if (backup > limit) return std::nullopt;
   }
@@ -121,7 +206,7 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
     double hi = backup;
     for (int i = 0; i < 8; ++i) {
       const double mid = 0.5 * (lo + hi);
-      if (handOverlapsAnything(context, advanced(onTarget, -mid), ids)) {
+      if (hand.overlapsAnything(at(-mid), ids)) {
         lo = mid;
       } else {
         hi = mid;
@@ -138,6 +223,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
   const SceneObject& target = scene.objects[targetIndex];
+  const auto* cached = dynamic_cast<const CachedPushModel*>(&context.pushModel());
   CandidateEvaluation e;
   e.candidate = candidate;
 
@@ -161,13 +247,17 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   std::vector<MovingSample> moving;  // the target's samples first, when it may move
   double d = 0.0;
   if (policy.targetMayMove) {
-    PushOptions options;
-    options.distance = maxPush;
+    // First where each sample becomes graspable under each pressure distribution (a push that
+    // stops there is short and cheap); then the target's trajectory up to the longest of them.
+    PushOptions untilGraspable;
+    untilGraspable.distance = maxPush;
+    untilGraspable.stopWhenGraspable = true;
+    std::vector<LazyPushResult> firstPass;
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
-      MovingSample m{targetIndex, k, {}, {}};
       for (auto pressure : pressures) {
-        const PushResult result = context.pushModel().predict(
-            scene, targetIndex, pressure, X_H0W * context.samplesOf(targetIndex)[k], options);
+        LazyPushResult result =
+            predictPush(context, cached, targetIndex, pressure,
+                        X_H0W * context.samplesOf(targetIndex)[k], untilGraspable);
         if (!result.graspableTravel) {
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' does not become graspable within {:.2f} m "
@@ -175,8 +265,21 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
                                     target.name, maxPush, toString(pressure), sampleSuffix(k)));
         }
         d = std::max(d, *result.graspableTravel);
-        m.trajectories.push_back(toWorld(X_WH0, result));
+        firstPass.push_back(std::move(result));
+      }
+    }
+    PushOptions toD;
+    toD.distance = std::max(d, 1e-6);
+    for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
+      MovingSample m{targetIndex, k, {}, {}};
+      for (std::size_t p = 0; p < pressures.size(); ++p) {
+        LazyPushResult& result = firstPass[k * pressures.size() + p];
+        if (result.finalTravel() < d) {
+          result = predictPush(context, cached, targetIndex, pressures[p],
+                               X_H0W * context.samplesOf(targetIndex)[k], toD);
+        }
         m.moved.push_back(result.moved);
+        m.trajectories.emplace_back(X_WH0, std::move(result));
       }
       moving.push_back(std::move(m));
     }
@@ -199,7 +302,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
 
   // Steps 3 and 4a: what the hand sweeps through on its way.
   Regions parts;
-  const int partCount = handRegions(scene.hand, X_WH0, parts);
+  const int partCount = handRegions(context, X_WH0, parts);
   std::vector<int> ids;
   std::vector<std::pair<std::size_t, std::size_t>> touched;  // (object, sample), not the target
   for (int p = 0; p < partCount; ++p) {
@@ -246,10 +349,10 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   for (const auto& [object, sample] : touched) {
     MovingSample m{object, sample, {}, {}};
     for (auto pressure : pressures) {
-      const PushResult result = context.pushModel().predict(
-          scene, object, pressure, X_H0W * context.samplesOf(object)[sample], options);
-      m.trajectories.push_back(toWorld(X_WH0, result));
+      LazyPushResult result = predictPush(context, cached, object, pressure,
+                                          X_H0W * context.samplesOf(object)[sample], options);
       m.moved.push_back(result.moved);
+      m.trajectories.emplace_back(X_WH0, std::move(result));
     }
     moving.push_back(std::move(m));
   }
@@ -267,8 +370,8 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     for (int k = 1; k <= steps; ++k) {
       const double s = std::min(d, k * step);
       for (std::size_t m = 0; m < moving.size(); ++m) {
-        placed[m] = RoundedConvex::fromShape(scene.objects[moving[m].object].shape,
-                                             poseAtTravel(moving[m].trajectories[p], s));
+        context.objectOutline(moving[m].object)
+            .placeInto(moving[m].trajectories[p].at(s), placed[m]);
       }
       for (std::size_t m = 0; m < moving.size(); ++m) {
         if (!moving[m].moved[p]) continue;
@@ -320,17 +423,19 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   const auto* g = scene.hand.gripper();
   const RoundedConvex closing = RoundedConvex::fromShape(
       Box(Vec2(g->fingerLength, g->opening)), X_WH1 * Pose2(0.5 * g->fingerLength, 0.0, 0.0));
+  RoundedConvex movedRegion;  // reused: a region is 1 kB
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (i == targetIndex) continue;
     for (std::size_t k = 0; k < context.samplesOf(i).size(); ++k) {
       for (std::size_t p = 0; p < pressures.size(); ++p) {
-        RoundedConvex at = context.objectRegion(i, k);
+        const RoundedConvex* at = &context.objectRegion(i, k);
         for (const auto& m : moving) {
           if (m.object == i && m.sample == k) {
-            at = RoundedConvex::fromShape(scene.objects[i].shape, poseAtTravel(m.trajectories[p], d));
+            context.objectOutline(i).placeInto(m.trajectories[p].at(d), movedRegion);
+            at = &movedRegion;
           }
         }
-        if (overlapsDeeperThan(at, closing, kPredictionOverlapTolerance)) {
+        if (overlapsDeeperThan(*at, closing, kPredictionOverlapTolerance)) {
           return reject(std::move(e), reason::kHandBlocked,
                         fmt::format("'{}' ends between the fingers with the target (pressure {}{})",
                                     scene.objects[i].name, toString(pressures[p]), sampleSuffix(k)));
@@ -350,10 +455,13 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
       outcome.name = scene.objects[i].name;
       outcome.pressure = pressures[p];
       outcome.initial = scene.objects[i].X_WO;
-      outcome.final = m ? poseAtTravel(m->trajectories[p], d) : outcome.initial;
-      outcome.moved = m != nullptr && m->moved[p];
+      outcome.final = m ? m->trajectories[p].at(d) : outcome.initial;
+      outcome.moved = m != nullptr && ((outcome.final.translation() - outcome.initial.translation()).norm() > 1e-9 ||
+                                       std::abs(wrapAngle(outcome.final.yaw() - outcome.initial.yaw())) > 1e-9);
       if (outcome.moved) {
-        for (int k = 0; k <= steps; ++k) outcome.path.push_back(poseAtTravel(m->trajectories[p], std::min(d, k * step)));
+        for (int k = 0; k <= steps; ++k) {
+          outcome.path.push_back(m->trajectories[p].at(std::min(d, k * step)));
+        }
       }
       e.predicted.push_back(std::move(outcome));
     }

@@ -55,6 +55,10 @@ PlanningContext::PlanningContext(const Scene& scene, ParameterSet parameters,
       sampleRefs_.push_back({i, k});
     }
   }
+  for (const auto& part : scene.hand.parts()) {
+    handOutlines_.push_back({ShapeOutline(part.placed.shape), part.placed.X_PS});
+  }
+  for (const auto& object : scene.objects) objectOutlines_.emplace_back(object.shape);
 }
 
 }  // namespace clutterplan

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <bit>
 #include <cerrno>
@@ -659,6 +660,31 @@ SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double s
   return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * wrapAngle(b.yaw - a.yaw)};
 }
 
+// Callers often look up one pose at many travels in a row (a trajectory sample by sample): the
+// contact interval, the costly part of a lookup, is remembered for each thread's last (table, y,
+// yaw). The key identifies the inputs, hence the region.
+std::optional<pushdb_detail::XInterval> cachedInterval(const pushdb_detail::ContactRegion& region,
+                                                       const PushTableKey& key, double y,
+                                                       double yaw) {
+  struct Last {
+    bool valid = false;
+    std::uint64_t low = 0;
+    std::uint64_t high = 0;
+    std::uint64_t y = 0;
+    std::uint64_t yaw = 0;
+    std::optional<pushdb_detail::XInterval> interval;
+  };
+  thread_local Last last;
+  const auto yBits = std::bit_cast<std::uint64_t>(y);
+  const auto yawBits = std::bit_cast<std::uint64_t>(yaw);
+  if (last.valid && last.low == key.low && last.high == key.high && last.y == yBits &&
+      last.yaw == yawBits) {
+    return last.interval;
+  }
+  last = {true, key.low, key.high, yBits, yawBits, region.at(y, yaw)};
+  return last.interval;
+}
+
 }  // namespace
 
 Pose2 PushTable::rowPose(int row, double travel) const {
@@ -685,7 +711,7 @@ PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
     freeGraspable = std::max(0.0, x - grasp_->fingertipX);
   }
   std::optional<pushdb_detail::XInterval> iv;
-  if (std::abs(y) <= maxHandY_) iv = storage_->region.at(y, yaw);
+  if (std::abs(y) <= maxHandY_) iv = cachedInterval(storage_->region, key_, y, yaw);
   if (!iv || x <= iv->lo) {
     // Never touched: it stays put; only the free-travel graspability applies.
     p.outcome = distance > inputs_.grid.distance + 1e-12 ? PushOutcome::kBeyondTable
@@ -794,13 +820,109 @@ std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance
   std::vector<PushSample> out;
   const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
   out.reserve(n + 2);
+  // The same numbers as predict(X_HO, s) at every s, with what does not depend on s (the contact
+  // interval, the rows and their weights) worked out once instead of once per sample.
+  const double end = distance - static_cast<double>(n) * spacing > 1e-12 ? distance : -1.0;
+  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite() ||
+      method == PushLookupMethod::kNearestHandOffset) {
+    for (std::size_t i = 0; i <= n; ++i) {
+      const double s = static_cast<double>(i) * spacing;
+      out.push_back({s, predict(X_HO, s, method).X_H0O});
+    }
+    if (end >= 0.0) out.push_back({distance, predict(X_HO, distance, method).X_H0O});
+    return out;
+  }
+  const double x = X_HO.x();
+  const double y = X_HO.y();
+  const double yaw = X_HO.yaw();
+  std::optional<pushdb_detail::XInterval> iv;
+  if (std::abs(y) <= maxHandY_) iv = storage_->region.at(y, yaw);
+  // Until `pushedFrom` of travel (never, if no row applies) the object stays at X_HO.
+  double pushedFrom = std::numeric_limits<double>::infinity();
+  double freeTravel = 0.0;
+  struct Corner {
+    const RowRecord* row;
+    double yawK, dx, dy, w;
+  };
+  std::array<Corner, 4> corners{};
+  int cornerCount = 0;
+  bool blend = false;  // bilinear with at least one corner; else the nearest row alone
+  Corner nearest{};
+  if (iv && x > iv->lo && !(x < iv->hi - kContactTolerance)) {
+    freeTravel = std::max(0.0, x - iv->hi);
+    int j = static_cast<int>(std::lround((y - yMin_) / yStep_));
+    j = std::clamp(j, 0, yCount_ - 1);
+    int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
+    if (k < 0) k += yawCount_;
+    const RowRecord& r = storage_->rows[rowIndex(j, k)];
+    if ((r.flags & pushdb_detail::kRowContact) != 0) {
+      pushedFrom = freeTravel;
+      nearest = {&r, this->yaw(k), iv->hi - r.contactX, y - this->y(j), 1.0};
+      if (method == PushLookupMethod::kBilinearBodyOffset) {
+        const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
+        const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
+        const double ty = fy - j0;
+        const double fk = wrapAngle(yaw) / yawStep_;
+        const int k0 = static_cast<int>(std::floor(fk));
+        const double tk = fk - k0;
+        for (int a = 0; a < 2; ++a) {
+          const int jj = std::min(j0 + a, yCount_ - 1);
+          for (int b = 0; b < 2; ++b) {
+            int kk = (k0 + b) % yawCount_;
+            if (kk < 0) kk += yawCount_;
+            const RowRecord& rr = storage_->rows[rowIndex(jj, kk)];
+            if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
+            const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
+            if (w <= 0.0) continue;
+            corners[static_cast<std::size_t>(cornerCount++)] = {
+                &rr, this->yaw(kk), iv->hi - rr.contactX, y - this->y(jj), w};
+          }
+        }
+        blend = cornerCount > 0;
+      }
+    }
+  }
+  const double tableDistance = inputs_.grid.distance + 1e-12;
+  const SampleRecord* samples = storage_->samples;
+  const double rowSpacing = storage_->header.sampleSpacing;
+  struct Raw {
+    double x, y, yaw;
+  };
+  auto fromRow = [&](const Corner& c, double contactTravel) {
+    const SampleRecord P = rowSample(*c.row, samples, rowSpacing, contactTravel);
+    const double turn = P.yaw - c.yawK;
+    const double cs = std::cos(turn);
+    const double sn = std::sin(turn);
+    return Raw{P.x + cs * c.dx - sn * c.dy + freeTravel, P.y + sn * c.dx + cs * c.dy, turn + yaw};
+  };
+  auto poseAt = [&](double s) -> Pose2 {
+    if (!(s > pushedFrom) || s > tableDistance) return X_HO;
+    const double contactTravel = s - freeTravel;
+    if (!blend) {
+      const Raw X = fromRow(nearest, contactTravel);
+      return Pose2(X.x, X.y, wrapAngle(X.yaw));
+    }
+    double wSum = 0.0;
+    double px = 0.0;
+    double py = 0.0;
+    double turnRef = 0.0;
+    double dTurn = 0.0;
+    for (int c = 0; c < cornerCount; ++c) {
+      const Corner& corner = corners[static_cast<std::size_t>(c)];
+      const Raw X = fromRow(corner, contactTravel);
+      if (wSum == 0.0) turnRef = X.yaw;
+      wSum += corner.w;
+      px += corner.w * X.x;
+      py += corner.w * X.y;
+      dTurn += corner.w * wrapAngle(X.yaw - turnRef);
+    }
+    return Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
+  };
   for (std::size_t i = 0; i <= n; ++i) {
     const double s = static_cast<double>(i) * spacing;
-    out.push_back({s, predict(X_HO, s, method).X_H0O});
+    out.push_back({s, poseAt(s)});
   }
-  if (distance - static_cast<double>(n) * spacing > 1e-12) {
-    out.push_back({distance, predict(X_HO, distance, method).X_H0O});
-  }
+  if (end >= 0.0) out.push_back({distance, poseAt(distance)});
   return out;
 }
 

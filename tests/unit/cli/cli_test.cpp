@@ -115,7 +115,8 @@ namespace clutterplan {
 namespace {
 
 TEST(CliSimulate, JsonHasTheDocumentedFields) {
-  const auto r = run("simulate " + scene("pushes/box_off_centre.yaml") + " --json");
+  // -q: only the JSON (a cold push database logs what it builds on stderr).
+  const auto r = run("-q simulate " + scene("pushes/box_off_centre.yaml") + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_THAT(r.output, ::testing::StartsWith(R"({"engine":"quasistatic","source":"pushdb","hand_travel":0.2,"objects":[)"));
   for (const char* key : {R"("initial_pose":[0.1,0.015,20.0])", R"("final_pose":)", R"("moved":true)",

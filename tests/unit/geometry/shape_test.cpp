@@ -125,6 +125,7 @@ TEST(ShapeValidation, PolygonReasons) {
   EXPECT_EQ(reason({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), "vertices 1 and 2 coincide");
   EXPECT_EQ(reason({{0, 0}, {1, 0}, {2, 0}}), "zero area");
   EXPECT_EQ(reason({{0, 0}, {NAN, 0}, {0, 1}}), "vertex 1 is not finite");
+
   // A pentagram turns left at every vertex but winds twice.
   V star;
   for (int i = 0; i < 5; ++i) {

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <cmath>
 #include <random>
 
 #include "clutterplan/io/scene_writer.hpp"
@@ -177,6 +180,19 @@ TEST(SceneLoader, BadPolygons) {
                   "counter-clockwise",
                   "s.yaml:3:46: error: objects[1].shape.points: not convex: the boundary turns "
                   "clockwise at vertex 2"));
+}
+
+TEST(SceneLoader, PolygonsHaveAtMost32Vertices) {
+  std::string points;
+  for (int i = 0; i < 33; ++i) {
+    points += fmt::format("{}[{:.6f}, {:.6f}]", i ? ", " : "", 0.05 * std::cos(2 * kPi * i / 33),
+                          0.05 * std::sin(2 * kPi * i / 33));
+  }
+  const auto out = messages("objects:\n  - {name: a, shape: {type: polygon, points: [" + points +
+                            "]}, pose: [0, 0, 0], target: true}\n");
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0], "s.yaml:2:46: error: objects[0].shape.points: a polygon may have at most 32 "
+                    "vertices, got 33");
 }
 
 TEST(SceneLoader, TargetCount) {

@@ -4,36 +4,18 @@
 #include <gtest/gtest.h>
 
 #include "clutterplan/io/scene_loader.hpp"
-#include "clutterplan/planning/grasp_evaluator.hpp"
+#include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/planning/planner.hpp"
 #include "test_paths.hpp"
 
 namespace clutterplan {
 namespace {
 
-class PolicyPrimitive final : public ActionPrimitive {
- public:
-  PolicyPrimitive(std::string name, bool targetMayMove, bool othersMayMove)
-      : name_(std::move(name)), target_(targetMayMove), others_(othersMayMove) {}
-  std::string name() const override { return name_; }
-  std::string description() const override { return "test policy"; }
-  std::vector<ParameterDecl> parameters() const override { return graspParameters(); }
-  CandidateEvaluation evaluate(const PlanningContext& context,
-                               const GraspCandidate& candidate) const override {
-    return evaluateGrasp(context, candidate, graspPolicyFrom(context.parameters(), target_, others_));
-  }
-
- private:
-  std::string name_;
-  bool target_;
-  bool others_;
-};
-
 Scene shelf(const std::string& file) {
   return loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / file);
 }
 
-PlanResult planWith(const Scene& scene, const PolicyPrimitive& primitive, bool all) {
+PlanResult planWith(const Scene& scene, const PolicyGraspPrimitive& primitive, bool all) {
   PlanningContext context(scene, ParameterSet(primitive.parameters()),
                           std::make_shared<DirectPushModel>());
   PlanRequest request;
@@ -42,9 +24,9 @@ PlanResult planWith(const Scene& scene, const PolicyPrimitive& primitive, bool a
   return runPlanner(primitive, context, request);
 }
 
-const PolicyPrimitive kClutter("clutter_grasp", true, true);
-const PolicyPrimitive kPush("push_grasp", true, false);
-const PolicyPrimitive kStatic("static_grasp", false, false);
+const PolicyGraspPrimitive kClutter("clutter_grasp", "test", true, true);
+const PolicyGraspPrimitive kPush("push_grasp", "test", true, false);
+const PolicyGraspPrimitive kStatic("static_grasp", "test", false, false);
 
 TEST(ShelfPlanning, ClutterGraspMovesObstaclesWhereStaticGraspFindsNothing) {
   const Scene scene = shelf("shelf.yaml");

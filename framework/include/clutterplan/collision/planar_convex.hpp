@@ -46,10 +46,38 @@ class CLUTTERPLAN_API RoundedConvex {
  private:
   void finish();
 
+  friend class ShapeOutline;
+
   std::array<Vec2, kMaxVertices> core_{};
   int count_ = 0;
   double radius_ = 0.0;
   Aabb bounds_;
+};
+
+/// A shape's outline in its own frame, extracted once, so that placing it in the world (as
+/// RoundedConvex::fromShape does, with the same numbers) allocates nothing: for the hot loops
+/// that place the same footprints at many poses.
+class CLUTTERPLAN_API ShapeOutline {
+ public:
+  ShapeOutline() = default;
+  explicit ShapeOutline(const Shape& shape);
+  /// Equal to RoundedConvex::fromShape(shape, X_WS).
+  RoundedConvex placed(const Pose2& X_WS) const {
+    RoundedConvex out;
+    placeInto(X_WS, out);
+    return out;
+  }
+  void placeInto(const Pose2& X_WS, RoundedConvex& out) const {
+    placeInto(X_WS, X_WS.translation(), out);
+  }
+  /// Placed with the rotation of `rotation` and the translation `p_WS`: the same numbers as the
+  /// pose (p_WS, rotation.yaw()), without computing its sine and cosine again.
+  void placeInto(const Pose2& rotation, const Vec2& p_WS, RoundedConvex& out) const;
+
+ private:
+  std::array<Vec2, RoundedConvex::kMaxVertices / 2> vertices_{};
+  int count_ = 0;        // 0 for a disc
+  double radius_ = 0.0;  // the disc's, 0 for a polygon
 };
 
 /// Distance between the two regions, ≥ 0; 0 when they touch or overlap.

@@ -46,6 +46,15 @@ class CLUTTERPLAN_API PlanningContext {
   };
   SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
 
+  /// Footprints as outlines in their own frames, extracted once so the evaluator's loops place
+  /// them without allocating: every hand part (with its pose in the hand frame) and every object.
+  struct HandPartOutline {
+    ShapeOutline outline;
+    Pose2 X_HS;
+  };
+  const std::vector<HandPartOutline>& handOutlines() const { return handOutlines_; }
+  const ShapeOutline& objectOutline(std::size_t object) const { return objectOutlines_[object]; }
+
  private:
   const Scene& scene_;
   ParameterSet parameters_;
@@ -56,6 +65,8 @@ class CLUTTERPLAN_API PlanningContext {
   std::vector<std::vector<RoundedConvex>> objectRegions_;
   std::vector<SampleRef> sampleRefs_;
   SpatialGrid grid_;
+  std::vector<HandPartOutline> handOutlines_;
+  std::vector<ShapeOutline> objectOutlines_;
 };
 
 }  // namespace clutterplan

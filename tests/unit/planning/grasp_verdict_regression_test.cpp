@@ -1,0 +1,103 @@
+// Regression guard for optimisations of the grasp evaluator (docs/benchmarks.md): the verdict
+// counts of clutter_grasp over every candidate of the shelf scenes, recorded before the hot path
+// was reworked, with the engine and with the push database; and the push database's lazily read
+// trajectories against the whole ones.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "clutterplan/io/scene_loader.hpp"
+#include "clutterplan/planning/action_primitive.hpp"
+#include "clutterplan/planning/grasp_evaluator.hpp"
+#include "clutterplan/pushdb/cached_push_model.hpp"
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using Counts = std::map<std::string, int>;  // reason code ("feasible" for feasible) → candidates
+
+Counts clutterVerdicts(const Scene& scene, std::shared_ptr<const ObjectPushModel> model) {
+  const PlanningContext context(scene, ParameterSet(graspParameters()), std::move(model));
+  const GraspPolicy policy = graspPolicyFrom(ParameterSet(graspParameters()), true, true);
+  Counts counts;
+  for (const auto& candidate : gridCandidates(scene)) {
+    const CandidateEvaluation e = evaluateGrasp(context, candidate, policy);
+    ++counts[e.feasible ? std::string("feasible") : e.reasonCode];
+  }
+  return counts;
+}
+
+Scene scene(const std::string& file) {
+  return loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / file);
+}
+
+TEST(GraspVerdictRegression, EngineCountsOnTheShelfScenesAreUnchanged) {
+  const auto direct = std::make_shared<DirectPushModel>();
+  EXPECT_EQ(clutterVerdicts(scene("shelf.yaml"), direct), (Counts{{"feasible", 13},
+                                                                  {"hand_hits_obstacle", 7},
+                                                                  {"pushed_object_collides", 16},
+                                                                  {"target_not_graspable", 133}}));
+  EXPECT_EQ(clutterVerdicts(scene("shelf_fig6_object.yaml"), direct),
+            (Counts{{"feasible", 6},
+                    {"hand_hits_obstacle", 7},
+                    {"pushed_object_collides", 23},
+                    {"target_not_graspable", 133}}));
+  EXPECT_EQ(clutterVerdicts(scene("shelf_fig6_wall.yaml"), direct),
+            (Counts{{"feasible", 4},
+                    {"hand_hits_obstacle", 13},
+                    {"pushed_object_collides", 18},
+                    {"target_not_graspable", 134}}));
+}
+
+TEST(GraspVerdictRegression, PushDatabaseCountsOnTheShelfScenesAreUnchanged) {
+  PushDatabase database(defaultPushCacheDir());
+  const Scene shelf = scene("shelf.yaml");
+  EXPECT_EQ(clutterVerdicts(shelf, std::make_shared<CachedPushModel>(shelf, database)),
+            (Counts{{"feasible", 13},
+                    {"hand_hits_obstacle", 6},
+                    {"pushed_object_collides", 16},
+                    {"target_not_graspable", 134}}));
+  const Scene wall = scene("shelf_fig6_wall.yaml");
+  EXPECT_EQ(clutterVerdicts(wall, std::make_shared<CachedPushModel>(wall, database)),
+            (Counts{{"feasible", 4},
+                    {"hand_hits_obstacle", 13},
+                    {"pushed_object_collides", 18},
+                    {"target_not_graspable", 134}}));
+}
+
+TEST(GraspVerdictRegression, LazyTrajectoriesEqualWholeOnes) {
+  PushDatabase database(defaultPushCacheDir());
+  const Scene shelf = scene("shelf.yaml");
+  const CachedPushModel model(shelf, database);
+  for (std::size_t object = 0; object < shelf.objects.size(); ++object) {
+    for (const Pose2& X_H0O : {Pose2(0.08, 0.0, 0.0), Pose2(0.1, 0.02, 0.3),
+                               Pose2(0.07, -0.03, -1.0), Pose2(0.2, 0.3, 0.0)}) {
+      for (const double distance : {1e-6, 0.0375, 0.1234, 0.3}) {
+        for (const bool stop : {false, true}) {
+          PushOptions options;
+          options.distance = distance;
+          options.stopWhenGraspable = stop;
+          const PushResult whole =
+              model.predict(shelf, object, PressureDistribution::kCenter, X_H0O, options);
+          const LazyPushResult lazy =
+              model.predictLazy(shelf, object, PressureDistribution::kCenter, X_H0O, options);
+          ASSERT_EQ(lazy.size(), whole.trajectory.size());
+          EXPECT_EQ(lazy.moved, whole.moved);
+          EXPECT_EQ(lazy.graspableTravel, whole.graspableTravel);
+          for (std::size_t i = 0; i < lazy.size(); ++i) {
+            // Bit for bit: the evaluator's verdicts must not depend on which it uses.
+            EXPECT_EQ(lazy.travel(i), whole.trajectory[i].travel);
+            EXPECT_EQ(lazy.pose(i).x(), whole.trajectory[i].X_H0O.x());
+            EXPECT_EQ(lazy.pose(i).y(), whole.trajectory[i].X_H0O.y());
+            EXPECT_EQ(lazy.pose(i).yaw(), whole.trajectory[i].X_H0O.yaw());
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace clutterplan
