@@ -56,15 +56,20 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
   tbb::task_arena arena(request.threads);
   const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
   std::size_t done = 0;
+  double evaluationSeconds = 0.0;  // summed over the evaluations kept in the result
   while (done < order.size()) {
     const std::size_t end = request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
     std::vector<CandidateEvaluation> evaluations(end - done);
+    std::vector<double> durations(end - done, 0.0);
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
+        const auto start = std::chrono::steady_clock::now();
         evaluations[i] = primitive.evaluate(context, order[done + i]);
+        durations[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       });
     });
-    for (auto& evaluation : evaluations) {
+    for (std::size_t i = 0; i < evaluations.size(); ++i) {
+      auto& evaluation = evaluations[i];
       const bool stop = !request.evaluateAll && result.firstFeasible.has_value();
       if (stop) break;  // evaluated past the first feasible one: not part of the result
       if (evaluation.feasible) {
@@ -76,14 +81,17 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
       } else {
         ++result.rejections[evaluation.reasonCode];
       }
+      evaluationSeconds += durations[i];
       result.evaluations.push_back(std::move(evaluation));
     }
     done = end;
     if (!request.evaluateAll && result.firstFeasible) break;
   }
-  const double total = seconds();
-  if (!result.firstFeasible) result.timeToFirstS = total;
-  result.timePerEvaluationS = total / static_cast<double>(std::max<std::size_t>(1, done));
+  if (!result.firstFeasible) result.timeToFirstS = seconds();
+  // Each evaluation timed on its own thread: the cost of one evaluation, without the batching
+  // and thread start-up that time-to-first includes.
+  result.timePerEvaluationS =
+      evaluationSeconds / static_cast<double>(std::max<std::size_t>(1, result.evaluations.size()));
   return result;
 }
 

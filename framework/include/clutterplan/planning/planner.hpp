@@ -27,7 +27,7 @@ struct CLUTTERPLAN_API PlanResult {
   int candidates = 0;                         // size of the search space
   int feasibleCount = 0;
   double timeToFirstS = 0.0;         // wall time until the first feasible one was known (or all)
-  double timePerEvaluationS = 0.0;   // mean wall time per evaluation
+  double timePerEvaluationS = 0.0;   // mean time of one evaluation (each timed on its thread)
   std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
 
   const CandidateEvaluation* plan() const {
