@@ -123,6 +123,16 @@ TEST(GraspEvaluation, PushedObjectCollidesWithAnother) {
   EXPECT_THAT(e.reason, HasSubstr("pushed object 'can' hits 'jar'"));
 }
 
+TEST(GraspEvaluation, HandBlockedByAnObjectBetweenTheFingers) {
+  Scene scene = openTable();
+  scene.objects[0].shape = Box(Vec2(0.04, 0.04));
+  // A small can beside the target, inside the opening: the fingers close on both.
+  scene.objects.push_back({"pill", Circle(0.008), Pose2(0.31, 0.335, 0.0), false, {}, {}});
+  const auto e = evaluate(scene, 0, 0.0, kClutter);
+  EXPECT_EQ(e.reasonCode, reason::kHandBlocked);
+  EXPECT_THAT(e.reason, HasSubstr("'pill' ends between the fingers with the target"));
+}
+
 TEST(GraspEvaluation, NoStartPoseWhenBoxedIn) {
   Scene scene = openTable();
   scene.obstacles.push_back({"cage", Box(Vec2(2.0, 2.0)), Pose2(-0.75, 0.3, 0.0)});  // behind
