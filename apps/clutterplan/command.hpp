@@ -22,6 +22,7 @@ void registerRenderCommand(CLI::App& app, CommandAction& action);
 void registerPrecomputeCommand(CLI::App& app, CommandAction& action);
 void registerSimulateCommand(CLI::App& app, CommandAction& action);
 void registerPlanCommand(CLI::App& app, CommandAction& action);
+void registerGenerateCommand(CLI::App& app, CommandAction& action);
 void registerPluginsCommand(CLI::App& app, CommandAction& action);
 
 /// Adds the --version flag to a (sub)command.

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   clutterplan::app::registerPrecomputeCommand(app, action);
   clutterplan::app::registerSimulateCommand(app, action);
   clutterplan::app::registerPlanCommand(app, action);
+  clutterplan::app::registerGenerateCommand(app, action);
   clutterplan::app::registerPluginsCommand(app, action);
 
   try {

@@ -142,3 +142,26 @@ TEST(CliSimulate, InvalidPushFileExits3AndUnknownEngineExits2) {
 
 }  // namespace
 }  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+TEST(CliGenerate, WritesTheSameValidSceneForTheSameSeed) {
+  const auto dir = testing::scratchDir("cli_generate");
+  const auto a = dir / "a.yaml";
+  const auto b = dir / "b.yaml";
+  ASSERT_EQ(run("generate --objects 6 --area 0.4x0.5 --seed 7 --out " + a.string()).exitCode, 0);
+  ASSERT_EQ(run("generate --objects 6 --area 0.4x0.5 --seed 7 --shelf --out " + b.string()).exitCode, 0);
+  const auto validated = run("validate " + a.string());
+  EXPECT_EQ(validated.exitCode, 0) << validated.output;
+  EXPECT_THAT(validated.output, HasSubstr("6 objects"));
+  EXPECT_THAT(run("validate " + b.string()).output, HasSubstr("3 obstacles"));
+  const auto again = run("-q generate --seed 7");
+  std::ifstream in(a);
+  const std::string written((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(again.output, written);
+  EXPECT_EQ(run("generate --area 0.4by0.5").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace clutterplan

@@ -1,0 +1,91 @@
+#include "clutterplan/scene/scene_generator.hpp"
+
+#include <fmt/format.h>
+
+#include <random>
+
+#include "clutterplan/collision/collision.hpp"
+#include "clutterplan/core/error.hpp"
+
+namespace clutterplan {
+namespace {
+
+// Uniform in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution, the same on
+// every standard library.
+double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+constexpr double kWallThickness = 0.02;
+
+}  // namespace
+
+const std::vector<CatalogObject>& householdCatalog() {
+  static const std::vector<CatalogObject> catalog = {
+      {"juice_box", Box(Vec2(0.06, 0.09)), true},
+      {"milk_carton", Box(Vec2(0.07, 0.07)), true},
+      {"cracker_box", Box(Vec2(0.06, 0.16)), true},
+      {"cereal_box", Box(Vec2(0.19, 0.07)), false},
+      {"soda_can", Circle(0.033), true},
+      {"soup_can", Circle(0.034), true},
+      {"water_bottle", Circle(0.035), true},
+      {"coffee_mug", Circle(0.042), false},
+      {"spice_jar", Circle(0.025), true},
+      {"cheese_wedge", ConvexPolygon({{0.045, -0.015}, {0.0, 0.03}, {-0.045, -0.015}}), true},
+  };
+  return catalog;
+}
+
+Scene generateScene(const SceneGeneratorOptions& options) {
+  if (options.objects < 1) throw InvalidArgument("a scene needs at least one object");
+  if (!(options.areaX > 0 && options.areaY > 0)) {
+    throw InvalidArgument(fmt::format("the area must be positive, got {} x {}", options.areaX,
+                                      options.areaY));
+  }
+  std::mt19937_64 rng(options.seed);
+  const auto& catalog = householdCatalog();
+  Scene scene;
+  scene.name = fmt::format("random_{}_objects_seed_{}{}", options.objects, options.seed,
+                           options.shelf ? "_shelf" : "");
+  scene.planner.seed = options.seed;
+  if (options.shelf) {
+    const double t = kWallThickness;
+    scene.obstacles.push_back({"left_wall", Box(Vec2(t, options.areaY + t)),
+                               Pose2(-0.5 * t, 0.5 * (options.areaY + t), 0.0)});
+    scene.obstacles.push_back({"right_wall", Box(Vec2(t, options.areaY + t)),
+                               Pose2(options.areaX + 0.5 * t, 0.5 * (options.areaY + t), 0.0)});
+    scene.obstacles.push_back({"back_wall", Box(Vec2(options.areaX + 2 * t, t)),
+                               Pose2(0.5 * options.areaX, options.areaY + 0.5 * t, 0.0)});
+    scene.planner.approachDeg = {30.0, 150.0, 10.0};  // reach in through the open front
+  }
+  std::vector<std::size_t> targetKinds;
+  for (std::size_t k = 0; k < catalog.size(); ++k) {
+    if (catalog[k].canBeTarget) targetKinds.push_back(k);
+  }
+  const int targetSlot = static_cast<int>(rng() % static_cast<std::uint64_t>(options.objects));
+  for (int i = 0; i < options.objects; ++i) {
+    const bool target = i == targetSlot;
+    const std::size_t kind = target ? targetKinds[rng() % targetKinds.size()] : rng() % catalog.size();
+    const Shape& shape = catalog[kind].shape;
+    bool placed = false;
+    for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
+      const Pose2 X_WO(unit(rng) * options.areaX, unit(rng) * options.areaY, (2.0 * unit(rng) - 1.0) * kPi);
+      bool free = true;
+      for (const auto& other : scene.objects) {
+        free = free && !overlaps(shape, X_WO, other.shape, other.X_WO, 0.0);
+      }
+      for (const auto& wall : scene.obstacles) {
+        free = free && !overlaps(shape, X_WO, wall.shape, wall.X_WO, 0.0);
+      }
+      if (!free) continue;
+      scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}});
+      placed = true;
+    }
+    if (!placed) {
+      throw InvalidArgument(fmt::format("could not place object {} of {} without overlap in {} "
+                                        "attempts; use a larger area or fewer objects",
+                                        i + 1, options.objects, options.maxAttemptsPerObject));
+    }
+  }
+  return scene;
+}
+
+}  // namespace clutterplan
