@@ -27,7 +27,8 @@ std::string pose(const Pose2& X) {
 
 }  // namespace
 
-std::string planResultToJson(const Scene& scene, const PlanResult& result, const JsonOptions& options) {
+std::string planResultToJson(const Scene& scene, const PlanResult& result,
+                             const JsonOptions& options) {
   Json out;
   const CandidateEvaluation* plan = result.plan();
   out["status"] = plan ? "found" : "none";
@@ -84,7 +85,8 @@ PlannedGrasp plannedGraspOf(const PlanResult& result) {
 }
 
 std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp) {
-  std::string out = "# A plan written by `clutterplan plan --out`: the scene, then the chosen grasp.\n";
+  std::string out =
+      "# A plan written by `clutterplan plan --out`: the scene, then the chosen grasp.\n";
   out += sceneToYaml(scene);
   out += "plan:\n";
   out += fmt::format("  primitive: {}\n", grasp.primitive);
@@ -102,94 +104,100 @@ std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp) {
 
 PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string& displayName) {
   PlanFileLoadResult result;
-  detail::YamlContext context(displayName, result.diagnostics);
-  auto root = detail::parseYaml(context, yaml);
-  if (!root) return result;
-  detail::MappingReader reader(context, *root, "");
-  if (!reader.isMapping()) return result;
-  const std::string stem = std::filesystem::path(displayName).stem().string();
-  auto scene = detail::readSceneBody(context, reader, stem.empty() ? "plan" : stem);
+  std::optional<Scene> scene;
   PlannedGrasp grasp;
-  bool ok = scene.has_value();
-  if (auto node = reader.required("plan", "the planned grasp written by `clutterplan plan --out`")) {
-    detail::MappingReader plan(context, *node, "plan");
-    if (plan.isMapping()) {
-      if (auto v = plan.required("primitive", "primitive name")) {
-        auto text = detail::readString(context, *v, "plan.primitive");
-        ok = ok && text.has_value();
-        grasp.primitive = text.value_or("");
-      }
-      auto numberField = [&](const char* key, double& out) {
-        if (auto v = plan.required(key, "a number")) {
-          auto value = detail::readNumber(context, *v, plan.childPath(key));
-          ok = ok && value.has_value();
-          out = value.value_or(0.0);
-        } else {
-          ok = false;
-        }
-      };
-      numberField("approach_deg", grasp.candidate.approachDeg);
-      numberField("lateral_offset", grasp.candidate.lateralOffset);
-      numberField("push_distance", grasp.pushDistance);
-      if (auto v = plan.required("start_pose", "[x, y, yaw_deg]")) {
-        auto value = detail::readPose(context, *v, "plan.start_pose");
-        ok = ok && value.has_value();
-        if (value) grasp.X_WH_start = *value;
-      }
-      if (auto v = plan.optional("predicted")) {
-        ok = detail::readSequence(context, *v, "plan.predicted", [&](const YAML::Node& item, const std::string& path) {
-          detail::MappingReader entry(context, item, path);
-          if (!entry.isMapping()) {
+  bool ok = false;
+  detail::readSceneDocument(
+      yaml, displayName, "plan", result.diagnostics,
+      [&](detail::YamlContext& context, detail::MappingReader& reader, std::optional<Scene>& read) {
+        scene = std::move(read);
+        ok = scene.has_value();
+        if (auto node =
+                reader.required("plan", "the planned grasp written by `clutterplan plan --out`")) {
+          detail::MappingReader plan(context, *node, "plan");
+          if (plan.isMapping()) {
+            if (auto v = plan.required("primitive", "primitive name")) {
+              auto text = detail::readString(context, *v, "plan.primitive");
+              ok = ok && text.has_value();
+              grasp.primitive = text.value_or("");
+            }
+            auto numberField = [&](const char* key, double& out) {
+              if (auto v = plan.required(key, "a number")) {
+                auto value = detail::readNumber(context, *v, plan.childPath(key));
+                ok = ok && value.has_value();
+                out = value.value_or(0.0);
+              } else {
+                ok = false;
+              }
+            };
+            numberField("approach_deg", grasp.candidate.approachDeg);
+            numberField("lateral_offset", grasp.candidate.lateralOffset);
+            numberField("push_distance", grasp.pushDistance);
+            if (auto v = plan.required("start_pose", "[x, y, yaw_deg]")) {
+              auto value = detail::readPose(context, *v, "plan.start_pose");
+              ok = ok && value.has_value();
+              if (value) grasp.X_WH_start = *value;
+            }
+            if (auto v = plan.optional("predicted")) {
+              ok =
+                  detail::readSequence(
+                      context, *v, "plan.predicted",
+                      [&](const YAML::Node& item, const std::string& path) {
+                        detail::MappingReader entry(context, item, path);
+                        if (!entry.isMapping()) {
+                          ok = false;
+                          return;
+                        }
+                        ObjectOutcome o;
+                        if (auto n = entry.required("name", "object name"))
+                          o.name =
+                              detail::readString(context, *n, entry.childPath("name")).value_or("");
+                        if (auto p = entry.required("pressure", "pressure distribution")) {
+                          auto text = detail::readString(context, *p, entry.childPath("pressure"));
+                          auto parsed = text ? pressureFromString(*text) : std::nullopt;
+                          if (!parsed) {
+                            context.error(*p, entry.childPath("pressure"),
+                                          "expected uniform, periphery or center");
+                            ok = false;
+                          } else {
+                            o.pressure = *parsed;
+                          }
+                        }
+                        if (auto f = entry.required("final_pose", "[x, y, yaw_deg]")) {
+                          auto value = detail::readPose(context, *f, entry.childPath("final_pose"));
+                          ok = ok && value.has_value();
+                          if (value) o.final = *value;
+                        }
+                        if (auto m = entry.optional("moved"))
+                          o.moved = detail::readBool(context, *m, entry.childPath("moved"))
+                                        .value_or(false);
+                        entry.finish();
+                        if (scene) {
+                          if (const auto* source = scene->findObject(o.name)) {
+                            o.initial = source->X_WO;
+                          } else {
+                            context.error(item, path,
+                                          fmt::format("no object '{}' in the scene", o.name));
+                            ok = false;
+                          }
+                        }
+                        grasp.predicted.push_back(std::move(o));
+                      }) &&
+                  ok;
+            }
+            plan.finish();
+          } else {
             ok = false;
-            return;
           }
-          ObjectOutcome o;
-          if (auto n = entry.required("name", "object name")) o.name = detail::readString(context, *n, entry.childPath("name")).value_or("");
-          if (auto p = entry.required("pressure", "pressure distribution")) {
-            auto text = detail::readString(context, *p, entry.childPath("pressure"));
-            auto parsed = text ? pressureFromString(*text) : std::nullopt;
-            if (!parsed) {
-              context.error(*p, entry.childPath("pressure"), "expected uniform, periphery or center");
-              ok = false;
-            } else {
-              o.pressure = *parsed;
-            }
-          }
-          if (auto f = entry.required("final_pose", "[x, y, yaw_deg]")) {
-            auto value = detail::readPose(context, *f, entry.childPath("final_pose"));
-            ok = ok && value.has_value();
-            if (value) o.final = *value;
-          }
-          if (auto m = entry.optional("moved")) o.moved = detail::readBool(context, *m, entry.childPath("moved")).value_or(false);
-          entry.finish();
-          if (scene) {
-            if (const auto* source = scene->findObject(o.name)) {
-              o.initial = source->X_WO;
-            } else {
-              context.error(item, path, fmt::format("no object '{}' in the scene", o.name));
-              ok = false;
-            }
-          }
-          grasp.predicted.push_back(std::move(o));
-        }) && ok;
-      }
-      plan.finish();
-    } else {
-      ok = false;
-    }
-  }
-  reader.finish();
-  result.diagnostics.sortByLocation();
-  if (ok && !result.diagnostics.hasErrors()) result.file = PlanFile{std::move(*scene), std::move(grasp)};
+        }
+      });
+  if (ok && !result.diagnostics.hasErrors())
+    result.file = PlanFile{std::move(*scene), std::move(grasp)};
   return result;
 }
 
 PlanFileLoadResult loadPlanFile(const std::filesystem::path& file) {
-  PlanFileLoadResult result;
-  detail::YamlContext context(file.string(), result.diagnostics);
-  auto text = detail::readFileText(context, file);
-  if (!text) return result;
-  return loadPlanFileString(*text, file.string());
+  return detail::loadFromFile<PlanFileLoadResult>(file, loadPlanFileString);
 }
 
 }  // namespace clutterplan

@@ -44,29 +44,22 @@ std::optional<PushSpec> readPush(detail::YamlContext& context, const YAML::Node&
 
 PushFileLoadResult loadPushFileString(const std::string& yaml, const std::string& displayName) {
   PushFileLoadResult result;
-  detail::YamlContext context(displayName, result.diagnostics);
-  auto root = detail::parseYaml(context, yaml);
-  if (!root) return result;
-  detail::MappingReader reader(context, *root, "");
-  if (!reader.isMapping()) return result;
-  const std::string stem = std::filesystem::path(displayName).stem().string();
-  auto scene = detail::readSceneBody(context, reader, stem.empty() ? "push" : stem);
+  std::optional<Scene> scene;
   std::optional<PushSpec> push;
-  if (auto node = reader.required("push", "{start: [x, y, yaw_deg], distance: metres}")) {
-    push = readPush(context, *node);
-  }
-  reader.finish();
-  result.diagnostics.sortByLocation();
+  detail::readSceneDocument(
+      yaml, displayName, "push", result.diagnostics,
+      [&](detail::YamlContext& context, detail::MappingReader& reader, std::optional<Scene>& read) {
+        scene = std::move(read);
+        if (auto node = reader.required("push", "{start: [x, y, yaw_deg], distance: metres}")) {
+          push = readPush(context, *node);
+        }
+      });
   if (!result.diagnostics.hasErrors() && scene && push) result.file = PushFile{*scene, *push};
   return result;
 }
 
 PushFileLoadResult loadPushFile(const std::filesystem::path& file) {
-  PushFileLoadResult result;
-  detail::YamlContext context(file.string(), result.diagnostics);
-  auto text = detail::readFileText(context, file);
-  if (!text) return result;
-  return loadPushFileString(*text, file.string());
+  return detail::loadFromFile<PushFileLoadResult>(file, loadPushFileString);
 }
 
 }  // namespace clutterplan

@@ -480,6 +480,24 @@ std::optional<std::string> readFileText(YamlContext& context, const std::filesys
   return text.str();
 }
 
+void readSceneDocument(
+    const std::string& yaml, const std::string& displayName, const std::string& fallbackName,
+    Diagnostics& diagnostics,
+    const std::function<void(YamlContext&, MappingReader&, std::optional<Scene>&)>& readExtra) {
+  YamlContext context(displayName, diagnostics);
+  auto root = parseYaml(context, yaml);
+  if (root) {
+    MappingReader reader(context, *root, "");
+    if (reader.isMapping()) {
+      const std::string stem = std::filesystem::path(displayName).stem().string();
+      auto scene = readSceneBody(context, reader, stem.empty() ? fallbackName : stem);
+      readExtra(context, reader, scene);
+      reader.finish();
+    }
+  }
+  diagnostics.sortByLocation();
+}
+
 }  // namespace detail
 
 std::optional<Hand> handPreset(const std::string& name) {
@@ -489,25 +507,16 @@ std::optional<Hand> handPreset(const std::string& name) {
 
 SceneLoadResult loadSceneString(const std::string& yaml, const std::string& displayName) {
   SceneLoadResult result;
-  detail::YamlContext context(displayName, result.diagnostics);
-  auto root = detail::parseYaml(context, yaml);
-  if (!root) return result;
-  detail::MappingReader reader(context, *root, "");
-  if (!reader.isMapping()) return result;
-  const std::string stem = std::filesystem::path(displayName).stem().string();
-  auto scene = detail::readSceneBody(context, reader, stem.empty() ? "scene" : stem);
-  reader.finish();
+  std::optional<Scene> scene;
+  detail::readSceneDocument(yaml, displayName, "scene", result.diagnostics,
+                            [&](detail::YamlContext&, detail::MappingReader&,
+                                std::optional<Scene>& read) { scene = std::move(read); });
   if (!result.diagnostics.hasErrors()) result.scene = std::move(scene);
-  result.diagnostics.sortByLocation();
   return result;
 }
 
 SceneLoadResult loadSceneFile(const std::filesystem::path& file) {
-  SceneLoadResult result;
-  detail::YamlContext context(file.string(), result.diagnostics);
-  auto text = detail::readFileText(context, file);
-  if (!text) return result;
-  return loadSceneString(*text, file.string());
+  return detail::loadFromFile<SceneLoadResult>(file, loadSceneString);
 }
 
 Scene loadSceneFileOrThrow(const std::filesystem::path& file) {

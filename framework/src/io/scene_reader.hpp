@@ -1,6 +1,8 @@
 #pragma once
 // Reading the sections of a scene document. Shared by the scene loader and by loaders of files
 // that extend the scene schema (push files, plans).
+#include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "clutterplan/scene/scene.hpp"
@@ -20,5 +22,25 @@ std::optional<YAML::Node> parseYaml(YamlContext& context, const std::string& tex
 
 /// Reads a whole file into text, reporting I/O failures.
 std::optional<std::string> readFileText(YamlContext& context, const std::filesystem::path& file);
+
+/// What every scene-based document loader (scene, push and plan files) does: parse `yaml`, read
+/// the scene's keys (the scene is named after the file unless it says otherwise), let
+/// `readExtra(context, root, scene)` read the document's own top-level keys (`scene` is nullopt
+/// when the scene part had errors), report unknown keys, and sort the diagnostics by position.
+void readSceneDocument(
+    const std::string& yaml, const std::string& displayName, const std::string& fallbackName,
+    Diagnostics& diagnostics,
+    const std::function<void(YamlContext&, MappingReader&, std::optional<Scene>&)>& readExtra);
+
+/// Loads a document from a file through its loader from text; a file that cannot be read gives
+/// a Result holding only that diagnostic.
+template <class Result, class FromText>
+Result loadFromFile(const std::filesystem::path& file, FromText fromText) {
+  Result result;
+  YamlContext context(file.string(), result.diagnostics);
+  auto text = readFileText(context, file);
+  if (!text) return result;
+  return fromText(*text, file.string());
+}
 
 }  // namespace clutterplan::detail

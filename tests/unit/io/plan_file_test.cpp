@@ -1,0 +1,69 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "clutterplan/io/plan_output.hpp"
+#include "clutterplan/io/scene_loader.hpp"
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+PlanResult fakeResult(const Scene& scene) {
+  CandidateEvaluation e;
+  e.candidate = {3, 80.0, -0.02};
+  e.feasible = true;
+  e.X_WH_start = Pose2(0.21, 0.03, degToRad(80.0));
+  e.pushDistance = 0.036;
+  for (const auto& o : scene.objects) {
+    e.predicted.push_back({o.name, PressureDistribution::kCenter, o.X_WO,
+                           Pose2(o.X_WO.x() + 0.01, o.X_WO.y(), 0.2), true, {o.X_WO}});
+  }
+  PlanResult result;
+  result.primitive = "clutter_grasp";
+  result.evaluations.push_back(e);
+  result.firstFeasible = 0;
+  result.feasibleCount = 1;
+  result.candidates = 169;
+  return result;
+}
+
+TEST(PlanFile, RoundTripsSceneAndGrasp) {
+  const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
+  const PlannedGrasp grasp = plannedGraspOf(fakeResult(scene));
+  const std::string yaml = planFileToYaml(scene, grasp);
+  const auto loaded = loadPlanFileString(yaml, "plan.yaml");
+  ASSERT_TRUE(loaded.file.has_value()) << loaded.diagnostics.format() << yaml;
+  EXPECT_EQ(loaded.file->scene.objects.size(), scene.objects.size());
+  const PlannedGrasp& back = loaded.file->grasp;
+  EXPECT_EQ(back.primitive, "clutter_grasp");
+  EXPECT_EQ(back.candidate.approachDeg, 80.0);
+  EXPECT_EQ(back.candidate.lateralOffset, -0.02);
+  EXPECT_EQ(back.pushDistance, 0.036);
+  EXPECT_NEAR(back.X_WH_start.yaw(), degToRad(80.0), 1e-15);
+  ASSERT_EQ(back.predicted.size(), scene.objects.size());
+  EXPECT_EQ(back.predicted[1].final.x(), grasp.predicted[1].final.x());
+  EXPECT_EQ(back.predicted[1].initial.x(), scene.objects[1].X_WO.x());
+  EXPECT_TRUE(back.predicted[1].moved);
+}
+
+TEST(PlanFile, ErrorsAreLocated) {
+  const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
+  std::string yaml = planFileToYaml(scene, plannedGraspOf(fakeResult(scene)));
+  yaml.replace(yaml.find("push_distance: 0.036"), 20, "push_distance: far");
+  const auto loaded = loadPlanFileString(yaml, "plan.yaml");
+  EXPECT_FALSE(loaded.file.has_value());
+  EXPECT_THAT(loaded.diagnostics.format(),
+              ::testing::HasSubstr("error: plan.push_distance: expected a number, got 'far'"));
+}
+
+TEST(PlanJson, HasTheDocumentedFields) {
+  const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
+  const std::string json = planResultToJson(scene, fakeResult(scene), {true, -1});
+  EXPECT_THAT(json, ::testing::StartsWith(R"({"status":"found","primitive":"clutter_grasp","scene":"shelf","grasps_evaluated":1,"grasps_feasible":1)"));
+  EXPECT_THAT(json, ::testing::HasSubstr(R"("grasp":{"approach_deg":80.0,"lateral_offset":-0.02,"start_pose":[0.21,0.03,80.0])"));
+  EXPECT_THAT(json, ::testing::HasSubstr(R"("push_distance":0.036})"));
+  EXPECT_THAT(json, ::testing::HasSubstr(R"("evaluations":[{"approach_deg":80.0,"lateral_offset":-0.02,"feasible":true)"));
+}
+
+}  // namespace
+}  // namespace clutterplan
