@@ -146,19 +146,22 @@ void MappingReader::finish() {
   }
 }
 
+// "012" reads as octal in YAML 1.1: ambiguous, so rejected with a hint.
+std::optional<std::string> leadingZeroProblem(const std::string& text) {
+  if (!hasAmbiguousLeadingZero(text)) return std::nullopt;
+  return fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it without "
+                     "the zero",
+                     text);
+}
+
 std::optional<std::string> parseNumberText(const std::string& text, double& value) {
   const std::string lowered = lower(text);
   if (lowered.find("nan") != std::string::npos || lowered.find("inf") != std::string::npos) {
     return fmt::format("expected a finite number, got '{}'", text);
   }
-  if (hasAmbiguousLeadingZero(text)) {
-    return fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it without "
-                       "the zero",
-                       text);
-  }
-  const char* begin = text.data();
+  if (auto problem = leadingZeroProblem(text)) return problem;
+  const char* begin = text.data() + (text.rfind('+', 0) == 0 ? 1 : 0);
   const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end || begin == end) {
     return fmt::format("expected a number, got '{}'", text);
@@ -168,14 +171,9 @@ std::optional<std::string> parseNumberText(const std::string& text, double& valu
 }
 
 std::optional<std::string> parseIntegerText(const std::string& text, std::int64_t& value) {
-  if (hasAmbiguousLeadingZero(text)) {
-    return fmt::format("'{}' has a leading zero, which YAML 1.1 reads as octal; write it without "
-                       "the zero",
-                       text);
-  }
-  const char* begin = text.data();
+  if (auto problem = leadingZeroProblem(text)) return problem;
+  const char* begin = text.data() + (text.rfind('+', 0) == 0 ? 1 : 0);
   const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') ++begin;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec == std::errc::result_out_of_range) return fmt::format("'{}' is out of range", text);
   if (ec != std::errc() || ptr != end || begin == end) {

@@ -685,6 +685,40 @@ std::optional<pushdb_detail::XInterval> cachedInterval(const pushdb_detail::Cont
   return last.interval;
 }
 
+// One of the up-to-four grid rows around a query that a bilinear lookup blends.
+struct BlendRow {
+  int j;
+  int k;
+  const RowRecord* row;
+  double weight;  // bilinear in (y, yaw); not renormalised over the rows kept
+};
+
+// The rows around (y, yaw) whose push touches the object, with their bilinear weights; rows
+// without contact and zero weights are left out. Returns how many were written.
+int blendRows(double y, double yaw, double yMin, double yStep, int yCount, double yawStep,
+              int yawCount, const RowRecord* rows, std::array<BlendRow, 4>& out) {
+  const double fy = std::clamp((y - yMin) / yStep, 0.0, static_cast<double>(yCount - 1));
+  const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount - 2));
+  const double ty = fy - j0;
+  const double fk = wrapAngle(yaw) / yawStep;
+  const int k0 = static_cast<int>(std::floor(fk));
+  const double tk = fk - k0;
+  int count = 0;
+  for (int a = 0; a < 2; ++a) {
+    const int jj = std::min(j0 + a, yCount - 1);
+    for (int b = 0; b < 2; ++b) {
+      int kk = (k0 + b) % yawCount;
+      if (kk < 0) kk += yawCount;
+      const RowRecord& rr = rows[jj * yawCount + kk];
+      if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
+      const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
+      if (w <= 0.0) continue;
+      out[static_cast<std::size_t>(count++)] = {jj, kk, &rr, w};
+    }
+  }
+  return count;
+}
+
 }  // namespace
 
 Pose2 PushTable::rowPose(int row, double travel) const {
@@ -776,33 +810,22 @@ PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
   } else {
     // Bilinear in (y, yaw) over the four surrounding rows that touch the object; each corner's
     // prediction carries its own offset. Yaws are averaged as unit vectors.
-    const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
-    const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
-    const double ty = fy - j0;
-    const double fk = wrapAngle(yaw) / yawStep_;
-    const int k0 = static_cast<int>(std::floor(fk));
-    const double tk = fk - k0;
+    std::array<BlendRow, 4> blended{};
+    const int count = blendRows(y, yaw, yMin_, yStep_, yCount_, yawStep_, yawCount_,
+                                storage_->rows, blended);
     double wSum = 0.0;
     double px = 0.0;
     double py = 0.0;
     double turnRef = 0.0;  // yaws are averaged as offsets from the first corner's
     double dTurn = 0.0;
-    for (int a = 0; a < 2; ++a) {
-      const int jj = std::min(j0 + a, yCount_ - 1);
-      for (int b = 0; b < 2; ++b) {
-        int kk = (k0 + b) % yawCount_;
-        if (kk < 0) kk += yawCount_;
-        const RowRecord& rr = storage_->rows[rowIndex(jj, kk)];
-        if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
-        const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
-        if (w <= 0.0) continue;
-        const Raw X = fromRow(jj, kk, rr);
-        if (wSum == 0.0) turnRef = X.yaw;
-        wSum += w;
-        px += w * X.x;
-        py += w * X.y;
-        dTurn += w * wrapAngle(X.yaw - turnRef);
-      }
+    for (int c = 0; c < count; ++c) {
+      const BlendRow& b = blended[static_cast<std::size_t>(c)];
+      const Raw X = fromRow(b.j, b.k, *b.row);
+      if (wSum == 0.0) turnRef = X.yaw;
+      wSum += b.weight;
+      px += b.weight * X.x;
+      py += b.weight * X.y;
+      dTurn += b.weight * wrapAngle(X.yaw - turnRef);
     }
     if (wSum > 0.0) {
       p.X_H0O = Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
@@ -859,24 +882,13 @@ std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance
       pushedFrom = freeTravel;
       nearest = {&r, this->yaw(k), iv->hi - r.contactX, y - this->y(j), 1.0};
       if (method == PushLookupMethod::kBilinearBodyOffset) {
-        const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
-        const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
-        const double ty = fy - j0;
-        const double fk = wrapAngle(yaw) / yawStep_;
-        const int k0 = static_cast<int>(std::floor(fk));
-        const double tk = fk - k0;
-        for (int a = 0; a < 2; ++a) {
-          const int jj = std::min(j0 + a, yCount_ - 1);
-          for (int b = 0; b < 2; ++b) {
-            int kk = (k0 + b) % yawCount_;
-            if (kk < 0) kk += yawCount_;
-            const RowRecord& rr = storage_->rows[rowIndex(jj, kk)];
-            if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
-            const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
-            if (w <= 0.0) continue;
-            corners[static_cast<std::size_t>(cornerCount++)] = {
-                &rr, this->yaw(kk), iv->hi - rr.contactX, y - this->y(jj), w};
-          }
+        std::array<BlendRow, 4> blended{};
+        const int count = blendRows(y, yaw, yMin_, yStep_, yCount_, yawStep_, yawCount_,
+                                    storage_->rows, blended);
+        for (int c = 0; c < count; ++c) {
+          const BlendRow& b = blended[static_cast<std::size_t>(c)];
+          corners[static_cast<std::size_t>(cornerCount++)] = {
+              b.row, this->yaw(b.k), iv->hi - b.row->contactX, y - this->y(b.j), b.weight};
         }
         blend = cornerCount > 0;
       }

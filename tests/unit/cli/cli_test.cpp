@@ -14,22 +14,10 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr together
-};
-
-RunResult run(const std::string& arguments) {
-  const std::string command =
-      (testing::binaryDir() / "bin" / "clutterplan").string() + " " + arguments + " 2>&1";
-  RunResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+// The app with `arguments`; output is stdout and stderr together.
+testing::CommandResult run(const std::string& arguments) {
+  return testing::runShell((testing::binaryDir() / "bin" / "clutterplan").string() + " " +
+                           arguments + " 2>&1");
 }
 
 std::string scene(const std::string& name) {

@@ -82,13 +82,8 @@ std::pair<int, std::string> runIn(const fs::path& dir, const std::string& comman
   std::string shell = command;
   if (shell.rfind("clutterplan ", 0) == 0) shell = app + shell.substr(11);
   const std::string full = "cd '" + dir.string() + "' && " + shell + " 2>&1";
-  std::string output;
-  FILE* pipe = ::popen(full.c_str(), "r");
-  if (pipe == nullptr) return {-1, ""};
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) output += buffer.data();
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  const auto result = testing::runShell(full);
+  return {result.exitCode, result.output};
 }
 
 class Tutorials : public ::testing::TestWithParam<std::string> {};

@@ -15,24 +15,14 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout, and stderr too unless separated
-};
+using RunResult = testing::CommandResult;
 
 // Runs `app arguments` with CLUTTERPLAN_PLUGIN_PATH unset unless `env` sets it.
 RunResult run(const std::filesystem::path& app, const std::string& arguments,
               const std::string& env = "", bool withStderr = true) {
   const std::string command = "env -u CLUTTERPLAN_PLUGIN_PATH " + env + " " + app.string() + " " +
                               arguments + (withStderr ? " 2>&1" : " 2>/dev/null");
-  RunResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return testing::runShell(command);
 }
 
 std::filesystem::path app() { return testing::binaryDir() / "bin" / "clutterplan"; }
