@@ -1,7 +1,7 @@
 # The framework library. Its layers, lowest first, are listed in docs/architecture.md and in
 # CLUTTERPLAN_LAYERS below; a layer includes only headers of its own or lower layers, which the
 # test `architecture.layering` checks.
-set(CLUTTERPLAN_LAYERS core geometry collision scene mechanics pushdb planning io viz
+set(CLUTTERPLAN_LAYERS core geometry collision scene mechanics pushdb planning io viz experiments
     CACHE INTERNAL "Framework layers, lowest first")
 
 set(framework_sources "")
@@ -30,7 +30,7 @@ target_include_directories(clutterplan
 # Public dependencies appear in public headers; the others stay private to the library.
 target_link_libraries(clutterplan
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl box2d::box2d yaml-cpp fmt::fmt spdlog::spdlog TBB::tbb nlohmann_json::nlohmann_json
+  PRIVATE fcl yaml-cpp fmt::fmt spdlog::spdlog TBB::tbb nlohmann_json::nlohmann_json
           Boost::headers ${CMAKE_DL_LIBS})
 
 # The app finds plugins relative to itself: <bindir>/<this>/ (the build tree mirrors the install).

@@ -1,5 +1,5 @@
 // Loading plugin libraries: dlopen, the entry symbol, the ABI check, then (for primitives) one
-// probe instance to read the declared parameters. Every failure becomes a PluginProblem.
+// probe instance to read the declared parameters (primitives and checkers). Every failure becomes a PluginProblem.
 #include <dlfcn.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -223,26 +223,33 @@ bool PluginRegistry::loadLibrary(const std::filesystem::path& file) {
   entry.library = library;
   entry.info = info;
 
-  if (entry.descriptor.kind == kPrimitiveKind) {
-    // One probe instance: proves create() works and gives the declared parameters. It is
-    // destroyed before `library` can be released.
+  // One probe instance of a kind the host knows: proves create() works and gives the declared
+  // parameters. It is destroyed before `library` can be released.
+  auto probe = [&]<class Base>(const char* what) -> bool {
     try {
-      auto probe = std::static_pointer_cast<ActionPrimitive>(Impl::createFromLibrary(entry));
-      const std::string probeName = probe->name();
+      auto instance = std::static_pointer_cast<Base>(Impl::createFromLibrary(entry));
+      const std::string probeName = instance->name();
       if (probeName != entry.descriptor.name) {
-        return fail(fmt::format("plugin '{}' creates a primitive named '{}'; the names must match",
-                                entry.descriptor.name, probeName));
+        return fail(fmt::format("plugin '{}' creates a {} named '{}'; the names must match",
+                                entry.descriptor.name, what, probeName));
       }
-      entry.descriptor.parameters = probe->parameters();
+      entry.descriptor.parameters = instance->parameters();
       ParameterSet check(entry.descriptor.parameters);  // throws on a bad default or repeated name
     } catch (const PluginError& e) {
       impl_->problems.push_back({file, pluginName, e.what()});
       return false;
     } catch (const std::exception& e) {
-      return fail(fmt::format("primitive '{}' is invalid: {}", pluginName, e.what()));
+      return fail(fmt::format("{} '{}' is invalid: {}", what, pluginName, e.what()));
     } catch (...) {
-      return fail(fmt::format("primitive '{}' threw a non-standard exception", pluginName));
+      return fail(fmt::format("{} '{}' threw a non-standard exception", what, pluginName));
     }
+    return true;
+  };
+  if (entry.descriptor.kind == kPrimitiveKind && !probe.operator()<ActionPrimitive>("primitive")) {
+    return false;
+  }
+  if (entry.descriptor.kind == kCheckerKind && !probe.operator()<PlanChecker>("checker")) {
+    return false;
   }
   impl_->entries.emplace(std::move(key), std::move(entry));
   return true;
@@ -319,9 +326,15 @@ std::shared_ptr<ActionPrimitive> PluginRegistry::createPrimitive(std::string_vie
   return std::static_pointer_cast<ActionPrimitive>(Impl::createFromLibrary(entry));
 }
 
+std::shared_ptr<PlanChecker> PluginRegistry::createChecker(std::string_view name) const {
+  return std::static_pointer_cast<PlanChecker>(
+      Impl::createFromLibrary(impl_->require(kCheckerKind, name)));
+}
+
 std::shared_ptr<void> PluginRegistry::createRaw(std::string_view kind,
                                                 std::string_view name) const {
   if (kind == kPrimitiveKind) return createPrimitive(name);
+  if (kind == kCheckerKind) return createChecker(name);
   return Impl::createFromLibrary(impl_->require(kind, name));
 }
 

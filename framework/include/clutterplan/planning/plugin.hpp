@@ -1,6 +1,6 @@
 #pragma once
-// The plugin registry: action primitives (and, later, other kinds such as checkers) registered in
-// the binary itself or loaded from shared libraries found on a search path. Loading never throws
+// The plugin registry: action primitives and cross-checkers, registered in the binary itself
+// (primitives) or loaded from shared libraries found on a search path. Loading never throws
 // and never crashes on a bad library: every problem is collected with the file it concerns.
 // docs/plugins.md describes the search order, the ABI check and the messages.
 #include <filesystem>
@@ -15,11 +15,14 @@
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/planning/action_primitive.hpp"
 #include "clutterplan/planning/parameters.hpp"
+#include "clutterplan/planning/plan_checker.hpp"
 
 namespace clutterplan {
 
 /// The kind of plugin providing an ActionPrimitive.
 inline constexpr std::string_view kPrimitiveKind = "primitive";
+/// The kind of plugin providing a PlanChecker.
+inline constexpr std::string_view kCheckerKind = "checker";
 /// Colon-separated directories (or library files) searched after the command line.
 inline constexpr const char* kPluginPathEnvVar = "CLUTTERPLAN_PLUGIN_PATH";
 /// Plugin libraries are named `<prefix><name><suffix>`, e.g. clutterplan_clutter_grasp.so.
@@ -39,7 +42,7 @@ struct CLUTTERPLAN_API PluginDescriptor {
   std::string name;
   std::string description;
   std::string frameworkVersion;           // the version it was built against
-  std::vector<ParameterDecl> parameters;  // primitives: from ActionPrimitive::parameters()
+  std::vector<ParameterDecl> parameters;  // primitives and checkers: from parameters()
   std::filesystem::path file;             // the library; empty when built into the binary
 
   bool builtIn() const { return file.empty(); }
@@ -112,6 +115,8 @@ class CLUTTERPLAN_API PluginRegistry {
   /// A new instance of primitive `name`. The library stays loaded while the instance lives.
   /// Throws PluginError naming the file when the name is unknown or create() fails.
   std::shared_ptr<ActionPrimitive> createPrimitive(std::string_view name) const;
+  /// A new instance of checker `name`; throws like createPrimitive.
+  std::shared_ptr<PlanChecker> createChecker(std::string_view name) const;
   /// A new instance of a plugin of any kind as an opaque pointer, destroyed by the plugin's own
   /// destroy(); for kinds this registry has no typed accessor for yet. Throws like createPrimitive.
   std::shared_ptr<void> createRaw(std::string_view kind, std::string_view name) const;

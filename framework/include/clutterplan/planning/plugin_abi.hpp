@@ -15,12 +15,13 @@
 #define CLUTTERPLAN_PLUGIN_ABI_VERSION 1u
 #define CLUTTERPLAN_PLUGIN_ENTRY_SYMBOL "clutterplan_plugin_info"
 #define CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE "primitive"
+#define CLUTTERPLAN_PLUGIN_KIND_CHECKER "checker"
 
 extern "C" {
 
 struct ClutterplanPluginInfo {
   std::uint32_t abiVersion;      // CLUTTERPLAN_PLUGIN_ABI_VERSION the plugin was built with
-  const char* kind;              // "primitive" (an ActionPrimitive) or "checker"
+  const char* kind;              // "primitive" (an ActionPrimitive) or "checker" (a PlanChecker)
   const char* name;              // unique name, e.g. "clutter_grasp"
   const char* description;       // one sentence
   const char* frameworkVersion;  // framework version the plugin was built against
@@ -31,23 +32,35 @@ struct ClutterplanPluginInfo {
 typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();
 }
 
-/// Defines the entry point of a plugin providing one action primitive `Class` (default
-/// constructible, derived from clutterplan::ActionPrimitive, whose name() returns `pluginName`).
-/// Use once per plugin library, at namespace scope.
-#define CLUTTERPLAN_PRIMITIVE_PLUGIN(Class, pluginName, pluginDescription)                    \
-  static_assert(std::is_base_of_v<::clutterplan::ActionPrimitive, Class>,                     \
-                "CLUTTERPLAN_PRIMITIVE_PLUGIN: " #Class " must derive from ActionPrimitive"); \
+// Shared body of the plugin-defining macros below.
+#define CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(Base, Class, kindName, pluginName, pluginDescription)   \
+  static_assert(std::is_base_of_v<Base, Class>,                                               \
+                "clutterplan plugin: " #Class " must derive from " #Base);                    \
   static_assert(std::is_default_constructible_v<Class>,                                       \
-                "CLUTTERPLAN_PRIMITIVE_PLUGIN: " #Class " must be default constructible");    \
+                "clutterplan plugin: " #Class " must be default constructible");              \
   extern "C" __attribute__((visibility("default"))) const ClutterplanPluginInfo*              \
   clutterplan_plugin_info() {                                                                 \
     static const ClutterplanPluginInfo info = {                                               \
         CLUTTERPLAN_PLUGIN_ABI_VERSION,                                                       \
-        CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE,                                                    \
+        kindName,                                                                             \
         pluginName,                                                                           \
         pluginDescription,                                                                    \
         CLUTTERPLAN_FRAMEWORK_VERSION,                                                        \
-        []() -> void* { return static_cast<::clutterplan::ActionPrimitive*>(new Class()); },  \
-        [](void* p) { delete static_cast<::clutterplan::ActionPrimitive*>(p); }};             \
+        []() -> void* { return static_cast<Base*>(new Class()); },                            \
+        [](void* p) { delete static_cast<Base*>(p); }};                                       \
     return &info;                                                                             \
   }
+
+/// Defines the entry point of a plugin providing one action primitive `Class` (default
+/// constructible, derived from clutterplan::ActionPrimitive, whose name() returns `pluginName`).
+/// Use once per plugin library, at namespace scope.
+#define CLUTTERPLAN_PRIMITIVE_PLUGIN(Class, pluginName, pluginDescription)                  \
+  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::ActionPrimitive, Class,                   \
+                                   CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE, pluginName,           \
+                                   pluginDescription)
+
+/// Defines the entry point of a plugin providing one cross-checker `Class` (default
+/// constructible, derived from clutterplan::PlanChecker, whose name() returns `pluginName`).
+#define CLUTTERPLAN_CHECKER_PLUGIN(Class, pluginName, pluginDescription)                    \
+  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::PlanChecker, Class,                       \
+                                   CLUTTERPLAN_PLUGIN_KIND_CHECKER, pluginName, pluginDescription)

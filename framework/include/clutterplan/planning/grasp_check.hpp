@@ -1,0 +1,75 @@
+#pragma once
+// Cross-checking a planned grasp: replay it (push, then close the fingers) with a checker under
+// every pressure distribution the scene lists, and compare each object's simulated pose at the
+// end of the push with the planner's prediction. docs/validation.md defines the verdict.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/planning/grasp.hpp"
+#include "clutterplan/planning/plan_checker.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
+
+namespace clutterplan {
+
+/// How close a simulated final pose must be to the predicted one for the plan to agree.
+struct CheckTolerance {
+  double position = 0.01;  // [m]
+  double yawDeg = 10.0;    // [deg]
+};
+
+struct ObjectCheck {
+  std::string name;
+  Pose2 predictedFinal;  // X_WO the planner predicted where the fingers close
+  Pose2 simulatedFinal;  // X_WO the checker simulated at the end of the push
+  double positionError = 0.0;  // [m]
+  double yawErrorDeg = 0.0;    // |wrapped yaw difference| [deg]
+  bool predictedMoved = false;
+  bool simulatedMoved = false;
+};
+
+/// One replay under one pressure distribution.
+struct PressureCheck {
+  PressureDistribution pressure = PressureDistribution::kUniform;
+  bool targetGrasped = false;
+  bool agrees = false;                // grasped, no contacts, every object within tolerance
+  std::vector<ReplayContact> contacts;
+  std::vector<ObjectCheck> objects;   // scene order
+  std::vector<std::string> disagreements;  // why `agrees` is false, one sentence each
+  int steps = 0;
+};
+
+struct GraspCheck {
+  std::string engine;
+  CheckTolerance tolerance;
+  std::vector<PressureCheck> pressures;  // in the scene's physics.pressure order
+
+  bool targetGrasped() const;  // under every pressure distribution
+  bool agrees() const;         // under every pressure distribution
+};
+
+/// The planned grasp to check: where the hand starts, how far it pushes, and the prediction.
+struct GraspToCheck {
+  Pose2 X_WH_start;
+  double pushDistance = 0.0;
+  std::vector<ObjectOutcome> predicted;  // every object × pressure distribution (may be empty)
+};
+
+/// Objects whose simulated pose changed by more than this count as moved [m, rad].
+inline constexpr double kReplayMovedTolerance = 1e-4;
+
+/// Replays `grasp` under each of the scene's pressure distributions and compares.
+CLUTTERPLAN_API GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
+                                      const Scene& scene, const GraspToCheck& grasp,
+                                      const CheckTolerance& tolerance = {});
+
+/// A push replayed by a checker, in the quasi-static engine's output form (`simulate --engine`):
+/// one entry per object × pressure distribution, with `collisions` holding the contacts that
+/// actually happened.
+CLUTTERPLAN_API ScenePushPrediction replayScenePush(const PlanChecker& checker,
+                                                    const ParameterSet& parameters,
+                                                    const Scene& scene,
+                                                    const ScenePushRequest& request);
+
+}  // namespace clutterplan

@@ -1,0 +1,148 @@
+#include "clutterplan/planning/grasp_check.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "clutterplan/core/error.hpp"
+
+namespace clutterplan {
+
+PlanChecker::~PlanChecker() = default;
+std::vector<ParameterDecl> PlanChecker::parameters() const { return {}; }
+
+namespace {
+
+bool poseChanged(const Pose2& a, const Pose2& b) {
+  return (a.translation() - b.translation()).norm() > kReplayMovedTolerance ||
+         std::abs(wrapAngle(a.yaw() - b.yaw())) > kReplayMovedTolerance;
+}
+
+const ObjectOutcome* predictionFor(const std::vector<ObjectOutcome>& predicted,
+                                   const std::string& name, PressureDistribution pressure) {
+  for (const auto& outcome : predicted) {
+    if (outcome.name == name && outcome.pressure == pressure) return &outcome;
+  }
+  return nullptr;
+}
+
+PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
+                              PressureDistribution pressure, const ReplayResult& replay,
+                              const CheckTolerance& tolerance) {
+  PressureCheck check;
+  check.pressure = pressure;
+  check.targetGrasped = replay.targetGrasped.value_or(false);
+  check.contacts = replay.contacts;
+  check.steps = replay.steps;
+  if (!check.targetGrasped) check.disagreements.push_back("the target is not between the fingers");
+  for (const auto& c : replay.contacts) {
+    check.disagreements.push_back(
+        fmt::format("'{}' touched '{}' after {:.3f} m of hand travel", c.a, c.b, c.travel));
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& object = scene.objects[i];
+    ObjectCheck entry;
+    entry.name = object.name;
+    const ObjectOutcome* predicted = predictionFor(grasp.predicted, object.name, pressure);
+    entry.predictedFinal = predicted ? predicted->final : object.X_WO;
+    entry.predictedMoved = predicted ? predicted->moved : false;
+    entry.simulatedFinal = replay.trajectories_W.at(i).back().X_H0O;
+    entry.simulatedMoved = poseChanged(object.X_WO, entry.simulatedFinal);
+    entry.positionError = (entry.predictedFinal.translation() - entry.simulatedFinal.translation()).norm();
+    entry.yawErrorDeg =
+        radToDeg(std::abs(wrapAngle(entry.predictedFinal.yaw() - entry.simulatedFinal.yaw())));
+    if (entry.positionError > tolerance.position || entry.yawErrorDeg > tolerance.yawDeg) {
+      check.disagreements.push_back(fmt::format(
+          "'{}' ends {:.1f} mm and {:.1f} deg from its predicted pose (tolerance {:.1f} mm, "
+          "{:.1f} deg)",
+          object.name, entry.positionError * 1e3, entry.yawErrorDeg, tolerance.position * 1e3,
+          tolerance.yawDeg));
+    }
+    check.objects.push_back(std::move(entry));
+  }
+  check.agrees = check.disagreements.empty();
+  return check;
+}
+
+}  // namespace
+
+bool GraspCheck::targetGrasped() const {
+  return !pressures.empty() &&
+         std::all_of(pressures.begin(), pressures.end(), [](const auto& p) { return p.targetGrasped; });
+}
+
+bool GraspCheck::agrees() const {
+  return !pressures.empty() &&
+         std::all_of(pressures.begin(), pressures.end(), [](const auto& p) { return p.agrees; });
+}
+
+GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
+                      const Scene& scene, const GraspToCheck& grasp,
+                      const CheckTolerance& tolerance) {
+  if (!scene.hand.isGripper()) throw InvalidArgument("checking a grasp needs a gripper hand");
+  GraspCheck out;
+  out.engine = checker.name();
+  out.tolerance = tolerance;
+  for (const PressureDistribution pressure : scene.physics.pressure) {
+    ReplayRequest request;
+    request.X_WH0 = grasp.X_WH_start;
+    request.distance = grasp.pushDistance;
+    request.pressure = pressure;
+    request.closeFingers = true;
+    const ReplayResult replay = checker.replay(scene, parameters, request);
+    out.pressures.push_back(comparePressure(scene, grasp, pressure, replay, tolerance));
+  }
+  return out;
+}
+
+ScenePushPrediction replayScenePush(const PlanChecker& checker, const ParameterSet& parameters,
+                                    const Scene& scene, const ScenePushRequest& request) {
+  ScenePushPrediction out;
+  const auto region = graspRegionOf(scene.hand);
+  bool graspableUnderAll = region.has_value();
+  double graspableAt = 0.0;
+  for (const PressureDistribution pressure : scene.physics.pressure) {
+    ReplayRequest replayRequest;
+    replayRequest.X_WH0 = request.X_WH0;
+    replayRequest.distance = request.distance;
+    replayRequest.pressure = pressure;
+    replayRequest.stopWhenGraspable = request.stopWhenGraspable;
+    replayRequest.sampleSpacing = request.step;
+    const ReplayResult replay = checker.replay(scene, parameters, replayRequest);
+    out.distance = std::max(out.distance, replay.travel);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      ObjectPushPrediction object;
+      object.objectIndex = i;
+      object.pressure = pressure;
+      object.trajectory_W = replay.trajectories_W.at(i);
+      const Pose2 X_H0W = request.X_WH0.inverse();
+      for (const auto& sample : object.trajectory_W) {
+        const Pose2 X_H0O = X_H0W * sample.X_H0O;
+        object.result.trajectory.push_back({sample.travel, X_H0O});
+        if (region && !object.result.graspableTravel) {
+          // The hand has moved `travel` along its +x: the COM in the current hand frame.
+          const Vec2 com_H = X_H0O.translation() - Vec2(sample.travel, 0.0);
+          if (region->contains(com_H)) object.result.graspableTravel = sample.travel;
+        }
+      }
+      object.result.moved = poseChanged(scene.objects[i].X_WO, object.trajectory_W.back().X_H0O);
+      if (scene.objects[i].target) {
+        if (replay.targetGraspableAt) {
+          graspableAt = std::max(graspableAt, *replay.targetGraspableAt);
+        } else {
+          graspableUnderAll = false;
+        }
+      }
+      out.objects.push_back(std::move(object));
+    }
+    for (const auto& c : replay.contacts) out.collisions.push_back({c.a, c.b, pressure, c.travel});
+  }
+  if (graspableUnderAll) out.targetGraspableAt = graspableAt;
+  // Object-major like the quasi-static engine's output.
+  std::stable_sort(out.objects.begin(), out.objects.end(),
+                   [](const auto& a, const auto& b) { return a.objectIndex < b.objectIndex; });
+  return out;
+}
+
+}  // namespace clutterplan
