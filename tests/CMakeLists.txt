@@ -44,6 +44,12 @@ if(CLUTTERPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The checker tests drive the Box2D engine directly and load its plugin.
+if(TARGET clutterplan_tests_checker)
+  target_link_libraries(clutterplan_tests_checker PRIVATE clutterplan_box2d_engine)
+  add_dependencies(clutterplan_tests_checker clutterplan_box2d_checker)
+endif()
+
 # The CLI tests run the app.
 if(TARGET clutterplan_tests_cli)
   add_dependencies(clutterplan_tests_cli clutterplan_app)
@@ -52,7 +58,7 @@ endif()
 # The layering check must be able to fail: with the layer order reversed it reports violations.
 add_test(NAME architecture.layering_check_detects_violations
          COMMAND ${CMAKE_COMMAND} -DSOURCE_ROOT=${PROJECT_SOURCE_DIR}
-                 "-DLAYERS=viz;io;planning;pushdb;mechanics;scene;collision;geometry;core"
+                 "-DLAYERS=experiments;viz;io;planning;pushdb;mechanics;scene;collision;geometry;core"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(architecture.layering_check_detects_violations PROPERTIES WILL_FAIL TRUE)
 
