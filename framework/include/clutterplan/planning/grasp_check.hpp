@@ -40,7 +40,7 @@ struct PressureCheck {
   int steps = 0;
 };
 
-struct GraspCheck {
+struct CLUTTERPLAN_API GraspCheck {
   std::string engine;
   CheckTolerance tolerance;
   std::vector<PressureCheck> pressures;  // in the scene's physics.pressure order
