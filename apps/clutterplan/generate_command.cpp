@@ -7,30 +7,11 @@
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/io/scene_writer.hpp"
 #include "clutterplan/scene/scene_generator.hpp"
+#include "area_option.hpp"
 #include "command.hpp"
 #include "scene_input.hpp"
 
 namespace clutterplan::app {
-namespace {
-
-// "0.4x0.5" → (0.4, 0.5); nullopt if malformed.
-std::optional<std::pair<double, double>> parseArea(const std::string& text) {
-  const auto cut = text.find('x');
-  if (cut == std::string::npos) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    const double x = std::stod(text.substr(0, cut), &used);
-    if (used != cut) return std::nullopt;
-    const std::string rest = text.substr(cut + 1);
-    const double y = std::stod(rest, &used);
-    if (used != rest.size() || !(x > 0) || !(y > 0)) return std::nullopt;
-    return std::make_pair(x, y);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-}  // namespace
 
 void registerGenerateCommand(CLI::App& app, CommandAction& action) {
   auto* command = app.add_subcommand("generate", "Generate a random cluttered scene as in the paper's Section III");
@@ -45,9 +26,7 @@ void registerGenerateCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   command->add_option("--area", options->area, "Placement area of the object centres, XxY in metres")
-      ->check([](const std::string& text) {
-        return parseArea(text) ? std::string() : std::string("expected XxY with positive metres, e.g. 0.4x0.5");
-      })
+      ->check(checkArea)
       ->capture_default_str();
   command->add_option("--seed", options->generator.seed, "Seed: the same seed gives the same scene")
       ->capture_default_str();

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   clutterplan::app::registerPlanCommand(app, action);
   clutterplan::app::registerGenerateCommand(app, action);
   clutterplan::app::registerPluginsCommand(app, action);
+  clutterplan::app::registerBenchCommand(app, action);
 
   try {
     app.parse(argc, argv);

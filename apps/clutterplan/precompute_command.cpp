@@ -1,12 +1,9 @@
 // clutterplan precompute SCENE: builds (or reuses) the push tables a scene needs.
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -15,47 +12,11 @@
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/pushdb/push_database.hpp"
 #include "command.hpp"
+#include "progress_bar.hpp"
 #include "scene_input.hpp"
 
 namespace clutterplan::app {
 namespace {
-
-/// A one-line progress bar on stderr, redrawn in place; only on a terminal, not under CI.
-class ProgressBar {
- public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled) {}
-
-  static bool wanted(bool noProgress) {
-    const char* ci = std::getenv("CI");
-    return !noProgress && ::isatty(STDERR_FILENO) != 0 && (ci == nullptr || *ci == '\0');
-  }
-
-  void label(std::string text) { label_ = std::move(text); }
-
-  void update(std::size_t done, std::size_t total) {
-    if (!enabled_ || total == 0) return;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(kWidth * done / total);
-    const int percent = static_cast<int>(100 * done / total);
-    if (percent == lastPercent_) return;
-    lastPercent_ = percent;
-    std::fprintf(stderr, "\r[%s%s] %3d%% %s", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, ' ').c_str(), percent, label_.c_str());
-    std::fflush(stderr);
-  }
-
-  void clear() {
-    if (!enabled_ || lastPercent_ < 0) return;
-    std::fprintf(stderr, "\r\033[K");
-    std::fflush(stderr);
-    lastPercent_ = -1;
-  }
-
- private:
-  bool enabled_;
-  std::string label_;
-  int lastPercent_ = -1;
-};
 
 std::string describe(const SceneObject& object) {
   const Shape& s = object.shape;

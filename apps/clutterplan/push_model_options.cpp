@@ -1,5 +1,6 @@
 #include "push_model_options.hpp"
 
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -19,25 +20,64 @@ std::shared_ptr<PushModelOptions> addPushModelOptions(CLI::App& command) {
   return options;
 }
 
-std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options, const Scene& scene) {
-  if (options.noCache) return std::make_shared<DirectPushModel>();
+namespace {
+
+std::unique_ptr<PushDatabase> openDatabase(const PushModelOptions& options) {
   PushBuildOptions build;
   build.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  PushDatabase database(options.cache.empty() ? defaultPushCacheDir() : std::filesystem::path(options.cache),
-                        PushGridSpec{}, build);
+  return std::make_unique<PushDatabase>(
+      options.cache.empty() ? defaultPushCacheDir() : std::filesystem::path(options.cache),
+      PushGridSpec{}, build);
+}
+
+std::shared_ptr<const ObjectPushModel> loadModel(PushDatabase& database, const Scene& scene,
+                                                 PushModelStats* stats) {
   auto model = std::make_shared<CachedPushModel>(scene, database);
   for (const auto& item : model->tables().items) {
-    const bool built = item.entry.outcome == PushCacheOutcome::kBuilt ||
-                       item.entry.outcome == PushCacheOutcome::kRebuilt;
+    const auto outcome = item.entry.outcome;
+    const bool built = outcome == PushCacheOutcome::kBuilt || outcome == PushCacheOutcome::kRebuilt;
     if (built) {
       spdlog::info("push database: built '{}' ({}) in {:.2f} s", item.object, toString(item.pressure),
                    item.entry.seconds);
     } else {
-      spdlog::debug("push database: {} '{}' ({})", toString(item.entry.outcome), item.object,
-                    toString(item.pressure));
+      spdlog::debug("push database: {} '{}' ({})", toString(outcome), item.object, toString(item.pressure));
+    }
+    if (!stats) continue;
+    if (built) {
+      ++stats->built;
+      stats->buildSeconds += item.entry.seconds;
+    } else if (outcome == PushCacheOutcome::kLoaded) {
+      ++stats->loaded;
+      stats->loadSeconds += item.entry.seconds;
+    } else {
+      ++stats->shared;
     }
   }
   return model;
+}
+
+}  // namespace
+
+std::string PushModelStats::describe() const {
+  return fmt::format("{} tables built in {:.2f} s, {} loaded from the cache in {:.2f} s", built,
+                     buildSeconds, loaded, loadSeconds);
+}
+
+std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> makePushModelFactory(
+    const PushModelOptions& options, std::shared_ptr<PushModelStats> stats) {
+  if (options.noCache) {
+    return [](const Scene&) -> std::shared_ptr<const ObjectPushModel> {
+      return std::make_shared<DirectPushModel>();
+    };
+  }
+  std::shared_ptr<PushDatabase> database = openDatabase(options);
+  return [database, stats](const Scene& scene) { return loadModel(*database, scene, stats.get()); };
+}
+
+std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options, const Scene& scene) {
+  if (options.noCache) return std::make_shared<DirectPushModel>();
+  auto database = openDatabase(options);
+  return loadModel(*database, scene, nullptr);
 }
 
 }  // namespace clutterplan::app

@@ -3,6 +3,7 @@
 // default) or the engine directly (--no-cache).
 #include <CLI/CLI.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -16,6 +17,22 @@ struct PushModelOptions {
 };
 
 std::shared_ptr<PushModelOptions> addPushModelOptions(CLI::App& command);
+
+/// What loading push tables for many scenes did.
+struct PushModelStats {
+  int built = 0;            // simulated now (the pre-computation)
+  int loaded = 0;           // read from the cache directory
+  int shared = 0;           // already in memory for an earlier scene
+  double buildSeconds = 0.0;
+  double loadSeconds = 0.0;
+  /// "N tables built in X s, M loaded from the cache in Y s".
+  std::string describe() const;
+};
+
+/// Push models for many scenes that share one database, so a table is loaded or built once
+/// (not once per scene); the factory adds to `stats`. Not thread-safe: call it from one thread.
+std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> makePushModelFactory(
+    const PushModelOptions& options, std::shared_ptr<PushModelStats> stats);
 
 /// The push model the options ask for, for `scene`: the database (tables loaded, or built and
 /// cached, for every object and pressure distribution) or the engine.

@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -61,14 +62,21 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
     const std::size_t end = request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
     std::vector<CandidateEvaluation> evaluations(end - done);
     std::vector<double> durations(end - done, 0.0);
+    std::vector<double> finishedAt(end - done, 0.0);  // seconds since t0
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
         const auto start = std::chrono::steady_clock::now();
         evaluations[i] = primitive.evaluate(context, order[done + i]);
-        durations[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto finish = std::chrono::steady_clock::now();
+        durations[i] = std::chrono::duration<double>(finish - start).count();
+        finishedAt[i] = std::chrono::duration<double>(finish - t0).count();
       });
     });
+    // The first feasible one is known once it and every candidate before it have finished; the
+    // rest of its batch (evaluated only to keep threads busy) does not count.
+    double knownAt = 0.0;
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
+      knownAt = std::max(knownAt, finishedAt[i]);
       auto& evaluation = evaluations[i];
       const bool stop = !request.evaluateAll && result.firstFeasible.has_value();
       if (stop) break;  // evaluated past the first feasible one: not part of the result
@@ -76,7 +84,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
         ++result.feasibleCount;
         if (!result.firstFeasible) {
           result.firstFeasible = result.evaluations.size();
-          result.timeToFirstS = seconds();
+          result.timeToFirstS = knownAt;
         }
       } else {
         ++result.rejections[evaluation.reasonCode];

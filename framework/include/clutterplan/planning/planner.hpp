@@ -26,7 +26,11 @@ struct CLUTTERPLAN_API PlanResult {
   std::optional<std::size_t> firstFeasible;  // index into evaluations
   int candidates = 0;                         // size of the search space
   int feasibleCount = 0;
-  double timeToFirstS = 0.0;         // wall time until the first feasible one was known (or all)
+  /// Wall time from the start until the first feasible candidate and every one before it in the
+  /// order had been evaluated (candidates evaluated after it in the same parallel batch do not
+  /// count); without a feasible one, until every candidate had been. With --all and 1 thread this
+  /// is the serial time to the first, as if the planner had stopped there.
+  double timeToFirstS = 0.0;
   double timePerEvaluationS = 0.0;   // mean time of one evaluation (each timed on its thread)
   std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
 

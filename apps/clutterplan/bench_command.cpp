@@ -1,0 +1,200 @@
+// clutterplan bench: the paper's Section III experiment on random scenes (docs/benchmarks.md).
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "area_option.hpp"
+#include "bench_check.hpp"
+#include "bench_scaling.hpp"
+#include "clutterplan/core/atomic_file.hpp"
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/core/version.hpp"
+#include "clutterplan/experiments/bench_csv.hpp"
+#include "clutterplan/experiments/bench_figures.hpp"
+#include "clutterplan/experiments/bench_statistics.hpp"
+#include "clutterplan/experiments/bench_summary.hpp"
+#include "clutterplan/experiments/machine_info.hpp"
+#include "clutterplan/experiments/ompl_benchmark_log.hpp"
+#include "command.hpp"
+#include "plugin_options.hpp"
+#include "progress_bar.hpp"
+#include "push_model_options.hpp"
+
+namespace clutterplan::app {
+namespace {
+
+struct BenchCommandOptions {
+  int scenes = 100;
+  int objects = 6;
+  std::string area = "0.4x0.5";
+  std::uint64_t seed = 1;
+  bool shelf = false;
+  std::vector<std::string> primitives = {"clutter_grasp", "push_grasp", "static_grasp"};
+  std::string complexityPrimitive = "static_grasp";
+  std::size_t mostComplex = 60;
+  bool check = false;
+  std::string out = "bench-results";
+  bool noProgress = false;
+  int threads = 1;
+  ScalingCommandOptions scaling;
+};
+
+// The command as it could be typed again (options in a fixed order), for summary.md and bench.log.
+std::string commandLine(const BenchCommandOptions& o) {
+  std::string line = fmt::format("clutterplan bench --scenes {} --objects {} --area {} --seed {}",
+                                 o.scenes, o.objects, o.area, o.seed);
+  if (o.shelf) line += " --shelf";
+  line += " --primitives " + fmt::format("{}", fmt::join(o.primitives, ","));
+  line += fmt::format(" --threads {}", o.threads);
+  if (o.check) line += " --check";
+  return line;
+}
+
+void writeInto(const std::filesystem::path& dir, const std::string& name, const std::string& content) {
+  writeFileAtomically(dir / name, content);
+  spdlog::info("wrote {}", (dir / name).string());
+}
+
+int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
+                    const PushModelOptions& models) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string startTime = utcTimestamp();
+  const PluginRegistry registry = loadPluginRegistry(plugins);
+  BenchOptions bench;
+  for (const auto& name : o.primitives) {
+    auto primitive = createPrimitiveReporting(registry, name);
+    if (!primitive) return toInt(ExitCode::kInvalidInput);
+    bench.primitives.push_back(std::move(primitive));
+  }
+  if (!o.complexityPrimitive.empty()) {
+    bench.complexityPrimitive = createPrimitiveReporting(registry, o.complexityPrimitive);
+    if (!bench.complexityPrimitive) return toInt(ExitCode::kInvalidInput);
+  }
+  if (o.check) {
+    auto check = benchCheckFrom(registry);
+    if (!check) {
+      spdlog::error("--check: no checker plugin loaded (the Box2D cross-checker of issue 6 is not "
+                    "available in this build); run without --check");
+      return toInt(ExitCode::kInvalidInput);
+    }
+    bench.check = std::move(*check);
+  }
+  const auto area = parseArea(o.area);
+  bench.scenes = o.scenes;
+  bench.generator.objects = o.objects;
+  bench.generator.areaX = area->first;
+  bench.generator.areaY = area->second;
+  bench.generator.seed = o.seed;
+  bench.generator.shelf = o.shelf;
+  bench.threads = o.threads;
+  auto stats = std::make_shared<PushModelStats>();
+  bench.pushModel = makePushModelFactory(models, stats);
+  auto bar = std::make_shared<ProgressBar>(ProgressBar::wanted(o.noProgress));
+  bar->label("bench");
+  bench.progress = [bar](std::size_t done, std::size_t total) { bar->update(done, total); };
+
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir);
+  BenchResult result;
+  try {
+    result = runBench(bench);
+  } catch (const InvalidArgument& e) {
+    bar->clear();
+    spdlog::error("{}", e.what());
+    return toInt(ExitCode::kInvalidInput);
+  }
+  bar->clear();
+
+  const MachineInfo machine = currentMachine();
+  const double totalSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  BenchSummaryContext summary;
+  summary.command = commandLine(o);
+  summary.machine = machine.describe();
+  summary.startTime = startTime;
+  summary.version = std::string(frameworkVersion());
+  summary.precomputation = models.noCache ? "none (--no-cache: the engine predicts every push)"
+                                          : stats->describe();
+  summary.totalSeconds = totalSeconds;
+  summary.peakResidentBytes = peakResidentBytes();
+  summary.mostComplex = o.mostComplex;
+  BenchLogContext log;
+  log.version = std::string(frameworkVersion());
+  log.host = machine.host;
+  log.startTime = startTime;
+  log.cpuInfo = machine.describe();
+  log.setup = summary.command + "\n";
+  log.totalSeconds = totalSeconds;
+
+  writeInto(dir, "runs.csv", benchRunsCsv(result));
+  writeInto(dir, "summary.md", benchSummaryMarkdown(result, summary));
+  writeInto(dir, "bench.log", omplBenchmarkLog(benchOmplExperiment(result, log)));
+  writeInto(dir, "grasps_vs_complexity.svg", graspsVsComplexitySvg(result, o.mostComplex));
+  writeInto(dir, "time_to_first.svg", timeToFirstSvg(result, o.mostComplex));
+
+  std::cout << fmt::format("bench: {} scenes x {} primitives in {:.1f} s ({})\n", result.scenes.size(),
+                           result.primitives.size(), totalSeconds, summary.precomputation);
+  const auto all = allScenes(result);
+  for (std::size_t p = 0; p < result.primitives.size(); ++p) {
+    const PrimitiveStats s = primitiveStats(result, p, all);
+    std::cout << fmt::format("  {:<14} solves {:>3}/{} scenes, {:.1f} grasps per scene; median "
+                             "{:.1f} us per evaluation, {:.3f} ms to the first\n",
+                             s.primitive, s.solved, s.scenes, s.meanGraspsFeasible,
+                             s.medianTimePerEvaluationS * 1e6, s.medianTimeToFirstS * 1e3);
+  }
+  return toInt(ExitCode::kSuccess);
+}
+
+}  // namespace
+
+void registerBenchCommand(CLI::App& app, CommandAction& action) {
+  auto* command = app.add_subcommand(
+      "bench", "Run every primitive on random scenes as in the paper's Section III; write "
+               "runs.csv, summary.md, bench.log and the paper's Fig. 7 and 8");
+  addVersionFlag(*command);
+  auto o = std::make_shared<BenchCommandOptions>();
+  command->add_option("--scenes", o->scenes, "Number of random scenes")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--objects", o->objects, "Objects per scene")->check(CLI::Range(1, 1000))->capture_default_str();
+  command->add_option("--area", o->area, "Placement area of the object centres, XxY in metres")
+      ->check(checkArea)
+      ->capture_default_str();
+  command->add_option("--seed", o->seed, "Seed of the first scene (scene i: seed + i)")->capture_default_str();
+  command->add_flag("--shelf", o->shelf, "Walls on the left, right and back of the area");
+  command->add_option("--primitives", o->primitives, "Primitives to compare, comma-separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  command->add_option("--complexity-primitive", o->complexityPrimitive,
+                      "Primitive whose grasp count defines complexity (the paper: static_grasp)")
+      ->capture_default_str();
+  command->add_option("--most-complex", o->mostComplex, "Scenes in the figures (the most complex)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_flag("--check", o->check,
+                    "Replay every planned grasp with the cross-checker plugin (adds check columns)");
+  command->add_option("--out", o->out, "Output directory")->capture_default_str();
+  command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
+  command->add_option("--threads", o->threads, "Scenes evaluated at once (each primitive on one thread)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  addScalingOptions(*command, o->scaling);
+  auto plugins = addPluginOptions(*command);
+  auto models = addPushModelOptions(*command);
+  command->callback([&action, o, plugins, models] {
+    action = [o, plugins, models] {
+      if (o->scaling.enabled) return runScalingCommand(o->scaling, o->out, o->noProgress, *plugins, *models);
+      return runBenchCommand(*o, *plugins, *models);
+    };
+  });
+}
+
+}  // namespace clutterplan::app

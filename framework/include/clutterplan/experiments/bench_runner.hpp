@@ -1,0 +1,102 @@
+#pragma once
+// The paper's Section III experiment: random scenes, every primitive with the same search space
+// on every scene, all feasible grasps counted and the time to the first feasible one measured in
+// the planner's random order. Results do not depend on the thread count (scenes run in parallel,
+// each primitive on one thread, every random choice from the seed).
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/planning/action_primitive.hpp"
+#include "clutterplan/planning/planner.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
+
+namespace clutterplan {
+
+/// A cross-checker's verdict on one planned grasp (issue 6's Box2D replay fills it in).
+struct BenchCheckVerdict {
+  bool targetGrasped = false;  // the replay ends with the target between the closed fingers
+  bool agrees = false;         // the replay agrees with the planner's prediction
+};
+
+/// Replays the plan of a run (PlanResult::plan() is never null when called). Called from the
+/// runner's worker threads, so it must be safe to call concurrently; nullopt leaves the row's
+/// check cells empty.
+using BenchCheck = std::function<std::optional<BenchCheckVerdict>(const Scene&, const PlanResult&)>;
+
+/// Push predictions for one scene (the database or the engine); called once per scene, in scene
+/// order, before anything is timed.
+using BenchPushModelFactory = std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)>;
+
+struct BenchOptions {
+  int scenes = 100;
+  /// Scene i is generateScene(generator) with seed generator.seed + i (so `clutterplan generate
+  /// --seed S+i` with the same objects, area and --shelf writes it).
+  SceneGeneratorOptions generator;
+  /// When not empty: these scenes instead of generated ones (`scenes` and `generator` unused);
+  /// each one's planner.seed orders its candidates.
+  std::vector<Scene> givenScenes;
+  std::vector<std::shared_ptr<const ActionPrimitive>> primitives;  // one row per scene each
+  /// Defines complexity (the paper: static_grasp). Reused when it is also in `primitives`,
+  /// otherwise evaluated on every candidate for the complexity alone. Null: complexity is NaN.
+  std::shared_ptr<const ActionPrimitive> complexityPrimitive;
+  int threads = 1;                       // scenes evaluated at once (≥ 1)
+  BenchPushModelFactory pushModel;       // empty: the quasi-static engine (DirectPushModel)
+  BenchCheck check;                      // empty: no check columns
+  /// Progress in runs (scene × primitive) done of total; called from one thread at a time.
+  std::function<void(std::size_t done, std::size_t total)> progress;
+};
+
+/// One primitive on one scene.
+struct BenchRun {
+  int scene = 0;                 // index, 0-based
+  std::string primitive;
+  int candidates = 0;            // size of the search space (the same for every primitive)
+  // All candidates evaluated (the planner's --all):
+  int graspsEvaluated = 0;
+  int graspsFeasible = 0;
+  double timePerEvaluationS = 0.0;  // mean of individually timed evaluations
+  std::map<std::string, int> rejections;  // reason code → count
+  // The paper's way: shuffled order, stop at the first feasible one:
+  int evaluatedToFirst = 0;      // evaluations up to and including the first feasible (or all)
+  bool found = false;
+  double timeToFirstS = 0.0;     // PlanResult::timeToFirstS of that run, one thread
+  std::optional<BenchCheckVerdict> check;
+};
+
+struct BenchScene {
+  int index = 0;
+  std::uint64_t seed = 0;
+  std::string name;
+  int objects = 0;
+  int staticGrasps = -1;         // grasps the complexity primitive found; −1 without one
+  double complexity = 0.0;       // sceneComplexity(staticGrasps), NaN without one
+};
+
+struct BenchResult {
+  std::vector<BenchScene> scenes;
+  std::vector<std::string> primitives;  // in the order asked for
+  std::vector<BenchRun> runs;           // scene-major, primitives in that order
+  bool checked = false;                 // a check callback was given (check columns exist)
+  SceneGeneratorOptions generator;      // the first scene's seed in generator.seed
+  int threads = 1;
+  std::string pushModel;                // ObjectPushModel::name() of the predictions
+  double preparationSeconds = 0.0;      // generating scenes, loading or building push tables
+  double runSeconds = 0.0;              // evaluating, wall time
+
+  const BenchRun& run(std::size_t scene, std::size_t primitive) const {
+    return runs[scene * primitives.size() + primitive];
+  }
+};
+
+/// Runs the experiment. Throws InvalidArgument for bad options (no primitive, no scene, threads
+/// < 1, a scene the generator cannot place, a given scene without a target).
+CLUTTERPLAN_API BenchResult runBench(const BenchOptions& options);
+
+}  // namespace clutterplan

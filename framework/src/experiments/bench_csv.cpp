@@ -1,0 +1,55 @@
+#include "clutterplan/experiments/bench_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace clutterplan {
+namespace {
+
+// Shortest text that reads back to the same double.
+std::string number(double v) {
+  if (std::isnan(v)) return "";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{}", v);
+}
+
+const char* boolean(bool v) { return v ? "true" : "false"; }
+
+}  // namespace
+
+std::vector<std::string> benchCsvColumns(bool checked) {
+  std::vector<std::string> columns = {
+      "scene",          "complexity",       "primitive",         "grasps_evaluated",
+      "grasps_feasible", "time_to_first_s", "time_per_evaluation_s", "seed",
+      "static_grasps",  "candidates",       "evaluated_to_first", "found"};
+  if (checked) {
+    columns.emplace_back("check_target_grasped");
+    columns.emplace_back("check_agrees");
+  }
+  return columns;
+}
+
+std::string benchRunsCsv(const BenchResult& result) {
+  std::string out;
+  const auto columns = benchCsvColumns(result.checked);
+  for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
+  out += "\n";
+  for (const BenchRun& run : result.runs) {
+    const BenchScene& scene = result.scenes.at(static_cast<std::size_t>(run.scene));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", run.scene, number(scene.complexity),
+                       run.primitive, run.graspsEvaluated, run.graspsFeasible,
+                       number(run.timeToFirstS), number(run.timePerEvaluationS), scene.seed,
+                       scene.staticGrasps >= 0 ? std::to_string(scene.staticGrasps) : "",
+                       run.candidates, run.evaluatedToFirst, boolean(run.found));
+    if (result.checked) {
+      out += run.check ? fmt::format(",{},{}", boolean(run.check->targetGrasped),
+                                     boolean(run.check->agrees))
+                       : std::string(",,");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace clutterplan

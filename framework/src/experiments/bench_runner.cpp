@@ -1,0 +1,146 @@
+#include "clutterplan/experiments/bench_runner.hpp"
+
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/experiments/scene_complexity.hpp"
+#include "clutterplan/planning/planning_context.hpp"
+
+namespace clutterplan {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Both runs shuffle with the same seed, so the stop-at-first run must end on the all run's first
+// feasible candidate: a cheap proof that the two measurements describe the same search.
+void checkSameFirst(const PlanResult& all, const PlanResult& first) {
+  CLUTTERPLAN_INVARIANT(all.firstFeasible.has_value() == first.firstFeasible.has_value(),
+                        "the stop-at-first run disagrees with the full run on feasibility");
+  if (!all.firstFeasible) return;
+  CLUTTERPLAN_INVARIANT(first.evaluations.size() == *all.firstFeasible + 1 &&
+                            first.plan()->candidate.index == all.plan()->candidate.index,
+                        "the stop-at-first run stopped at another candidate than the full run");
+}
+
+struct SceneOutcome {
+  std::vector<BenchRun> runs;
+  int staticGrasps = -1;
+};
+
+SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index,
+                      const std::shared_ptr<const ObjectPushModel>& model,
+                      const std::function<void()>& onRunDone) {
+  SceneOutcome outcome;
+  PlanRequest all{true, 1, scene.planner.seed};
+  PlanRequest first{false, 1, scene.planner.seed};
+  const ActionPrimitive* complexity = options.complexityPrimitive.get();
+  bool complexityDone = complexity == nullptr;
+  for (const auto& primitive : options.primitives) {
+    const PlanningContext context(scene, ParameterSet(primitive->parameters()), model);
+    const PlanResult everything = runPlanner(*primitive, context, all);
+    const PlanResult paperWay = runPlanner(*primitive, context, first);
+    checkSameFirst(everything, paperWay);
+    BenchRun run;
+    run.scene = index;
+    run.primitive = primitive->name();
+    run.candidates = everything.candidates;
+    run.graspsEvaluated = static_cast<int>(everything.evaluations.size());
+    run.graspsFeasible = everything.feasibleCount;
+    run.timePerEvaluationS = everything.timePerEvaluationS;
+    run.rejections = everything.rejections;
+    run.evaluatedToFirst = static_cast<int>(paperWay.evaluations.size());
+    run.found = paperWay.plan() != nullptr;
+    run.timeToFirstS = paperWay.timeToFirstS;
+    if (options.check && run.found) run.check = options.check(scene, paperWay);
+    if (!complexityDone && primitive->name() == complexity->name()) {
+      outcome.staticGrasps = run.graspsFeasible;
+      complexityDone = true;
+    }
+    outcome.runs.push_back(std::move(run));
+    onRunDone();
+  }
+  if (!complexityDone) {
+    const PlanningContext context(scene, ParameterSet(complexity->parameters()), model);
+    outcome.staticGrasps = runPlanner(*complexity, context, all).feasibleCount;
+  }
+  return outcome;
+}
+
+}  // namespace
+
+BenchResult runBench(const BenchOptions& options) {
+  const bool given = !options.givenScenes.empty();
+  if (!given && options.scenes < 1) throw InvalidArgument("a benchmark needs at least one scene");
+  if (options.primitives.empty()) throw InvalidArgument("a benchmark needs at least one primitive");
+  if (options.threads < 1) throw InvalidArgument("threads must be at least 1");
+  for (const auto& primitive : options.primitives) {
+    CLUTTERPLAN_INVARIANT(primitive != nullptr, "null primitive");
+  }
+  BenchResult result;
+  result.generator = options.generator;
+  result.threads = options.threads;
+  result.checked = static_cast<bool>(options.check);
+  for (const auto& primitive : options.primitives) result.primitives.push_back(primitive->name());
+
+  // Preparation, untimed by the runs: every scene and its push predictions (building a push
+  // table is the paper's one-off pre-computation).
+  const auto prepareStart = std::chrono::steady_clock::now();
+  const auto count = given ? options.givenScenes.size() : static_cast<std::size_t>(options.scenes);
+  std::vector<Scene> scenes;
+  scenes.reserve(count);  // contexts keep references: never reallocated after this
+  std::vector<std::shared_ptr<const ObjectPushModel>> models;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (given) {
+      scenes.push_back(options.givenScenes[i]);
+    } else {
+      SceneGeneratorOptions generator = options.generator;
+      generator.seed = options.generator.seed + i;
+      scenes.push_back(generateScene(generator));
+    }
+    const Scene& scene = scenes.back();
+    (void)scene.target();  // throws InvalidArgument when there is none
+    models.push_back(options.pushModel ? options.pushModel(scene) : std::make_shared<DirectPushModel>());
+    result.scenes.push_back({static_cast<int>(i), scene.planner.seed, scene.name,
+                             static_cast<int>(scene.objects.size()), -1,
+                             std::numeric_limits<double>::quiet_NaN()});
+  }
+  result.pushModel = models.front()->name();
+  result.preparationSeconds = secondsSince(prepareStart);
+
+  std::vector<SceneOutcome> outcomes(count);  // one slot per scene: order is the scene order
+  std::mutex progressMutex;
+  std::size_t runsDone = 0;
+  const std::size_t runsTotal = count * options.primitives.size();
+  auto onRunDone = [&] {
+    if (!options.progress) return;
+    const std::lock_guard lock(progressMutex);
+    options.progress(++runsDone, runsTotal);
+  };
+  const auto runStart = std::chrono::steady_clock::now();
+  tbb::task_arena arena(options.threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, count, std::size_t{1}, [&](std::size_t i) {
+      outcomes[i] = runScene(options, scenes[i], static_cast<int>(i), models[i], onRunDone);
+    });
+  });
+  result.runSeconds = secondsSince(runStart);
+
+  for (std::size_t i = 0; i < count; ++i) {
+    if (options.complexityPrimitive) {
+      result.scenes[i].staticGrasps = outcomes[i].staticGrasps;
+      result.scenes[i].complexity = sceneComplexity(outcomes[i].staticGrasps);
+    }
+    for (auto& run : outcomes[i].runs) result.runs.push_back(std::move(run));
+  }
+  return result;
+}
+
+}  // namespace clutterplan
