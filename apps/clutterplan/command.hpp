@@ -25,6 +25,7 @@ void registerPlanCommand(CLI::App& app, CommandAction& action);
 void registerGenerateCommand(CLI::App& app, CommandAction& action);
 void registerPluginsCommand(CLI::App& app, CommandAction& action);
 void registerBenchCommand(CLI::App& app, CommandAction& action);
+void registerCheckCommand(CLI::App& app, CommandAction& action);
 
 /// Adds the --version flag to a (sub)command.
 void addVersionFlag(CLI::App& command);

@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   clutterplan::app::registerGenerateCommand(app, action);
   clutterplan::app::registerPluginsCommand(app, action);
   clutterplan::app::registerBenchCommand(app, action);
+  clutterplan::app::registerCheckCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/io/primitive_parameters.hpp"
 #include "clutterplan/viz/plan_svg.hpp"
+#include "checker_options.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
@@ -24,6 +25,7 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   int threads = 1;
+  bool check = false;
 };
 
 void printSummary(const Scene& scene, const PlanResult& result) {
@@ -68,10 +70,13 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--out", options->out, "Write the plan (scene + chosen grasp) as YAML for `check`");
   command->add_option("--seed", options->seed, "Seed of the evaluation order (default: the scene's planner.seed)");
   command->add_option("--threads", options->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  command->add_flag("--check", options->check,
+                    "Replay the plan with the cross-checker (--checker) and report; exit 5 if it disagrees");
+  auto checkerOptions = addCheckerOptions(*command);
   auto plugins = addPluginOptions(*command);
   auto models = addPushModelOptions(*command);
-  command->callback([&action, options, plugins, models] {
-    action = [options, plugins, models] {
+  command->callback([&action, options, checkerOptions, plugins, models] {
+    action = [options, checkerOptions, plugins, models] {
       auto scene = loadSceneReporting(options->scene);
       if (!scene) return toInt(ExitCode::kInvalidInput);
       const std::string name = options->primitive.empty() ? scene->planner.primitive : options->primitive;
@@ -82,9 +87,16 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       auto parameters = resolvePrimitiveParameters(*scene, name, primitive->parameters(), diagnostics);
       std::cerr << diagnostics.format();
       if (!parameters) return toInt(ExitCode::kInvalidInput);
+      std::optional<ReadyChecker> checker;
+      if (options->check) {
+        if (!checkerAvailableReporting(registry, checkerOptions->checker)) return toInt(ExitCode::kUsageError);
+        checker = prepareCheckerReporting(registry, checkerOptions->checker, *scene);
+        if (!checker) return toInt(ExitCode::kInvalidInput);
+      }
       for (const auto& [other, values] : scene->planner.params) {
-        if (!registry.find(kPrimitiveKind, other)) {
-          spdlog::warn("{}: planner.params.{}: no primitive '{}' is loaded; its values are not checked",
+        if (!registry.find(kPrimitiveKind, other) && !registry.find(kCheckerKind, other)) {
+          spdlog::warn("{}: planner.params.{}: no primitive or checker '{}' is loaded; its values "
+                       "are not checked",
                        options->scene, other, other);
         }
       }
@@ -94,11 +106,19 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       request.threads = options->threads;
       request.seed = options->seed.value_or(scene->planner.seed);
       const PlanResult result = runPlanner(*primitive, context, request);
+      std::optional<GraspCheck> check;
+      if (checker && result.plan()) {
+        const CandidateEvaluation& plan = *result.plan();
+        check = checkGrasp(*checker->checker, checker->parameters, *scene,
+                           {plan.X_WH_start, plan.pushDistance, plan.predicted},
+                           checkerOptions->tolerance);
+      }
 
       if (options->json) {
-        std::cout << planResultToJson(*scene, result, {options->all, -1});
+        std::cout << planResultToJson(*scene, result, {options->all, -1, check ? &*check : nullptr});
       } else {
         printSummary(*scene, result);
+        if (check) printCheckSummary(*check);
       }
       if (!options->svg.empty()) {
         writeOutput(options->svg, renderPlanSvg(*scene, result));
@@ -112,7 +132,8 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
           spdlog::warn("no plan to write to {}", options->out);
         }
       }
-      return toInt(result.plan() ? ExitCode::kSuccess : ExitCode::kNoFeasiblePlan);
+      if (!result.plan()) return toInt(ExitCode::kNoFeasiblePlan);
+      return toInt(check && !check->agrees() ? ExitCode::kCheckDisagrees : ExitCode::kSuccess);
     };
   });
 }

@@ -9,7 +9,10 @@
 #include "clutterplan/io/push_json.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
 #include "clutterplan/viz/push_svg.hpp"
+#include "checker_options.hpp"
+#include "clutterplan/planning/grasp_check.hpp"
 #include "command.hpp"
+#include "plugin_options.hpp"
 #include "push_model_options.hpp"
 #include "scene_input.hpp"
 
@@ -30,7 +33,7 @@ double tidyDegrees(double degrees) {
   return rounded == 0.0 ? 0.0 : rounded;
 }
 
-void printSummary(const Scene& scene, const ScenePushPrediction& prediction) {
+void printSummary(const Scene& scene, const ScenePushPrediction& prediction, bool isolated) {
   std::cout << fmt::format("push of {:.3f} m in '{}'\n", prediction.distance, scene.name);
   std::cout << fmt::format("{:<16} {:<10} {:>28} {:>28} {:>6} {:>12}\n", "object", "pressure",
                            "initial [x y yaw_deg]", "final [x y yaw_deg]", "moved", "graspable_at");
@@ -52,10 +55,13 @@ void printSummary(const Scene& scene, const ScenePushPrediction& prediction) {
     std::cout << "target not graspable within the push\n";
   }
   for (const auto& c : prediction.collisions) {
-    std::cout << fmt::format("collision: '{}' hits '{}' at {:.3f} m ({})\n", c.a, c.b, c.travel,
+    std::cout << fmt::format("{}: '{}' {} '{}' at {:.3f} m ({})\n", isolated ? "collision" : "contact",
+                             c.a, isolated ? "hits" : "touches", c.b, c.travel,
                              toString(c.pressure));
   }
-  if (prediction.collisions.empty()) std::cout << "no predicted collisions\n";
+  if (prediction.collisions.empty()) {
+    std::cout << (isolated ? "no predicted collisions\n" : "no contacts between objects or with obstacles\n");
+  }
 }
 
 }  // namespace
@@ -67,15 +73,17 @@ void registerSimulateCommand(CLI::App& app, CommandAction& action) {
   command->add_option("PUSH", options->file, "Push file: a scene file plus a 'push:' section")->required();
   command->add_flag("--json", options->json, "Print the prediction as one JSON object");
   command->add_option("--svg", options->svg, "Draw the push into this SVG file ('-' for stdout)");
-  command->add_option("--engine", options->engine, "Prediction engine")
-      ->check(CLI::IsMember({"quasistatic"}))
+  command->add_option("--engine", options->engine,
+                      "quasistatic (each object in isolation) or a cross-checker plugin such as "
+                      "box2d (full contact)")
       ->capture_default_str();
   command->add_option("--step", options->step, "Integration step and trajectory resolution [m]")
       ->check(CLI::Range(1e-5, 0.05))
       ->capture_default_str();
   auto models = addPushModelOptions(*command);
-  command->callback([&action, options, models] {
-    action = [options, models] {
+  auto plugins = addPluginOptions(*command);
+  command->callback([&action, options, models, plugins] {
+    action = [options, models, plugins] {
       auto loaded = loadPushFile(options->file);
       std::cerr << loaded.diagnostics.format();
       if (!loaded.file) {
@@ -88,12 +96,24 @@ void registerSimulateCommand(CLI::App& app, CommandAction& action) {
       request.distance = loaded.file->push.distance;
       request.stopWhenGraspable = loaded.file->push.stopWhenGraspable;
       request.step = options->step;
-      const auto model = makePushModel(*models, scene);
-      const auto prediction = predictScenePush(scene, request, *model);
-      if (options->json) {
-        std::cout << pushPredictionToJson(scene, prediction, options->engine, model->name());
+      ScenePushPrediction prediction;
+      std::string source;
+      if (options->engine == "quasistatic") {
+        const auto model = makePushModel(*models, scene);
+        prediction = predictScenePush(scene, request, *model);
+        source = model->name();
       } else {
-        printSummary(scene, prediction);
+        const PluginRegistry registry = loadPluginRegistry(*plugins);
+        if (!checkerAvailableReporting(registry, options->engine)) return toInt(ExitCode::kUsageError);
+        auto checker = prepareCheckerReporting(registry, options->engine, scene);
+        if (!checker) return toInt(ExitCode::kInvalidInput);
+        prediction = replayScenePush(*checker->checker, checker->parameters, scene, request);
+        source = options->engine;
+      }
+      if (options->json) {
+        std::cout << pushPredictionToJson(scene, prediction, options->engine, source);
+      } else {
+        printSummary(scene, prediction, options->engine == "quasistatic");
       }
       if (!options->svg.empty()) {
         writeOutput(options->svg, renderPushSvg(scene, request, prediction, options->engine));

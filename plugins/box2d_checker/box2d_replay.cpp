@@ -114,6 +114,17 @@ struct SupportedObject {
   b2FrictionJoint* joint = nullptr;
   double maxForce = 0.0;  // F = μ_s·m·g
   double c = 0.0;         // limit-surface radius [world units]
+  Pose2 X_WO_initial;     // the scene's pose, exact
+  b2Vec2 startPosition;   // the same, as Box2D holds it (float)
+  float startAngle = 0.0f;
+
+  // The pose as the scene's exact initial pose plus Box2D's displacement, so that an object that
+  // never moves reads back exactly as written rather than rounded to float.
+  Pose2 pose() const {
+    const b2Vec2 moved = body->GetPosition() - startPosition;
+    const double turned = static_cast<double>(body->GetAngle() - startAngle);
+    return Pose2(X_WO_initial.translation() + fromWorldUnits(moved), wrapAngle(X_WO_initial.yaw() + turned));
+  }
 
   void updateFrictionLimits(bool ellipsoid) const {
     const b2Vec2 v = body->GetLinearVelocity();
@@ -177,6 +188,9 @@ class Replay {
 
     SupportedObject supported;
     supported.body = body;
+    supported.X_WO_initial = object.X_WO;
+    supported.startPosition = body->GetPosition();
+    supported.startAngle = body->GetAngle();
     supported.maxForce = scene_.support.friction * static_cast<double>(body->GetMass()) * kGravity;
     supported.c = limitSurfaceRadius(object.shape, request_.pressure) * kUnitsPerMeter;
     b2FrictionJointDef joint;
@@ -232,10 +246,7 @@ class Replay {
 
   void recordSample(double travel) {
     for (std::size_t i = 0; i < objects_.size(); ++i) {
-      const b2Body* body = objects_[i].body;
-      result_.trajectories_W[i].push_back(
-          {travel, Pose2(fromWorldUnits(body->GetPosition()),
-                         wrapAngle(static_cast<double>(body->GetAngle())))});
+      result_.trajectories_W[i].push_back({travel, objects_[i].pose()});
     }
   }
 
@@ -251,7 +262,7 @@ class Replay {
     const auto target = targetIndex();
     if (!region || !target) return false;
     const Pose2 X_WH(request_.X_WH0.translation() + travel * request_.X_WH0.xAxis(), request_.X_WH0.yaw());
-    const Vec2 com_H = X_WH.inverse() * fromWorldUnits(objects_[*target].body->GetPosition());
+    const Vec2 com_H = X_WH.inverse() * objects_[*target].pose().translation();
     return region->contains(com_H);
   }
 
@@ -340,10 +351,7 @@ class Replay {
     for (long k = 0; k < settleSteps; ++k) step();
     result_.targetGrasped = fingerContact(fingers[0].body, fingers[0].direction).onTarget &&
                             fingerContact(fingers[1].body, fingers[1].direction).onTarget;
-    for (const auto& object : objects_) {
-      result_.closed_W.emplace_back(fromWorldUnits(object.body->GetPosition()),
-                                    wrapAngle(static_cast<double>(object.body->GetAngle())));
-    }
+    for (const auto& object : objects_) result_.closed_W.push_back(object.pose());
   }
 
   const Scene& scene_;

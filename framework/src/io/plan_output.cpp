@@ -8,6 +8,7 @@
 
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/io/scene_writer.hpp"
+#include "io/check_json_value.hpp"
 #include "io/scene_reader.hpp"
 
 namespace clutterplan {
@@ -69,6 +70,7 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
                       {"reason", e.reason}});
     }
   }
+  if (options.check != nullptr) out["check"] = detail::checkJsonValue(*options.check);
   return out.dump(options.indent) + "\n";
 }
 

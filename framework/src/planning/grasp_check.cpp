@@ -52,7 +52,8 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
     entry.positionError = (entry.predictedFinal.translation() - entry.simulatedFinal.translation()).norm();
     entry.yawErrorDeg =
         radToDeg(std::abs(wrapAngle(entry.predictedFinal.yaw() - entry.simulatedFinal.yaw())));
-    if (entry.positionError > tolerance.position || entry.yawErrorDeg > tolerance.yawDeg) {
+    entry.yawChecked = object.shape.type() != ShapeType::kCircle;
+    if (entry.positionError > tolerance.position || (entry.yawChecked && entry.yawErrorDeg > tolerance.yawDeg)) {
       check.disagreements.push_back(fmt::format(
           "'{}' ends {:.1f} mm and {:.1f} deg from its predicted pose (tolerance {:.1f} mm, "
           "{:.1f} deg)",

@@ -9,6 +9,7 @@ enum class ExitCode : int {
   kUsageError = 2,      // bad command line
   kInvalidInput = 3,    // a scene, push or plan file is invalid
   kNoFeasiblePlan = 4,  // the planner evaluated every candidate and none is feasible
+  kCheckDisagrees = 5,  // the cross-checker's replay does not confirm the plan
   kInterrupted = 130,   // SIGINT
 };
 

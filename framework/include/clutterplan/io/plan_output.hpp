@@ -7,13 +7,15 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/io/diagnostics.hpp"
+#include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/planner.hpp"
 
 namespace clutterplan {
 
 struct JsonOptions {
-  bool listCandidates = false;  // add every evaluated candidate with its verdict
-  int indent = -1;              // < 0: one line
+  bool listCandidates = false;      // add every evaluated candidate with its verdict
+  int indent = -1;                  // < 0: one line
+  const GraspCheck* check = nullptr;  // add the cross-check of the plan under "check"
 };
 
 CLUTTERPLAN_API std::string planResultToJson(const Scene& scene, const PlanResult& result,

@@ -27,13 +27,16 @@ struct ObjectCheck {
   double yawErrorDeg = 0.0;    // |wrapped yaw difference| [deg]
   bool predictedMoved = false;
   bool simulatedMoved = false;
+  bool yawChecked = true;  // false for discs: a disc's yaw does not change its footprint
 };
 
 /// One replay under one pressure distribution.
 struct PressureCheck {
   PressureDistribution pressure = PressureDistribution::kUniform;
   bool targetGrasped = false;
-  bool agrees = false;                // grasped, no contacts, every object within tolerance
+  /// Grasped, no object–object or object–obstacle contact, every object within tolerance (a
+  /// disc's yaw excepted).
+  bool agrees = false;
   std::vector<ReplayContact> contacts;
   std::vector<ObjectCheck> objects;   // scene order
   std::vector<std::string> disagreements;  // why `agrees` is false, one sentence each

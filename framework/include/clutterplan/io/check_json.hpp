@@ -1,0 +1,15 @@
+#pragma once
+// The JSON report of a cross-check (`clutterplan check --json`, and under "check" in
+// `plan --check --json`); docs/cli.md lists every key.
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/planning/grasp_check.hpp"
+
+namespace clutterplan {
+
+/// One object: the verdict over every pressure distribution, the contacts of any of them, every
+/// object × pressure comparison, and a block per pressure distribution. `indent` < 0: one line.
+CLUTTERPLAN_API std::string graspCheckToJson(const GraspCheck& check, int indent = -1);
+
+}  // namespace clutterplan

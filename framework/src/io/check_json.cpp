@@ -1,0 +1,84 @@
+#include "clutterplan/io/check_json.hpp"
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+#include "io/check_json_value.hpp"
+
+namespace clutterplan {
+namespace detail {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// Degrees rounded to 1e-9 so that 30 prints as 30, not 29.999999999999996.
+double cleanDegrees(double degrees) { return std::round(degrees * 1e9) / 1e9; }
+Json poseJson(const Pose2& X) { return {X.x(), X.y(), cleanDegrees(X.yawDegrees())}; }
+
+Json contactPairs(const std::vector<ReplayContact>& contacts) {
+  Json out = Json::array();
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& c : contacts) {
+    if (seen.insert({c.a, c.b}).second) out.push_back({c.a, c.b});
+  }
+  return out;
+}
+
+Json objectJson(const ObjectCheck& o, PressureDistribution pressure) {
+  return {{"name", o.name},
+          {"pressure", toString(pressure)},
+          {"predicted_final", poseJson(o.predictedFinal)},
+          {"simulated_final", poseJson(o.simulatedFinal)},
+          {"position_error", o.positionError},
+          {"yaw_error_deg", cleanDegrees(o.yawErrorDeg)},
+          {"yaw_checked", o.yawChecked},
+          {"predicted_moved", o.predictedMoved},
+          {"simulated_moved", o.simulatedMoved}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
+  Json out;
+  out["engine"] = check.engine;
+  out["target_grasped"] = check.targetGrasped();
+  out["agrees"] = check.agrees();
+  out["tolerance"] = {{"position", check.tolerance.position}, {"yaw_deg", check.tolerance.yawDeg}};
+  std::vector<ReplayContact> all;
+  Json objects = Json::array();
+  Json pressures = Json::array();
+  for (const auto& p : check.pressures) {
+    all.insert(all.end(), p.contacts.begin(), p.contacts.end());
+    Json block;
+    block["engine"] = check.engine;
+    block["pressure"] = toString(p.pressure);
+    block["target_grasped"] = p.targetGrasped;
+    block["agrees"] = p.agrees;
+    block["contacts"] = contactPairs(p.contacts);
+    Json firstTouch = Json::array();
+    for (const auto& c : p.contacts) firstTouch.push_back({{"a", c.a}, {"b", c.b}, {"at", c.travel}});
+    block["first_touch"] = std::move(firstTouch);
+    Json blockObjects = Json::array();
+    for (const auto& o : p.objects) {
+      blockObjects.push_back(objectJson(o, p.pressure));
+      objects.push_back(objectJson(o, p.pressure));
+    }
+    block["objects"] = std::move(blockObjects);
+    block["disagreements"] = p.disagreements;
+    block["steps"] = p.steps;
+    pressures.push_back(std::move(block));
+  }
+  out["contacts"] = contactPairs(all);
+  out["objects"] = std::move(objects);
+  out["pressures"] = std::move(pressures);
+  return out;
+}
+
+}  // namespace detail
+
+std::string graspCheckToJson(const GraspCheck& check, int indent) {
+  return detail::checkJsonValue(check).dump(indent) + "\n";
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,11 @@
+#pragma once
+// The JSON value of a cross-check, shared by check_json.cpp and plan_output.cpp.
+#include <nlohmann/json.hpp>
+
+#include "clutterplan/planning/grasp_check.hpp"
+
+namespace clutterplan::detail {
+
+nlohmann::ordered_json checkJsonValue(const GraspCheck& check);
+
+}  // namespace clutterplan::detail
