@@ -1,0 +1,83 @@
+// `clutterplan bench` as a user runs it: files written, exit codes, --check refused until a
+// checker is available, the same counts with 1 and 2 threads.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+testing::CommandResult bench(const std::string& arguments) {
+  return testing::runShell((testing::binaryDir() / "bin" / "clutterplan").string() + " bench " +
+                           arguments + " 2>&1");
+}
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// runs.csv without the two timing columns (time_to_first_s, time_per_evaluation_s).
+std::string countsOf(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (int i = 0; std::getline(cells, cell, ','); ++i) {
+      if (i != 5 && i != 6) out += cell + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(BenchCli, WritesEveryOutputFile) {
+  const auto dir = testing::scratchDir("cli_bench");
+  const auto r = bench("--scenes 2 --seed 5 --no-progress --out " + dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* name : {"runs.csv", "summary.md", "bench.log", "grasps_vs_complexity.svg", "time_to_first.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  }
+  const std::string csv = read(dir / "runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);
+  EXPECT_THAT(read(dir / "summary.md"), HasSubstr("clutterplan bench --scenes 2 --objects 6 --area 0.4x0.5 --seed 5"));
+  EXPECT_THAT(r.output, HasSubstr("bench: 2 scenes x 3 primitives"));
+  EXPECT_THAT(r.output, HasSubstr("clutter_grasp"));
+  // No progress bar when stderr is not a terminal.
+  EXPECT_EQ(r.output.find('\r'), std::string::npos);
+}
+
+TEST(BenchCli, CountsDoNotDependOnTheThreadCount) {
+  const auto one = testing::scratchDir("cli_bench_one_thread");
+  const auto two = testing::scratchDir("cli_bench_two_threads");
+  ASSERT_EQ(bench("--scenes 3 --seed 20 --threads 1 --out " + one.string()).exitCode, 0);
+  ASSERT_EQ(bench("--scenes 3 --seed 20 --threads 2 --out " + two.string()).exitCode, 0);
+  EXPECT_EQ(countsOf(read(one / "runs.csv")), countsOf(read(two / "runs.csv")));
+}
+
+TEST(BenchCli, CheckWithoutACheckerIsRefusedBeforeAnythingRuns) {
+  const auto dir = testing::scratchDir("cli_bench_check");
+  const auto r = bench("--scenes 1 --check --out " + (dir / "out").string());
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_THAT(r.output, HasSubstr("--check: no checker plugin loaded"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {
+  const auto dir = testing::scratchDir("cli_bench_bad");
+  EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 3);
+  EXPECT_EQ(bench("--scenes 0").exitCode, 2);
+  EXPECT_EQ(bench("--area 0.4by0.5").exitCode, 2);
+}
+
+}  // namespace
+}  // namespace clutterplan
