@@ -74,7 +74,7 @@ clutterplan_add_plugin(clutterplan_test_plugin_no_entry NAME no_entry
   OUTPUT_DIRECTORY "${CLUTTERPLAN_TEST_PLUGIN_DIR}" NO_INSTALL)
 set(clutterplan_test_plugins clutterplan_test_plugin_reject_all clutterplan_test_plugin_no_entry)
 foreach(variant abi_mismatch create_throws create_returns_null null_fields wrong_name
-                duplicate_reject_all future_framework checker_kind)
+                duplicate_reject_all future_framework other_kind)
   clutterplan_add_plugin(clutterplan_test_plugin_${variant} NAME ${variant}
     SOURCES plugins/broken/broken_plugin.cpp
     OUTPUT_DIRECTORY "${CLUTTERPLAN_TEST_PLUGIN_DIR}" NO_INSTALL)

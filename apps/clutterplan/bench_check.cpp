@@ -1,11 +1,34 @@
 #include "bench_check.hpp"
 
+#include "clutterplan/planning/grasp_check.hpp"
+
 namespace clutterplan::app {
 
-std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& /*registry*/) {
-  // Issue 6 fills this in: find the "checker" plugin, replay PlanResult::plan() in the scene and
-  // return {target grasped, agrees with the prediction}. Until then --check is refused.
-  return std::nullopt;
+std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const std::string& name,
+                                         const CheckTolerance& tolerance) {
+  if (!registry.find(kCheckerKind, name)) return std::nullopt;
+  std::shared_ptr<const PlanChecker> checker = registry.createChecker(name);
+  // Generated scenes carry no planner.params: the checker's declared defaults.
+  auto parameters = std::make_shared<const ParameterSet>(checker->parameters());
+  return BenchCheck([checker, parameters, tolerance](const Scene& scene, const PlanResult& result)
+                        -> std::optional<BenchCheckVerdict> {
+    const CandidateEvaluation& plan = *result.plan();
+    const GraspCheck check = checkGrasp(*checker, *parameters, scene,
+                                        {plan.X_WH_start, plan.pushDistance, plan.predicted}, tolerance);
+    BenchCheckVerdict verdict;
+    verdict.targetGrasped = check.targetGrasped();
+    verdict.agrees = check.agrees();
+    for (const auto& pressure : check.pressures) {
+      verdict.contacts += static_cast<int>(pressure.contacts.size());
+      for (const auto& object : pressure.objects) {
+        if (!object.predictedMoved && !object.simulatedMoved) continue;
+        const SceneObject* source = scene.findObject(object.name);
+        verdict.movedObjects.push_back({object.name, pressure.pressure, source && source->target,
+                                        object.positionError, object.yawErrorDeg, object.yawChecked});
+      }
+    }
+    return verdict;
+  });
 }
 
 }  // namespace clutterplan::app

@@ -1,16 +1,19 @@
 #pragma once
 // The hook behind `bench --check`: replaying each planned grasp with a cross-checker plugin
-// (issue 6's Box2D checker) gives the check_target_grasped and check_agrees columns.
+// (the Box2D checker) gives the check columns of runs.csv and the rows of checks.csv.
 #include <optional>
+#include <string>
 
 #include "clutterplan/experiments/bench_runner.hpp"
+#include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/plugin.hpp"
 
 namespace clutterplan::app {
 
-/// The check for `bench --check`, from the checker plugins in `registry`; nullopt when no checker
-/// is available (the command then fails with "no checker plugin loaded"). The function returned
-/// is called concurrently from the benchmark's worker threads.
-std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry);
+/// The check for `bench --check`: checker `name` from `registry` with its default parameters,
+/// comparing within `tolerance`; nullopt when no such checker is loaded. The function returned is
+/// called concurrently from the benchmark's worker threads (each replay builds its own world).
+std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const std::string& name,
+                                         const CheckTolerance& tolerance);
 
 }  // namespace clutterplan::app

@@ -17,7 +17,9 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/core/version.hpp"
+#include "checker_options.hpp"
 #include "clutterplan/experiments/bench_csv.hpp"
+#include "clutterplan/experiments/check_validation.hpp"
 #include "clutterplan/experiments/bench_figures.hpp"
 #include "clutterplan/experiments/bench_statistics.hpp"
 #include "clutterplan/experiments/bench_summary.hpp"
@@ -41,6 +43,7 @@ struct BenchCommandOptions {
   std::string complexityPrimitive = "static_grasp";
   std::size_t mostComplex = 60;
   bool check = false;
+  std::shared_ptr<CheckerOptions> checker;  // --checker and tolerances, for --check
   std::string out = "bench-results";
   bool noProgress = false;
   int threads = 1;
@@ -55,6 +58,7 @@ std::string commandLine(const BenchCommandOptions& o) {
   line += " --primitives " + fmt::format("{}", fmt::join(o.primitives, ","));
   line += fmt::format(" --threads {}", o.threads);
   if (o.check) line += " --check";
+  if (o.check && o.checker->checker != "box2d") line += " --checker " + o.checker->checker;
   return line;
 }
 
@@ -79,12 +83,9 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
     if (!bench.complexityPrimitive) return toInt(ExitCode::kInvalidInput);
   }
   if (o.check) {
-    auto check = benchCheckFrom(registry);
-    if (!check) {
-      spdlog::error("--check: no checker plugin loaded (the Box2D cross-checker of issue 6 is not "
-                    "available in this build); run without --check");
-      return toInt(ExitCode::kInvalidInput);
-    }
+    if (!checkerAvailableReporting(registry, o.checker->checker)) return toInt(ExitCode::kUsageError);
+    auto check = benchCheckFrom(registry, o.checker->checker, o.checker->tolerance);
+    if (!check) return toInt(ExitCode::kUsageError);
     bench.check = std::move(*check);
   }
   const auto area = parseArea(o.area);
@@ -139,6 +140,10 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   writeInto(dir, "bench.log", omplBenchmarkLog(benchOmplExperiment(result, log)));
   writeInto(dir, "grasps_vs_complexity.svg", graspsVsComplexitySvg(result, o.mostComplex));
   writeInto(dir, "time_to_first.svg", timeToFirstSvg(result, o.mostComplex));
+  if (result.checked) {
+    writeInto(dir, "checks.csv", benchChecksCsv(result));
+    writeInto(dir, "validation.md", checkValidationMarkdown(result, summary.command));
+  }
 
   std::cout << fmt::format("bench: {} scenes x {} primitives in {:.1f} s ({})\n", result.scenes.size(),
                            result.primitives.size(), totalSeconds, summary.precomputation);
@@ -180,7 +185,9 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_flag("--check", o->check,
-                    "Replay every planned grasp with the cross-checker plugin (adds check columns)");
+                    "Replay every planned grasp with the cross-checker (adds check columns, "
+                    "checks.csv and validation.md)");
+  o->checker = addCheckerOptions(*command);
   command->add_option("--out", o->out, "Output directory")->capture_default_str();
   command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
   command->add_option("--threads", o->threads, "Scenes evaluated at once (each primitive on one thread)")

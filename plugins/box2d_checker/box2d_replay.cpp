@@ -319,31 +319,35 @@ class Replay {
     return out;
   }
 
-  // Each finger closes at closingSpeed until it rests on something in front of it or reaches the
-  // hand's midline; then the world settles. Grasped: both fingers rest on the target.
+  // The fingers close like a position-controlled gripper that stops on contact: each finger moves
+  // at closingSpeed whenever nothing is in front of it, so a finger whose object was pushed away
+  // by the other closes again. Closing ends when both fingers have been at rest (blocked or at the
+  // hand's midline) for kRestSteps steps; then the world settles. Grasped: both rest on the target.
   void closeFingers() {
+    constexpr int kRestSteps = 10;
     const GripperGeometry& gripper = *scene_.hand.gripper();
-    const b2Vec2 leftDirection = toDirection(-request_.X_WH0.yAxis());
-    const b2Vec2 rightDirection = toDirection(request_.X_WH0.yAxis());
     const double limit = 0.5 * gripper.opening * kUnitsPerMeter;
     const double perStep = settings_.closingSpeed * kUnitsPerMeter * dt_;
     struct Finger {
       b2Body* body;
       b2Vec2 direction;
       double closed = 0.0;
-      bool done = false;
     };
-    Finger fingers[2] = {{leftFinger_, leftDirection}, {rightFinger_, rightDirection}};
-    const long maxSteps = static_cast<long>(std::ceil(limit / perStep)) + 1;
-    for (long k = 0; k < maxSteps && !(fingers[0].done && fingers[1].done); ++k) {
+    Finger fingers[2] = {{leftFinger_, toDirection(-request_.X_WH0.yAxis())},
+                         {rightFinger_, toDirection(request_.X_WH0.yAxis())}};
+    // Generous: every finger may stop and restart a few times on the way to the midline.
+    const long maxSteps = 4 * static_cast<long>(std::ceil(limit / perStep)) + kRestSteps;
+    int restingFor = 0;
+    for (long k = 0; k < maxSteps && restingFor < kRestSteps; ++k) {
+      bool resting = true;
       for (auto& finger : fingers) {
-        if (!finger.done && (fingerContact(finger.body, finger.direction).blocked || finger.closed >= limit - 1e-9)) {
-          finger.done = true;
-        }
-        const double move = finger.done ? 0.0 : std::min(perStep, limit - finger.closed);
+        const bool blocked = fingerContact(finger.body, finger.direction).blocked;
+        const double move = blocked ? 0.0 : std::min(perStep, limit - finger.closed);
+        if (move > 1e-12) resting = false;
         finger.body->SetLinearVelocity(static_cast<float>(move / dt_) * finger.direction);
         finger.closed += move;
       }
+      restingFor = resting ? restingFor + 1 : 0;
       step();
     }
     for (auto& finger : fingers) finger.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
@@ -370,7 +374,10 @@ class Replay {
 
 void validate(const ReplayRequest& request, const Box2dSettings& settings) {
   auto positive = [](double value) { return std::isfinite(value) && value > 0.0; };
-  if (!positive(request.distance)) throw InvalidArgument(fmt::format("push distance must be positive, not {}", request.distance));
+  // Zero is a grasp whose target starts between the fingers: the fingers just close.
+  if (!std::isfinite(request.distance) || request.distance < 0.0) {
+    throw InvalidArgument(fmt::format("push distance must be finite and non-negative, not {}", request.distance));
+  }
   if (!positive(request.sampleSpacing)) throw InvalidArgument("sample spacing must be positive");
   if (!request.X_WH0.isFinite()) throw InvalidArgument("the hand's start pose is not finite");
   if (!positive(settings.rateHz) || !positive(settings.handSpeed) || !positive(settings.closingSpeed) ||

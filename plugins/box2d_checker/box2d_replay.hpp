@@ -35,7 +35,7 @@ struct Box2dSettings {
 std::vector<std::vector<Vec2>> splitConvexPolygon(const std::vector<Vec2>& vertices,
                                                   int maxVertices = kMaxPolygonVertices);
 
-/// Replays `request` in a fresh world. Deterministic. Throws InvalidArgument on a non-positive
+/// Replays `request` in a fresh world. Deterministic. Throws InvalidArgument on a negative
 /// distance, a non-finite pose or settings out of range.
 ReplayResult replayInBox2d(const Scene& scene, const ReplayRequest& request,
                            const Box2dSettings& settings = {});

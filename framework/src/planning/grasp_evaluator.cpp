@@ -278,6 +278,16 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
           result = predictPush(context, cached, targetIndex, pressures[p],
                                X_H0W * context.samplesOf(targetIndex)[k], toD);
         }
+        // Graspable once is not enough: pushed on to d (for another sample or pressure) the
+        // target may slide or turn out past the fingertips again; the fingers close at d.
+        const Vec2 com_H = result.pose(result.size() - 1).translation() - Vec2(result.finalTravel(), 0.0);
+        if (!(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
+              std::abs(com_H.y()) < region->halfOpening)) {
+          return reject(std::move(e), reason::kTargetNotGraspable,
+                        fmt::format("target '{}' leaves the grasp region again before the fingers "
+                                    "close at {:.3f} m (pressure {}{})",
+                                    target.name, d, toString(pressures[p]), sampleSuffix(k)));
+        }
         m.moved.push_back(result.moved);
         m.trajectories.emplace_back(X_WH0, std::move(result));
       }

@@ -75,10 +75,10 @@ const ClutterplanPluginInfo kInfo = {CLUTTERPLAN_PLUGIN_ABI_VERSION,
                                      "99.0.0",
                                      createNamed,
                                      destroyNamed};
-#elif defined(BROKEN_CHECKER_KIND)
+#elif defined(BROKEN_OTHER_KIND)
 // Not broken: a kind this host has no interface for yet is kept with its raw create/destroy.
 const ClutterplanPluginInfo kInfo = {
-    CLUTTERPLAN_PLUGIN_ABI_VERSION, "checker",   "checker_kind", "A plugin of another kind.",
+    CLUTTERPLAN_PLUGIN_ABI_VERSION, "viewer",    "other_kind", "A plugin of another kind.",
     CLUTTERPLAN_FRAMEWORK_VERSION,  createNamed, destroyNamed};
 #else
 #error "define one BROKEN_* variant"

@@ -64,11 +64,22 @@ TEST(BenchCli, CountsDoNotDependOnTheThreadCount) {
   EXPECT_EQ(countsOf(read(one / "runs.csv")), countsOf(read(two / "runs.csv")));
 }
 
-TEST(BenchCli, CheckWithoutACheckerIsRefusedBeforeAnythingRuns) {
+TEST(BenchCli, CheckReplaysEveryPlanInBox2d) {
   const auto dir = testing::scratchDir("cli_bench_check");
-  const auto r = bench("--scenes 1 --check --out " + (dir / "out").string());
-  EXPECT_EQ(r.exitCode, 3);
-  EXPECT_THAT(r.output, HasSubstr("--check: no checker plugin loaded"));
+  const auto r = bench("--scenes 2 --primitives clutter_grasp --check --out " + (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string runs = read(dir / "out" / "runs.csv");
+  EXPECT_THAT(runs, HasSubstr("check_target_grasped,check_agrees"));
+  EXPECT_THAT(read(dir / "out" / "checks.csv"),
+              ::testing::StartsWith("scene,primitive,object,pressure,target,position_error,yaw_error_deg,yaw_checked\n"));
+  EXPECT_THAT(read(dir / "out" / "validation.md"), HasSubstr("| primitive | plans | target grasped | agrees |"));
+}
+
+TEST(BenchCli, UnknownCheckerIsRefusedBeforeAnythingRuns) {
+  const auto dir = testing::scratchDir("cli_bench_check_unknown");
+  const auto r = bench("--scenes 1 --check --checker magic --out " + (dir / "out").string());
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_THAT(r.output, HasSubstr("no checker plugin named 'magic'"));
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 

@@ -219,14 +219,16 @@ TEST(PluginRegistry, ALibraryCannotShadowABuiltIn) {
 
 TEST(PluginRegistry, KeepsPluginsOfKindsItHasNoInterfaceFor) {
   PluginRegistry registry;
-  ASSERT_TRUE(registry.loadLibrary(testPlugin("checker_kind")));
-  const auto* descriptor = registry.find("checker", "checker_kind");
+  ASSERT_TRUE(registry.loadLibrary(testPlugin("other_kind")));
+  const auto* descriptor = registry.find("viewer", "other_kind");
   ASSERT_NE(descriptor, nullptr);
   EXPECT_THAT(descriptor->parameters, IsEmpty());
-  EXPECT_EQ(registry.find(kPrimitiveKind, "checker_kind"), nullptr);
-  auto instance = registry.createRaw("checker", "checker_kind");
+  EXPECT_EQ(registry.find(kPrimitiveKind, "other_kind"), nullptr);
+  EXPECT_EQ(registry.find(kCheckerKind, "other_kind"), nullptr);
+  auto instance = registry.createRaw("viewer", "other_kind");
   EXPECT_NE(instance, nullptr);
-  EXPECT_THROW(registry.createPrimitive("checker_kind"), PluginError);
+  EXPECT_THROW(registry.createPrimitive("other_kind"), PluginError);
+  EXPECT_THROW(registry.createChecker("other_kind"), PluginError);
 }
 
 TEST(PluginRegistry, AFolderOfBrokenPluginsGivesOneProblemEachAndNoCrash) {
@@ -234,7 +236,7 @@ TEST(PluginRegistry, AFolderOfBrokenPluginsGivesOneProblemEachAndNoCrash) {
   registry.loadSearchPath({{CLUTTERPLAN_TEST_PLUGIN_DIR, "test", true}});
   // Name order: clutterplan_duplicate_reject_all.so comes first and takes the name reject_all.
   EXPECT_THAT(registry.names(kPrimitiveKind), ElementsAre("reject_all"));
-  EXPECT_THAT(registry.names("checker"), ElementsAre("checker_kind"));
+  EXPECT_THAT(registry.names("viewer"), ElementsAre("other_kind"));
   EXPECT_EQ(registry.find(kPrimitiveKind, "reject_all")->file, testPlugin("duplicate_reject_all"));
   std::vector<std::string> files;
   for (const auto& problem : registry.problems()) files.push_back(problem.file.filename().string());

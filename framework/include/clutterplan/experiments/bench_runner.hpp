@@ -19,10 +19,23 @@
 
 namespace clutterplan {
 
-/// A cross-checker's verdict on one planned grasp (issue 6's Box2D replay fills it in).
+/// Predicted vs simulated final pose of one object that moved (in the prediction or the replay),
+/// under one pressure distribution.
+struct BenchObjectError {
+  std::string object;
+  PressureDistribution pressure = PressureDistribution::kUniform;
+  bool target = false;
+  double positionError = 0.0;  // [m]
+  double yawErrorDeg = 0.0;    // [deg]
+  bool yawChecked = true;      // false for discs, whose yaw does not change the footprint
+};
+
+/// A cross-checker's verdict on one planned grasp (the Box2D replay, `bench --check`).
 struct BenchCheckVerdict {
   bool targetGrasped = false;  // the replay ends with the target between the closed fingers
   bool agrees = false;         // the replay agrees with the planner's prediction
+  int contacts = 0;            // object–object and object–obstacle contacts in the replay
+  std::vector<BenchObjectError> movedObjects;
 };
 
 /// Replays the plan of a run (PlanResult::plan() is never null when called). Called from the

@@ -25,6 +25,9 @@ CLUTTERPLAN_API GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool
 /// Predicted footprints may overlap by less than this before it counts as a collision [m]; the
 /// engine itself resolves contact to 0.1 mm.
 inline constexpr double kPredictionOverlapTolerance = 1e-4;
+/// Where the fingers close, the target's COM may lie this far past the fingertip line and still
+/// count as graspable: the first graspable travel is found by interpolating between samples [m].
+inline constexpr double kGraspRegionTolerance = 1e-4;
 /// Coarse step of the back-up search for the start pose, refined by bisection [m].
 inline constexpr double kBackupStep = 5e-3;
 

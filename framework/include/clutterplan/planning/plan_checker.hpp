@@ -17,7 +17,7 @@ namespace clutterplan {
 
 struct ReplayRequest {
   Pose2 X_WH0;                     // hand start pose in the world
-  double distance = 0.0;           // hand travel along the hand's +x [m]
+  double distance = 0.0;           // hand travel along the hand's +x [m], ≥ 0
   PressureDistribution pressure = PressureDistribution::kUniform;  // support friction model
   bool stopWhenGraspable = false;  // end the push once the target is graspable (grippers)
   bool closeFingers = false;       // grippers: close the fingers after the push
@@ -58,7 +58,7 @@ class CLUTTERPLAN_API PlanChecker {
 
   /// Replays one push in a fresh simulation of `scene`. Deterministic: the same inputs give the
   /// same result, bit for bit. Safe to call concurrently. Throws InvalidArgument on a request it
-  /// cannot simulate (non-positive distance, non-finite pose).
+  /// cannot simulate (negative distance, non-finite pose).
   virtual ReplayResult replay(const Scene& scene, const ParameterSet& parameters,
                               const ReplayRequest& request) const = 0;
 };
