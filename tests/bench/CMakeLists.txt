@@ -8,3 +8,8 @@ foreach(source IN LISTS bench_sources)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
   target_link_libraries(${name} PRIVATE clutterplan::clutterplan benchmark::benchmark fmt::fmt)
 endforeach()
+
+# The cross-checker benchmark drives the Box2D engine directly.
+if(TARGET bench_checker)
+  target_link_libraries(bench_checker PRIVATE clutterplan_box2d_engine)
+endif()
