@@ -22,7 +22,7 @@ const std::vector<CatalogObject>& householdCatalog() {
   static const std::vector<CatalogObject> catalog = {
       {"juice_box", Box(Vec2(0.06, 0.09)), true},
       {"milk_carton", Box(Vec2(0.07, 0.07)), true},
-      {"cracker_box", Box(Vec2(0.06, 0.16)), true},
+      {"cracker_box", Box(Vec2(0.06, 0.16)), false},  // 16 cm long: see docs/scene-generator.md
       {"cereal_box", Box(Vec2(0.19, 0.07)), false},
       {"soda_can", Circle(0.033), true},
       {"soup_can", Circle(0.034), true},
