@@ -50,7 +50,7 @@ std::optional<ReadyChecker> prepareCheckerReporting(const PluginRegistry& regist
 }
 
 void printCheckSummary(const GraspCheck& check) {
-  std::cout << fmt::format("{} replay: target {}, {} the plan (tolerance {:.1f} mm, {:.1f} deg)\n",
+  std::cout << fmt::format("{} replay: target {}, {} the plan (tolerance {:g} mm, {:g} deg)\n",
                            check.engine, check.targetGrasped() ? "grasped" : "NOT grasped",
                            check.agrees() ? "agrees with" : "DISAGREES with",
                            check.tolerance.position * 1e3, check.tolerance.yawDeg);

@@ -55,8 +55,8 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
     entry.yawChecked = object.shape.type() != ShapeType::kCircle;
     if (entry.positionError > tolerance.position || (entry.yawChecked && entry.yawErrorDeg > tolerance.yawDeg)) {
       check.disagreements.push_back(fmt::format(
-          "'{}' ends {:.1f} mm and {:.1f} deg from its predicted pose (tolerance {:.1f} mm, "
-          "{:.1f} deg)",
+          "'{}' ends {:.1f} mm and {:.1f} deg from its predicted pose (tolerance {:g} mm, "
+          "{:g} deg)",
           object.name, entry.positionError * 1e3, entry.yawErrorDeg, tolerance.position * 1e3,
           tolerance.yawDeg));
     }

@@ -25,7 +25,7 @@ TEST(CliCheck, ShelfPlanFileChecksAsAGraspThatAgrees) {
   ASSERT_EQ(app("-q plan " + sceneFile("shelf.yaml") + " --out " + plan).exitCode, 0);
   const auto text = app("check " + plan);
   EXPECT_EQ(text.exitCode, 0) << text.output;
-  EXPECT_THAT(text.output, HasSubstr("box2d replay: target grasped, agrees with the plan (tolerance 10.0 mm, 10.0 deg)"));
+  EXPECT_THAT(text.output, HasSubstr("box2d replay: target grasped, agrees with the plan (tolerance 10 mm, 10 deg)"));
   const auto json = app("check " + plan + " --json", false);
   ASSERT_EQ(json.exitCode, 0);
   const auto j = nlohmann::json::parse(json.output);

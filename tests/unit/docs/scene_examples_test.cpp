@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/io/push_file.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "test_paths.hpp"
@@ -50,9 +51,10 @@ std::vector<fs::path> filesUnder(const fs::path& dir, const std::string& extensi
   return files;
 }
 
-// A document with a top-level `push:` key is a push file, any other a scene file.
-bool isPushDocument(const std::string& text) {
-  return text.rfind("push:", 0) == 0 || text.find("\npush:") != std::string::npos;
+// A document with a top-level `push:` key is a push file, one with `plan:` a plan file, any other
+// a scene file.
+bool hasTopLevelKey(const std::string& text, const std::string& key) {
+  return text.rfind(key + ":", 0) == 0 || text.find("\n" + key + ":") != std::string::npos;
 }
 
 struct Loaded {
@@ -61,8 +63,12 @@ struct Loaded {
 };
 
 Loaded loadDocument(const std::string& text, const std::string& name) {
-  if (isPushDocument(text)) {
+  if (hasTopLevelKey(text, "push")) {
     auto result = loadPushFileString(text, name);
+    return {result.file.has_value(), std::move(result.diagnostics)};
+  }
+  if (hasTopLevelKey(text, "plan")) {
+    auto result = loadPlanFileString(text, name);
     return {result.file.has_value(), std::move(result.diagnostics)};
   }
   auto result = loadSceneString(text, name);
