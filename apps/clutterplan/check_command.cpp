@@ -41,6 +41,10 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
       if (!checkerAvailableReporting(registry, checkerOptions->checker)) return toInt(ExitCode::kUsageError);
       auto ready = prepareCheckerReporting(registry, checkerOptions->checker, plan.scene);
       if (!ready) return toInt(ExitCode::kInvalidInput);
+      if (!plan.scene.hand.isGripper()) {
+        spdlog::error("{}: the scene's hand is not a gripper, so there is no grasp to check", options->plan);
+        return toInt(ExitCode::kInvalidInput);
+      }
       const GraspToCheck grasp{plan.grasp.X_WH_start, plan.grasp.pushDistance, plan.grasp.predicted};
       const GraspCheck check =
           checkGrasp(*ready->checker, ready->parameters, plan.scene, grasp, checkerOptions->tolerance);

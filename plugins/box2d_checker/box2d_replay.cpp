@@ -141,6 +141,26 @@ struct SupportedObject {
   }
 };
 
+// A body of `type` at X_WB, awake for the whole replay.
+b2Body* createBody(b2World& world, b2BodyType type, const Pose2& X_WB) {
+  b2BodyDef def;
+  def.type = type;
+  def.position = toWorldUnits(X_WB.translation());
+  def.angle = static_cast<float>(X_WB.yaw());
+  def.allowSleep = false;
+  return world.CreateBody(&def);
+}
+
+// Fixture settings shared by every body: restitution 0, the scene's friction (contacts override
+// it in PreSolve), and the tag that names the body in contact callbacks.
+b2FixtureDef fixtureFor(const Scene& scene, BodyKind kind, std::size_t index) {
+  b2FixtureDef fixture;
+  fixture.friction = static_cast<float>(scene.physics.handObjectFriction);
+  fixture.restitution = 0.0f;
+  fixture.userData.pointer = packTag(kind, index);
+  return fixture;
+}
+
 class Replay {
  public:
   Replay(const Scene& scene, const ReplayRequest& request, const Box2dSettings& settings)
@@ -167,17 +187,9 @@ class Replay {
  private:
   void addObject(std::size_t index) {
     const SceneObject& object = scene_.objects[index];
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    def.position = toWorldUnits(object.X_WO.translation());
-    def.angle = static_cast<float>(object.X_WO.yaw());
-    def.allowSleep = false;
-    b2Body* body = world_.CreateBody(&def);
-    b2FixtureDef fixture;
+    b2Body* body = createBody(world_, b2_dynamicBody, object.X_WO);
+    b2FixtureDef fixture = fixtureFor(scene_, BodyKind::kObject, index);
     fixture.density = 1.0f;  // mass ∝ footprint area; only ratios between objects matter
-    fixture.friction = static_cast<float>(scene_.physics.handObjectFriction);
-    fixture.restitution = 0.0f;
-    fixture.userData.pointer = packTag(BodyKind::kObject, index);
     addShapeFixtures(body, object.shape, Pose2(), fixture);
     // The object frame's origin is the COM (the scene model's convention), whatever the
     // footprint's area centroid; the inertia stays Box2D's, about that origin.
@@ -206,33 +218,16 @@ class Replay {
 
   void addObstacle(std::size_t index) {
     const Obstacle& obstacle = scene_.obstacles[index];
-    b2BodyDef def;
-    def.type = b2_staticBody;
-    def.position = toWorldUnits(obstacle.X_WO.translation());
-    def.angle = static_cast<float>(obstacle.X_WO.yaw());
-    b2Body* body = world_.CreateBody(&def);
-    b2FixtureDef fixture;
-    fixture.friction = static_cast<float>(scene_.physics.handObjectFriction);
-    fixture.restitution = 0.0f;
-    fixture.userData.pointer = packTag(BodyKind::kObstacle, index);
-    addShapeFixtures(body, obstacle.shape, Pose2(), fixture);
+    b2Body* body = createBody(world_, b2_staticBody, obstacle.X_WO);
+    addShapeFixtures(body, obstacle.shape, Pose2(), fixtureFor(scene_, BodyKind::kObstacle, index));
   }
 
   // Each hand part is its own kinematic body with its origin at the hand frame's, so the fingers
   // can close while the palm stays; during the push all parts share one velocity.
   void addHandPart(std::size_t index) {
     const HandPart& part = scene_.hand.parts()[index];
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = toWorldUnits(request_.X_WH0.translation());
-    def.angle = static_cast<float>(request_.X_WH0.yaw());
-    def.allowSleep = false;
-    b2Body* body = world_.CreateBody(&def);
-    b2FixtureDef fixture;
-    fixture.friction = static_cast<float>(scene_.physics.handObjectFriction);
-    fixture.restitution = 0.0f;
-    fixture.userData.pointer = packTag(BodyKind::kHand, index);
-    addShapeFixtures(body, part.placed.shape, part.placed.X_PS, fixture);
+    b2Body* body = createBody(world_, b2_kinematicBody, request_.X_WH0);
+    addShapeFixtures(body, part.placed.shape, part.placed.X_PS, fixtureFor(scene_, BodyKind::kHand, index));
     hand_.push_back(body);
     if (part.name == "left_finger") leftFinger_ = body;
     if (part.name == "right_finger") rightFinger_ = body;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "box2d_checker.hpp"
+#include "bench_support.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
@@ -28,13 +29,7 @@
 namespace clutterplan {
 namespace {
 
-std::filesystem::path sourceRoot() {
-  for (std::filesystem::path p = std::filesystem::current_path(); !p.empty(); p = p.parent_path()) {
-    if (std::filesystem::exists(p / "scenes" / "shelf.yaml")) return p;
-    if (p == p.parent_path()) break;
-  }
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-}
+using bench::sourceRoot;
 
 // A scene, its push database context and its planned grasp, prepared before any timing.
 struct PlannedScene {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
 #include "clutterplan/planning/planner.hpp"
@@ -26,15 +27,7 @@
 namespace clutterplan {
 namespace {
 
-std::filesystem::path sourceRoot() {
-  // The benchmark runs from anywhere: find scenes/ from the executable's working directory or the
-  // source tree it was built from.
-  for (std::filesystem::path p = std::filesystem::current_path(); !p.empty(); p = p.parent_path()) {
-    if (std::filesystem::exists(p / "scenes" / "shelf.yaml")) return p;
-    if (p == p.parent_path()) break;
-  }
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-}
+using bench::sourceRoot;
 
 struct Policy {
   const char* name;
