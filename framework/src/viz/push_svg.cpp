@@ -51,7 +51,10 @@ void drawHandPush(SvgCanvas& canvas, const Hand& hand, const Pose2& X_WH0, doubl
   canvas.endGroup();
 }
 
-void drawPrediction(SvgCanvas& canvas, const Scene& scene, const ScenePushPrediction& prediction) {
+// `isolated`: the quasi-static engine's objects-in-isolation prediction, whose collisions are
+// predicted; otherwise a full-contact replay, whose collisions are contacts that happened.
+void drawPrediction(SvgCanvas& canvas, const Scene& scene, const ScenePushPrediction& prediction,
+                    bool isolated) {
   canvas.beginGroup("predictions");
   for (const auto& object : prediction.objects) {
     if (!object.result.moved) continue;
@@ -87,7 +90,8 @@ void drawPrediction(SvgCanvas& canvas, const Scene& scene, const ScenePushPredic
     canvas.line(at - Vec2(r, r), at + Vec2(r, r), red);
     canvas.line(at - Vec2(r, -r), at + Vec2(r, -r), red);
     canvas.text(at + Vec2(0.0, 0.012),
-                fmt::format("{} hits {} at {:.1f} cm ({})", c.a, c.b, c.travel * 100, toString(c.pressure)),
+                fmt::format("{} {} {} at {:.1f} cm ({})", c.a, isolated ? "hits" : "touches", c.b,
+                            c.travel * 100, toString(c.pressure)),
                 10.0, "middle", "#d50000");
   }
   canvas.endGroup();
@@ -115,11 +119,12 @@ std::string renderPushSvg(const Scene& scene, const ScenePushRequest& request,
   SvgCanvas canvas(lo, hi, 1500.0, 56.0);
   drawHandPush(canvas, scene.hand, request.X_WH0, prediction.distance);
   drawScene(canvas, scene);
-  drawPrediction(canvas, scene, prediction);
+  const bool isolated = engine == "quasistatic";
+  drawPrediction(canvas, scene, prediction, isolated);
   canvas.textPx(10.0, 22.0,
-                fmt::format("push of {:.1f} cm in '{}' ({}): {} predicted collision(s)",
-                            prediction.distance * 100, scene.name, engine,
-                            prediction.collisions.size()),
+                fmt::format("push of {:.1f} cm in '{}' ({}): {} {}", prediction.distance * 100,
+                            scene.name, engine, prediction.collisions.size(),
+                            isolated ? "predicted collision(s)" : "contact(s)"),
                 14.0);
   double x = 10.0;
   canvas.textPx(x, 40.0, "predictions by pressure distribution:", 11.0);
