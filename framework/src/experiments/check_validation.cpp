@@ -30,7 +30,7 @@ std::vector<ErrorSample> errorsOf(const BenchResult& result, std::size_t primiti
 
 std::string distributionRow(const std::string& label, std::vector<double> values, const char* unit) {
   values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }), values.end());
-  if (values.empty()) return fmt::format("| {} | 0 | | | | | |\n", label);
+  if (values.empty()) return "";  // e.g. static_grasp moves nothing
   return fmt::format("| {} | {} | {:.2f} {} | {:.2f} {} | {:.2f} {} | {:.2f} {} | {:.0f} % |\n", label,
                      values.size(), percentile(values, 50), unit, percentile(values, 90), unit,
                      percentile(values, 95), unit, *std::max_element(values.begin(), values.end()), unit,
@@ -91,7 +91,7 @@ std::string checkValidationMarkdown(const BenchResult& result, const std::string
   }
   out += "\nPredicted vs simulated final pose of moved objects (each object × pressure distribution "
          "of each plan; a disc's yaw is not counted):\n\n";
-  out += "| primitive, objects | count | median | p90 | p95 | max | ≤ 5 |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  out += "| primitive, objects | count | median | p90 | p95 | max | share ≤ 5 mm or 5° |\n|---|---:|---:|---:|---:|---:|---:|\n";
   for (std::size_t p = 0; p < result.primitives.size(); ++p) {
     const auto errors = errorsOf(result, p);
     std::vector<double> position, yaw, otherPosition, otherYaw;
