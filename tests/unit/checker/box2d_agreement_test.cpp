@@ -8,10 +8,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 
 #include "box2d_replay.hpp"
 #include "clutterplan/mechanics/push_simulator.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
+
+namespace clutterplan {
+// Test names and failure messages show the pressure distribution by name.
+inline void PrintTo(PressureDistribution pressure, std::ostream* os) { *os << toString(pressure); }
+}  // namespace clutterplan
 
 namespace clutterplan::box2d {
 namespace {
