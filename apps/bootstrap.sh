@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for clutterplan and builds it, then runs the demo or the tests.
 #   bash apps/bootstrap.sh demo   install what is missing, build, plan a grasp on the shelf scene
+#                                 and replay it in Box2D
 #   bash apps/bootstrap.sh test   install what is missing, build, run the whole test suite
 # Environment: CLUTTERPLAN_BUILD_DIR (default: build/ in the checkout), JOBS (default: nproc).
 set -euo pipefail
@@ -49,7 +50,7 @@ app="$build_dir/bin/clutterplan"
 case "$mode" in
   demo)
     "$app" validate "$root/scenes/shelf.yaml"
-    "$app" plan "$root/scenes/shelf.yaml" --svg "$build_dir/shelf_plan.svg"
+    "$app" plan "$root/scenes/shelf.yaml" --svg "$build_dir/shelf_plan.svg" --check
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs"
