@@ -104,7 +104,13 @@ void registerSimulateCommand(CLI::App& app, CommandAction& action) {
         source = model->name();
       } else {
         const PluginRegistry registry = loadPluginRegistry(*plugins);
-        if (!checkerAvailableReporting(registry, options->engine)) return toInt(ExitCode::kUsageError);
+        if (!registry.find(kCheckerKind, options->engine)) {
+          std::string engines = "quasistatic";
+          for (const auto& name : registry.names(kCheckerKind)) engines += ", " + name;
+          spdlog::error("--engine {}: no such engine (available: {})", options->engine, engines);
+          for (const auto& problem : registry.problemsFor(options->engine)) spdlog::error("  {}", problem.message);
+          return toInt(ExitCode::kUsageError);
+        }
         auto checker = prepareCheckerReporting(registry, options->engine, scene);
         if (!checker) return toInt(ExitCode::kInvalidInput);
         prediction = replayScenePush(*checker->checker, checker->parameters, scene, request);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <string>
 #include <utility>
@@ -64,13 +65,24 @@ void addShapeFixtures(b2Body* body, const Shape& shape, const Pose2& X_BS, b2Fix
 // Records first touches and sets each contact's friction: the object's own hand–object friction
 // against the hand, the scene's hand–object friction for everything else (the paper gives no
 // object–object value). Box2D would otherwise mix sqrt(f1·f2) of the two fixtures.
+//
+// A touch counts once the solver pushed the bodies apart (a normal impulse above
+// kContactImpulse), not when their 0.1 mm skins first overlap: bodies that pass within 0.2 mm of
+// each other without pressing do not touch, as the planner's 0.1 mm overlap tolerance has it.
 class ContactRecorder final : public b2ContactListener {
  public:
+  // [mass units · cm/s]; a real push contact delivers ~10⁴ times more per step.
+  static constexpr float kContactImpulse = 1e-3f;
+
   ContactRecorder(const Scene& scene, ReplayResult& result) : scene_(scene), result_(result) {}
 
   void setTravel(double travel) { travel_ = travel; }
+  void setClosing(bool closing) { closing_ = closing; }
 
-  void BeginContact(b2Contact* contact) override {
+  void PostSolve(b2Contact* contact, const b2ContactImpulse* impulse) override {
+    float pressed = 0.0f;
+    for (int32 i = 0; i < impulse->count; ++i) pressed = std::max(pressed, impulse->normalImpulses[i]);
+    if (pressed <= kContactImpulse) return;
     BodyTag a = tagOf(contact->GetFixtureA());
     BodyTag b = tagOf(contact->GetFixtureB());
     if (a.kind == BodyKind::kHand || b.kind == BodyKind::kHand) {
@@ -86,7 +98,7 @@ class ContactRecorder final : public b2ContactListener {
     const std::string& first = scene_.objects[a.index].name;
     const std::string& second =
         b.kind == BodyKind::kObject ? scene_.objects[b.index].name : scene_.obstacles[b.index].name;
-    if (pairs_.insert({first, second}).second) result_.contacts.push_back({first, second, travel_});
+    if (pairs_.insert({first, second}).second) result_.contacts.push_back({first, second, travel_, closing_});
   }
 
   void PreSolve(b2Contact* contact, const b2Manifold* /*oldManifold*/) override {
@@ -102,6 +114,7 @@ class ContactRecorder final : public b2ContactListener {
   const Scene& scene_;
   ReplayResult& result_;
   double travel_ = 0.0;
+  bool closing_ = false;
   std::set<std::pair<std::string, std::string>> pairs_;
 };
 
@@ -252,8 +265,11 @@ class Replay {
     return std::nullopt;
   }
 
-  bool targetGraspable(double travel) const {
-    const auto region = graspRegionOf(scene_.hand);
+  // The target's COM in the grasp region of the hand at `travel`, with the fingertip line moved
+  // `beyond` forward.
+  bool targetGraspable(double travel, double beyond = 0.0) const {
+    auto region = graspRegionOf(scene_.hand);
+    if (region) region->fingertipX += beyond;
     const auto target = targetIndex();
     if (!region || !target) return false;
     const Pose2 X_WH(request_.X_WH0.translation() + travel * request_.X_WH0.xAxis(), request_.X_WH0.yaw());
@@ -272,6 +288,10 @@ class Replay {
     const long steps = static_cast<long>(std::ceil(distance / perStep - 1e-9));
     const b2Vec2 direction = toDirection(request_.X_WH0.xAxis());
     recordSample(0.0);
+    if (targetGraspable(0.0)) {
+      result_.targetGraspableAt = 0.0;
+      if (request_.stopWhenGraspable) return;
+    }
     double travel = 0.0;
     for (long k = 1; k <= steps; ++k) {
       const double next = std::min(static_cast<double>(k) * perStep, distance);
@@ -317,9 +337,11 @@ class Replay {
   // The fingers close like a position-controlled gripper that stops on contact: each finger moves
   // at closingSpeed whenever nothing is in front of it, so a finger whose object was pushed away
   // by the other closes again. Closing ends when both fingers have been at rest (blocked or at the
-  // hand's midline) for kRestSteps steps; then the world settles. Grasped: both rest on the target.
+  // hand's midline) for kRestSteps steps; then the world settles. Grasped: both rest on the target
+// and its COM lies between them.
   void closeFingers() {
     constexpr int kRestSteps = 10;
+    recorder_.setClosing(true);
     const GripperGeometry& gripper = *scene_.hand.gripper();
     const double limit = 0.5 * gripper.opening * kUnitsPerMeter;
     const double perStep = settings_.closingSpeed * kUnitsPerMeter * dt_;
@@ -348,8 +370,13 @@ class Replay {
     for (auto& finger : fingers) finger.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     const long settleSteps = static_cast<long>(std::ceil(settings_.settleTime / dt_));
     for (long k = 0; k < settleSteps; ++k) step();
+    // Between the fingers: both rest on the target, and its COM is between them, at most
+    // kGraspedComBeyondFingertips past the fingertip line. The planner stops the push as soon as
+    // the COM crosses that line, so closing may leave it a little beyond; a corner pinched at the
+    // fingertips leaves it half an object (≥ 2.5 cm for the household set) beyond.
     result_.targetGrasped = fingerContact(fingers[0].body, fingers[0].direction).onTarget &&
-                            fingerContact(fingers[1].body, fingers[1].direction).onTarget;
+                            fingerContact(fingers[1].body, fingers[1].direction).onTarget &&
+                            targetGraspable(result_.travel, kGraspedComBeyondFingertips);
     for (const auto& object : objects_) result_.closed_W.push_back(object.pose());
   }
 
@@ -402,6 +429,10 @@ std::vector<std::vector<Vec2>> splitConvexPolygon(const std::vector<Vec2>& verti
 
 ReplayResult replayInBox2d(const Scene& scene, const ReplayRequest& request, const Box2dSettings& settings) {
   validate(request, settings);
+  // Box2D 2.4.1 counts GJK and time-of-impact calls in unsynchronised globals (b2_gjkCalls, …):
+  // replays on several threads would race on them, so they take turns.
+  static std::mutex box2dGlobals;
+  const std::lock_guard<std::mutex> lock(box2dGlobals);
   // b2World is large; keep it off the stack.
   auto replay = std::make_unique<Replay>(scene, request, settings);
   return replay->run();

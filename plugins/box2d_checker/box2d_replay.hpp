@@ -15,6 +15,8 @@ namespace clutterplan::box2d {
 inline constexpr double kUnitsPerMeter = 100.0;
 /// Standard gravity in world units (cm/s²); only its product with the support friction matters.
 inline constexpr double kGravity = 9.81 * kUnitsPerMeter;
+/// A grasped target's COM may end this far beyond the fingertip line once the fingers closed [m].
+inline constexpr double kGraspedComBeyondFingertips = 0.01;
 /// Box2D polygons hold at most this many vertices (b2_maxPolygonVertices).
 inline constexpr int kMaxPolygonVertices = 8;
 
@@ -35,7 +37,8 @@ struct Box2dSettings {
 std::vector<std::vector<Vec2>> splitConvexPolygon(const std::vector<Vec2>& vertices,
                                                   int maxVertices = kMaxPolygonVertices);
 
-/// Replays `request` in a fresh world. Deterministic. Throws InvalidArgument on a negative
+/// Replays `request` in a fresh world. Deterministic. Thread-safe: concurrent calls run one at a
+/// time, because Box2D keeps global counters. Throws InvalidArgument on a negative
 /// distance, a non-finite pose or settings out of range.
 ReplayResult replayInBox2d(const Scene& scene, const ReplayRequest& request,
                            const Box2dSettings& settings = {});

@@ -57,7 +57,9 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
     block["agrees"] = p.agrees;
     block["contacts"] = contactPairs(p.contacts);
     Json firstTouch = Json::array();
-    for (const auto& c : p.contacts) firstTouch.push_back({{"a", c.a}, {"b", c.b}, {"at", c.travel}});
+    for (const auto& c : p.contacts) {
+      firstTouch.push_back({{"a", c.a}, {"b", c.b}, {"at", c.travel}, {"while_closing", c.whileClosing}});
+    }
     block["first_touch"] = std::move(firstTouch);
     Json blockObjects = Json::array();
     for (const auto& o : p.objects) {

@@ -9,9 +9,6 @@
 
 namespace clutterplan {
 
-PlanChecker::~PlanChecker() = default;
-std::vector<ParameterDecl> PlanChecker::parameters() const { return {}; }
-
 namespace {
 
 bool poseChanged(const Pose2& a, const Pose2& b) {
@@ -38,7 +35,8 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
   if (!check.targetGrasped) check.disagreements.push_back("the target is not between the fingers");
   for (const auto& c : replay.contacts) {
     check.disagreements.push_back(
-        fmt::format("'{}' touched '{}' after {:.3f} m of hand travel", c.a, c.b, c.travel));
+        c.whileClosing ? fmt::format("'{}' touched '{}' while the fingers closed", c.a, c.b)
+                       : fmt::format("'{}' touched '{}' after {:.3f} m of hand travel", c.a, c.b, c.travel));
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& object = scene.objects[i];

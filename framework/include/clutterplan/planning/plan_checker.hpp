@@ -27,9 +27,10 @@ struct ReplayRequest {
 /// Two bodies that touched: object–object or object–obstacle (the hand touching objects is the
 /// point of a push and is counted separately).
 struct ReplayContact {
-  std::string a;        // a moving object
+  std::string a;        // an object (of two objects, the one first in the scene)
   std::string b;        // the object or obstacle it touched
   double travel = 0.0;  // hand travel when they first touched [m]
+  bool whileClosing = false;  // during the closing of the fingers (after the push)
 };
 
 struct ReplayResult {
@@ -39,7 +40,7 @@ struct ReplayResult {
   std::vector<Pose2> closed_W;  // per object, X_WO after the fingers closed (closeFingers only)
   double travel = 0.0;          // hand travel simulated [m]
   std::optional<double> targetGraspableAt;  // first travel with the target's COM in the grasp region
-  std::optional<bool> targetGrasped;        // closeFingers: both fingers rest on the target
+  std::optional<bool> targetGrasped;        // closeFingers: both fingers rest on the target, COM between them
   std::vector<ReplayContact> contacts;      // first touch of each pair, ordered by travel
   std::vector<std::string> handTouched;     // objects the hand touched, in order of first touch
   int steps = 0;                            // simulation steps taken
@@ -57,8 +58,9 @@ class CLUTTERPLAN_API PlanChecker {
   virtual std::vector<ParameterDecl> parameters() const;
 
   /// Replays one push in a fresh simulation of `scene`. Deterministic: the same inputs give the
-  /// same result, bit for bit. Safe to call concurrently. Throws InvalidArgument on a request it
-  /// cannot simulate (negative distance, non-finite pose).
+  /// same result, bit for bit. Safe to call concurrently (an implementation whose engine has
+  /// global state serialises internally). Throws InvalidArgument on a request it cannot simulate
+  /// (negative distance, non-finite pose).
   virtual ReplayResult replay(const Scene& scene, const ParameterSet& parameters,
                               const ReplayRequest& request) const = 0;
 };
