@@ -274,15 +274,18 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
       MovingSample m{targetIndex, k, {}, {}};
       for (std::size_t p = 0; p < pressures.size(); ++p) {
         LazyPushResult& result = firstPass[k * pressures.size() + p];
-        if (result.finalTravel() < d) {
+        const bool pushedOn = result.finalTravel() < d;
+        if (pushedOn) {
           result = predictPush(context, cached, targetIndex, pressures[p],
                                X_H0W * context.samplesOf(targetIndex)[k], toD);
         }
         // Graspable once is not enough: pushed on to d (for another sample or pressure) the
-        // target may slide or turn out past the fingertips again; the fingers close at d.
+        // target may slide or turn out past the fingertips again; the fingers close at d. (The
+        // predictions that set d are graspable there by definition.)
         const Vec2 com_H = result.pose(result.size() - 1).translation() - Vec2(result.finalTravel(), 0.0);
-        if (!(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
-              std::abs(com_H.y()) < region->halfOpening)) {
+        if (pushedOn && !(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
+                          std::abs(com_H.y()) < region->halfOpening)) {
+          e.pushDistance = d;  // where the fingers would have closed
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' leaves the grasp region again before the fingers "
                                     "close at {:.3f} m (pressure {}{})",
