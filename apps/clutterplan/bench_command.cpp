@@ -57,8 +57,22 @@ std::string commandLine(const BenchCommandOptions& o) {
   if (o.shelf) line += " --shelf";
   line += " --primitives " + fmt::format("{}", fmt::join(o.primitives, ","));
   line += fmt::format(" --threads {}", o.threads);
-  if (o.check) line += " --check";
-  if (o.check && o.checker->checker != "box2d") line += " --checker " + o.checker->checker;
+  const BenchCommandOptions defaults;
+  if (o.complexityPrimitive != defaults.complexityPrimitive) {
+    line += " --complexity-primitive " + o.complexityPrimitive;
+  }
+  if (o.mostComplex != defaults.mostComplex) line += fmt::format(" --most-complex {}", o.mostComplex);
+  if (o.check) {
+    const CheckerOptions checkerDefaults;
+    line += " --check";
+    if (o.checker->checker != checkerDefaults.checker) line += " --checker " + o.checker->checker;
+    if (o.checker->tolerance.position != checkerDefaults.tolerance.position) {
+      line += fmt::format(" --position-tolerance {}", o.checker->tolerance.position);
+    }
+    if (o.checker->tolerance.yawDeg != checkerDefaults.tolerance.yawDeg) {
+      line += fmt::format(" --yaw-tolerance {}", o.checker->tolerance.yawDeg);
+    }
+  }
   return line;
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "clutterplan/experiments/bench_statistics.hpp"
+
 namespace clutterplan {
 namespace {
 
@@ -44,15 +46,6 @@ std::string percent(int part, int whole) {
 }
 
 }  // namespace
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
-  const auto low = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t high = std::min(low + 1, values.size() - 1);
-  return values[low] + (rank - static_cast<double>(low)) * (values[high] - values[low]);
-}
 
 std::string benchChecksCsv(const BenchResult& result) {
   std::string out = "scene,primitive,object,pressure,target,position_error,yaw_error_deg,yaw_checked\n";

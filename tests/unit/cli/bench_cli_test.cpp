@@ -1,5 +1,5 @@
-// `clutterplan bench` as a user runs it: files written, exit codes, --check refused until a
-// checker is available, the same counts with 1 and 2 threads.
+// `clutterplan bench` as a user runs it: files written, exit codes, --check with the Box2D
+// checker, the same counts and checks with 1 and 2 threads.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -73,6 +73,18 @@ TEST(BenchCli, CheckReplaysEveryPlanInBox2d) {
   EXPECT_THAT(read(dir / "out" / "checks.csv"),
               ::testing::StartsWith("scene,primitive,object,pressure,target,position_error,yaw_error_deg,yaw_checked\n"));
   EXPECT_THAT(read(dir / "out" / "validation.md"), HasSubstr("| primitive | plans | target grasped | agrees |"));
+}
+
+TEST(BenchCli, ChecksDoNotDependOnTheThreadCount) {
+  const auto one = testing::scratchDir("cli_bench_check_one_thread");
+  const auto two = testing::scratchDir("cli_bench_check_two_threads");
+  const std::string common = "--scenes 3 --seed 7 --primitives clutter_grasp --check --yaw-tolerance 5 ";
+  ASSERT_EQ(bench(common + "--threads 1 --out " + one.string()).exitCode, 0);
+  ASSERT_EQ(bench(common + "--threads 2 --out " + two.string()).exitCode, 0);
+  const std::string checks = read(one / "checks.csv");
+  EXPECT_GT(std::count(checks.begin(), checks.end(), '\n'), 1);  // some moved objects
+  EXPECT_EQ(checks, read(two / "checks.csv"));
+  EXPECT_THAT(read(one / "validation.md"), HasSubstr("--check --yaw-tolerance 5`"));
 }
 
 TEST(BenchCli, UnknownCheckerIsRefusedBeforeAnythingRuns) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "clutterplan/experiments/bench_statistics.hpp"
 #include "clutterplan/experiments/check_validation.hpp"
 
 namespace clutterplan {

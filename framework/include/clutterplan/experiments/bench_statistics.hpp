@@ -11,6 +11,9 @@ namespace clutterplan {
 
 /// Median (mean of the middle two for an even count); NaN for no values.
 CLUTTERPLAN_API double median(std::vector<double> values);
+/// The p-th percentile (0–100) by linear interpolation between order statistics; NaN for no
+/// values.
+CLUTTERPLAN_API double percentile(std::vector<double> values, double p);
 /// Arithmetic mean; NaN for no values.
 CLUTTERPLAN_API double mean(const std::vector<double>& values);
 

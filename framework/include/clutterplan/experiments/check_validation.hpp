@@ -13,9 +13,6 @@ namespace clutterplan {
 /// pressure, target, position_error, yaw_error_deg, yaw_checked.
 CLUTTERPLAN_API std::string benchChecksCsv(const BenchResult& result);
 
-/// The p-th percentile (0–100) by linear interpolation between order statistics; NaN if empty.
-CLUTTERPLAN_API double percentile(std::vector<double> values, double p);
-
 /// Per primitive: plans checked, target grasped, agreeing, with contacts; then the distribution
 /// of position and yaw errors of moved objects (all, and objects other than the target).
 CLUTTERPLAN_API std::string checkValidationMarkdown(const BenchResult& result, const std::string& command);
