@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", options.verbosity, "More log output (repeat for more)");
   app.add_flag("-q,--quiet", options.quiet, "Only errors on stderr");
   app.footer("Exit codes: 0 success, 1 internal error, 2 usage error, 3 invalid input, "
-             "4 no feasible plan, 130 interrupted.");
+             "4 no feasible plan, 5 the cross-check disagrees, 130 interrupted.");
 
   clutterplan::app::CommandAction action;
   clutterplan::app::registerValidateCommand(app, action);
