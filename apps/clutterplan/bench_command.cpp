@@ -208,11 +208,21 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   addScalingOptions(*command, o->scaling);
+  // The scaling study draws its own scenes and plans with one primitive, unchecked: the
+  // benchmark's scene, primitive and check options would be silently ignored, so refuse them.
+  for (const char* benchOnly : {"--scenes", "--objects", "--area", "--shelf", "--primitives",
+                                "--complexity-primitive", "--most-complex", "--check", "--threads"}) {
+    command->get_option("--scaling")->excludes(command->get_option(benchOnly));
+  }
   auto plugins = addPluginOptions(*command);
   auto models = addPushModelOptions(*command);
   command->callback([&action, o, plugins, models] {
     action = [o, plugins, models] {
-      if (o->scaling.enabled) return runScalingCommand(o->scaling, o->out, o->noProgress, *plugins, *models);
+      if (o->scaling.enabled) {
+        ScalingCommandOptions scaling = o->scaling;
+        scaling.seed = o->seed;  // --seed: the first scene of every object count
+        return runScalingCommand(scaling, o->out, o->noProgress, *plugins, *models);
+      }
       return runBenchCommand(*o, *plugins, *models);
     };
   });

@@ -55,10 +55,11 @@ int runScalingCommand(const ScalingCommandOptions& o, const std::string& out, bo
     return toInt(ExitCode::kInvalidInput);
   }
   bar->clear();
-  const std::string command = fmt::format(
+  std::string command = fmt::format(
       "clutterplan bench --scaling --scaling-objects {} --scaling-samples {} --scaling-scenes {} "
       "--scaling-primitive {}",
       fmt::join(o.objects, ","), fmt::join(o.samples, ","), o.scenes, o.primitive);
+  if (o.seed != ScalingCommandOptions{}.seed) command += fmt::format(" --seed {}", o.seed);
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
   for (const auto& [name, content] :

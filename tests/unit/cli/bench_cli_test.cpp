@@ -99,6 +99,8 @@ TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {
   const auto dir = testing::scratchDir("cli_bench_bad");
   EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 3);
   EXPECT_EQ(bench("--scenes 0").exitCode, 2);
+  EXPECT_EQ(bench("--scaling --check").exitCode, 2);  // the study would ignore it
+  EXPECT_EQ(bench("--scaling --objects 12").exitCode, 2);
   EXPECT_EQ(bench("--area 0.4by0.5").exitCode, 2);
 }
 
