@@ -8,6 +8,7 @@
 #include "clutterplan/io/plan_output.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
+#include "scene_input.hpp"
 
 namespace clutterplan::app {
 namespace {
@@ -30,13 +31,9 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
   auto plugins = addPluginOptions(*command);
   command->callback([&action, options, checkerOptions, plugins] {
     action = [options, checkerOptions, plugins] {
-      auto loaded = loadPlanFile(options->plan);
-      std::cerr << loaded.diagnostics.format();
-      if (!loaded.file) {
-        std::cerr << options->plan << ": " << loaded.diagnostics.errorCount() << " error(s)\n";
-        return toInt(ExitCode::kInvalidInput);
-      }
-      const PlanFile& plan = *loaded.file;
+      const auto loaded = loadPlanFileReporting(options->plan);
+      if (!loaded) return toInt(ExitCode::kInvalidInput);
+      const PlanFile& plan = *loaded;
       const PluginRegistry registry = loadPluginRegistry(*plugins);
       if (!checkerAvailableReporting(registry, checkerOptions->checker)) return toInt(ExitCode::kUsageError);
       auto ready = prepareCheckerReporting(registry, checkerOptions->checker, plan.scene);

@@ -7,14 +7,35 @@
 
 namespace clutterplan::app {
 
-std::optional<Scene> loadSceneReporting(const std::filesystem::path& file) {
-  auto result = loadSceneFile(file);
-  std::cerr << result.diagnostics.format();
-  if (result.diagnostics.hasErrors()) {
-    const auto count = result.diagnostics.errorCount();
+namespace {
+
+// Every diagnostic, then the error count when there are errors.
+void report(const std::filesystem::path& file, const Diagnostics& diagnostics) {
+  std::cerr << diagnostics.format();
+  if (diagnostics.hasErrors()) {
+    const auto count = diagnostics.errorCount();
     std::cerr << file.string() << ": " << count << (count == 1 ? " error" : " errors") << "\n";
   }
+}
+
+}  // namespace
+
+std::optional<Scene> loadSceneReporting(const std::filesystem::path& file) {
+  auto result = loadSceneFile(file);
+  report(file, result.diagnostics);
   return std::move(result.scene);
+}
+
+std::optional<PushFile> loadPushFileReporting(const std::filesystem::path& file) {
+  auto result = loadPushFile(file);
+  report(file, result.diagnostics);
+  return std::move(result.file);
+}
+
+std::optional<PlanFile> loadPlanFileReporting(const std::filesystem::path& file) {
+  auto result = loadPlanFile(file);
+  report(file, result.diagnostics);
+  return std::move(result.file);
 }
 
 void writeOutput(const std::string& path, const std::string& content) {

@@ -2,12 +2,17 @@
 #include <filesystem>
 #include <optional>
 
+#include "clutterplan/io/plan_output.hpp"
+#include "clutterplan/io/push_file.hpp"
 #include "clutterplan/scene/scene.hpp"
 
 namespace clutterplan::app {
 
 /// Loads a scene, printing every diagnostic (errors and warnings) to stderr. nullopt on error.
 std::optional<Scene> loadSceneReporting(const std::filesystem::path& file);
+/// The same for a push file (scene + `push:`) and a plan file (scene + `plan:`).
+std::optional<PushFile> loadPushFileReporting(const std::filesystem::path& file);
+std::optional<PlanFile> loadPlanFileReporting(const std::filesystem::path& file);
 
 /// Writes text to `path` atomically, or to stdout when path is "-".
 void writeOutput(const std::string& path, const std::string& content);

@@ -84,17 +84,13 @@ void registerSimulateCommand(CLI::App& app, CommandAction& action) {
   auto plugins = addPluginOptions(*command);
   command->callback([&action, options, models, plugins] {
     action = [options, models, plugins] {
-      auto loaded = loadPushFile(options->file);
-      std::cerr << loaded.diagnostics.format();
-      if (!loaded.file) {
-        std::cerr << options->file << ": " << loaded.diagnostics.errorCount() << " error(s)\n";
-        return toInt(ExitCode::kInvalidInput);
-      }
-      const Scene& scene = loaded.file->scene;
+      const auto loaded = loadPushFileReporting(options->file);
+      if (!loaded) return toInt(ExitCode::kInvalidInput);
+      const Scene& scene = loaded->scene;
       ScenePushRequest request;
-      request.X_WH0 = loaded.file->push.X_WH0;
-      request.distance = loaded.file->push.distance;
-      request.stopWhenGraspable = loaded.file->push.stopWhenGraspable;
+      request.X_WH0 = loaded->push.X_WH0;
+      request.distance = loaded->push.distance;
+      request.stopWhenGraspable = loaded->push.stopWhenGraspable;
       request.step = options->step;
       ScenePushPrediction prediction;
       std::string source;
