@@ -56,6 +56,8 @@ SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index
     run.graspsFeasible = everything.feasibleCount;
     run.timePerEvaluationS = everything.timePerEvaluationS;
     run.rejections = everything.rejections;
+    run.predictions = everything.predictions;
+    run.fallbacks = everything.fallbacks;
     run.evaluatedToFirst = static_cast<int>(paperWay.evaluations.size());
     run.found = paperWay.plan() != nullptr;
     run.timeToFirstS = paperWay.timeToFirstS;

@@ -130,6 +130,29 @@ void rejections(std::string& out, const BenchResult& result) {
   out += "\n";
 }
 
+void fallbacks(std::string& out, const BenchResult& result) {
+  out += fmt::format(
+      "## Push predictions\n\nObject pushes predicted over every candidate ({}), and the share "
+      "the push database left to the engine because its lookup was in doubt or out of range "
+      "(docs/pushdb.md).\n\n| primitive | predictions | engine fallbacks | share |\n"
+      "|---|---:|---:|---:|\n",
+      result.pushModel);
+  for (std::size_t p = 0; p < result.primitives.size(); ++p) {
+    long predictions = 0;
+    long fallbacks = 0;
+    for (std::size_t s = 0; s < result.scenes.size(); ++s) {
+      predictions += result.run(s, p).predictions;
+      fallbacks += result.run(s, p).fallbacks;
+    }
+    out += fmt::format("| {} | {} | {} | {:.2f} % |\n", result.primitives[p], predictions,
+                       fallbacks,
+                       predictions > 0 ? 100.0 * static_cast<double>(fallbacks) /
+                                             static_cast<double>(predictions)
+                                       : 0.0);
+  }
+  out += "\n";
+}
+
 }  // namespace
 
 std::string benchSummaryMarkdown(const BenchResult& result, const BenchSummaryContext& context) {
@@ -147,6 +170,7 @@ std::string benchSummaryMarkdown(const BenchResult& result, const BenchSummaryCo
   graspsFound(out, result, context.mostComplex);
   ordering(out, result, context.mostComplex);
   rejections(out, result);
+  fallbacks(out, result);
   out += fmt::format(
       "## Cost\n\n"
       "| what | |\n|---|---:|\n"

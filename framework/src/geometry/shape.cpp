@@ -187,6 +187,30 @@ double Shape::boundingRadius() const {
   return r;
 }
 
+double Shape::rotationalSymmetry() const {
+  if (asCircle() != nullptr) return 0.0;
+  if (const auto* box = asBox()) {
+    return std::abs(box->size().x() - box->size().y()) <= 1e-12 ? 0.5 * kPi : kPi;
+  }
+  const std::vector<Vec2> v = vertices();
+  const std::size_t n = v.size();
+  // An n-gon can only be symmetric under turns of 2π/m with m dividing n; try the finest first.
+  for (std::size_t m = n; m >= 2; --m) {
+    if (n % m != 0) continue;
+    const double turn = 2.0 * kPi / static_cast<double>(m);
+    const double c = std::cos(turn);
+    const double s = std::sin(turn);
+    const std::size_t shift = n / m;  // vertex i must land on vertex i + shift
+    bool symmetric = true;
+    for (std::size_t i = 0; i < n && symmetric; ++i) {
+      const Vec2 r(c * v[i].x() - s * v[i].y(), s * v[i].x() + c * v[i].y());
+      symmetric = (r - v[(i + shift) % n]).norm() <= 1e-9;
+    }
+    if (symmetric) return turn;
+  }
+  return 2.0 * kPi;
+}
+
 double Shape::areaMomentAbout(const Vec2& p) const {
   if (const auto* circle = asCircle()) {
     const double radius = circle->radius();

@@ -1,6 +1,7 @@
 #include "clutterplan/mechanics/scene_push.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "clutterplan/collision/collision.hpp"
@@ -37,6 +38,29 @@ std::optional<double> handHitsObstacle(const Hand& hand, const ScenePushRequest&
 }  // namespace
 
 ObjectPushModel::~ObjectPushModel() = default;
+PushPoseSource::~PushPoseSource() = default;
+
+LazyPushResult::LazyPushResult(PushResult result)
+    : moved(result.moved),
+      graspableTravel(result.graspableTravel),
+      eager_(std::move(result.trajectory)),
+      count_(eager_.size()) {}
+
+LazyPushResult::LazyPushResult(std::shared_ptr<const PushPoseSource> source, double distance,
+                               double spacing)
+    : source_(std::move(source)), distance_(distance), spacing_(spacing) {
+  CLUTTERPLAN_INVARIANT(source_ != nullptr && spacing > 0.0 && distance >= 0.0,
+                        "a lazy push result needs a source, a positive spacing and a distance");
+  const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
+  hasEnd_ = distance - static_cast<double>(n) * spacing > 1e-12;
+  count_ = n + 1 + (hasEnd_ ? 1 : 0);
+}
+
+LazyPushResult ObjectPushModel::predictLazy(const Scene& scene, std::size_t objectIndex,
+                                            PressureDistribution pressure, const Pose2& X_H0O,
+                                            const PushOptions& options) const {
+  return LazyPushResult(predict(scene, objectIndex, pressure, X_H0O, options));
+}
 
 PushResult DirectPushModel::predict(const Scene& scene, std::size_t objectIndex,
                                     PressureDistribution pressure, const Pose2& X_H0O,

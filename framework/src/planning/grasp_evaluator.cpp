@@ -6,7 +6,6 @@
 #include <array>
 
 #include "clutterplan/collision/collision.hpp"
-#include "clutterplan/pushdb/cached_push_model.hpp"
 
 namespace clutterplan {
 namespace {
@@ -141,13 +140,24 @@ class WorldTrack {
   mutable std::vector<char> known_;
 };
 
-// The model's prediction; sample by sample from the push database.
-LazyPushResult predictPush(const PlanningContext& context, const CachedPushModel* cached,
+// The model's prediction (sample by sample where the model can), counted in the evaluation.
+LazyPushResult predictPush(const PlanningContext& context, CandidateEvaluation& e,
                            std::size_t object, PressureDistribution pressure, const Pose2& X_H0O,
                            const PushOptions& options) {
-  if (cached) return cached->predictLazy(context.scene(), object, pressure, X_H0O, options);
-  return LazyPushResult(
-      context.pushModel().predict(context.scene(), object, pressure, X_H0O, options));
+  LazyPushResult result =
+      context.pushModel().predictLazy(context.scene(), object, pressure, X_H0O, options);
+  ++e.predictions;
+  if (result.fallbackReason != nullptr) {
+    ++e.fallbacks;
+    ++e.fallbackReasons[result.fallbackReason];
+  }
+  return result;
+}
+
+// Width of a footprint at X_HO across the fingers (its extent along the hand's y).
+double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
+  const RoundedConvex placed = outline.placed(X_HO);
+  return placed.bounds().max.y() - placed.bounds().min.y();
 }
 
 struct MovingSample {
@@ -223,7 +233,6 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
   const SceneObject& target = scene.objects[targetIndex];
-  const auto* cached = dynamic_cast<const CachedPushModel*>(&context.pushModel());
   CandidateEvaluation e;
   e.candidate = candidate;
 
@@ -243,9 +252,23 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   }
 
   // Step 2: the push distance at which the target is graspable, for every sample and pressure.
-  const double maxPush = policy.maxPushDistance;
   std::vector<MovingSample> moving;  // the target's samples first, when it may move
   double d = 0.0;
+  const double maxPush = policy.maxPushDistance;
+  // The target must fit between the open fingers where they close (X_HO: its pose in the hand
+  // frame there).
+  const double fitWidth = scene.hand.gripper()->opening - kClosingFitMargin;
+  auto tooWide = [&](const Pose2& X_HO, PressureDistribution pressure,
+                     std::size_t sample) -> std::optional<CandidateEvaluation> {
+    const double width = widthAcrossFingers(context.objectOutline(targetIndex), X_HO);
+    if (width <= fitWidth) return std::nullopt;
+    e.pushDistance = d;
+    return reject(std::move(e), reason::kTargetTooWide,
+                  fmt::format("target '{}' is {:.3f} m across the fingers where they close, more "
+                              "than the {:.3f} m opening less a {:.0f} mm margin (pressure {}{})",
+                              target.name, width, scene.hand.gripper()->opening,
+                              kClosingFitMargin * 1e3, toString(pressure), sampleSuffix(sample)));
+  };
   if (policy.targetMayMove) {
     // First where each sample becomes graspable under each pressure distribution (a push that
     // stops there is short and cheap); then the target's trajectory up to the longest of them.
@@ -256,7 +279,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
       for (auto pressure : pressures) {
         LazyPushResult result =
-            predictPush(context, cached, targetIndex, pressure,
+            predictPush(context, e, targetIndex, pressure,
                         X_H0W * context.samplesOf(targetIndex)[k], untilGraspable);
         if (!result.graspableTravel) {
           return reject(std::move(e), reason::kTargetNotGraspable,
@@ -276,21 +299,24 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
         LazyPushResult& result = firstPass[k * pressures.size() + p];
         const bool pushedOn = result.finalTravel() < d;
         if (pushedOn) {
-          result = predictPush(context, cached, targetIndex, pressures[p],
+          result = predictPush(context, e, targetIndex, pressures[p],
                                X_H0W * context.samplesOf(targetIndex)[k], toD);
         }
         // Graspable once is not enough: pushed on to d (for another sample or pressure) the
-        // target may slide or turn out past the fingertips again; the fingers close at d. (The
-        // predictions that set d are graspable there by definition.)
-        const Vec2 com_H = result.pose(result.size() - 1).translation() - Vec2(result.finalTravel(), 0.0);
-        if (pushedOn && !(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
-                          std::abs(com_H.y()) < region->halfOpening)) {
+        // target may slide or turn out past the fingertips again; the fingers close at d. The
+        // predictions that set d are checked too: a lookup's graspable travel is where its own
+        // pose is graspable, so they pass unless the model is inconsistent.
+        const Pose2 X_HO = result.pose(result.size() - 1);
+        const Vec2 com_H = X_HO.translation() - Vec2(result.finalTravel(), 0.0);
+        if (!(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
+              std::abs(com_H.y()) < region->halfOpening)) {
           e.pushDistance = d;  // where the fingers would have closed
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' leaves the grasp region again before the fingers "
                                     "close at {:.3f} m (pressure {}{})",
                                     target.name, d, toString(pressures[p]), sampleSuffix(k)));
         }
+        if (auto rejected = tooWide(Pose2(com_H, X_HO.yaw()), pressures[p], k)) return *rejected;
         m.moved.push_back(result.moved);
         m.trajectories.emplace_back(X_WH0, std::move(result));
       }
@@ -307,6 +333,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
       }
       d = std::max(d, com_H.x() - region->fingertipX + kPredictionOverlapTolerance);
     }
+
     d = std::max(d, 0.0);
   }
   e.pushDistance = d;
@@ -362,7 +389,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   for (const auto& [object, sample] : touched) {
     MovingSample m{object, sample, {}, {}};
     for (auto pressure : pressures) {
-      LazyPushResult result = predictPush(context, cached, object, pressure,
+      LazyPushResult result = predictPush(context, e, object, pressure,
                                           X_H0W * context.samplesOf(object)[sample], options);
       m.moved.push_back(result.moved);
       m.trajectories.emplace_back(X_WH0, std::move(result));
@@ -371,34 +398,55 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   }
 
   // Step 4c: no predicted footprint may meet another object or an obstacle along the push.
+  // Each object's pressure distribution is its own unknown: a mover is checked against what
+  // stands still under each of its distributions, and two movers under every combination of
+  // theirs (P² per pair of moving samples and step; a bounding-box test first makes the pairs
+  // that stay apart cost one comparison each).
   auto isMoving = [&](std::size_t object, std::size_t sample) {
     return std::any_of(moving.begin(), moving.end(), [&](const MovingSample& m) {
       return m.object == object && m.sample == sample;
     });
   };
+  const std::size_t pressureCount = pressures.size();
   const double step = policy.trajectoryStep;
   const int steps = static_cast<int>(std::ceil(d / step - 1e-9));
-  std::vector<RoundedConvex> placed(moving.size());
-  for (std::size_t p = 0; p < pressures.size(); ++p) {
-    for (int k = 1; k <= steps; ++k) {
-      const double s = std::min(d, k * step);
-      for (std::size_t m = 0; m < moving.size(); ++m) {
+  std::vector<RoundedConvex> placed(moving.size() * pressureCount);  // [m · P + p]
+  // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
+  // prediction.
+  std::vector<char> pairChecked(moving.size() * moving.size(), 0);
+  for (std::size_t m = 0; m < moving.size(); ++m) {
+    for (std::size_t n = m + 1; n < moving.size(); ++n) {
+      pairChecked[m * moving.size() + n] =
+          moving[n].object != moving[m].object &&
+          !overlapsDeeperThan(context.objectRegion(moving[m].object, moving[m].sample),
+                              context.objectRegion(moving[n].object, moving[n].sample),
+                              kPredictionOverlapTolerance);
+    }
+  }
+  for (int k = 1; k <= steps; ++k) {
+    const double s = std::min(d, k * step);
+    for (std::size_t m = 0; m < moving.size(); ++m) {
+      for (std::size_t p = 0; p < pressureCount; ++p) {
         context.objectOutline(moving[m].object)
-            .placeInto(moving[m].trajectories[p].at(s), placed[m]);
+            .placeInto(moving[m].trajectories[p].at(s), placed[m * pressureCount + p]);
       }
-      for (std::size_t m = 0; m < moving.size(); ++m) {
-        if (!moving[m].moved[p]) continue;
-        const auto& mover = moving[m];
-        const std::string& name = scene.objects[mover.object].name;
+    }
+    for (std::size_t m = 0; m < moving.size(); ++m) {
+      const auto& mover = moving[m];
+      const std::string& name = scene.objects[mover.object].name;
+      for (std::size_t p = 0; p < pressureCount; ++p) {
+        if (!mover.moved[p]) continue;
+        const RoundedConvex& region = placed[m * pressureCount + p];
         auto collides = [&](const std::string& other) {
           return reject(std::move(e), reason::kPushedObjectCollides,
                         fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
-                                    name, other, s, toString(pressures[p]), sampleSuffix(mover.sample)));
+                                    name, other, s, toString(pressures[p]),
+                                    sampleSuffix(mover.sample)));
         };
-        context.staticGrid().query(placed[m].bounds(), ids);
+        context.staticGrid().query(region.bounds(), ids);
         for (int id : ids) {
           if (id < context.obstacleCount()) {
-            if (overlapsDeeperThan(placed[m], context.obstacleRegion(static_cast<std::size_t>(id)),
+            if (overlapsDeeperThan(region, context.obstacleRegion(static_cast<std::size_t>(id)),
                                    kPredictionOverlapTolerance)) {
               return collides(scene.obstacles[static_cast<std::size_t>(id)].name);
             }
@@ -407,27 +455,52 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
           const auto ref = context.sampleOfId(id);
           if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
           const auto& other = context.objectRegion(ref.object, ref.sample);
-          // Samples that overlap before the push are inconsistent hypotheses, not a prediction.
           if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample), other,
                                  kPredictionOverlapTolerance)) {
             continue;
           }
-          if (overlapsDeeperThan(placed[m], other, kPredictionOverlapTolerance)) {
+          if (overlapsDeeperThan(region, other, kPredictionOverlapTolerance)) {
             return collides(scene.objects[ref.object].name);
           }
         }
-        for (std::size_t n = 0; n < moving.size(); ++n) {
-          if (n == m || moving[n].object == mover.object || (moving[n].moved[p] && n < m)) continue;
-          if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample),
-                                 context.objectRegion(moving[n].object, moving[n].sample),
-                                 kPredictionOverlapTolerance)) {
-            continue;
-          }
-          if (overlapsDeeperThan(placed[m], placed[n], kPredictionOverlapTolerance)) {
-            return collides(scene.objects[moving[n].object].name);
+      }
+      for (std::size_t n = m + 1; n < moving.size(); ++n) {
+        if (!pairChecked[m * moving.size() + n]) continue;
+        for (std::size_t p = 0; p < pressureCount; ++p) {
+          const RoundedConvex& a = placed[m * pressureCount + p];
+          for (std::size_t q = 0; q < pressureCount; ++q) {
+            if (!mover.moved[p] && !moving[n].moved[q]) continue;
+            const RoundedConvex& b = placed[n * pressureCount + q];
+            if (!a.bounds().overlaps(b.bounds()) ||
+                !overlapsDeeperThan(a, b, kPredictionOverlapTolerance)) {
+              continue;
+            }
+            // Name the one that moved first (the mover, when both did).
+            const bool aMoved = mover.moved[p];
+            const auto& first = aMoved ? mover : moving[n];
+            const std::string pressureText =
+                pressureCount == 1 || p == q
+                    ? std::string(toString(pressures[aMoved ? p : q]))
+                    : fmt::format("{} for '{}', {} for '{}'", toString(pressures[p]), name,
+                                  toString(pressures[q]), scene.objects[moving[n].object].name);
+            return reject(
+                std::move(e), reason::kPushedObjectCollides,
+                fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
+                            scene.objects[first.object].name,
+                            scene.objects[(aMoved ? moving[n] : mover).object].name, s,
+                            pressureText, sampleSuffix(first.sample)));
           }
         }
       }
+    }
+  }
+
+  // A target that stands still must fit between the fingers where it stands (checked after the
+  // sweep: a target the fingers run into is `target_moves`).
+  if (!policy.targetMayMove) {
+    for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
+      const Pose2 X_HO = X_H0W * context.samplesOf(targetIndex)[k];
+      if (auto rejected = tooWide(X_HO, pressures.front(), k)) return *rejected;
     }
   }
 
@@ -436,6 +509,16 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   const auto* g = scene.hand.gripper();
   const RoundedConvex closing = RoundedConvex::fromShape(
       Box(Vec2(g->fingerLength, g->opening)), X_WH1 * Pose2(0.5 * g->fingerLength, 0.0, 0.0));
+  context.staticGrid().query(closing.bounds(), ids);
+  for (int id : ids) {
+    if (id >= context.obstacleCount()) continue;
+    if (overlapsDeeperThan(context.obstacleRegion(static_cast<std::size_t>(id)), closing,
+                           kPredictionOverlapTolerance)) {
+      return reject(std::move(e), reason::kHandBlocked,
+                    fmt::format("'{}' stands between the fingers where they close",
+                                scene.obstacles[static_cast<std::size_t>(id)].name));
+    }
+  }
   RoundedConvex movedRegion;  // reused: a region is 1 kB
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     if (i == targetIndex) continue;

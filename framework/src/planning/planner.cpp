@@ -90,6 +90,9 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
         ++result.rejections[evaluation.reasonCode];
       }
       evaluationSeconds += durations[i];
+      result.predictions += evaluation.predictions;
+      result.fallbacks += evaluation.fallbacks;
+      for (const auto& [why, n] : evaluation.fallbackReasons) result.fallbackReasons[why] += n;
       result.evaluations.push_back(std::move(evaluation));
     }
     done = end;

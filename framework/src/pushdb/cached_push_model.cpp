@@ -19,12 +19,6 @@ CachedPushModel::CachedPushModel(const Scene& scene, PushDatabase& database)
   }
 }
 
-LazyPushResult::LazyPushResult(PushResult result)
-    : moved(result.moved),
-      graspableTravel(result.graspableTravel),
-      eager_(std::move(result.trajectory)),
-      count_(eager_.size()) {}
-
 const PushPredictor& CachedPushModel::predictorFor(std::size_t objectIndex,
                                                    PressureDistribution pressure) const {
   const auto it = predictors_.find({objectIndex, pressure});
@@ -35,34 +29,61 @@ const PushPredictor& CachedPushModel::predictorFor(std::size_t objectIndex,
   return it->second;
 }
 
+CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor,
+                                                  const Pose2& X_H0O,
+                                                  const PushOptions& options) const {
+  Decision decision;
+  auto query = std::make_shared<const PushQuery>(predictor.table().query(X_H0O));
+  const PushOutcome outcome = query->outcomeAt(options.distance);
+  if (outcome == PushOutcome::kBeyondTable || outcome == PushOutcome::kOverlapping) {
+    decision.fallbackReason = toString(outcome);
+    return decision;
+  }
+  PushLookupDoubt doubt = PushLookupDoubt::kNone;
+  decision.distance = options.distance;
+  decision.graspableTravel = query->graspableTravel(options.distance, doubt);
+  if (options.stopWhenGraspable) {
+    if (decision.graspableTravel) decision.distance = *decision.graspableTravel;
+  } else {
+    // Where the push goes on regardless, the graspable travel is information, not a decision
+    // (the grasp evaluator judges the target by its pose where the fingers close): the rows'
+    // disagreement about it is no reason to ask the engine.
+    doubt = PushLookupDoubt::kNone;
+  }
+  if (doubt == PushLookupDoubt::kNone) doubt = query->doubtAt(decision.distance);
+  if (doubt != PushLookupDoubt::kNone) {
+    decision.fallbackReason = toString(doubt);
+    return decision;
+  }
+  decision.query = std::move(query);
+  return decision;
+}
+
+namespace {
+
+bool displaced(const Pose2& a, const Pose2& b) {
+  return (a.translation() - b.translation()).norm() > 1e-9 ||
+         std::abs(wrapAngle(a.yaw() - b.yaw())) > 1e-9;
+}
+
+}  // namespace
+
 LazyPushResult CachedPushModel::predictLazy(const Scene& scene, std::size_t objectIndex,
                                             PressureDistribution pressure, const Pose2& X_H0O,
                                             const PushOptions& options) const {
   const PushPredictor& predictor = predictorFor(objectIndex, pressure);
-  const PushPrediction end = predictor.predict(X_H0O, options.distance);
-  if (end.outcome == PushOutcome::kBeyondTable || end.outcome == PushOutcome::kOverlapping) {
-    return LazyPushResult(fallback_.predict(scene, objectIndex, pressure, X_H0O, options));
+  Decision decision = decide(predictor, X_H0O, options);
+  if (!decision.query) {
+    LazyPushResult result(fallback_.predict(scene, objectIndex, pressure, X_H0O, options));
+    result.fallbackReason = decision.fallbackReason;
+    return result;
   }
-  // The same decisions as predict(); the samples are those PushTable::trajectory would give.
-  LazyPushResult result;
-  double distance = options.distance;
-  if (end.graspableTravel && *end.graspableTravel <= distance) {
-    result.graspableTravel = end.graspableTravel;
-    if (options.stopWhenGraspable) distance = *end.graspableTravel;
-  }
-  const PushTable& table = predictor.table();
-  const double spacing = table.inputs().grid.sampleSpacing;
-  const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
-  result.table_ = &table;
-  result.X_H0O_ = X_H0O;
-  result.distance_ = distance;
-  result.spacing_ = spacing;
-  result.hasEnd_ = distance - static_cast<double>(n) * spacing > 1e-12;
-  result.count_ = n + 1 + (result.hasEnd_ ? 1 : 0);
-  const Pose2 last = result.pose(result.count_ - 1);
-  result.moved = end.outcome == PushOutcome::kPushed &&
-                 ((last.translation() - X_H0O.translation()).norm() > 1e-9 ||
-                  std::abs(wrapAngle(last.yaw() - X_H0O.yaw())) > 1e-9);
+  const PushQuery& query = *decision.query;
+  const bool pushed = query.outcomeAt(decision.distance) == PushOutcome::kPushed;
+  const double spacing = predictor.table().inputs().grid.sampleSpacing;
+  LazyPushResult result(std::move(decision.query), decision.distance, spacing);
+  result.graspableTravel = decision.graspableTravel;
+  result.moved = pushed && displaced(result.pose(result.size() - 1), X_H0O);
   return result;
 }
 
@@ -70,21 +91,22 @@ PushResult CachedPushModel::predict(const Scene& scene, std::size_t objectIndex,
                                     PressureDistribution pressure, const Pose2& X_H0O,
                                     const PushOptions& options) const {
   const PushPredictor& predictor = predictorFor(objectIndex, pressure);
-  const PushPrediction end = predictor.predict(X_H0O, options.distance);
-  if (end.outcome == PushOutcome::kBeyondTable || end.outcome == PushOutcome::kOverlapping) {
-    return fallback_.predict(scene, objectIndex, pressure, X_H0O, options);
-  }
+  const Decision decision = decide(predictor, X_H0O, options);
+  if (!decision.query) return fallback_.predict(scene, objectIndex, pressure, X_H0O, options);
   PushResult result;
-  double distance = options.distance;
-  if (end.graspableTravel && *end.graspableTravel <= distance) {
-    result.graspableTravel = end.graspableTravel;
-    if (options.stopWhenGraspable) distance = *end.graspableTravel;
+  result.graspableTravel = decision.graspableTravel;
+  const double spacing = predictor.table().inputs().grid.sampleSpacing;
+  const auto n = static_cast<std::size_t>(std::floor(decision.distance / spacing + 1e-9));
+  result.trajectory.reserve(n + 2);
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) * spacing;
+    result.trajectory.push_back({s, decision.query->poseAt(s)});
   }
-  result.trajectory = predictor.trajectory(X_H0O, distance);
-  const Pose2& last = result.trajectory.back().X_H0O;
-  result.moved = end.outcome == PushOutcome::kPushed &&
-                 ((last.translation() - X_H0O.translation()).norm() > 1e-9 ||
-                  std::abs(wrapAngle(last.yaw() - X_H0O.yaw())) > 1e-9);
+  if (decision.distance - static_cast<double>(n) * spacing > 1e-12) {
+    result.trajectory.push_back({decision.distance, decision.query->poseAt(decision.distance)});
+  }
+  result.moved = decision.query->outcomeAt(decision.distance) == PushOutcome::kPushed &&
+                 displaced(result.trajectory.back().X_H0O, X_H0O);
   return result;
 }
 

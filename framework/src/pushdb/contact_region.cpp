@@ -149,9 +149,13 @@ std::optional<XInterval> ContactRegion::at(double y, double yaw) const {
     if (auto iv = overlapInterval(viewOf(parts_[p]), minus, y)) {
       if (!out) {
         out = iv;
+        out->hiPart = static_cast<int>(p);
       } else {
         out->lo = std::min(out->lo, iv->lo);
-        out->hi = std::max(out->hi, iv->hi);
+        if (iv->hi > out->hi) {
+          out->hi = iv->hi;
+          out->hiPart = static_cast<int>(p);
+        }
       }
     }
   }

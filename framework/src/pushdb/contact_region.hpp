@@ -27,6 +27,7 @@ RoundedPolygon roundedPolygonOf(const Shape& shape, const Pose2& X_PS);
 struct XInterval {
   double lo;
   double hi;
+  int hiPart = -1;  // ContactRegion::at: the hand part that sets `hi` (the first one touched)
 };
 
 /// A non-owning view of a RoundedPolygon.

@@ -26,6 +26,7 @@
 #include "pushdb/contact_region.hpp"
 #include "pushdb/hash.hpp"
 #include "pushdb/table_format.hpp"
+#include "pushdb/table_storage.hpp"
 
 namespace clutterplan {
 
@@ -264,31 +265,6 @@ PushTableKey pushTableKey(const PushTableInputs& inputs) {
 // -----------------------------------------------------------------------------------------------
 // Storage: the file image, owned or mapped.
 
-struct PushTable::Storage {
-  std::vector<std::uint64_t> owned;  // 8-byte aligned image when built or copied
-  void* map = nullptr;
-  std::size_t mapSize = 0;
-  const std::byte* data = nullptr;
-  std::size_t size = 0;
-  const RowRecord* rows = nullptr;
-  const SampleRecord* samples = nullptr;
-  FileHeader header{};
-  pushdb_detail::ContactRegion region;
-
-  explicit Storage(pushdb_detail::ContactRegion r) : region(std::move(r)) {}
-  ~Storage() {
-    if (map != nullptr) ::munmap(map, mapSize);
-  }
-  Storage(const Storage&) = delete;
-  Storage& operator=(const Storage&) = delete;
-
-  void bind() {
-    std::memcpy(&header, data, sizeof header);
-    rows = reinterpret_cast<const RowRecord*>(data + header.rowsOffset);
-    samples = reinterpret_cast<const SampleRecord*>(data + header.samplesOffset);
-  }
-};
-
 PushTable::PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage)
     : inputs_(inputs), key_(pushTableKey(inputs)), storage_(std::move(storage)) {
   const FileHeader& h = storage_->header;
@@ -299,6 +275,11 @@ PushTable::PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> sto
   yawStep_ = h.yawStep;
   maxHandY_ = layoutOf(inputs_, storage_->region).reachY;
   grasp_ = graspRegionOf(inputs_.hand);
+  symmetry_ = inputs_.object.rotationalSymmetry();
+  for (const HandPart& part : inputs_.hand.parts()) {
+    handRegions_.push_back(RoundedConvex::fromShape(part.placed.shape, part.placed.X_PS));
+  }
+  objectOutline_ = ShapeOutline(inputs_.object);
 }
 
 PushTable::~PushTable() = default;
@@ -408,6 +389,7 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
         slot.record.tail = static_cast<std::uint8_t>(t.tail);
         slot.record.flags = static_cast<std::uint8_t>(
             pushdb_detail::kRowContact | (result.moved ? pushdb_detail::kRowMoved : 0));
+        slot.record.firstPart = static_cast<std::uint16_t>(iv->hiPart + 1);
       } else {
         slot.record.graspableTravel = -1.0;
       }
@@ -607,334 +589,13 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
     const RowRecord& r = storage->rows[i];
     const bool contact = (r.flags & pushdb_detail::kRowContact) != 0;
     if (r.firstSample > h.sampleCount || r.sampleCount > h.sampleCount - r.firstSample ||
-        r.sampleCount > maxSamples || (contact && r.sampleCount == 0) || r.tail > 2) {
+        r.sampleCount > maxSamples || (contact && r.sampleCount == 0) || r.tail > 2 ||
+        (contact && (r.firstPart == 0 || r.firstPart > inputs.hand.parts().size()))) {
       return fail(LoadProblem::kCorruptPayload, fmt::format("row {} is inconsistent", i));
     }
   }
   out.problem = LoadProblem::kNone;
   out.table = std::shared_ptr<const PushTable>(new PushTable(inputs, std::move(storage)));
-  return out;
-}
-
-// -----------------------------------------------------------------------------------------------
-// Lookup.
-
-const char* toString(PushOutcome outcome) {
-  switch (outcome) {
-    case PushOutcome::kPushed:
-      return "pushed";
-    case PushOutcome::kUntouched:
-      return "untouched";
-    case PushOutcome::kOverlapping:
-      return "overlapping";
-    case PushOutcome::kBeyondTable:
-      return "beyond table";
-  }
-  return "unknown";
-}
-
-namespace {
-
-// Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
-// as raw numbers (no trigonometry).
-SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double spacing,
-                       double travel) {
-  const SampleRecord* s = samples + r.firstSample;
-  const std::uint32_t last = r.sampleCount - 1;
-  auto sample = [&](std::uint64_t i) -> SampleRecord {
-    if (i <= last) return s[i];
-    if (static_cast<Tail>(r.tail) == Tail::kCarried) {
-      return {s[last].x + static_cast<double>(i - last) * spacing, s[last].y, s[last].yaw};
-    }
-    return s[last];
-  };
-  const double t = std::max(0.0, travel / spacing);
-  const double nearest = std::round(t);
-  if (std::abs(t - nearest) <= 1e-9 * std::max(1.0, t)) {
-    return sample(static_cast<std::uint64_t>(nearest));
-  }
-  const auto i = static_cast<std::uint64_t>(std::floor(t));
-  const double f = t - static_cast<double>(i);
-  const SampleRecord a = sample(i);
-  const SampleRecord b = sample(i + 1);
-  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * wrapAngle(b.yaw - a.yaw)};
-}
-
-// Callers often look up one pose at many travels in a row (a trajectory sample by sample): the
-// contact interval, the costly part of a lookup, is remembered for each thread's last (table, y,
-// yaw). The key identifies the inputs, hence the region.
-std::optional<pushdb_detail::XInterval> cachedInterval(const pushdb_detail::ContactRegion& region,
-                                                       const PushTableKey& key, double y,
-                                                       double yaw) {
-  struct Last {
-    bool valid = false;
-    std::uint64_t low = 0;
-    std::uint64_t high = 0;
-    std::uint64_t y = 0;
-    std::uint64_t yaw = 0;
-    std::optional<pushdb_detail::XInterval> interval;
-  };
-  thread_local Last last;
-  const auto yBits = std::bit_cast<std::uint64_t>(y);
-  const auto yawBits = std::bit_cast<std::uint64_t>(yaw);
-  if (last.valid && last.low == key.low && last.high == key.high && last.y == yBits &&
-      last.yaw == yawBits) {
-    return last.interval;
-  }
-  last = {true, key.low, key.high, yBits, yawBits, region.at(y, yaw)};
-  return last.interval;
-}
-
-// One of the up-to-four grid rows around a query that a bilinear lookup blends.
-struct BlendRow {
-  int j;
-  int k;
-  const RowRecord* row;
-  double weight;  // bilinear in (y, yaw); not renormalised over the rows kept
-};
-
-// The rows around (y, yaw) whose push touches the object, with their bilinear weights; rows
-// without contact and zero weights are left out. Returns how many were written.
-int blendRows(double y, double yaw, double yMin, double yStep, int yCount, double yawStep,
-              int yawCount, const RowRecord* rows, std::array<BlendRow, 4>& out) {
-  const double fy = std::clamp((y - yMin) / yStep, 0.0, static_cast<double>(yCount - 1));
-  const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount - 2));
-  const double ty = fy - j0;
-  const double fk = wrapAngle(yaw) / yawStep;
-  const int k0 = static_cast<int>(std::floor(fk));
-  const double tk = fk - k0;
-  int count = 0;
-  for (int a = 0; a < 2; ++a) {
-    const int jj = std::min(j0 + a, yCount - 1);
-    for (int b = 0; b < 2; ++b) {
-      int kk = (k0 + b) % yawCount;
-      if (kk < 0) kk += yawCount;
-      const RowRecord& rr = rows[jj * yawCount + kk];
-      if ((rr.flags & pushdb_detail::kRowContact) == 0) continue;
-      const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
-      if (w <= 0.0) continue;
-      out[static_cast<std::size_t>(count++)] = {jj, kk, &rr, w};
-    }
-  }
-  return count;
-}
-
-}  // namespace
-
-Pose2 PushTable::rowPose(int row, double travel) const {
-  const SampleRecord s =
-      rowSample(storage_->rows[row], storage_->samples, storage_->header.sampleSpacing, travel);
-  return Pose2(s.x, s.y, wrapAngle(s.yaw));
-}
-
-PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
-                                  PushLookupMethod method) const {
-  PushPrediction p;
-  p.X_H0O = X_HO;
-  p.contactTravel = std::numeric_limits<double>::infinity();
-  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite()) {
-    throw InvalidArgument(
-        fmt::format("push lookup: distance must be finite and >= 0, got {}", distance));
-  }
-  const double x = X_HO.x();
-  const double y = X_HO.y();
-  const double yaw = X_HO.yaw();
-  // Graspable during free travel: the COM crosses the fingertip line at x − fingertipX.
-  std::optional<double> freeGraspable;
-  if (grasp_ && std::abs(y) < grasp_->halfOpening) {
-    freeGraspable = std::max(0.0, x - grasp_->fingertipX);
-  }
-  std::optional<pushdb_detail::XInterval> iv;
-  if (std::abs(y) <= maxHandY_) iv = cachedInterval(storage_->region, key_, y, yaw);
-  if (!iv || x <= iv->lo) {
-    // Never touched: it stays put; only the free-travel graspability applies.
-    p.outcome = distance > inputs_.grid.distance + 1e-12 ? PushOutcome::kBeyondTable
-                                                         : PushOutcome::kUntouched;
-    if (freeGraspable && *freeGraspable <= distance) p.graspableTravel = freeGraspable;
-    return p;
-  }
-  if (x < iv->hi - kContactTolerance) {
-    p.outcome = PushOutcome::kOverlapping;
-    return p;
-  }
-  const double freeTravel = std::max(0.0, x - iv->hi);
-  p.contactTravel = freeTravel;
-  if (distance > inputs_.grid.distance + 1e-12) {
-    p.outcome = PushOutcome::kBeyondTable;
-    return p;
-  }
-  if (freeGraspable && *freeGraspable <= freeTravel && *freeGraspable <= distance) {
-    p.graspableTravel = freeGraspable;
-  }
-  if (distance <= freeTravel) {
-    p.outcome = PushOutcome::kUntouched;
-    return p;
-  }
-  p.outcome = PushOutcome::kPushed;
-  int j = static_cast<int>(std::lround((y - yMin_) / yStep_));
-  j = std::clamp(j, 0, yCount_ - 1);
-  int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
-  if (k < 0) k += yawCount_;
-  const int row = rowIndex(j, k);
-  const RowRecord& r = storage_->rows[row];
-  if ((r.flags & pushdb_detail::kRowContact) == 0) return p;  // a graze the grid does not see
-  p.row = row;
-  if (!p.graspableTravel && r.graspableTravel >= 0.0 &&
-      freeTravel + r.graspableTravel <= distance) {
-    p.graspableTravel = freeTravel + r.graspableTravel;
-  }
-  const double contactTravel = distance - freeTravel;
-  const double spacing = storage_->header.sampleSpacing;
-  // The body-offset prediction from a row: X = P · δ with δ = G⁻¹·Q (G the row's contact pose,
-  // Q the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the
-  // free travel is added along x. One sine/cosine per row.
-  struct Raw {
-    double x, y, yaw;
-  };
-  auto fromRow = [&](int jj, int kk, const RowRecord& rr) {
-    const SampleRecord P = rowSample(rr, storage_->samples, spacing, contactTravel);
-    const double turn = P.yaw - this->yaw(kk);
-    const double c = std::cos(turn);
-    const double s = std::sin(turn);
-    const double dx = iv->hi - rr.contactX;
-    const double dy = y - this->y(jj);
-    return Raw{P.x + c * dx - s * dy + freeTravel, P.y + s * dx + c * dy, turn + yaw};
-  };
-  if (method == PushLookupMethod::kNearestHandOffset) {
-    const SampleRecord P = rowSample(r, storage_->samples, spacing, contactTravel);
-    p.X_H0O = Pose2(P.x + freeTravel + (iv->hi - r.contactX), P.y + (y - this->y(j)),
-                    wrapAngle(P.yaw + wrapAngle(yaw - this->yaw(k))));
-  } else if (method == PushLookupMethod::kNearestBodyOffset) {
-    const Raw X = fromRow(j, k, r);
-    p.X_H0O = Pose2(X.x, X.y, wrapAngle(X.yaw));
-  } else {
-    // Bilinear in (y, yaw) over the four surrounding rows that touch the object; each corner's
-    // prediction carries its own offset. Yaws are averaged as unit vectors.
-    std::array<BlendRow, 4> blended{};
-    const int count = blendRows(y, yaw, yMin_, yStep_, yCount_, yawStep_, yawCount_,
-                                storage_->rows, blended);
-    double wSum = 0.0;
-    double px = 0.0;
-    double py = 0.0;
-    double turnRef = 0.0;  // yaws are averaged as offsets from the first corner's
-    double dTurn = 0.0;
-    for (int c = 0; c < count; ++c) {
-      const BlendRow& b = blended[static_cast<std::size_t>(c)];
-      const Raw X = fromRow(b.j, b.k, *b.row);
-      if (wSum == 0.0) turnRef = X.yaw;
-      wSum += b.weight;
-      px += b.weight * X.x;
-      py += b.weight * X.y;
-      dTurn += b.weight * wrapAngle(X.yaw - turnRef);
-    }
-    if (wSum > 0.0) {
-      p.X_H0O = Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
-    } else {
-      const Raw X = fromRow(j, k, r);
-      p.X_H0O = Pose2(X.x, X.y, wrapAngle(X.yaw));
-    }
-  }
-  return p;
-}
-
-std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance,
-                                              PushLookupMethod method) const {
-  const double spacing = inputs_.grid.sampleSpacing;
-  std::vector<PushSample> out;
-  const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
-  out.reserve(n + 2);
-  // The same numbers as predict(X_HO, s) at every s, with what does not depend on s (the contact
-  // interval, the rows and their weights) worked out once instead of once per sample.
-  const double end = distance - static_cast<double>(n) * spacing > 1e-12 ? distance : -1.0;
-  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite() ||
-      method == PushLookupMethod::kNearestHandOffset) {
-    for (std::size_t i = 0; i <= n; ++i) {
-      const double s = static_cast<double>(i) * spacing;
-      out.push_back({s, predict(X_HO, s, method).X_H0O});
-    }
-    if (end >= 0.0) out.push_back({distance, predict(X_HO, distance, method).X_H0O});
-    return out;
-  }
-  const double x = X_HO.x();
-  const double y = X_HO.y();
-  const double yaw = X_HO.yaw();
-  std::optional<pushdb_detail::XInterval> iv;
-  if (std::abs(y) <= maxHandY_) iv = storage_->region.at(y, yaw);
-  // Until `pushedFrom` of travel (never, if no row applies) the object stays at X_HO.
-  double pushedFrom = std::numeric_limits<double>::infinity();
-  double freeTravel = 0.0;
-  struct Corner {
-    const RowRecord* row;
-    double yawK, dx, dy, w;
-  };
-  std::array<Corner, 4> corners{};
-  int cornerCount = 0;
-  bool blend = false;  // bilinear with at least one corner; else the nearest row alone
-  Corner nearest{};
-  if (iv && x > iv->lo && !(x < iv->hi - kContactTolerance)) {
-    freeTravel = std::max(0.0, x - iv->hi);
-    int j = static_cast<int>(std::lround((y - yMin_) / yStep_));
-    j = std::clamp(j, 0, yCount_ - 1);
-    int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
-    if (k < 0) k += yawCount_;
-    const RowRecord& r = storage_->rows[rowIndex(j, k)];
-    if ((r.flags & pushdb_detail::kRowContact) != 0) {
-      pushedFrom = freeTravel;
-      nearest = {&r, this->yaw(k), iv->hi - r.contactX, y - this->y(j), 1.0};
-      if (method == PushLookupMethod::kBilinearBodyOffset) {
-        std::array<BlendRow, 4> blended{};
-        const int count = blendRows(y, yaw, yMin_, yStep_, yCount_, yawStep_, yawCount_,
-                                    storage_->rows, blended);
-        for (int c = 0; c < count; ++c) {
-          const BlendRow& b = blended[static_cast<std::size_t>(c)];
-          corners[static_cast<std::size_t>(cornerCount++)] = {
-              b.row, this->yaw(b.k), iv->hi - b.row->contactX, y - this->y(b.j), b.weight};
-        }
-        blend = cornerCount > 0;
-      }
-    }
-  }
-  const double tableDistance = inputs_.grid.distance + 1e-12;
-  const SampleRecord* samples = storage_->samples;
-  const double rowSpacing = storage_->header.sampleSpacing;
-  struct Raw {
-    double x, y, yaw;
-  };
-  auto fromRow = [&](const Corner& c, double contactTravel) {
-    const SampleRecord P = rowSample(*c.row, samples, rowSpacing, contactTravel);
-    const double turn = P.yaw - c.yawK;
-    const double cs = std::cos(turn);
-    const double sn = std::sin(turn);
-    return Raw{P.x + cs * c.dx - sn * c.dy + freeTravel, P.y + sn * c.dx + cs * c.dy, turn + yaw};
-  };
-  auto poseAt = [&](double s) -> Pose2 {
-    if (!(s > pushedFrom) || s > tableDistance) return X_HO;
-    const double contactTravel = s - freeTravel;
-    if (!blend) {
-      const Raw X = fromRow(nearest, contactTravel);
-      return Pose2(X.x, X.y, wrapAngle(X.yaw));
-    }
-    double wSum = 0.0;
-    double px = 0.0;
-    double py = 0.0;
-    double turnRef = 0.0;
-    double dTurn = 0.0;
-    for (int c = 0; c < cornerCount; ++c) {
-      const Corner& corner = corners[static_cast<std::size_t>(c)];
-      const Raw X = fromRow(corner, contactTravel);
-      if (wSum == 0.0) turnRef = X.yaw;
-      wSum += corner.w;
-      px += corner.w * X.x;
-      py += corner.w * X.y;
-      dTurn += corner.w * wrapAngle(X.yaw - turnRef);
-    }
-    return Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
-  };
-  for (std::size_t i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) * spacing;
-    out.push_back({s, poseAt(s)});
-  }
-  if (end >= 0.0) out.push_back({distance, poseAt(distance)});
   return out;
 }
 

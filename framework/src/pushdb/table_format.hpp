@@ -67,7 +67,7 @@ struct RowRecord {
   std::uint32_t sampleCount;  // stored samples, at travel 0, Δ, 2Δ, …
   std::uint8_t tail;          // Tail
   std::uint8_t flags;         // kRow*
-  std::uint16_t reserved;
+  std::uint16_t firstPart;    // 1 + index of the hand part first touched; 0 without contact
 };
 static_assert(sizeof(RowRecord) == 40);
 static_assert(std::is_trivially_copyable_v<RowRecord>);

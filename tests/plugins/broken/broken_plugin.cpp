@@ -40,7 +40,7 @@ class Named final : public ActionPrimitive {
 [[maybe_unused]] void* createNull() { return nullptr; }
 
 #if defined(BROKEN_ABI_MISMATCH)
-const ClutterplanPluginInfo kInfo = {CLUTTERPLAN_PLUGIN_ABI_VERSION + 998u,
+const ClutterplanPluginInfo kInfo = {999u,
                                      "primitive",
                                      "abi_mismatch",
                                      "Built for another ABI.",

@@ -45,15 +45,19 @@ TEST(BenchCsv, HasTheHeaderAndOneRowPerSceneAndPrimitive) {
   ASSERT_EQ(rows.size(), 1 + r.scenes.size() * r.primitives.size());
   EXPECT_EQ(rows[0],
             "scene,complexity,primitive,grasps_evaluated,grasps_feasible,time_to_first_s,"
-            "time_per_evaluation_s,seed,static_grasps,candidates,evaluated_to_first,found");
+            "time_per_evaluation_s,seed,static_grasps,candidates,evaluated_to_first,found,"
+            "predictions,engine_fallbacks");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const auto c = cells(rows[i]);
-    ASSERT_EQ(c.size(), 12u) << rows[i];
+    ASSERT_EQ(c.size(), 14u) << rows[i];
     const BenchRun& run = r.runs[i - 1];
     EXPECT_EQ(c[0], std::to_string(run.scene));
     EXPECT_EQ(c[2], run.primitive);
     EXPECT_EQ(c[4], std::to_string(run.graspsFeasible));
     EXPECT_DOUBLE_EQ(std::stod(c[5]), run.timeToFirstS);  // round-trips
+    EXPECT_EQ(c[12], std::to_string(run.predictions));
+    EXPECT_EQ(c[13], std::to_string(run.fallbacks));
+    EXPECT_LE(run.fallbacks, run.predictions);
     const BenchScene& scene = r.scenes[static_cast<std::size_t>(run.scene)];
     EXPECT_EQ(c[1], scene.staticGrasps == 0 ? "inf" : c[1]);
     if (scene.staticGrasps > 0) EXPECT_DOUBLE_EQ(std::stod(c[1]), 1.0 / scene.staticGrasps);
@@ -65,10 +69,10 @@ TEST(BenchCsv, AppendsTheCheckColumnsOnlyWhenChecked) {
   r.checked = true;
   r.runs[0].check = BenchCheckVerdict{true, false};
   const auto rows = lines(benchRunsCsv(r));
-  EXPECT_TRUE(rows[0].ends_with(",found,check_target_grasped,check_agrees"));
+  EXPECT_TRUE(rows[0].ends_with(",engine_fallbacks,check_target_grasped,check_agrees"));
   EXPECT_TRUE(rows[1].ends_with(",true,false")) << rows[1];
   EXPECT_TRUE(rows[2].ends_with(",,")) << rows[2];
-  EXPECT_EQ(cells(rows[2]).size(), 14u);
+  EXPECT_EQ(cells(rows[2]).size(), 16u);
 }
 
 // Reads the log the way OMPL's ompl_benchmark_statistics does and returns the runs per planner.

@@ -54,11 +54,13 @@ TEST(GraspVerdictRegression, EngineCountsOnTheShelfScenesAreUnchanged) {
 TEST(GraspVerdictRegression, PushDatabaseCountsOnTheShelfScenesAreUnchanged) {
   PushDatabase database(defaultPushCacheDir());
   const Scene shelf = scene("shelf.yaml");
+  // Since the lookup is consistent and doubtful lookups go to the engine, the push database
+  // gives the engine's counts (the hand_hits_obstacle / target_not_graspable split differed).
   EXPECT_EQ(clutterVerdicts(shelf, std::make_shared<CachedPushModel>(shelf, database)),
             (Counts{{"feasible", 13},
-                    {"hand_hits_obstacle", 6},
+                    {"hand_hits_obstacle", 7},
                     {"pushed_object_collides", 16},
-                    {"target_not_graspable", 134}}));
+                    {"target_not_graspable", 133}}));
   const Scene wall = scene("shelf_fig6_wall.yaml");
   EXPECT_EQ(clutterVerdicts(wall, std::make_shared<CachedPushModel>(wall, database)),
             (Counts{{"feasible", 4},

@@ -194,7 +194,12 @@ TEST_F(PushTableLookup, EqualsDirectSimulationOnGridPoses) {
       EXPECT_NEAR(wrapAngle(p.X_H0O.yaw() - shorter.finalPose().yaw()), 0.0, 1e-9);
       ASSERT_EQ(p.graspableTravel.has_value(), shorter.graspableTravel.has_value())
           << "row " << j << "," << k;
-      if (p.graspableTravel) EXPECT_NEAR(*p.graspableTravel, *shorter.graspableTravel, 1e-9);
+      // The lookup's graspable travel is where its own (sampled) pose crosses the fingertip
+      // line, interpolated between stored samples: within a sample spacing of the engine's,
+      // which interpolates within its integration step.
+      if (p.graspableTravel) {
+        EXPECT_NEAR(*p.graspableTravel, *shorter.graspableTravel, in.grid.sampleSpacing + 1e-9);
+      }
     }
   }
   EXPECT_GT(rows, 50);

@@ -76,6 +76,8 @@ struct BenchRun {
   int graspsFeasible = 0;
   double timePerEvaluationS = 0.0;  // mean of individually timed evaluations
   std::map<std::string, int> rejections;  // reason code → count
+  long predictions = 0;          // object pushes predicted over all candidates
+  long fallbacks = 0;            // of them, answered by the engine (PlanResult::fallbacks)
   // The paper's way: shuffled order, stop at the first feasible one:
   int evaluatedToFirst = 0;      // evaluations up to and including the first feasible (or all)
   bool found = false;

@@ -90,6 +90,12 @@ class CLUTTERPLAN_API Shape {
   /// True if the point (in the shape frame) is inside or on the boundary.
   bool contains(const Vec2& p, double tolerance = 0.0) const;
 
+  /// The smallest turn about the shape frame's origin that maps the footprint onto itself: 0 for
+  /// a disc centred there (every turn does), π/2 for a square, π for a rectangle, 2π/n for a
+  /// polygon with n-fold symmetry (vertices within 1e-9 m), else 2π. Two poses whose yaws differ
+  /// by a multiple of it have the same footprint.
+  double rotationalSymmetry() const;
+
  private:
   Variant v_;
 };

@@ -14,6 +14,52 @@
 
 namespace clutterplan {
 
+/// Object poses of one push looked up on demand (the push database's prepared queries).
+class CLUTTERPLAN_API PushPoseSource {
+ public:
+  virtual ~PushPoseSource();
+  /// The object's pose in the hand's start frame after `travel` of hand travel.
+  virtual Pose2 poseAt(double travel) const = 0;
+};
+
+/// A prediction whose trajectory samples are computed only when asked for, with the same numbers
+/// as ObjectPushModel::predict's trajectory: for callers that check a few samples of a long
+/// trajectory. Either a whole PushResult or a PushPoseSource sampled every `spacing`.
+class CLUTTERPLAN_API LazyPushResult {
+ public:
+  LazyPushResult() = default;
+  /// Wraps a complete prediction (from any model).
+  explicit LazyPushResult(PushResult result);
+  /// Samples `source` at 0, spacing, 2·spacing, … and at `distance`.
+  LazyPushResult(std::shared_ptr<const PushPoseSource> source, double distance, double spacing);
+
+  bool moved = false;
+  std::optional<double> graspableTravel;
+  /// Set when a model that answers by lookup asked the engine instead: why (for counting and
+  /// for reports); nullptr when answered as the model normally does.
+  const char* fallbackReason = nullptr;
+
+  std::size_t size() const { return count_; }
+  /// Hand travel of sample i, as in PushResult::trajectory[i].travel.
+  double travel(std::size_t i) const {
+    if (!eager_.empty()) return eager_[i].travel;
+    return hasEnd_ && i + 1 == count_ ? distance_ : static_cast<double>(i) * spacing_;
+  }
+  /// Object pose of sample i in H0, as in PushResult::trajectory[i].X_H0O.
+  Pose2 pose(std::size_t i) const {
+    return eager_.empty() ? source_->poseAt(travel(i)) : eager_[i].X_H0O;
+  }
+  double finalTravel() const { return travel(count_ - 1); }
+
+ private:
+  std::vector<PushSample> eager_;  // the whole trajectory, when not looked up lazily
+  std::shared_ptr<const PushPoseSource> source_;
+  double distance_ = 0.0;
+  double spacing_ = 0.0;
+  std::size_t count_ = 0;
+  bool hasEnd_ = false;  // a last sample at `distance_`, off the spacing
+};
+
 /// Predicts one object's motion under a push of the hand along its +x. Implementations: the
 /// quasi-static engine (DirectPushModel) and the pre-computed database (pushdb layer).
 class CLUTTERPLAN_API ObjectPushModel {
@@ -26,6 +72,12 @@ class CLUTTERPLAN_API ObjectPushModel {
   virtual PushResult predict(const Scene& scene, std::size_t objectIndex,
                              PressureDistribution pressure, const Pose2& X_H0O,
                              const PushOptions& options) const = 0;
+  /// predict(), with the trajectory computed sample by sample when asked for where the model
+  /// can (the default wraps predict()). A model that answers by lookup decides here when to
+  /// ask the engine instead, and says so in fallbackReason.
+  virtual LazyPushResult predictLazy(const Scene& scene, std::size_t objectIndex,
+                                     PressureDistribution pressure, const Pose2& X_H0O,
+                                     const PushOptions& options) const;
 };
 
 /// Runs the quasi-static engine for every prediction.

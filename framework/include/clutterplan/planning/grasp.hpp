@@ -2,6 +2,7 @@
 // Grasps as the paper defines them (Section II-C): a linear push of the open hand along its
 // approach direction, then closing the fingers. A candidate is an approach direction and a
 // lateral offset; its evaluation says whether it is feasible and, if not, why.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ inline constexpr const char* kHandHitsObstacle = "hand_hits_obstacle";
 inline constexpr const char* kPushedObjectCollides = "pushed_object_collides";
 inline constexpr const char* kTargetNotGraspable = "target_not_graspable";
 inline constexpr const char* kHandBlocked = "hand_blocked";
+inline constexpr const char* kTargetTooWide = "target_too_wide";
 inline constexpr const char* kTouchesOtherObject = "touches_other_object";
 inline constexpr const char* kTargetMoves = "target_moves";
 inline constexpr const char* kNoStartPose = "no_start_pose";
@@ -46,6 +48,9 @@ struct CLUTTERPLAN_API CandidateEvaluation {
   Pose2 X_WH_start;        // hand pose where the push starts
   double pushDistance = 0.0;  // hand travel until the fingers close [m]
   std::vector<ObjectOutcome> predicted;  // every object × pressure distribution, scene order
+  int predictions = 0;  // object pushes predicted by the model for this evaluation
+  int fallbacks = 0;    // of them, answered by the engine instead of a lookup (push database)
+  std::map<std::string, int> fallbackReasons;  // why (LazyPushResult::fallbackReason) → count
 
   /// The hand pose where the fingers close.
   Pose2 X_WH_close() const {

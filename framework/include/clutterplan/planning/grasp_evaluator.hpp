@@ -28,6 +28,9 @@ inline constexpr double kPredictionOverlapTolerance = 1e-4;
 /// Where the fingers close, the target's COM may lie this far past the fingertip line and still
 /// count as graspable: the first graspable travel is found by interpolating between samples [m].
 inline constexpr double kGraspRegionTolerance = 1e-4;
+/// The target fits between the open fingers if its width across them where they close is at
+/// most the opening less this margin [m] (docs/primitives.md, "Closing").
+inline constexpr double kClosingFitMargin = 5e-3;
 /// Coarse step of the back-up search for the start pose, refined by bisection [m].
 inline constexpr double kBackupStep = 5e-3;
 

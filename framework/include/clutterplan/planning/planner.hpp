@@ -33,6 +33,11 @@ struct CLUTTERPLAN_API PlanResult {
   double timeToFirstS = 0.0;
   double timePerEvaluationS = 0.0;   // mean time of one evaluation (each timed on its thread)
   std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
+  /// Object pushes predicted over `evaluations`, and how many of them the model answered with
+  /// the engine instead of a lookup (CandidateEvaluation::fallbacks).
+  long predictions = 0;
+  long fallbacks = 0;
+  std::map<std::string, long> fallbackReasons;  // why → count
 
   const CandidateEvaluation* plan() const {
     return firstFeasible ? &evaluations[*firstFeasible] : nullptr;

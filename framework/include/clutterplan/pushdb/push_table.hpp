@@ -8,8 +8,10 @@
 // and the trajectory simulated from it. A query pose farther ahead first travels freely for
 // x − x_c (the hand moves, the object does not), then follows the stored trajectory; shorter
 // pushes are prefixes of the long one.
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -20,7 +22,9 @@
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/geometry/pose2.hpp"
 #include "clutterplan/geometry/shape.hpp"
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/mechanics/push_simulator.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
 #include "clutterplan/scene/hand.hpp"
 #include "clutterplan/scene/scene.hpp"
 
@@ -28,9 +32,10 @@ namespace clutterplan {
 
 /// Bumped whenever the mechanics engine or the way tables are filled changes results; part of the
 /// cache key, so old files are never loaded after such a change.
-inline constexpr std::uint32_t kPushEngineVersion = 1;
-/// Version of the binary layout (header and records); see docs/pushdb.md.
-inline constexpr std::uint32_t kPushTableFormatVersion = 1;
+inline constexpr std::uint32_t kPushEngineVersion = 2;
+/// Version of the binary layout (header and records); see docs/pushdb.md. 2: rows record the
+/// hand part of their first contact.
+inline constexpr std::uint32_t kPushTableFormatVersion = 2;
 
 /// The discretisation of the contact region and of the trajectories: the knob that trades
 /// pre-computation time and file size against lookup error (docs/pushdb.md has the table).
@@ -98,12 +103,83 @@ enum class PushOutcome {
 
 CLUTTERPLAN_API const char* toString(PushOutcome outcome);
 
+/// Why a lookup's answer is not to be trusted, so that the caller asks the engine instead
+/// (docs/pushdb.md, "When the table is not trusted"). kNone: the answer holds.
+enum class PushLookupDoubt {
+  kNone,
+  kGraze,         // a grid row around the query never touches the object: a swept edge is near
+  kContactPart,   // the rows around it first touch the object with different hand parts
+  kOffset,        // the query's contact pose is more than a grid step from a row's
+  kGraspability,  // the rows disagree on whether (or where) the object becomes graspable
+  kSpread,        // the rows' predictions differ by more than a grid step (yaw modulo symmetry)
+  kPenetration,   // the blended pose lies more than kLookupPenetrationLimit inside the hand
+};
+CLUTTERPLAN_API const char* toString(PushLookupDoubt doubt);
+
+/// A trusted lookup never places the object deeper than this inside a hand part [m].
+inline constexpr double kLookupPenetrationLimit = 5e-4;
+
 struct PushPrediction {
   PushOutcome outcome = PushOutcome::kUntouched;
   Pose2 X_H0O;                 // predicted object pose in the hand's start frame after the push
   double contactTravel = 0.0;  // hand travel before first contact [m] (∞ if never)
-  std::optional<double> graspableTravel;  // first travel at which the object is graspable
-  int row = -1;                           // grid row used, −1 if none
+  /// First travel at which the predicted pose (the same blend as X_H0O) is graspable.
+  std::optional<double> graspableTravel;
+  int row = -1;                           // nearest grid row, −1 if none
+  PushLookupDoubt doubt = PushLookupDoubt::kNone;  // kNone unless outcome is kPushed
+};
+
+class PushTable;
+namespace pushdb_detail {
+struct RowRecord;
+}
+
+/// One start pose prepared for lookups at many travels: its contact interval, the grid rows
+/// around it and their offsets are worked out once. Poses at every travel are the same numbers
+/// PushTable::predict gives. Holds a pointer to its table (which must outlive it).
+class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
+ public:
+  /// Pose in H0 after `travel` of hand travel.
+  Pose2 poseAt(double travel) const override;
+  /// The outcome of a push of `distance` (kPushed once the hand reaches the object).
+  PushOutcome outcomeAt(double distance) const;
+  double contactTravel() const { return pushedFrom_; }  // ∞ if never touched
+  /// First travel ≤ maxTravel at which poseAt() is graspable, with a doubt (kGraspability) when
+  /// the rows disagree on it or the blend does not become graspable where they do.
+  std::optional<double> graspableTravel(double maxTravel, PushLookupDoubt& doubt) const;
+  /// Doubts about the pose at `distance`: those of the start pose (graze, contact part, offset),
+  /// then the rows' spread and the blend's penetration of the hand there.
+  PushLookupDoubt doubtAt(double distance) const;
+  int nearestRow() const { return row_; }
+
+ private:
+  friend class PushTable;
+  struct Corner {
+    const pushdb_detail::RowRecord* row = nullptr;
+    double yawK = 0.0;  // the row's yaw
+    double dx = 0.0;    // query contact pose minus the row's, in the hand frame
+    double dy = 0.0;
+    double weight = 1.0;
+  };
+  struct Raw {
+    double x, y, yaw;
+  };
+  Raw fromCorner(const Corner& corner, double contactTravel) const;
+  Pose2 blendAt(double travel, std::array<Raw, 4>* corners) const;
+
+  const PushTable* table_ = nullptr;
+  Pose2 X_HO_;
+  PushLookupMethod method_ = PushLookupMethod::kBilinearBodyOffset;
+  bool overlapping_ = false;
+  bool rowless_ = false;  // touched, but no row around it is: the pose stays put (and is doubted)
+  double freeTravel_ = 0.0;
+  double pushedFrom_ = std::numeric_limits<double>::infinity();
+  std::optional<double> freeGraspable_;
+  std::array<Corner, 4> corners_{};
+  int cornerCount_ = 0;  // bilinear corners with contact and weight > 0
+  Corner nearest_;
+  int row_ = -1;
+  PushLookupDoubt startDoubt_ = PushLookupDoubt::kNone;
 };
 
 /// Progress of a build: rows done of rows total (called from worker threads, serialised).
@@ -156,7 +232,11 @@ class CLUTTERPLAN_API PushTable {
   /// The file image: header and payload, identical to what save() writes.
   std::span<const std::byte> bytes() const;
 
-  /// Predicted pose after the hand travels `distance` from the start, with the object at X_HO.
+  /// A start pose prepared for lookups at many travels.
+  PushQuery query(const Pose2& X_HO,
+                  PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
+  /// Predicted pose after the hand travels `distance` from the start, with the object at X_HO,
+  /// with its graspable travel and its doubt.
   PushPrediction predict(const Pose2& X_HO, double distance,
                          PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
   /// The predicted trajectory: the start, every sampleSpacing of hand travel, and `distance`.
@@ -183,9 +263,16 @@ class CLUTTERPLAN_API PushTable {
   std::size_t rowsInContact() const;
 
  private:
+  friend class PushQuery;
   struct Storage;
   PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage);
   Pose2 rowPose(int row, double travel) const;
+  const pushdb_detail::RowRecord* rows() const;
+  const void* samples() const;
+  double storedSpacing() const;
+  /// True if the object at X_HO (hand frame at the current travel) is deeper than `depth`
+  /// inside some hand part.
+  bool penetratesHand(const Pose2& X_HO, double depth) const;
 
   PushTableInputs inputs_;
   PushTableKey key_;
@@ -197,6 +284,9 @@ class CLUTTERPLAN_API PushTable {
   double yawStep_ = 0.0;
   double maxHandY_ = 0.0;  // |y| beyond which nothing is touched
   std::optional<GraspRegion> grasp_;
+  double symmetry_ = 2.0 * kPi;  // the object's rotational symmetry (Shape::rotationalSymmetry)
+  std::vector<RoundedConvex> handRegions_;  // the hand's parts in H, for penetration checks
+  ShapeOutline objectOutline_;
 };
 
 CLUTTERPLAN_API const char* toString(PushTable::LoadProblem problem);

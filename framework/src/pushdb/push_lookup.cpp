@@ -1,0 +1,440 @@
+// Lookup in a push table (docs/pushdb.md, "Lookup" and "When the table is not trusted"): a query
+// pose is answered from the grid rows around it, each row's stored trajectory moved by the offset
+// between the row's contact pose and the query's, and the rows blended bilinearly. Where the rows
+// around a query disagree, the answer carries a doubt and the caller asks the engine instead.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/pushdb/push_table.hpp"
+#include "pushdb/table_storage.hpp"
+
+namespace clutterplan {
+
+using pushdb_detail::RowRecord;
+using pushdb_detail::SampleRecord;
+using pushdb_detail::Tail;
+
+namespace {
+
+// A query this close to (or inside) the contact pose counts as touching it [m].
+constexpr double kContactTolerance = 1e-9;
+// The blend is checked against the hand this much inside the promised limit, so that a pose
+// measured by another kernel still meets kLookupPenetrationLimit [m].
+constexpr double kPenetrationCheckMargin = 5e-5;
+// Rows whose predictions differ by more than this many grid steps (in position, or in yaw
+// modulo the footprint's symmetry) are not blended.
+constexpr double kSpreadSteps = 2.0;
+// Samples after the rows' last graspable travel searched for the blend's crossing.
+constexpr int kGraspableSearchSamples = 3;
+
+bool hasContact(const RowRecord& r) { return (r.flags & pushdb_detail::kRowContact) != 0; }
+
+// Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
+// as raw numbers (no trigonometry).
+SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double spacing,
+                       double travel) {
+  const SampleRecord* s = samples + r.firstSample;
+  const std::uint32_t last = r.sampleCount - 1;
+  auto sample = [&](std::uint64_t i) -> SampleRecord {
+    if (i <= last) return s[i];
+    if (static_cast<Tail>(r.tail) == Tail::kCarried) {
+      return {s[last].x + static_cast<double>(i - last) * spacing, s[last].y, s[last].yaw};
+    }
+    return s[last];
+  };
+  const double t = std::max(0.0, travel / spacing);
+  const double nearest = std::round(t);
+  if (std::abs(t - nearest) <= 1e-9 * std::max(1.0, t)) {
+    return sample(static_cast<std::uint64_t>(nearest));
+  }
+  const auto i = static_cast<std::uint64_t>(std::floor(t));
+  const double f = t - static_cast<double>(i);
+  const SampleRecord a = sample(i);
+  const SampleRecord b = sample(i + 1);
+  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * wrapAngle(b.yaw - a.yaw)};
+}
+
+// Callers often prepare the same pose again (a push and then its trajectory): the contact
+// interval, the costly part of a query, is remembered for each thread's last (table, y, yaw).
+// The key identifies the inputs, hence the region.
+std::optional<pushdb_detail::XInterval> cachedInterval(const pushdb_detail::ContactRegion& region,
+                                                       const PushTableKey& key, double y,
+                                                       double yaw) {
+  struct Last {
+    bool valid = false;
+    std::uint64_t low = 0;
+    std::uint64_t high = 0;
+    std::uint64_t y = 0;
+    std::uint64_t yaw = 0;
+    std::optional<pushdb_detail::XInterval> interval;
+  };
+  thread_local Last last;
+  const auto yBits = std::bit_cast<std::uint64_t>(y);
+  const auto yawBits = std::bit_cast<std::uint64_t>(yaw);
+  if (last.valid && last.low == key.low && last.high == key.high && last.y == yBits &&
+      last.yaw == yawBits) {
+    return last.interval;
+  }
+  last = {true, key.low, key.high, yBits, yawBits, region.at(y, yaw)};
+  return last.interval;
+}
+
+// d mapped into [−σ/2, σ/2] (σ = the footprint's symmetry turn; 0 or 2π: the plain wrap).
+double wrapSymmetric(double d, double symmetry) {
+  d = wrapAngle(d);
+  if (symmetry > 0.0 && symmetry < 2.0 * kPi - 1e-12) d -= symmetry * std::round(d / symmetry);
+  return d;
+}
+
+}  // namespace
+
+const char* toString(PushOutcome outcome) {
+  switch (outcome) {
+    case PushOutcome::kPushed:
+      return "pushed";
+    case PushOutcome::kUntouched:
+      return "untouched";
+    case PushOutcome::kOverlapping:
+      return "overlapping";
+    case PushOutcome::kBeyondTable:
+      return "beyond table";
+  }
+  return "unknown";
+}
+
+const char* toString(PushLookupDoubt doubt) {
+  switch (doubt) {
+    case PushLookupDoubt::kNone:
+      return "none";
+    case PushLookupDoubt::kGraze:
+      return "graze";
+    case PushLookupDoubt::kContactPart:
+      return "contact_part";
+    case PushLookupDoubt::kOffset:
+      return "offset";
+    case PushLookupDoubt::kGraspability:
+      return "graspability";
+    case PushLookupDoubt::kSpread:
+      return "spread";
+    case PushLookupDoubt::kPenetration:
+      return "penetration";
+  }
+  return "unknown";
+}
+
+const RowRecord* PushTable::rows() const { return storage_->rows; }
+const void* PushTable::samples() const { return storage_->samples; }
+double PushTable::storedSpacing() const { return storage_->header.sampleSpacing; }
+
+Pose2 PushTable::rowPose(int row, double travel) const {
+  const SampleRecord s =
+      rowSample(storage_->rows[row], storage_->samples, storage_->header.sampleSpacing, travel);
+  return Pose2(s.x, s.y, wrapAngle(s.yaw));
+}
+
+bool PushTable::penetratesHand(const Pose2& X_HO, double depth) const {
+  const RoundedConvex object = objectOutline_.placed(X_HO);
+  for (const RoundedConvex& part : handRegions_) {
+    if (part.bounds().overlaps(object.bounds()) && overlapsDeeperThan(object, part, depth)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// -----------------------------------------------------------------------------------------------
+// Preparing a query.
+
+PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
+  if (!X_HO.isFinite()) throw InvalidArgument("push lookup: the start pose must be finite");
+  PushQuery q;
+  q.table_ = this;
+  q.X_HO_ = X_HO;
+  q.method_ = method;
+  const double x = X_HO.x();
+  const double y = X_HO.y();
+  const double yaw = X_HO.yaw();
+  // Graspable during free travel: the COM crosses the fingertip line at x − fingertipX.
+  if (grasp_ && std::abs(y) < grasp_->halfOpening) {
+    q.freeGraspable_ = std::max(0.0, x - grasp_->fingertipX);
+  }
+  std::optional<pushdb_detail::XInterval> iv;
+  if (std::abs(y) <= maxHandY_) iv = cachedInterval(storage_->region, key_, y, yaw);
+  if (!iv || x <= iv->lo) return q;  // never touched: it stays put
+  if (x < iv->hi - kContactTolerance) {
+    q.overlapping_ = true;
+    return q;
+  }
+  q.freeTravel_ = std::max(0.0, x - iv->hi);
+  q.pushedFrom_ = q.freeTravel_;
+
+  // The nearest row, and the four around the query (bilinear in y and yaw).
+  const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep_)), 0, yCount_ - 1);
+  int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
+  if (k < 0) k += yawCount_;
+  q.row_ = rowIndex(j, k);
+  const RowRecord& nearest = storage_->rows[q.row_];
+  auto corner = [&](int jj, int kk, double weight) {
+    const RowRecord& r = storage_->rows[rowIndex(jj, kk)];
+    return PushQuery::Corner{&r, this->yaw(kk), iv->hi - r.contactX, y - this->y(jj), weight};
+  };
+  if (hasContact(nearest)) q.nearest_ = corner(j, k, 1.0);
+
+  const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
+  const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
+  const double ty = fy - j0;
+  const double fk = wrapAngle(yaw) / yawStep_;
+  const int k0 = static_cast<int>(std::floor(fk));
+  const double tk = fk - k0;
+  // A row may differ from the query's contact pose by a grid step in y and the change a yaw
+  // step makes to the contact x of this object.
+  const double offsetLimit = yStep_ + inputs_.object.boundingRadius() * yawStep_ + 1e-9;
+  for (int a = 0; a < 2; ++a) {
+    const int jj = std::min(j0 + a, yCount_ - 1);
+    for (int b = 0; b < 2; ++b) {
+      int kk = (k0 + b) % yawCount_;
+      if (kk < 0) kk += yawCount_;
+      const RowRecord& r = storage_->rows[rowIndex(jj, kk)];
+      PushLookupDoubt doubt = PushLookupDoubt::kNone;
+      if (!hasContact(r)) {
+        doubt = PushLookupDoubt::kGraze;
+      } else if (static_cast<int>(r.firstPart) != iv->hiPart + 1) {
+        doubt = PushLookupDoubt::kContactPart;
+      } else if (std::abs(iv->hi - r.contactX) > offsetLimit) {
+        doubt = PushLookupDoubt::kOffset;
+      }
+      if (q.startDoubt_ == PushLookupDoubt::kNone) q.startDoubt_ = doubt;
+      if (!hasContact(r) || method != PushLookupMethod::kBilinearBodyOffset) continue;
+      const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
+      if (w <= 0.0) continue;
+      q.corners_[static_cast<std::size_t>(q.cornerCount_++)] = corner(jj, kk, w);
+    }
+  }
+  if (!hasContact(nearest)) {
+    q.startDoubt_ = PushLookupDoubt::kGraze;
+    q.rowless_ = q.cornerCount_ == 0;  // a graze no row sees: the pose stays put
+  }
+  return q;
+}
+
+// -----------------------------------------------------------------------------------------------
+// Answers of a prepared query.
+
+// The body-offset prediction from a row: X = P · δ with δ = G⁻¹·Q (G the row's contact pose, Q
+// the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the free
+// travel is added along x. One sine and cosine per row.
+PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) const {
+  const auto* samples = static_cast<const SampleRecord*>(table_->samples());
+  const SampleRecord P = rowSample(*c.row, samples, table_->storedSpacing(), contactTravel);
+  const double turn = P.yaw - c.yawK;
+  const double cs = std::cos(turn);
+  const double sn = std::sin(turn);
+  return Raw{P.x + cs * c.dx - sn * c.dy + freeTravel_, P.y + sn * c.dx + cs * c.dy,
+             turn + X_HO_.yaw()};
+}
+
+Pose2 PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
+  const double contactTravel = s - freeTravel_;
+  if (rowless_) return X_HO_;
+  if (method_ == PushLookupMethod::kNearestHandOffset) {
+    const auto* samples = static_cast<const SampleRecord*>(table_->samples());
+    const SampleRecord P =
+        rowSample(*nearest_.row, samples, table_->storedSpacing(), contactTravel);
+    return Pose2(P.x + freeTravel_ + nearest_.dx, P.y + nearest_.dy,
+                 wrapAngle(P.yaw + wrapAngle(X_HO_.yaw() - nearest_.yawK)));
+  }
+  if (cornerCount_ == 0) {
+    const Raw X = fromCorner(nearest_, contactTravel);
+    return Pose2(X.x, X.y, wrapAngle(X.yaw));
+  }
+  // Bilinear over the corners; yaws as offsets from the heaviest corner's, each taken modulo the
+  // footprint's symmetry (a square turned flush at 0° and at 90° is the same square).
+  std::array<Raw, 4> raw{};
+  int heaviest = 0;
+  for (int c = 0; c < cornerCount_; ++c) {
+    raw[static_cast<std::size_t>(c)] = fromCorner(corners_[static_cast<std::size_t>(c)], contactTravel);
+    if (corners_[static_cast<std::size_t>(c)].weight >
+        corners_[static_cast<std::size_t>(heaviest)].weight) {
+      heaviest = c;
+    }
+  }
+  double wSum = 0.0;
+  double px = 0.0;
+  double py = 0.0;
+  const double turnRef = raw[static_cast<std::size_t>(heaviest)].yaw;
+  double dTurn = 0.0;
+  for (int c = 0; c < cornerCount_; ++c) {
+    const Corner& corner = corners_[static_cast<std::size_t>(c)];
+    Raw X = raw[static_cast<std::size_t>(c)];
+    X.yaw = turnRef + wrapSymmetric(X.yaw - turnRef, table_->symmetry_);
+    if (out) (*out)[static_cast<std::size_t>(c)] = X;
+    wSum += corner.weight;
+    px += corner.weight * X.x;
+    py += corner.weight * X.y;
+    dTurn += corner.weight * (X.yaw - turnRef);
+  }
+  return Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
+}
+
+Pose2 PushQuery::poseAt(double s) const {
+  if (rowless_ || !(s > pushedFrom_) || s > table_->inputs().grid.distance + 1e-12) return X_HO_;
+  return blendAt(s, nullptr);
+}
+
+PushOutcome PushQuery::outcomeAt(double distance) const {
+  if (overlapping_) return PushOutcome::kOverlapping;
+  if (distance > table_->inputs().grid.distance + 1e-12) return PushOutcome::kBeyondTable;
+  return distance > pushedFrom_ ? PushOutcome::kPushed : PushOutcome::kUntouched;
+}
+
+std::optional<double> PushQuery::graspableTravel(double maxTravel, PushLookupDoubt& doubt) const {
+  doubt = PushLookupDoubt::kNone;
+  const auto& grasp = table_->grasp_;
+  if (!grasp || overlapping_) return std::nullopt;
+  // Graspable before the hand reaches it: exact.
+  if (freeGraspable_ && *freeGraspable_ <= std::min(pushedFrom_, maxTravel)) return freeGraspable_;
+  if (rowless_ || !(maxTravel > pushedFrom_)) return std::nullopt;
+  // The rows that make the pose, and where each becomes graspable.
+  std::array<const Corner*, 4> used{};
+  int count = 0;
+  if (method_ == PushLookupMethod::kBilinearBodyOffset && cornerCount_ > 0) {
+    for (int c = 0; c < cornerCount_; ++c) used[static_cast<std::size_t>(count++)] = &corners_[static_cast<std::size_t>(c)];
+  } else {
+    used[static_cast<std::size_t>(count++)] = &nearest_;
+  }
+  int graspable = 0;
+  double first = std::numeric_limits<double>::infinity();
+  double last = 0.0;
+  for (int c = 0; c < count; ++c) {
+    const double g = used[static_cast<std::size_t>(c)]->row->graspableTravel;
+    if (g < 0.0 || freeTravel_ + g > maxTravel) continue;
+    ++graspable;
+    first = std::min(first, g);
+    last = std::max(last, g);
+  }
+  if (graspable == 0) return std::nullopt;
+  const double nearestTravel =
+      nearest_.row && nearest_.row->graspableTravel >= 0.0 &&
+              freeTravel_ + nearest_.row->graspableTravel <= maxTravel
+          ? freeTravel_ + nearest_.row->graspableTravel
+          : std::numeric_limits<double>::quiet_NaN();
+  auto doubted = [&]() -> std::optional<double> {
+    doubt = PushLookupDoubt::kGraspability;
+    if (std::isnan(nearestTravel)) return std::nullopt;
+    return nearestTravel;
+  };
+  // Rows that disagree on whether it becomes graspable at all: where the nearest row says it
+  // does not, the answer is "not graspable" (a grasp may be missed, never wrongly accepted);
+  // where it says it does, the engine must decide.
+  if (graspable < count) {
+    if (std::isnan(nearestTravel)) return std::nullopt;
+    return doubted();
+  }
+  // The blend's own crossing, searched from just before the first row's to just after the
+  // last's: the travel returned is where poseAt() is graspable.
+  const double spacing = table_->storedSpacing();
+  const long from = std::max(0L, static_cast<long>(std::floor(first / spacing)) - 1);
+  const long to = static_cast<long>(std::ceil(last / spacing)) + kGraspableSearchSamples;
+  double before = std::numeric_limits<double>::quiet_NaN();  // x − fingertipX of the last sample
+  double beforeTravel = 0.0;
+  for (long i = from; i <= to; ++i) {
+    const double s = std::min(freeTravel_ + static_cast<double>(i) * spacing, maxTravel);
+    const Pose2 X = i == 0 ? X_HO_ : blendAt(s, nullptr);
+    const Vec2 com_H(X.x() - s, X.y());
+    const double ahead = com_H.x() - grasp->fingertipX;
+    if (grasp->contains(com_H)) {
+      if (!std::isnan(before) && before >= 0.0 && ahead < 0.0) {
+        return beforeTravel + (s - beforeTravel) * before / (before - ahead);
+      }
+      return s;
+    }
+    if (s >= maxTravel) break;
+    before = ahead;
+    beforeTravel = s;
+  }
+  return doubted();
+}
+
+PushLookupDoubt PushQuery::doubtAt(double distance) const {
+  if (overlapping_ || !(distance > pushedFrom_)) return PushLookupDoubt::kNone;
+  if (startDoubt_ != PushLookupDoubt::kNone) return startDoubt_;
+  std::array<Raw, 4> raw{};
+  const Pose2 X = blendAt(distance, &raw);
+  if (method_ == PushLookupMethod::kBilinearBodyOffset && cornerCount_ > 1) {
+    const double positionLimit = kSpreadSteps * table_->yStep_;
+    const double yawLimit = kSpreadSteps * table_->yawStep_;
+    const bool judgeYaw = table_->symmetry_ > 0.0;
+    const double meanTurn = X.yaw();
+    for (int c = 0; c < cornerCount_; ++c) {
+      const Raw& r = raw[static_cast<std::size_t>(c)];
+      if (std::hypot(r.x - X.x(), r.y - X.y()) > positionLimit ||
+          (judgeYaw && std::abs(wrapSymmetric(r.yaw - meanTurn, table_->symmetry_)) > yawLimit)) {
+        return PushLookupDoubt::kSpread;
+      }
+    }
+  }
+  const Pose2 X_HO(X.x() - distance, X.y(), X.yaw());
+  if (table_->penetratesHand(X_HO, kLookupPenetrationLimit - kPenetrationCheckMargin)) {
+    return PushLookupDoubt::kPenetration;
+  }
+  return PushLookupDoubt::kNone;
+}
+
+// -----------------------------------------------------------------------------------------------
+// One-shot answers.
+
+PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
+                                  PushLookupMethod method) const {
+  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite()) {
+    throw InvalidArgument(
+        fmt::format("push lookup: distance must be finite and >= 0, got {}", distance));
+  }
+  const PushQuery q = query(X_HO, method);
+  PushPrediction p;
+  p.X_H0O = X_HO;
+  p.outcome = q.outcomeAt(distance);
+  p.contactTravel = q.overlapping_ ? std::numeric_limits<double>::infinity() : q.freeTravel_;
+  if (std::isinf(q.pushedFrom_)) p.contactTravel = std::numeric_limits<double>::infinity();
+  if (p.outcome == PushOutcome::kOverlapping || p.outcome == PushOutcome::kBeyondTable) {
+    return p;
+  }
+  p.row = q.row_;
+  PushLookupDoubt graspDoubt = PushLookupDoubt::kNone;
+  p.graspableTravel = q.graspableTravel(distance, graspDoubt);
+  if (p.outcome == PushOutcome::kPushed) {
+    p.X_H0O = q.poseAt(distance);
+    p.doubt = q.startDoubt_ != PushLookupDoubt::kNone ? q.startDoubt_
+              : graspDoubt != PushLookupDoubt::kNone  ? graspDoubt
+                                                      : q.doubtAt(distance);
+  }
+  return p;
+}
+
+std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance,
+                                              PushLookupMethod method) const {
+  if (!(std::isfinite(distance) && distance >= 0.0) || !X_HO.isFinite()) {
+    throw InvalidArgument(
+        fmt::format("push lookup: distance must be finite and >= 0, got {}", distance));
+  }
+  const double spacing = inputs_.grid.sampleSpacing;
+  const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
+  const PushQuery q = query(X_HO, method);
+  std::vector<PushSample> out;
+  out.reserve(n + 2);
+  for (std::size_t i = 0; i <= n; ++i) {
+    const double s = static_cast<double>(i) * spacing;
+    out.push_back({s, q.poseAt(s)});
+  }
+  if (distance - static_cast<double>(n) * spacing > 1e-12) {
+    out.push_back({distance, q.poseAt(distance)});
+  }
+  return out;
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,145 @@
+// Lookups the planner can trust (docs/pushdb.md, "When the table is not trusted"): on the
+// paper's grid, a lookup without a doubt never places the object more than
+// kLookupPenetrationLimit inside the hand, its graspable travel is where its own pose is
+// graspable, grazes are doubted or right, and yaws are blended modulo the footprint's symmetry.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "clutterplan/collision/collision.hpp"
+#include "clutterplan/pushdb/push_database.hpp"
+
+namespace clutterplan {
+namespace {
+
+std::shared_ptr<const PushTable> paperTable(const Shape& shape, PressureDistribution pressure) {
+  static PushDatabase database(defaultPushCacheDir(), PushGridSpec{},
+                               PushBuildOptions{2, {}, {}});
+  return database.entry(Hand::pr2(), shape, pressure, 0.6).table;
+}
+
+std::vector<Shape> shapes() {
+  std::vector<Vec2> hexagon;
+  for (int i = 0; i < 6; ++i) {
+    hexagon.emplace_back(0.035 * std::cos(i * kPi / 3), 0.035 * std::sin(i * kPi / 3));
+  }
+  return {Box(Vec2(0.06, 0.088)), Circle(0.033), ConvexPolygon(hexagon)};
+}
+
+double deepestPenetration(const Hand& hand, const Shape& object, const Pose2& X_HO) {
+  double deepest = 0.0;
+  for (const HandPart& part : hand.parts()) {
+    deepest = std::min(deepest, signedDistance(part.placed.shape, part.placed.X_PS, object, X_HO));
+  }
+  return -deepest;
+}
+
+TEST(LookupFidelity, TrustedLookupsStayOutOfTheHandAndAreGraspableWhereTheySay) {
+  const Hand hand = Hand::pr2();
+  const auto region = graspRegionOf(hand);
+  for (const Shape& shape : shapes()) {
+    for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
+      const auto table = paperTable(shape, pressure);
+      std::mt19937_64 rng(7);
+      std::uniform_real_distribution<double> yOf(-0.09, 0.09);
+      std::uniform_real_distribution<double> yawOf(-kPi, kPi);
+      std::uniform_real_distribution<double> ahead(0.0, 0.05);
+      std::uniform_real_distribution<double> distanceOf(0.0, 0.3);
+      int pushed = 0;
+      int trusted = 0;
+      double worst = 0.0;
+      for (int i = 0; i < 10000; ++i) {
+        const double y = yOf(rng);
+        const double yaw = yawOf(rng);
+        const auto contact = table->contactX(y, yaw);
+        const double offset = ahead(rng);
+        const double distance = distanceOf(rng);
+        if (!contact) continue;
+        const Pose2 X_HO(*contact + offset, y, yaw);
+        const PushPrediction p = table->predict(X_HO, distance);
+        if (p.outcome != PushOutcome::kPushed) continue;
+        ++pushed;
+        if (p.doubt != PushLookupDoubt::kNone) continue;
+        ++trusted;
+        const Pose2 X_HdO(p.X_H0O.x() - distance, p.X_H0O.y(), p.X_H0O.yaw());
+        const double depth = deepestPenetration(hand, shape, X_HdO);
+        worst = std::max(worst, depth);
+        ASSERT_LE(depth, kLookupPenetrationLimit)
+            << toString(shape.type()) << " " << toString(pressure) << " query " << X_HO.x()
+            << ", " << X_HO.y() << ", " << X_HO.yaw() << " distance " << distance;
+        if (p.graspableTravel && *p.graspableTravel > 0.0) {
+          const double g = *p.graspableTravel;
+          const Pose2 at = table->predict(X_HO, g).X_H0O;
+          const Vec2 com_H(at.x() - g, at.y());
+          EXPECT_LT(com_H.x(), region->fingertipX + 1e-4) << "graspable travel " << g;
+          EXPECT_LT(std::abs(com_H.y()), region->halfOpening);
+        }
+      }
+      EXPECT_GT(pushed, 2000);
+      EXPECT_GT(trusted, pushed / 3) << "most lookups should be answered by the table";
+      RecordProperty(std::string(toString(shape.type())) + "_" + toString(pressure) + "_trusted",
+                     std::to_string(trusted) + "/" + std::to_string(pushed));
+    }
+  }
+}
+
+TEST(LookupFidelity, GrazesAreDoubtedOrRight) {
+  // A 60 × 88 mm box clipped by 1.5 mm of a finger's outer edge: the engine turns it a lot, a
+  // row 5 mm further out never touches it.
+  const Shape box = Box(Vec2(0.06, 0.088));
+  const Hand hand = Hand::pr2();
+  for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
+    const auto table = paperTable(box, pressure);
+    for (double yawDeg : {0.0, 7.0, 23.0, 41.0, 66.0, 90.0}) {
+      const double yaw = degToRad(yawDeg);
+      // The outermost y at which a push along +x touches the box, by bisection.
+      double inside = 0.0;
+      double outside = 0.3;
+      for (int i = 0; i < 50; ++i) {
+        const double mid = 0.5 * (inside + outside);
+        (table->contactX(mid, yaw) ? inside : outside) = mid;
+      }
+      const double y = inside - 0.0015;
+      const Pose2 X_HO(*table->contactX(y, yaw) + 0.01, y, yaw);
+      const PushPrediction p = table->predict(X_HO, 0.2);
+      ASSERT_EQ(p.outcome, PushOutcome::kPushed);
+      if (p.doubt != PushLookupDoubt::kNone) continue;
+      PushOptions options;
+      options.distance = 0.2;
+      const PushResult engine = simulatePush(hand, box, pressure, 0.6, X_HO, options);
+      const Pose2& truth = engine.finalPose();
+      EXPECT_LT((truth.translation() - p.X_H0O.translation()).norm(), 0.01)
+          << "yaw " << yawDeg << " " << toString(pressure);
+      EXPECT_LT(std::abs(wrapAngle(2.0 * (truth.yaw() - p.X_H0O.yaw()))) / 2.0, degToRad(10.0))
+          << "yaw " << yawDeg << " " << toString(pressure);
+    }
+  }
+}
+
+TEST(LookupFidelity, RotationalSymmetryOfFootprints) {
+  EXPECT_DOUBLE_EQ(Shape(Circle(0.02)).rotationalSymmetry(), 0.0);
+  EXPECT_DOUBLE_EQ(Shape(Box(Vec2(0.05, 0.05))).rotationalSymmetry(), kPi / 2);
+  EXPECT_DOUBLE_EQ(Shape(Box(Vec2(0.05, 0.07))).rotationalSymmetry(), kPi);
+  EXPECT_NEAR(shapes()[2].rotationalSymmetry(), kPi / 3, 1e-12);
+  const Shape wedge = ConvexPolygon({Vec2(0, 0), Vec2(0.04, 0), Vec2(0, 0.03)});
+  EXPECT_DOUBLE_EQ(wedge.rotationalSymmetry(), 2 * kPi);
+}
+
+TEST(LookupFidelity, EngineFingerprintChangesTheKey) {
+  // The key hashes the end poses of three short pushes of the very object: inputs that change
+  // the engine's behaviour for it change the key, and so does an engine change that changes
+  // those pushes. Here the behaviour is changed through the limit surface (pressure) and μ.
+  PushTableInputs a;
+  a.object = Box(Vec2(0.06, 0.088));
+  PushTableInputs b = a;
+  b.friction = 0.61;
+  PushTableInputs c = a;
+  c.pressure = PressureDistribution::kPeriphery;
+  EXPECT_NE(pushTableKey(a), pushTableKey(b));
+  EXPECT_NE(pushTableKey(a), pushTableKey(c));
+  EXPECT_EQ(pushTableKey(a), pushTableKey(a));
+}
+
+}  // namespace
+}  // namespace clutterplan
