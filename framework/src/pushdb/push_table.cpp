@@ -37,8 +37,6 @@ using pushdb_detail::Tail;
 
 namespace {
 
-// A query this close to (or inside) the contact pose counts as touching it [m].
-constexpr double kContactTolerance = 1e-9;
 // Tail detection: samples within this of the tail rule are not stored [m, rad].
 constexpr double kTailTolerance = 1e-10;
 
