@@ -95,16 +95,7 @@ PushResult CachedPushModel::predict(const Scene& scene, std::size_t objectIndex,
   if (!decision.query) return fallback_.predict(scene, objectIndex, pressure, X_H0O, options);
   PushResult result;
   result.graspableTravel = decision.graspableTravel;
-  const double spacing = predictor.table().inputs().grid.sampleSpacing;
-  const auto n = static_cast<std::size_t>(std::floor(decision.distance / spacing + 1e-9));
-  result.trajectory.reserve(n + 2);
-  for (std::size_t i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) * spacing;
-    result.trajectory.push_back({s, decision.query->poseAt(s)});
-  }
-  if (decision.distance - static_cast<double>(n) * spacing > 1e-12) {
-    result.trajectory.push_back({decision.distance, decision.query->poseAt(decision.distance)});
-  }
+  result.trajectory = decision.query->trajectory(decision.distance);
   result.moved = decision.query->outcomeAt(decision.distance) == PushOutcome::kPushed &&
                  displaced(result.trajectory.back().X_H0O, X_H0O);
   return result;

@@ -258,7 +258,8 @@ Pose2 PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
   std::array<Raw, 4> raw{};
   int heaviest = 0;
   for (int c = 0; c < cornerCount_; ++c) {
-    raw[static_cast<std::size_t>(c)] = fromCorner(corners_[static_cast<std::size_t>(c)], contactTravel);
+    raw[static_cast<std::size_t>(c)] =
+        fromCorner(corners_[static_cast<std::size_t>(c)], contactTravel);
     if (corners_[static_cast<std::size_t>(c)].weight >
         corners_[static_cast<std::size_t>(heaviest)].weight) {
       heaviest = c;
@@ -304,7 +305,8 @@ std::optional<double> PushQuery::graspableTravel(double maxTravel, PushLookupDou
   std::array<const Corner*, 4> used{};
   int count = 0;
   if (method_ == PushLookupMethod::kBilinearBodyOffset && cornerCount_ > 0) {
-    for (int c = 0; c < cornerCount_; ++c) used[static_cast<std::size_t>(count++)] = &corners_[static_cast<std::size_t>(c)];
+    for (int c = 0; c < cornerCount_; ++c)
+      used[static_cast<std::size_t>(count++)] = &corners_[static_cast<std::size_t>(c)];
   } else {
     used[static_cast<std::size_t>(count++)] = &nearest_;
   }
@@ -319,11 +321,10 @@ std::optional<double> PushQuery::graspableTravel(double maxTravel, PushLookupDou
     last = std::max(last, g);
   }
   if (graspable == 0) return std::nullopt;
-  const double nearestTravel =
-      nearest_.row && nearest_.row->graspableTravel >= 0.0 &&
-              freeTravel_ + nearest_.row->graspableTravel <= maxTravel
-          ? freeTravel_ + nearest_.row->graspableTravel
-          : std::numeric_limits<double>::quiet_NaN();
+  const double nearestTravel = nearest_.row && nearest_.row->graspableTravel >= 0.0 &&
+                                       freeTravel_ + nearest_.row->graspableTravel <= maxTravel
+                                   ? freeTravel_ + nearest_.row->graspableTravel
+                                   : std::numeric_limits<double>::quiet_NaN();
   auto doubted = [&]() -> std::optional<double> {
     doubt = PushLookupDoubt::kGraspability;
     if (std::isnan(nearestTravel)) return std::nullopt;
@@ -399,8 +400,7 @@ PushPrediction PushTable::predict(const Pose2& X_HO, double distance,
   PushPrediction p;
   p.X_H0O = X_HO;
   p.outcome = q.outcomeAt(distance);
-  p.contactTravel = q.overlapping_ ? std::numeric_limits<double>::infinity() : q.freeTravel_;
-  if (std::isinf(q.pushedFrom_)) p.contactTravel = std::numeric_limits<double>::infinity();
+  p.contactTravel = q.pushedFrom_;  // ∞ if never touched or overlapping
   if (p.outcome == PushOutcome::kOverlapping || p.outcome == PushOutcome::kBeyondTable) {
     return p;
   }
@@ -422,18 +422,20 @@ std::vector<PushSample> PushTable::trajectory(const Pose2& X_HO, double distance
     throw InvalidArgument(
         fmt::format("push lookup: distance must be finite and >= 0, got {}", distance));
   }
-  const double spacing = inputs_.grid.sampleSpacing;
+  return query(X_HO, method).trajectory(distance);
+}
+
+std::vector<PushSample> PushQuery::trajectory(double distance) const {
+  const double spacing = table_->inputs().grid.sampleSpacing;
   const auto n = static_cast<std::size_t>(std::floor(distance / spacing + 1e-9));
-  const PushQuery q = query(X_HO, method);
   std::vector<PushSample> out;
   out.reserve(n + 2);
   for (std::size_t i = 0; i <= n; ++i) {
     const double s = static_cast<double>(i) * spacing;
-    out.push_back({s, q.poseAt(s)});
+    out.push_back({s, poseAt(s)});
   }
-  if (distance - static_cast<double>(n) * spacing > 1e-12) {
-    out.push_back({distance, q.poseAt(distance)});
-  }
+  if (distance - static_cast<double>(n) * spacing > 1e-12)
+    out.push_back({distance, poseAt(distance)});
   return out;
 }
 

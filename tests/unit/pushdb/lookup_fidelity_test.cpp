@@ -14,8 +14,7 @@ namespace clutterplan {
 namespace {
 
 std::shared_ptr<const PushTable> paperTable(const Shape& shape, PressureDistribution pressure) {
-  static PushDatabase database(defaultPushCacheDir(), PushGridSpec{},
-                               PushBuildOptions{2, {}, {}});
+  static PushDatabase database(defaultPushCacheDir(), PushGridSpec{}, PushBuildOptions{2, {}, {}});
   return database.entry(Hand::pr2(), shape, pressure, 0.6).table;
 }
 
@@ -66,8 +65,8 @@ TEST(LookupFidelity, TrustedLookupsStayOutOfTheHandAndAreGraspableWhereTheySay) 
         const double depth = deepestPenetration(hand, shape, X_HdO);
         worst = std::max(worst, depth);
         ASSERT_LE(depth, kLookupPenetrationLimit)
-            << toString(shape.type()) << " " << toString(pressure) << " query " << X_HO.x()
-            << ", " << X_HO.y() << ", " << X_HO.yaw() << " distance " << distance;
+            << toString(shape.type()) << " " << toString(pressure) << " query " << X_HO.x() << ", "
+            << X_HO.y() << ", " << X_HO.yaw() << " distance " << distance;
         if (p.graspableTravel && *p.graspableTravel > 0.0) {
           const double g = *p.graspableTravel;
           const Pose2 at = table->predict(X_HO, g).X_H0O;

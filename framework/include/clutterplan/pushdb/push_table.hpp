@@ -141,6 +141,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
  public:
   /// Pose in H0 after `travel` of hand travel.
   Pose2 poseAt(double travel) const override;
+  /// poseAt() at 0, every sample spacing and `distance` (PushTable::trajectory's samples).
+  std::vector<PushSample> trajectory(double distance) const;
   /// The outcome of a push of `distance` (kPushed once the hand reaches the object).
   PushOutcome outcomeAt(double distance) const;
   double contactTravel() const { return pushedFrom_; }  // ∞ if never touched
