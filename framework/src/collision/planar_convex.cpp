@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/geometry/convex_hull.hpp"
 
 namespace clutterplan {
 namespace {
@@ -137,6 +139,34 @@ void ShapeOutline::placeInto(const Pose2& rotation, const Vec2& p_WS, RoundedCon
     out.radius_ = 0.0;
   }
   out.finish();
+}
+
+double ShapeOutline::coreRadius() const {
+  double r = 0.0;
+  for (int i = 0; i < count_; ++i) r = std::max(r, vertices_[static_cast<std::size_t>(i)].norm());
+  return r;
+}
+
+RoundedConvex RoundedConvex::hullOf(const RoundedConvex* regions, int count, double margin) {
+  if (count < 1) throw InvalidArgument("a hull of regions needs at least one region");
+  std::vector<Vec2> points;
+  double radius = 0.0;
+  for (int r = 0; r < count; ++r) {
+    const RoundedConvex& region = regions[r];
+    for (int i = 0; i < region.count_; ++i) points.push_back(region.core_[static_cast<std::size_t>(i)]);
+    radius = std::max(radius, region.radius_);
+  }
+  std::vector<Vec2> hull = convexHull(std::move(points));
+  RoundedConvex out;
+  out.radius_ = radius + margin;
+  if (static_cast<int>(hull.size()) > kMaxVertices) {
+    Aabb box;
+    for (const Vec2& v : hull) box.extend(Aabb{v, v});
+    hull = {box.min, Vec2(box.max.x(), box.min.y()), box.max, Vec2(box.min.x(), box.max.y())};
+  }
+  for (const Vec2& v : hull) out.core_[static_cast<std::size_t>(out.count_++)] = v;
+  out.finish();
+  return out;
 }
 
 RoundedConvex RoundedConvex::swept(const RoundedConvex& a, const Vec2& d) {

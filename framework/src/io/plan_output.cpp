@@ -45,7 +45,9 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
                         {"fallback_share", result.predictions > 0
                                                ? static_cast<double>(result.fallbacks) /
                                                      static_cast<double>(result.predictions)
-                                               : 0.0}};
+                                               : 0.0},
+                        {"bounded", result.bounded},
+                        {"refined", result.refined}};
   auto& reasons = out["predictions"]["fallback_reasons"] = Json::object();
   for (const auto& [why, n] : result.fallbackReasons) reasons[why] = n;
   if (plan) {

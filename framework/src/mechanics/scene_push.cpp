@@ -40,6 +40,17 @@ std::optional<double> handHitsObstacle(const Hand& hand, const ScenePushRequest&
 ObjectPushModel::~ObjectPushModel() = default;
 PushPoseSource::~PushPoseSource() = default;
 
+int PushPoseSource::boundsAt(double travel, BoundPoses& out) const {
+  out[0] = poseAt(travel);
+  return 1;
+}
+
+int LazyPushResult::boundsAt(double travel, BoundPoses& out) const {
+  if (source_) return source_->boundsAt(travel, out);
+  out[0] = poseAtTravel(eager_, travel);
+  return 1;
+}
+
 LazyPushResult::LazyPushResult(PushResult result)
     : moved(result.moved),
       graspableTravel(result.graspableTravel),

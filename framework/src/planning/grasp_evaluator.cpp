@@ -6,6 +6,7 @@
 #include <array>
 
 #include "clutterplan/collision/collision.hpp"
+#include "clutterplan/core/error.hpp"
 
 namespace clutterplan {
 namespace {
@@ -31,30 +32,44 @@ std::string sampleSuffix(std::size_t sample) {
 
 // The hand's parts at one yaw, to be placed at many translations along the approach (the
 // back-up search): each part's rotation and offset are composed once, with the numbers that
-// composing X_WH * X_HS at every step would give.
+// composing X_WH * X_HS at every step would give. What a part can meet anywhere along the
+// searched stretch is gathered from the broad phase once, so each step tests only those.
 class HandAtYaw {
  public:
-  HandAtYaw(const PlanningContext& context, const Pose2& X_WH) : context_(context) {
+  /// The parts along p_WH from `from` to `to` (the back-up search's two ends).
+  HandAtYaw(const PlanningContext& context, const Pose2& X_WH, const Vec2& from, const Vec2& to)
+      : context_(context) {
+    std::vector<int> ids;
+    RoundedConvex region;
     for (const auto& part : context.handOutlines()) {
-      parts_[static_cast<std::size_t>(count_++)] = {
-          &part.outline, X_WH.rotate(part.X_HS.translation()),
-          Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw()))};
+      Part& p = parts_[static_cast<std::size_t>(count_++)];
+      p = {&part.outline, X_WH.rotate(part.X_HS.translation()),
+           Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw())), {}};
+      Aabb stretch;
+      for (const Vec2& end : {from, to}) {
+        p.outline->placeInto(p.rotation, p.offset + end, region);
+        stretch.extend(region.bounds());
+      }
+      context.staticGrid().query(stretch, ids);
+      p.candidates = ids;
     }
   }
 
   /// True if some part with the hand at p_WH overlaps an obstacle or an object sample.
-  bool overlapsAnything(const Vec2& p_WH, std::vector<int>& ids) const {
+  bool overlapsAnything(const Vec2& p_WH) const {
     RoundedConvex region;
     for (int p = 0; p < count_; ++p) {
       const Part& part = parts_[static_cast<std::size_t>(p)];
       part.outline->placeInto(part.rotation, part.offset + p_WH, region);
-      context_.staticGrid().query(region.bounds(), ids);
-      for (int id : ids) {
+      for (int id : part.candidates) {
         const RoundedConvex& other = id < context_.obstacleCount()
                                          ? context_.obstacleRegion(static_cast<std::size_t>(id))
                                          : context_.objectRegion(context_.sampleOfId(id).object,
                                                                  context_.sampleOfId(id).sample);
-        if (overlapsDeeperThan(region, other, kContactTolerance)) return true;
+        if (region.bounds().overlaps(other.bounds()) &&
+            overlapsDeeperThan(region, other, kContactTolerance)) {
+          return true;
+        }
       }
     }
     return false;
@@ -65,6 +80,7 @@ class HandAtYaw {
     const ShapeOutline* outline;
     Vec2 offset;     // R_WH · p_HS
     Pose2 rotation;  // yaw of X_WS
+    std::vector<int> candidates;  // what the part's broad phase finds along the stretch
   };
   const PlanningContext& context_;
   std::array<Part, kMaxHandParts> parts_{};
@@ -125,6 +141,22 @@ class WorldTrack {
                  a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
   }
 
+  bool bounded() const { return result_.bounded; }
+  /// The footprint at travel s; for a bounded prediction, a region holding every footprint the
+  /// bound allows (boundRegion over at(s) and the bound's poses).
+  void regionAt(double s, const ShapeOutline& outline, RoundedConvex& out) const {
+    if (!result_.bounded) {
+      outline.placeInto(at(s), out);
+      return;
+    }
+    std::array<Pose2, kMaxBoundPoses + 1> poses;
+    poses[0] = at(s);
+    BoundPoses bound;
+    const int n = result_.boundsAt(s, bound);
+    for (int i = 0; i < n; ++i) poses[static_cast<std::size_t>(i + 1)] = X_WH0_ * bound[static_cast<std::size_t>(i)];
+    boundedFootprint(outline, poses.data(), n + 1, out);
+  }
+
  private:
   const Pose2& sample(std::size_t i) const {
     if (!known_[i]) {
@@ -151,6 +183,7 @@ LazyPushResult predictPush(const PlanningContext& context, CandidateEvaluation& 
     ++e.fallbacks;
     ++e.fallbackReasons[result.fallbackReason];
   }
+  if (result.bounded) ++e.bounded;
   return result;
 }
 
@@ -158,6 +191,22 @@ LazyPushResult predictPush(const PlanningContext& context, CandidateEvaluation& 
 double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
   const RoundedConvex placed = outline.placed(X_HO);
   return placed.bounds().max.y() - placed.bounds().min.y();
+}
+
+// True if the COM at X_HO (in the hand frame where the fingers close) is held by them.
+bool inGraspRegion(const GraspRegion& region, const Pose2& X_HO) {
+  return X_HO.x() < region.fingertipX + kGraspRegionTolerance &&
+         std::abs(X_HO.y()) < region.halfOpening;
+}
+
+// A bounded prediction is graspable at travel s where every pose of its bound is (the grasp
+// region is convex).
+bool boundGraspableAt(const LazyPushResult& result, const GraspRegion& region, double s) {
+  BoundPoses bound;
+  const int n = result.boundsAt(s, bound);
+  return std::all_of(bound.begin(), bound.begin() + n, [&](const Pose2& X_H0O) {
+    return inGraspRegion(region, Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw()));
+  });
 }
 
 struct MovingSample {
@@ -178,11 +227,37 @@ CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string 
 
 }  // namespace
 
+void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count,
+                      RoundedConvex& out) {
+  std::array<RoundedConvex, kMaxBoundPoses + 1> regions;
+  if (count < 1 || count > static_cast<int>(regions.size())) {
+    throw InvalidArgument(fmt::format("a bounded footprint needs 1 to {} poses, got {}",
+                                      regions.size(), count));
+  }
+  double lo = 0.0;
+  double hi = 0.0;
+  double spread = 0.0;
+  for (int i = 0; i < count; ++i) {
+    for (int j = 0; j < i; ++j) spread = std::max(spread, (poses[i].translation() - poses[j].translation()).norm());
+    outline.placeInto(poses[i], regions[static_cast<std::size_t>(i)]);
+    const double turn = wrapAngle(poses[i].yaw() - poses[0].yaw());
+    lo = std::min(lo, turn);
+    hi = std::max(hi, turn);
+  }
+  // A vertex at distance r turning by Δ leaves the chord between its two ends by r(1 − cos(Δ/2)).
+  const double bulge = outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(hi - lo, kPi)));
+  out = RoundedConvex::hullOf(regions.data(), count, kBoundMargin + bulge + kBoundSpreadGrowth * spread);
+}
+
 std::vector<ParameterDecl> graspParameters() {
   return {ParameterDecl::real("max_push_distance", 0.5, 0.01, 2.0,
                               "longest push of a grasp, and longest back-up to a start pose [m]"),
           ParameterDecl::real("check_step", 5e-3, 1e-4, 0.05,
-                              "hand travel between collision checks of predicted footprints [m]")};
+                              "hand travel between collision checks of predicted footprints [m]"),
+          ParameterDecl::boolean("bounded_lookups", true,
+                                 "where a push-database lookup is in doubt about a pose only, "
+                                 "decide with a bound over the table's rows first and run the "
+                                 "engine only where the bound cannot decide")};
 }
 
 GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, bool othersMayMove) {
@@ -191,6 +266,7 @@ GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, 
   policy.othersMayMove = othersMayMove;
   policy.maxPushDistance = parameters.getDouble("max_push_distance");
   policy.trajectoryStep = parameters.getDouble("check_step");
+  policy.boundedLookups = parameters.getBool("bounded_lookups");
   return policy;
 }
 
@@ -201,13 +277,12 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
   const Pose2 onTarget(scene.objects[context.targetIndex()].X_WO.translation() +
                            candidate.lateralOffset * Vec2(-std::sin(yaw), std::cos(yaw)),
                        yaw);
-  std::vector<int> ids;
-  const HandAtYaw hand(context, onTarget);
   // advanced(onTarget, s).translation(), without building the pose.
   auto at = [&](double s) -> Vec2 { return onTarget.translation() + s * onTarget.xAxis(); };
   const double limit = maxBackup;
+  const HandAtYaw hand(context, onTarget, at(0.0), at(-(limit + kBackupStep)));
   double backup = 0.0;
-  while (hand.overlapsAnything(at(-backup), ids)) {
+  while (hand.overlapsAnything(at(-backup))) {
     backup += kBackupStep;
     if (backup > limit) return std::nullopt;
   }
@@ -216,7 +291,7 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
     double hi = backup;
     for (int i = 0; i < 8; ++i) {
       const double mid = 0.5 * (lo + hi);
-      if (hand.overlapsAnything(at(-mid), ids)) {
+      if (hand.overlapsAnything(at(-mid))) {
         lo = mid;
       } else {
         hi = mid;
@@ -227,47 +302,111 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
   return advanced(onTarget, -backup);
 }
 
-CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCandidate& candidate,
-                                  const GraspPolicy& policy) {
+namespace {
+
+// The target where the fingers close: whether they hold it, and its width across them.
+struct TargetAtClose {
+  bool held = false;
+  double width = 0.0;
+};
+
+// A bounded prediction is held if every pose of its bound is (the grasp region is convex), and
+// is as wide as the region holding them all.
+TargetAtClose targetAtClose(const LazyPushResult& result, const GraspRegion& graspRegion,
+                            const ShapeOutline& outline) {
+  const Vec2 closeTravel(result.finalTravel(), 0.0);
+  std::array<Pose2, kMaxBoundPoses + 1> X_HO;  // in the hand frame where they close
+  X_HO[0] = result.pose(result.size() - 1);
+  int count = 1;
+  if (result.bounded) {
+    BoundPoses bound;
+    const int n = result.boundsAt(result.finalTravel(), bound);
+    for (int i = 0; i < n; ++i) X_HO[static_cast<std::size_t>(count++)] = bound[static_cast<std::size_t>(i)];
+  }
+  for (int i = 0; i < count; ++i) {
+    Pose2& pose = X_HO[static_cast<std::size_t>(i)];
+    pose = Pose2(pose.translation() - closeTravel, pose.yaw());
+  }
+  TargetAtClose at;
+  at.held = std::all_of(X_HO.begin(), X_HO.begin() + count,
+                        [&](const Pose2& pose) { return inGraspRegion(graspRegion, pose); });
+  if (!result.bounded) {
+    at.width = widthAcrossFingers(outline, X_HO[0]);
+  } else {
+    RoundedConvex all;
+    boundedFootprint(outline, X_HO.data(), count, all);
+    at.width = all.bounds().max.y() - all.bounds().min.y();
+  }
+  return at;
+}
+
+// A footprint meeting something along the push (step 4c): mover m under pressure p meets an
+// obstacle or a standing object (`other`), or mover n under pressure q.
+struct SweepHit {
+  std::size_t m = 0;
+  std::size_t p = 0;
+  std::optional<std::pair<std::size_t, std::size_t>> mover;  // (n, q)
+  std::string other;
+  double travel = 0.0;
+};
+
+// Steps 2 to 5 from the start pose e.X_WH_start (step 1). With `bounded`, lookups in doubt about
+// a pose answer with a bound; where a check fails on a bounded prediction, that prediction is
+// made again without one (the engine answers) and the check repeated. A target made again may
+// fail where the fingers close only because d came from bounds: then `redo` is set, and the
+// caller evaluates again without bounds (so the verdict is the one the engine's d gives).
+CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvaluation e,
+                                 const GraspPolicy& policy, const GraspRegion& graspRegion,
+                                 bool bounded, bool& redo) {
+  redo = false;
   const Scene& scene = context.scene();
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
   const SceneObject& target = scene.objects[targetIndex];
-  CandidateEvaluation e;
-  e.candidate = candidate;
-
-  // Step 1: the start pose.
-  const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
-  if (!start) {
-    return reject(std::move(e), reason::kNoStartPose,
-                  fmt::format("no collision-free start pose within {:.2f} m of the target",
-                              policy.maxPushDistance));
-  }
-  const Pose2 X_WH0 = *start;
+  const Pose2 X_WH0 = e.X_WH_start;
   const Pose2 X_H0W = X_WH0.inverse();
-  e.X_WH_start = X_WH0;
-  const auto region = graspRegionOf(scene.hand);
-  if (!region) {
-    return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
-  }
+  auto exactly = [](PushOptions options) {
+    options.allowBounded = false;
+    return options;
+  };
 
   // Step 2: the push distance at which the target is graspable, for every sample and pressure.
   std::vector<MovingSample> moving;  // the target's samples first, when it may move
   double d = 0.0;
   const double maxPush = policy.maxPushDistance;
-  // The target must fit between the open fingers where they close (X_HO: its pose in the hand
-  // frame there).
+  // The target must fit between the open fingers where they close, and be held by them.
   const double fitWidth = scene.hand.gripper()->opening - kClosingFitMargin;
-  auto tooWide = [&](const Pose2& X_HO, PressureDistribution pressure,
-                     std::size_t sample) -> std::optional<CandidateEvaluation> {
-    const double width = widthAcrossFingers(context.objectOutline(targetIndex), X_HO);
-    if (width <= fitWidth) return std::nullopt;
-    e.pushDistance = d;
-    return reject(std::move(e), reason::kTargetTooWide,
-                  fmt::format("target '{}' is {:.3f} m across the fingers where they close, more "
-                              "than the {:.3f} m opening less a {:.0f} mm margin (pressure {}{})",
-                              target.name, width, scene.hand.gripper()->opening,
-                              kClosingFitMargin * 1e3, toString(pressure), sampleSuffix(sample)));
+  PushOptions toD;  // set once d is known
+  auto closeOn = [&](LazyPushResult& result, std::size_t k, std::size_t p,
+                     bool refined) -> std::optional<CandidateEvaluation> {
+    const ShapeOutline& outline = context.objectOutline(targetIndex);
+    TargetAtClose at = targetAtClose(result, graspRegion, outline);
+    if (result.bounded && (!at.held || at.width > fitWidth)) {
+      result = predictPush(context, e, targetIndex, pressures[p],
+                           X_H0W * context.samplesOf(targetIndex)[k], exactly(toD));
+      ++e.refined;
+      refined = true;
+      at = targetAtClose(result, graspRegion, outline);
+    }
+    if (refined && (!at.held || at.width > fitWidth)) {
+      redo = true;
+      return e;
+    }
+    e.pushDistance = d;  // where the fingers would have closed
+    if (!at.held) {
+      return reject(std::move(e), reason::kTargetNotGraspable,
+                    fmt::format("target '{}' leaves the grasp region again before the fingers "
+                                "close at {:.3f} m (pressure {}{})",
+                                target.name, d, toString(pressures[p]), sampleSuffix(k)));
+    }
+    if (at.width > fitWidth) {
+      return reject(std::move(e), reason::kTargetTooWide,
+                    fmt::format("target '{}' is {:.3f} m across the fingers where they close, more "
+                                "than the {:.3f} m opening less a {:.0f} mm margin (pressure {}{})",
+                                target.name, at.width, scene.hand.gripper()->opening,
+                                kClosingFitMargin * 1e3, toString(pressures[p]), sampleSuffix(k)));
+    }
+    return std::nullopt;
   };
   if (policy.targetMayMove) {
     // First where each sample becomes graspable under each pressure distribution (a push that
@@ -275,48 +414,45 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     PushOptions untilGraspable;
     untilGraspable.distance = maxPush;
     untilGraspable.stopWhenGraspable = true;
+    untilGraspable.allowBounded = bounded;
     std::vector<LazyPushResult> firstPass;
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
+      const Pose2 X_H0O = X_H0W * context.samplesOf(targetIndex)[k];
       for (auto pressure : pressures) {
-        LazyPushResult result =
-            predictPush(context, e, targetIndex, pressure,
-                        X_H0W * context.samplesOf(targetIndex)[k], untilGraspable);
-        if (!result.graspableTravel) {
+        LazyPushResult result = predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
+        std::optional<double> graspable = result.graspableTravel;
+        if (result.bounded && graspable) {
+          if (!boundGraspableAt(result, graspRegion, *graspable)) {
+            result = predictPush(context, e, targetIndex, pressure, X_H0O, exactly(untilGraspable));
+            ++e.refined;
+            graspable = result.graspableTravel;
+          }
+        }
+        if (!graspable) {
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' does not become graspable within {:.2f} m "
                                     "(pressure {}{})",
                                     target.name, maxPush, toString(pressure), sampleSuffix(k)));
         }
-        d = std::max(d, *result.graspableTravel);
+        d = std::max(d, *graspable);
         firstPass.push_back(std::move(result));
       }
     }
-    PushOptions toD;
     toD.distance = std::max(d, 1e-6);
+    toD.allowBounded = bounded;
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
       MovingSample m{targetIndex, k, {}, {}};
       for (std::size_t p = 0; p < pressures.size(); ++p) {
         LazyPushResult& result = firstPass[k * pressures.size() + p];
-        const bool pushedOn = result.finalTravel() < d;
-        if (pushedOn) {
-          result = predictPush(context, e, targetIndex, pressures[p],
-                               X_H0W * context.samplesOf(targetIndex)[k], toD);
-        }
         // Graspable once is not enough: pushed on to d (for another sample or pressure) the
         // target may slide or turn out past the fingertips again; the fingers close at d. The
         // predictions that set d are checked too: a lookup's graspable travel is where its own
         // pose is graspable, so they pass unless the model is inconsistent.
-        const Pose2 X_HO = result.pose(result.size() - 1);
-        const Vec2 com_H = X_HO.translation() - Vec2(result.finalTravel(), 0.0);
-        if (!(com_H.x() < region->fingertipX + kGraspRegionTolerance &&
-              std::abs(com_H.y()) < region->halfOpening)) {
-          e.pushDistance = d;  // where the fingers would have closed
-          return reject(std::move(e), reason::kTargetNotGraspable,
-                        fmt::format("target '{}' leaves the grasp region again before the fingers "
-                                    "close at {:.3f} m (pressure {}{})",
-                                    target.name, d, toString(pressures[p]), sampleSuffix(k)));
+        if (result.finalTravel() < d) {
+          result = predictPush(context, e, targetIndex, pressures[p],
+                               X_H0W * context.samplesOf(targetIndex)[k], toD);
         }
-        if (auto rejected = tooWide(Pose2(com_H, X_HO.yaw()), pressures[p], k)) return *rejected;
+        if (auto rejected = closeOn(result, k, p, false)) return *rejected;
         m.moved.push_back(result.moved);
         m.trajectories.emplace_back(X_WH0, std::move(result));
       }
@@ -325,13 +461,13 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   } else {
     for (const auto& sample : context.samplesOf(targetIndex)) {
       const Vec2 com_H = X_H0W * sample.translation();
-      if (std::abs(com_H.y()) >= region->halfOpening) {
+      if (std::abs(com_H.y()) >= graspRegion.halfOpening) {
         return reject(std::move(e), reason::kTargetNotGraspable,
                       fmt::format("target '{}' is not between the fingers ({:.3f} m off the hand's "
                                   "axis, the opening allows {:.3f} m)",
-                                  target.name, std::abs(com_H.y()), region->halfOpening));
+                                  target.name, std::abs(com_H.y()), graspRegion.halfOpening));
       }
-      d = std::max(d, com_H.x() - region->fingertipX + kPredictionOverlapTolerance);
+      d = std::max(d, com_H.x() - graspRegion.fingertipX + kPredictionOverlapTolerance);
     }
 
     d = std::max(d, 0.0);
@@ -339,7 +475,6 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   e.pushDistance = d;
   const Vec2 direction = X_WH0.xAxis();
   const Vec2 sweep = d * direction;
-
   // Steps 3 and 4a: what the hand sweeps through on its way.
   Regions parts;
   const int partCount = handRegions(context, X_WH0, parts);
@@ -386,6 +521,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   // Step 4b: predict every touched object from its trajectories.
   PushOptions options;
   options.distance = std::max(d, 1e-6);
+  options.allowBounded = bounded;
   for (const auto& [object, sample] : touched) {
     MovingSample m{object, sample, {}, {}};
     for (auto pressure : pressures) {
@@ -423,76 +559,110 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
                               kPredictionOverlapTolerance);
     }
   }
-  for (int k = 1; k <= steps; ++k) {
-    const double s = std::min(d, k * step);
-    for (std::size_t m = 0; m < moving.size(); ++m) {
-      for (std::size_t p = 0; p < pressureCount; ++p) {
-        context.objectOutline(moving[m].object)
-            .placeInto(moving[m].trajectories[p].at(s), placed[m * pressureCount + p]);
-      }
-    }
-    for (std::size_t m = 0; m < moving.size(); ++m) {
-      const auto& mover = moving[m];
-      const std::string& name = scene.objects[mover.object].name;
-      for (std::size_t p = 0; p < pressureCount; ++p) {
-        if (!mover.moved[p]) continue;
-        const RoundedConvex& region = placed[m * pressureCount + p];
-        auto collides = [&](const std::string& other) {
-          return reject(std::move(e), reason::kPushedObjectCollides,
-                        fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
-                                    name, other, s, toString(pressures[p]),
-                                    sampleSuffix(mover.sample)));
-        };
-        context.staticGrid().query(region.bounds(), ids);
-        for (int id : ids) {
-          if (id < context.obstacleCount()) {
-            if (overlapsDeeperThan(region, context.obstacleRegion(static_cast<std::size_t>(id)),
-                                   kPredictionOverlapTolerance)) {
-              return collides(scene.obstacles[static_cast<std::size_t>(id)].name);
-            }
-            continue;
-          }
-          const auto ref = context.sampleOfId(id);
-          if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
-          const auto& other = context.objectRegion(ref.object, ref.sample);
-          if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample), other,
-                                 kPredictionOverlapTolerance)) {
-            continue;
-          }
-          if (overlapsDeeperThan(region, other, kPredictionOverlapTolerance)) {
-            return collides(scene.objects[ref.object].name);
-          }
+  auto firstHit = [&]() -> std::optional<SweepHit> {
+    for (int k = 1; k <= steps; ++k) {
+      const double s = std::min(d, k * step);
+      for (std::size_t m = 0; m < moving.size(); ++m) {
+        for (std::size_t p = 0; p < pressureCount; ++p) {
+          moving[m].trajectories[p].regionAt(s, context.objectOutline(moving[m].object),
+                                             placed[m * pressureCount + p]);
         }
       }
-      for (std::size_t n = m + 1; n < moving.size(); ++n) {
-        if (!pairChecked[m * moving.size() + n]) continue;
+      for (std::size_t m = 0; m < moving.size(); ++m) {
+        const auto& mover = moving[m];
         for (std::size_t p = 0; p < pressureCount; ++p) {
-          const RoundedConvex& a = placed[m * pressureCount + p];
-          for (std::size_t q = 0; q < pressureCount; ++q) {
-            if (!mover.moved[p] && !moving[n].moved[q]) continue;
-            const RoundedConvex& b = placed[n * pressureCount + q];
-            if (!a.bounds().overlaps(b.bounds()) ||
-                !overlapsDeeperThan(a, b, kPredictionOverlapTolerance)) {
+          if (!mover.moved[p]) continue;
+          const RoundedConvex& region = placed[m * pressureCount + p];
+          context.staticGrid().query(region.bounds(), ids);
+          for (int id : ids) {
+            if (id < context.obstacleCount()) {
+              if (overlapsDeeperThan(region, context.obstacleRegion(static_cast<std::size_t>(id)),
+                                     kPredictionOverlapTolerance)) {
+                return SweepHit{m, p, std::nullopt,
+                                scene.obstacles[static_cast<std::size_t>(id)].name, s};
+              }
               continue;
             }
-            // Name the one that moved first (the mover, when both did).
-            const bool aMoved = mover.moved[p];
-            const auto& first = aMoved ? mover : moving[n];
-            const std::string pressureText =
-                pressureCount == 1 || p == q
-                    ? std::string(toString(pressures[aMoved ? p : q]))
-                    : fmt::format("{} for '{}', {} for '{}'", toString(pressures[p]), name,
-                                  toString(pressures[q]), scene.objects[moving[n].object].name);
-            return reject(
-                std::move(e), reason::kPushedObjectCollides,
-                fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
-                            scene.objects[first.object].name,
-                            scene.objects[(aMoved ? moving[n] : mover).object].name, s,
-                            pressureText, sampleSuffix(first.sample)));
+            const auto ref = context.sampleOfId(id);
+            if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
+            const auto& other = context.objectRegion(ref.object, ref.sample);
+            if (overlapsDeeperThan(context.objectRegion(mover.object, mover.sample), other,
+                                   kPredictionOverlapTolerance)) {
+              continue;
+            }
+            if (overlapsDeeperThan(region, other, kPredictionOverlapTolerance)) {
+              return SweepHit{m, p, std::nullopt, scene.objects[ref.object].name, s};
+            }
+          }
+        }
+        for (std::size_t n = m + 1; n < moving.size(); ++n) {
+          if (!pairChecked[m * moving.size() + n]) continue;
+          for (std::size_t p = 0; p < pressureCount; ++p) {
+            const RoundedConvex& a = placed[m * pressureCount + p];
+            for (std::size_t q = 0; q < pressureCount; ++q) {
+              if (!mover.moved[p] && !moving[n].moved[q]) continue;
+              const RoundedConvex& b = placed[n * pressureCount + q];
+              if (a.bounds().overlaps(b.bounds()) &&
+                  overlapsDeeperThan(a, b, kPredictionOverlapTolerance)) {
+                return SweepHit{m, p, std::make_pair(n, q), {}, s};
+              }
+            }
           }
         }
       }
     }
+    return std::nullopt;
+  };
+  // A bounded prediction that meets something is made again without a bound; a target made
+  // again is checked where the fingers close again.
+  auto refine = [&](std::size_t m, std::size_t p) -> std::optional<CandidateEvaluation> {
+    MovingSample& mover = moving[m];
+    if (!mover.trajectories[p].bounded()) return std::nullopt;
+    const Pose2 X_H0O = X_H0W * context.samplesOf(mover.object)[mover.sample];
+    LazyPushResult result =
+        predictPush(context, e, mover.object, pressures[p], X_H0O, exactly(options));
+    ++e.refined;
+    if (mover.object == targetIndex) {
+      if (auto rejected = closeOn(result, mover.sample, p, true)) return rejected;
+    }
+    mover.moved[p] = result.moved;
+    mover.trajectories[p] = WorldTrack(X_WH0, std::move(result));
+    return std::nullopt;
+  };
+  while (const auto hit = firstHit()) {
+    const MovingSample& mover = moving[hit->m];
+    const bool moverBounded = mover.trajectories[hit->p].bounded();
+    const bool otherBounded =
+        hit->mover && moving[hit->mover->first].trajectories[hit->mover->second].bounded();
+    if (moverBounded || otherBounded) {
+      if (auto rejected = refine(hit->m, hit->p)) return *rejected;
+      if (hit->mover) {
+        if (auto rejected = refine(hit->mover->first, hit->mover->second)) return *rejected;
+      }
+      continue;
+    }
+    const std::string& name = scene.objects[mover.object].name;
+    if (!hit->mover) {
+      return reject(std::move(e), reason::kPushedObjectCollides,
+                    fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})", name,
+                                hit->other, hit->travel, toString(pressures[hit->p]),
+                                sampleSuffix(mover.sample)));
+    }
+    // Name the one that moved first (the mover, when both did).
+    const auto [n, q] = *hit->mover;
+    const std::size_t p = hit->p;
+    const bool aMoved = mover.moved[p];
+    const auto& first = aMoved ? mover : moving[n];
+    const std::string pressureText =
+        pressureCount == 1 || p == q
+            ? std::string(toString(pressures[aMoved ? p : q]))
+            : fmt::format("{} for '{}', {} for '{}'", toString(pressures[p]), name,
+                          toString(pressures[q]), scene.objects[moving[n].object].name);
+    return reject(std::move(e), reason::kPushedObjectCollides,
+                  fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
+                              scene.objects[first.object].name,
+                              scene.objects[(aMoved ? moving[n] : mover).object].name,
+                              hit->travel, pressureText, sampleSuffix(first.sample)));
   }
 
   // A target that stands still must fit between the fingers where it stands (checked after the
@@ -500,7 +670,16 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   if (!policy.targetMayMove) {
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
       const Pose2 X_HO = X_H0W * context.samplesOf(targetIndex)[k];
-      if (auto rejected = tooWide(X_HO, pressures.front(), k)) return *rejected;
+      const double width = widthAcrossFingers(context.objectOutline(targetIndex), X_HO);
+      if (width > fitWidth) {
+        return reject(std::move(e), reason::kTargetTooWide,
+                      fmt::format("target '{}' is {:.3f} m across the fingers where they close, "
+                                  "more than the {:.3f} m opening less a {:.0f} mm margin "
+                                  "(pressure {}{})",
+                                  target.name, width, scene.hand.gripper()->opening,
+                                  kClosingFitMargin * 1e3, toString(pressures.front()),
+                                  sampleSuffix(k)));
+      }
     }
   }
 
@@ -524,14 +703,25 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     if (i == targetIndex) continue;
     for (std::size_t k = 0; k < context.samplesOf(i).size(); ++k) {
       for (std::size_t p = 0; p < pressures.size(); ++p) {
-        const RoundedConvex* at = &context.objectRegion(i, k);
-        for (const auto& m : moving) {
-          if (m.object == i && m.sample == k) {
-            context.objectOutline(i).placeInto(m.trajectories[p].at(d), movedRegion);
-            at = &movedRegion;
+        auto mover = std::find_if(moving.begin(), moving.end(), [&](const MovingSample& m) {
+          return m.object == i && m.sample == k;
+        });
+        auto endsBetween = [&]() {
+          if (mover == moving.end()) {
+            return overlapsDeeperThan(context.objectRegion(i, k), closing,
+                                      kPredictionOverlapTolerance);
           }
+          mover->trajectories[p].regionAt(d, context.objectOutline(i), movedRegion);
+          return overlapsDeeperThan(movedRegion, closing, kPredictionOverlapTolerance);
+        };
+        bool between = endsBetween();
+        if (between && mover != moving.end() && mover->trajectories[p].bounded()) {
+          if (auto rejected = refine(static_cast<std::size_t>(mover - moving.begin()), p)) {
+            return *rejected;
+          }
+          between = endsBetween();
         }
-        if (overlapsDeeperThan(*at, closing, kPredictionOverlapTolerance)) {
+        if (between) {
           return reject(std::move(e), reason::kHandBlocked,
                         fmt::format("'{}' ends between the fingers with the target (pressure {}{})",
                                     scene.objects[i].name, toString(pressures[p]), sampleSuffix(k)));
@@ -564,6 +754,37 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   }
   e.feasible = true;
   return e;
+}
+
+}  // namespace
+
+CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCandidate& candidate,
+                                  const GraspPolicy& policy) {
+  CandidateEvaluation e;
+  e.candidate = candidate;
+  // Step 1: the start pose.
+  const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
+  if (!start) {
+    return reject(std::move(e), reason::kNoStartPose,
+                  fmt::format("no collision-free start pose within {:.2f} m of the target",
+                              policy.maxPushDistance));
+  }
+  e.X_WH_start = *start;
+  const auto region = graspRegionOf(context.scene().hand);
+  if (!region) {
+    return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
+  }
+  bool redo = false;
+  CandidateEvaluation first =
+      evaluateFrom(context, e, policy, *region, policy.boundedLookups, redo);
+  if (!redo) return first;
+  CandidateEvaluation exact = evaluateFrom(context, std::move(e), policy, *region, false, redo);
+  exact.predictions += first.predictions;
+  exact.fallbacks += first.fallbacks;
+  for (const auto& [why, n] : first.fallbackReasons) exact.fallbackReasons[why] += n;
+  exact.bounded += first.bounded;
+  exact.refined += first.refined;
+  return exact;
 }
 
 }  // namespace clutterplan

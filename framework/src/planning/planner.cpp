@@ -93,6 +93,8 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
       result.predictions += evaluation.predictions;
       result.fallbacks += evaluation.fallbacks;
       for (const auto& [why, n] : evaluation.fallbackReasons) result.fallbackReasons[why] += n;
+      result.bounded += evaluation.bounded;
+      result.refined += evaluation.refined;
       result.evaluations.push_back(std::move(evaluation));
     }
     done = end;

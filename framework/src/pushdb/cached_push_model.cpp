@@ -50,8 +50,30 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
     // disagreement about it is no reason to ask the engine.
     doubt = PushLookupDoubt::kNone;
   }
+  const PushQuery::RowGraspability rows = query->rowGraspability(options.distance);
+  if (doubt == PushLookupDoubt::kGraspability && options.allowBounded && rows.rows > 0 &&
+      rows.graspable == rows.rows) {
+    // Every row becomes graspable but the blend's crossing is in doubt: a bound over the rows
+    // from where the last of them is graspable (the caller checks each of the bound's poses).
+    decision.graspableTravel = rows.lastTravel;
+    decision.distance = rows.lastTravel;
+    decision.boundReason = toString(doubt);
+    decision.query = std::move(query);
+    return decision;
+  }
   if (doubt == PushLookupDoubt::kNone) doubt = query->doubtAt(decision.distance);
   if (doubt != PushLookupDoubt::kNone) {
+    // A doubt about where the rows put the object, not about whether it becomes graspable, can
+    // be answered by bounding the object with the rows themselves; where the push stops at
+    // graspable, "never graspable" is then trusted only if no row becomes graspable.
+    const bool graspabilitySettled = !options.stopWhenGraspable || decision.graspableTravel ||
+                                     (rows.rows > 0 && rows.graspable == 0);
+    if (options.allowBounded && doubt != PushLookupDoubt::kGraspability && query->boundable() &&
+        graspabilitySettled) {
+      decision.boundReason = toString(doubt);
+      decision.query = std::move(query);
+      return decision;
+    }
     decision.fallbackReason = toString(doubt);
     return decision;
   }
@@ -83,7 +105,10 @@ LazyPushResult CachedPushModel::predictLazy(const Scene& scene, std::size_t obje
   const double spacing = predictor.table().inputs().grid.sampleSpacing;
   LazyPushResult result(std::move(decision.query), decision.distance, spacing);
   result.graspableTravel = decision.graspableTravel;
-  result.moved = pushed && displaced(result.pose(result.size() - 1), X_H0O);
+  result.bounded = decision.boundReason != nullptr;
+  result.boundReason = decision.boundReason;
+  // A bounded object that the hand reaches counts as moved: some row it is bounded by may move.
+  result.moved = pushed && (result.bounded || displaced(result.pose(result.size() - 1), X_H0O));
   return result;
 }
 
@@ -91,7 +116,9 @@ PushResult CachedPushModel::predict(const Scene& scene, std::size_t objectIndex,
                                     PressureDistribution pressure, const Pose2& X_H0O,
                                     const PushOptions& options) const {
   const PushPredictor& predictor = predictorFor(objectIndex, pressure);
-  const Decision decision = decide(predictor, X_H0O, options);
+  PushOptions whole = options;
+  whole.allowBounded = false;  // a PushResult has no room for a bound
+  const Decision decision = decide(predictor, X_H0O, whole);
   if (!decision.query) return fallback_.predict(scene, objectIndex, pressure, X_H0O, options);
   PushResult result;
   result.graspableTravel = decision.graspableTravel;

@@ -210,9 +210,13 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
         doubt = PushLookupDoubt::kOffset;
       }
       if (q.startDoubt_ == PushLookupDoubt::kNone) q.startDoubt_ = doubt;
-      if (!hasContact(r) || method != PushLookupMethod::kBilinearBodyOffset) continue;
+      if (method != PushLookupMethod::kBilinearBodyOffset) continue;
       const double w = (a == 0 ? 1.0 - ty : ty) * (b == 0 ? 1.0 - tk : tk);
       if (w <= 0.0) continue;
+      if (!hasContact(r)) {
+        q.stillCorner_ = true;
+        continue;
+      }
       q.corners_[static_cast<std::size_t>(q.cornerCount_++)] = corner(jj, kk, w);
     }
   }
@@ -385,6 +389,50 @@ PushLookupDoubt PushQuery::doubtAt(double distance) const {
     return PushLookupDoubt::kPenetration;
   }
   return PushLookupDoubt::kNone;
+}
+
+bool PushQuery::boundable() const {
+  return !overlapping_ && !rowless_ && method_ == PushLookupMethod::kBilinearBodyOffset &&
+         (cornerCount_ > 0 || nearest_.row != nullptr);
+}
+
+PushQuery::RowGraspability PushQuery::rowGraspability(double maxTravel) const {
+  RowGraspability out;
+  if (!boundable()) return out;
+  auto count = [&](const Corner& c) {
+    ++out.rows;
+    const double g = c.row->graspableTravel;
+    if (g < 0.0 || freeTravel_ + g > maxTravel) return;
+    ++out.graspable;
+    out.lastTravel = std::max(out.lastTravel, freeTravel_ + g);
+  };
+  if (cornerCount_ == 0) {
+    count(nearest_);
+  } else {
+    for (int c = 0; c < cornerCount_; ++c) count(corners_[static_cast<std::size_t>(c)]);
+  }
+  if (stillCorner_) ++out.rows;
+  return out;
+}
+
+int PushQuery::boundsAt(double travel, BoundPoses& out) const {
+  out[0] = poseAt(travel);
+  if (!boundable() || !(travel > pushedFrom_) || travel > table_->inputs().grid.distance + 1e-12) {
+    return 1;
+  }
+  const double contactTravel = travel - freeTravel_;
+  int n = 1;
+  auto add = [&](const Corner& c) {
+    const Raw X = fromCorner(c, contactTravel);
+    out[static_cast<std::size_t>(n++)] = Pose2(X.x, X.y, wrapAngle(X.yaw));
+  };
+  if (cornerCount_ == 0) {
+    add(nearest_);
+  } else {
+    for (int c = 0; c < cornerCount_; ++c) add(corners_[static_cast<std::size_t>(c)]);
+  }
+  if (stillCorner_) out[static_cast<std::size_t>(n++)] = X_HO_;
+  return n;
 }
 
 // -----------------------------------------------------------------------------------------------

@@ -26,7 +26,11 @@ TEST(GraspRegionAtClose, RejectedTargetsWereGraspableButAreOutsideTheFingersAtD)
   const PolicyGraspPrimitive clutter("clutter_grasp", "test", true, true);
   PushDatabase database(defaultPushCacheDir());  // the build tree's test cache under CTest
   const auto model = std::make_shared<CachedPushModel>(scene, database);
-  PlanningContext context(scene, ParameterSet(clutter.parameters()), model);
+  // Without bounded lookups, every prediction is one the model stands by alone (a bounded first
+  // pass may call a target graspable that the engine, asked again, does not).
+  ParameterSet parameters(clutter.parameters());
+  ASSERT_FALSE(parameters.set("bounded_lookups", false));
+  PlanningContext context(scene, parameters, model);
   const SceneObject& target = scene.target();
   std::size_t targetIndex = 0;
   while (!scene.objects[targetIndex].target) ++targetIndex;

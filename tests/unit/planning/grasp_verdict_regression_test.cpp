@@ -54,13 +54,16 @@ TEST(GraspVerdictRegression, EngineCountsOnTheShelfScenesAreUnchanged) {
 TEST(GraspVerdictRegression, PushDatabaseCountsOnTheShelfScenesAreUnchanged) {
   PushDatabase database(defaultPushCacheDir());
   const Scene shelf = scene("shelf.yaml");
-  // Since the lookup is consistent and doubtful lookups go to the engine, the push database
-  // gives the engine's counts (the hand_hits_obstacle / target_not_graspable split differed).
+  // Since the lookup is consistent and doubtful lookups are bounded or go to the engine, the
+  // push database gives the engine's feasible grasps. One candidate (140°, +2 cm) is rejected
+  // for another reason: every table row says the juice never becomes graspable under the
+  // periphery distribution, which bounded lookups trust, where the engine finds it graspable
+  // and the hand then hits the left wall.
   EXPECT_EQ(clutterVerdicts(shelf, std::make_shared<CachedPushModel>(shelf, database)),
             (Counts{{"feasible", 13},
-                    {"hand_hits_obstacle", 7},
+                    {"hand_hits_obstacle", 6},
                     {"pushed_object_collides", 16},
-                    {"target_not_graspable", 133}}));
+                    {"target_not_graspable", 134}}));
   const Scene wall = scene("shelf_fig6_wall.yaml");
   EXPECT_EQ(clutterVerdicts(wall, std::make_shared<CachedPushModel>(wall, database)),
             (Counts{{"feasible", 4},

@@ -37,6 +37,10 @@ class CLUTTERPLAN_API RoundedConvex {
   static RoundedConvex fromShape(const Shape& shape, const Pose2& X_WS);
   /// The region swept by `a` translating by `displacement`: hull(core, core + d), same radius.
   static RoundedConvex swept(const RoundedConvex& a, const Vec2& displacement);
+  /// A region containing each of `regions` grown by `margin`: the hull of their cores with the
+  /// largest radius plus `margin`. Where that hull would have more than kMaxVertices vertices,
+  /// its bounding box stands in (larger still). At least one region.
+  static RoundedConvex hullOf(const RoundedConvex* regions, int count, double margin);
 
   int size() const { return count_; }
   const Vec2& vertex(int i) const { return core_[static_cast<std::size_t>(i)]; }
@@ -73,6 +77,9 @@ class CLUTTERPLAN_API ShapeOutline {
   /// Placed with the rotation of `rotation` and the translation `p_WS`: the same numbers as the
   /// pose (p_WS, rotation.yaw()), without computing its sine and cosine again.
   void placeInto(const Pose2& rotation, const Vec2& p_WS, RoundedConvex& out) const;
+  /// Largest distance of a core vertex from the shape's origin (0 for a disc, whose outline a
+  /// turn about its centre leaves unchanged).
+  double coreRadius() const;
 
  private:
   std::array<Vec2, RoundedConvex::kMaxVertices / 2> vertices_{};

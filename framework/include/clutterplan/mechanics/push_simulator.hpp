@@ -27,6 +27,9 @@ struct PushOptions {
   double sampleSpacing = 1e-3;     // trajectory resolution in hand travel [m]; a smaller step is
                                    // shortened to divide it, a larger one samples every step
   bool stopWhenGraspable = false;  // grippers only: end the push where the object becomes graspable
+  /// Models that answer by lookup: where a lookup is in doubt about the pose only, answer with a
+  /// bound (LazyPushResult::bounded) instead of running the engine. The engine ignores it.
+  bool allowBounded = false;
 };
 
 struct PushSample {

@@ -3,6 +3,7 @@
 // in isolation (contact with the hand only), and wherever a predicted footprint meets another
 // object or an obstacle, or the hand sweeps through an obstacle, that is reported as a collision,
 // since the isolated predictions no longer hold there (Section II-C, steps 3 and 4).
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,12 +15,20 @@
 
 namespace clutterplan {
 
+/// Most poses a bounded prediction names at one travel (LazyPushResult::bounded).
+inline constexpr int kMaxBoundPoses = 6;
+using BoundPoses = std::array<Pose2, kMaxBoundPoses>;
+
 /// Object poses of one push looked up on demand (the push database's prepared queries).
 class CLUTTERPLAN_API PushPoseSource {
  public:
   virtual ~PushPoseSource();
   /// The object's pose in the hand's start frame after `travel` of hand travel.
   virtual Pose2 poseAt(double travel) const = 0;
+  /// Poses whose footprints, hulled, bound where the object is after `travel` when poseAt()
+  /// alone is not trusted (the rows a lookup blends, each on its own); returns how many were
+  /// written. The default: poseAt() alone.
+  virtual int boundsAt(double travel, BoundPoses& out) const;
 };
 
 /// A prediction whose trajectory samples are computed only when asked for, with the same numbers
@@ -38,6 +47,12 @@ class CLUTTERPLAN_API LazyPushResult {
   /// Set when a model that answers by lookup asked the engine instead: why (for counting and
   /// for reports); nullptr when answered as the model normally does.
   const char* fallbackReason = nullptr;
+  /// A bounded answer (only where PushOptions::allowBounded asked for one): the poses are a
+  /// blend the model does not trust alone, and the object is taken to be somewhere within the
+  /// hull of boundsAt()'s footprints (grown by kBoundMargin and the turn between them). The
+  /// graspable travel is still the model's answer. boundReason says why it was not trusted.
+  bool bounded = false;
+  const char* boundReason = nullptr;
 
   std::size_t size() const { return count_; }
   /// Hand travel of sample i, as in PushResult::trajectory[i].travel.
@@ -50,6 +65,8 @@ class CLUTTERPLAN_API LazyPushResult {
     return eager_.empty() ? source_->poseAt(travel(i)) : eager_[i].X_H0O;
   }
   double finalTravel() const { return travel(count_ - 1); }
+  /// PushPoseSource::boundsAt of a looked-up result at `travel`; poseAtTravel alone otherwise.
+  int boundsAt(double travel, BoundPoses& out) const;
 
  private:
   std::vector<PushSample> eager_;  // the whole trajectory, when not looked up lazily

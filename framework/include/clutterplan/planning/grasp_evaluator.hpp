@@ -15,13 +15,29 @@ struct GraspPolicy {
   bool othersMayMove = true;     // false: the hand may not touch any other object
   double maxPushDistance = 0.5;  // longest push, and longest back-up for the start pose [m]
   double trajectoryStep = 5e-3;  // hand travel between checked trajectory samples [m]
+  /// Where a lookup is in doubt about a pose only, decide first with a bound over the table's
+  /// rows (PushOptions::allowBounded), and evaluate again with the engine answering those
+  /// lookups only where the bound cannot decide (docs/primitives.md, "Bounded lookups").
+  bool boundedLookups = true;
 };
+
+/// The region a bounded prediction allows (LazyPushResult::bounded): the hull of the outline
+/// placed at each of `poses` (1 to kMaxBoundPoses + 1), grown by kBoundMargin and by the bulge
+/// of the turn between their yaws.
+CLUTTERPLAN_API void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count,
+                                      RoundedConvex& out);
 
 /// The parameters every grasp primitive declares, and the policy they give.
 CLUTTERPLAN_API std::vector<ParameterDecl> graspParameters();
 CLUTTERPLAN_API GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove,
                                             bool othersMayMove);
 
+/// A bounded prediction's hull is grown by this [m], besides the bulge of the turn between its
+/// poses: the table's own lookup error where its rows agree is of this order (docs/pushdb.md).
+inline constexpr double kBoundMargin = 2e-3;
+/// ... and by this share of the largest distance between its poses: where rows part ways, the
+/// engine's answer may lie beyond the farthest of them.
+inline constexpr double kBoundSpreadGrowth = 0.5;
 /// Predicted footprints may overlap by less than this before it counts as a collision [m]; the
 /// engine itself resolves contact to 0.1 mm.
 inline constexpr double kPredictionOverlapTolerance = 1e-4;

@@ -152,6 +152,23 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   /// Doubts about the pose at `distance`: those of the start pose (graze, contact part, offset),
   /// then the rows' spread and the blend's penetration of the hand there.
   PushLookupDoubt doubtAt(double distance) const;
+  /// The blend and each row it blends, on its own, at `travel` (with the start pose where a row
+  /// around the query has no contact): where the rows disagree, the object is taken to be within
+  /// the hull of these footprints.
+  int boundsAt(double travel, BoundPoses& out) const override;
+  /// Of the rows boundsAt() names (a row without contact counting as one that never makes it
+  /// graspable): how many become graspable within maxTravel, and the latest travel at which one
+  /// does. A bound is graspable only where every row is, and "never graspable" is trusted
+  /// only where no row is.
+  struct RowGraspability {
+    int rows = 0;
+    int graspable = 0;
+    double lastTravel = 0.0;
+  };
+  RowGraspability rowGraspability(double maxTravel) const;
+  /// True if boundsAt() names the rows that make the answer: the query touches a row and is
+  /// answered by the bilinear blend.
+  bool boundable() const;
   int nearestRow() const { return row_; }
 
  private:
@@ -179,6 +196,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   std::optional<double> freeGraspable_;
   std::array<Corner, 4> corners_{};
   int cornerCount_ = 0;  // bilinear corners with contact and weight > 0
+  bool stillCorner_ = false;  // a bilinear corner with weight > 0 has no contact
   Corner nearest_;
   int row_ = -1;
   PushLookupDoubt startDoubt_ = PushLookupDoubt::kNone;
