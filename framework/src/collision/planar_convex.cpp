@@ -156,9 +156,14 @@ RoundedConvex RoundedConvex::hullOf(const RoundedConvex* regions, int count, dou
     for (int i = 0; i < region.count_; ++i) points.push_back(region.core_[static_cast<std::size_t>(i)]);
     radius = std::max(radius, region.radius_);
   }
+  return hullOfPoints(std::move(points), radius + margin);
+}
+
+RoundedConvex RoundedConvex::hullOfPoints(std::vector<Vec2> points, double radius) {
+  if (points.empty()) throw InvalidArgument("a hull of points needs at least one point");
   std::vector<Vec2> hull = convexHull(std::move(points));
   RoundedConvex out;
-  out.radius_ = radius + margin;
+  out.radius_ = radius;
   if (static_cast<int>(hull.size()) > kMaxVertices) {
     Aabb box;
     for (const Vec2& v : hull) box.extend(Aabb{v, v});
@@ -216,10 +221,14 @@ double separation(const RoundedConvex& a, const RoundedConvex& b) {
 bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance) {
   if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
   const double rounding = a.radius() + b.radius();
-  if (rounding == 0.0 && a.size() >= 3 && b.size() >= 3) {
-    return satDepth(a, b) < -tolerance;
-  }
-  return coreDistance(a, b) < rounding - tolerance;
+  const bool polygons = a.size() >= 3 && b.size() >= 3;
+  if (rounding == 0.0 && polygons) return satDepth(a, b) < -tolerance;
+  const double distance = coreDistance(a, b);
+  if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
+  // The cores touch or cross, and the rounding alone is within the tolerance (a hull grown by a
+  // hair): the depth is the cores' own penetration plus the rounding.
+  if (polygons) return rounding - satDepth(a, b) > tolerance;
+  return true;  // a point or segment core across another core, with a negligible rounding
 }
 
 }  // namespace clutterplan

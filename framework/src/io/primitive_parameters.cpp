@@ -62,7 +62,13 @@ std::optional<ParameterSet> resolvePrimitiveParameters(const Scene& scene, const
       report(*problem);
       continue;
     }
-    if (auto problem = set.set(name, std::get<ParameterValue>(value))) report(*problem);
+    if (auto problem = set.set(name, std::get<ParameterValue>(value))) {
+      report(*problem);
+    } else if (!decl->deprecated.empty()) {
+      diagnostics.add({Severity::kWarning, raw.file, raw.line, raw.column,
+                       fmt::format("planner.params.{}.{}", primitive, name),
+                       fmt::format("'{}' is deprecated: {}", name, decl->deprecated)});
+    }
   }
   if (!ok) return std::nullopt;
   return set;

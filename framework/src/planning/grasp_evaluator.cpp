@@ -103,6 +103,12 @@ double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
   return hi;
 }
 
+// How far a footprint turning by `turn` about its origin leaves the hull of its two ends: a vertex
+// at distance r leaves the chord between its ends by r(1 − cos(turn/2)).
+double turnBulge(const ShapeOutline& outline, double turn) {
+  return outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(std::abs(turn), kPi)));
+}
+
 // A predicted trajectory in the world. The checks read it every check step (5 mm) of a 1 mm
 // trajectory, so samples are looked up (push database) and moved to the world only when read,
 // with the same numbers as transforming the whole trajectory and interpolating it.
@@ -119,19 +125,7 @@ class WorldTrack {
     const std::size_t n = result_.size();
     if (s <= result_.travel(0)) return sample(0);
     if (s >= result_.travel(n - 1)) return sample(n - 1);
-    // The first sample with travel ≥ s (std::lower_bound's answer).
-    std::size_t lo = 0;
-    std::size_t count = n;
-    while (count > 0) {
-      const std::size_t half = count / 2;
-      if (result_.travel(lo + half) < s) {
-        lo += half + 1;
-        count -= half + 1;
-      } else {
-        count = half;
-      }
-    }
-    const std::size_t upper = lo;
+    const std::size_t upper = firstAtOrAbove(s);
     const std::size_t lower = upper - 1;
     const double span = result_.travel(upper) - result_.travel(lower);
     const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
@@ -141,7 +135,104 @@ class WorldTrack {
                  a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
   }
 
+  /// at(s).translation(), without the rotation.
+  Vec2 positionAt(double s) const {
+    const std::size_t n = result_.size();
+    if (s <= result_.travel(0)) return sample(0).translation();
+    if (s >= result_.travel(n - 1)) return sample(n - 1).translation();
+    const std::size_t upper = firstAtOrAbove(s);
+    const std::size_t lower = upper - 1;
+    const double span = result_.travel(upper) - result_.travel(lower);
+    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
+    return (1 - w) * sample(lower).translation() + w * sample(upper).translation();
+  }
+
   bool bounded() const { return result_.bounded; }
+
+  /// The travels a check over [a, b] must see: a, every trajectory sample strictly between, b
+  /// (between two of them the prediction moves linearly, as at() interpolates).
+  void travelsIn(double a, double b, std::vector<double>& out) const {
+    out.clear();
+    out.push_back(a);
+    for (std::size_t i = firstAtOrAbove(a); i < result_.size() && result_.travel(i) < b; ++i) {
+      if (result_.travel(i) > a) out.push_back(result_.travel(i));
+    }
+    if (b > a) out.push_back(b);
+  }
+
+  /// A box holding every footprint from travel a to b, for the broad phase: the centres' box
+  /// grown by the outline's reach (any turn); the sweep's own box for a bounded prediction.
+  Aabb reachBox(double a, double b, const ShapeOutline& outline) const {
+    if (result_.bounded) {
+      Sweep all;
+      sweep(a, b, outline, all);
+      return all.bounds;
+    }
+    std::vector<double> travels;
+    travelsIn(a, b, travels);
+    Aabb box;
+    for (double t : travels) {
+      const Vec2 p = positionAt(t);
+      box.extend(Aabb{p, p});
+    }
+    const double reach = outline.coreRadius() + outline.rounding();
+    box.min -= Vec2::Constant(reach);
+    box.max += Vec2::Constant(reach);
+    return box;
+  }
+
+  /// Every footprint from travel a to b (travelsIn(a, b); for a bounded prediction, every pose
+  /// of its bounds there): their core points and the rounding that makes their hull hold the
+  /// whole motion (the turn's bulge over all their yaws; for a bound, its margin and spread
+  /// growth too). Cheap to box; hulled only where the box meets something.
+  struct Sweep {
+    std::vector<Vec2> points;
+    double radius = 0.0;
+    Aabb bounds;
+    RoundedConvex region() const { return RoundedConvex::hullOfPoints(points, radius); }
+  };
+  void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
+    std::vector<double> travels;
+    travelsIn(a, b, travels);
+    sweep(travels.data(), static_cast<int>(travels.size()), outline, out);
+  }
+  void sweep(const double* travels, int count, const ShapeOutline& outline, Sweep& out) const {
+    out.points.clear();
+    out.bounds = Aabb{};
+    double yawLo = 0.0;
+    double yawHi = 0.0;
+    double spread = 0.0;
+    const double yaw0 = at(travels[0]).yaw();
+    RoundedConvex placed;
+    std::array<Pose2, kMaxBoundPoses + 1> poses;
+    for (int i = 0; i < count; ++i) {
+      poses[0] = at(travels[i]);
+      int n = 1;
+      if (result_.bounded) {
+        BoundPoses bound;
+        const int k = result_.boundsAt(travels[i], bound);
+        for (int j = 0; j < k; ++j) poses[static_cast<std::size_t>(n++)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
+      }
+      for (int j = 0; j < n; ++j) {
+        const Pose2& pose = poses[static_cast<std::size_t>(j)];
+        for (int l = 0; l < j; ++l) {
+          spread = std::max(spread, (pose.translation() - poses[static_cast<std::size_t>(l)].translation()).norm());
+        }
+        const double turn = wrapAngle(pose.yaw() - yaw0);
+        yawLo = std::min(yawLo, turn);
+        yawHi = std::max(yawHi, turn);
+        outline.placeInto(pose, placed);
+        for (int v = 0; v < placed.size(); ++v) out.points.push_back(placed.vertex(v));
+        out.bounds.extend(placed.bounds());
+      }
+    }
+    out.radius = outline.rounding() + turnBulge(outline, yawHi - yawLo) +
+                 (result_.bounded ? kBoundMargin + kBoundSpreadGrowth * spread : 0.0);
+    const double grow = out.radius - outline.rounding();
+    out.bounds.min -= Vec2::Constant(grow);
+    out.bounds.max += Vec2::Constant(grow);
+  }
+
   /// The footprint at travel s; for a bounded prediction, a region holding every footprint the
   /// bound allows (boundRegion over at(s) and the bound's poses).
   void regionAt(double s, const ShapeOutline& outline, RoundedConvex& out) const {
@@ -158,6 +249,22 @@ class WorldTrack {
   }
 
  private:
+  // The first sample with travel ≥ s (std::lower_bound's answer).
+  std::size_t firstAtOrAbove(double s) const {
+    std::size_t lo = 0;
+    std::size_t count = result_.size();
+    while (count > 0) {
+      const std::size_t half = count / 2;
+      if (result_.travel(lo + half) < s) {
+        lo += half + 1;
+        count -= half + 1;
+      } else {
+        count = half;
+      }
+    }
+    return lo;
+  }
+
   const Pose2& sample(std::size_t i) const {
     if (!known_[i]) {
       world_[i] = X_WH0_ * result_.pose(i);
@@ -244,16 +351,18 @@ void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count
     lo = std::min(lo, turn);
     hi = std::max(hi, turn);
   }
-  // A vertex at distance r turning by Δ leaves the chord between its two ends by r(1 − cos(Δ/2)).
-  const double bulge = outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(hi - lo, kPi)));
-  out = RoundedConvex::hullOf(regions.data(), count, kBoundMargin + bulge + kBoundSpreadGrowth * spread);
+  out = RoundedConvex::hullOf(regions.data(), count,
+                              kBoundMargin + turnBulge(outline, hi - lo) + kBoundSpreadGrowth * spread);
 }
 
 std::vector<ParameterDecl> graspParameters() {
   return {ParameterDecl::real("max_push_distance", 0.5, 0.01, 2.0,
                               "longest push of a grasp, and longest back-up to a start pose [m]"),
           ParameterDecl::real("check_step", 5e-3, 1e-4, 0.05,
-                              "hand travel between collision checks of predicted footprints [m]"),
+                              "ignored: predicted footprints are checked continuously along the "
+                              "push [m]")
+              .deprecatedBecause("predicted footprints are checked continuously along the push, "
+                                 "so the value is ignored; remove it from the scene"),
           ParameterDecl::boolean("bounded_lookups", true,
                                  "where a push-database lookup is in doubt about a pose only, "
                                  "decide with a bound over the table's rows first and run the "
@@ -265,7 +374,6 @@ GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, 
   policy.targetMayMove = targetMayMove;
   policy.othersMayMove = othersMayMove;
   policy.maxPushDistance = parameters.getDouble("max_push_distance");
-  policy.trajectoryStep = parameters.getDouble("check_step");
   policy.boundedLookups = parameters.getBool("bounded_lookups");
   return policy;
 }
@@ -546,7 +654,6 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
   const std::size_t pressureCount = pressures.size();
   const double step = policy.trajectoryStep;
   const int steps = static_cast<int>(std::ceil(d / step - 1e-9));
-  std::vector<RoundedConvex> placed(moving.size() * pressureCount);  // [m · P + p]
   // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
   // prediction.
   std::vector<char> pairChecked(moving.size() * moving.size(), 0);
@@ -559,27 +666,95 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                               kPredictionOverlapTolerance);
     }
   }
+  // Continuous checks: each stretch of `step` is checked with the region its footprints sweep
+  // (WorldTrack::sweep; boxed first, hulled only where the box meets something), and where that
+  // region meets something, segment by segment between trajectory samples (where the prediction
+  // moves linearly), so nothing slips between two checks.
+  using Sweep = WorldTrack::Sweep;
+  auto segmentHit = [&](const WorldTrack& track, const ShapeOutline& outline, double a, double b,
+                        const RoundedConvex& other) -> std::optional<double> {
+    std::vector<double> travels;
+    track.travelsIn(a, b, travels);
+    Sweep segment;
+    for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
+      track.sweep(&travels[i], 2, outline, segment);
+      if (segment.bounds.overlaps(other.bounds()) &&
+          overlapsDeeperThan(segment.region(), other, kPredictionOverlapTolerance)) {
+        return travels[i + 1];
+      }
+    }
+    return std::nullopt;
+  };
+  auto pairSegmentHit = [&](const WorldTrack& one, const ShapeOutline& oneOutline,
+                            const WorldTrack& two, const ShapeOutline& twoOutline, double a,
+                            double b) -> std::optional<double> {
+    std::vector<double> travels;
+    std::vector<double> more;
+    one.travelsIn(a, b, travels);
+    two.travelsIn(a, b, more);
+    travels.insert(travels.end(), more.begin(), more.end());
+    std::sort(travels.begin(), travels.end());
+    travels.erase(std::unique(travels.begin(), travels.end()), travels.end());
+    Sweep first;
+    Sweep second;
+    for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
+      one.sweep(&travels[i], 2, oneOutline, first);
+      two.sweep(&travels[i], 2, twoOutline, second);
+      if (first.bounds.overlaps(second.bounds) &&
+          overlapsDeeperThan(first.region(), second.region(), kPredictionOverlapTolerance)) {
+        return travels[i + 1];
+      }
+    }
+    return std::nullopt;
+  };
+  // Per mover and pressure [m · P + p], for one stretch: the broad-phase box, and the sweep and
+  // its hull, made only where the box meets something.
+  std::vector<Aabb> boxes(moving.size() * pressureCount);
+  std::vector<Sweep> sweeps(boxes.size());
+  std::vector<char> swept(boxes.size(), 0);
+  std::vector<std::optional<RoundedConvex>> hulls(boxes.size());
+  double from = 0.0;
+  double s = 0.0;
+  auto hullOf = [&](std::size_t i) -> const RoundedConvex& {
+    if (!hulls[i]) {
+      if (!swept[i]) {
+        const MovingSample& mover = moving[i / pressureCount];
+        mover.trajectories[i % pressureCount].sweep(from, s, context.objectOutline(mover.object),
+                                                    sweeps[i]);
+        swept[i] = 1;
+      }
+      hulls[i] = sweeps[i].region();
+    }
+    return *hulls[i];
+  };
   auto firstHit = [&]() -> std::optional<SweepHit> {
     for (int k = 1; k <= steps; ++k) {
-      const double s = std::min(d, k * step);
+      from = std::min(d, (k - 1) * step);
+      s = std::min(d, k * step);
       for (std::size_t m = 0; m < moving.size(); ++m) {
         for (std::size_t p = 0; p < pressureCount; ++p) {
-          moving[m].trajectories[p].regionAt(s, context.objectOutline(moving[m].object),
-                                             placed[m * pressureCount + p]);
+          const std::size_t i = m * pressureCount + p;
+          boxes[i] = moving[m].trajectories[p].reachBox(from, s,
+                                                        context.objectOutline(moving[m].object));
+          swept[i] = 0;
+          hulls[i].reset();
         }
       }
       for (std::size_t m = 0; m < moving.size(); ++m) {
         const auto& mover = moving[m];
+        const ShapeOutline& outline = context.objectOutline(mover.object);
         for (std::size_t p = 0; p < pressureCount; ++p) {
           if (!mover.moved[p]) continue;
-          const RoundedConvex& region = placed[m * pressureCount + p];
-          context.staticGrid().query(region.bounds(), ids);
+          const std::size_t i = m * pressureCount + p;
+          context.staticGrid().query(boxes[i], ids);
           for (int id : ids) {
             if (id < context.obstacleCount()) {
-              if (overlapsDeeperThan(region, context.obstacleRegion(static_cast<std::size_t>(id)),
-                                     kPredictionOverlapTolerance)) {
-                return SweepHit{m, p, std::nullopt,
-                                scene.obstacles[static_cast<std::size_t>(id)].name, s};
+              const RoundedConvex& obstacle = context.obstacleRegion(static_cast<std::size_t>(id));
+              if (overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
+                if (auto at = segmentHit(mover.trajectories[p], outline, from, s, obstacle)) {
+                  return SweepHit{m, p, std::nullopt,
+                                  scene.obstacles[static_cast<std::size_t>(id)].name, *at};
+                }
               }
               continue;
             }
@@ -590,21 +765,27 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                                    kPredictionOverlapTolerance)) {
               continue;
             }
-            if (overlapsDeeperThan(region, other, kPredictionOverlapTolerance)) {
-              return SweepHit{m, p, std::nullopt, scene.objects[ref.object].name, s};
+            if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
+              if (auto at = segmentHit(mover.trajectories[p], outline, from, s, other)) {
+                return SweepHit{m, p, std::nullopt, scene.objects[ref.object].name, *at};
+              }
             }
           }
         }
         for (std::size_t n = m + 1; n < moving.size(); ++n) {
           if (!pairChecked[m * moving.size() + n]) continue;
           for (std::size_t p = 0; p < pressureCount; ++p) {
-            const RoundedConvex& a = placed[m * pressureCount + p];
             for (std::size_t q = 0; q < pressureCount; ++q) {
               if (!mover.moved[p] && !moving[n].moved[q]) continue;
-              const RoundedConvex& b = placed[n * pressureCount + q];
-              if (a.bounds().overlaps(b.bounds()) &&
-                  overlapsDeeperThan(a, b, kPredictionOverlapTolerance)) {
-                return SweepHit{m, p, std::make_pair(n, q), {}, s};
+              const std::size_t a = m * pressureCount + p;
+              const std::size_t b = n * pressureCount + q;
+              if (!boxes[a].overlaps(boxes[b]) ||
+                  !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
+                continue;
+              }
+              if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving[n].trajectories[q],
+                                           context.objectOutline(moving[n].object), from, s)) {
+                return SweepHit{m, p, std::make_pair(n, q), {}, *at};
               }
             }
           }

@@ -4,6 +4,7 @@
 // exact separation distance. The FCL-backed functions in collision.hpp answer the same
 // questions for the API and for validation; tests check the two agree.
 #include <array>
+#include <vector>
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/geometry/shape.hpp"
@@ -41,6 +42,9 @@ class CLUTTERPLAN_API RoundedConvex {
   /// largest radius plus `margin`. Where that hull would have more than kMaxVertices vertices,
   /// its bounding box stands in (larger still). At least one region.
   static RoundedConvex hullOf(const RoundedConvex* regions, int count, double margin);
+  /// The hull of `points` (at least one) rounded by `radius`, with the same bounding-box
+  /// stand-in as hullOf.
+  static RoundedConvex hullOfPoints(std::vector<Vec2> points, double radius);
 
   int size() const { return count_; }
   const Vec2& vertex(int i) const { return core_[static_cast<std::size_t>(i)]; }
@@ -80,6 +84,8 @@ class CLUTTERPLAN_API ShapeOutline {
   /// Largest distance of a core vertex from the shape's origin (0 for a disc, whose outline a
   /// turn about its centre leaves unchanged).
   double coreRadius() const;
+  /// The rounding of its placed regions (the disc's radius, 0 for a polygon).
+  double rounding() const { return radius_; }
 
  private:
   std::array<Vec2, RoundedConvex::kMaxVertices / 2> vertices_{};

@@ -17,7 +17,7 @@ class CLUTTERPLAN_API PolicyGraspPrimitive : public ActionPrimitive {
 
   std::string name() const override { return name_; }
   std::string description() const override { return description_; }
-  /// graspParameters(): max_push_distance and check_step.
+  /// graspParameters(): max_push_distance, bounded_lookups and the deprecated check_step.
   std::vector<ParameterDecl> parameters() const override;
   /// evaluateGrasp with this primitive's policy and the context's parameter values.
   CandidateEvaluation evaluate(const PlanningContext& context,

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct CLUTTERPLAN_API ParameterDecl {
   std::optional<double> min;  // inclusive, numbers only
   std::optional<double> max;  // inclusive, numbers only
   std::string description;    // one sentence, with the unit
+  /// Non-empty for a parameter kept only so that old scenes still load: why, and what to do
+  /// instead. Setting it gives a located warning.
+  std::string deprecated;
 
   static ParameterDecl real(std::string name, double defaultValue, std::optional<double> min,
                             std::optional<double> max, std::string description);
@@ -36,6 +40,11 @@ struct CLUTTERPLAN_API ParameterDecl {
                                std::optional<double> min, std::optional<double> max,
                                std::string description);
   static ParameterDecl boolean(std::string name, bool defaultValue, std::string description);
+  /// This declaration, marked deprecated (see `deprecated`).
+  ParameterDecl deprecatedBecause(std::string why) && {
+    deprecated = std::move(why);
+    return std::move(*this);
+  }
 
   /// Why `value` is not acceptable for this declaration (wrong type, out of range), or nullopt.
   std::optional<std::string> check(const ParameterValue& value) const;
