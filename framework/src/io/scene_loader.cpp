@@ -291,6 +291,20 @@ std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& 
     ok = value.has_value();
     if (value) support.friction = *value;
   }
+  if (auto extent = reader.optional("extent")) {
+    // [x_min, y_min, x_max, y_max] in the world frame.
+    const std::string at = reader.childPath("extent");
+    auto values = readNumbers(context, *extent, at, 4);
+    if (!values) {
+      ok = false;
+    } else if (!((*values)[2] > (*values)[0] && (*values)[3] > (*values)[1])) {
+      context.error(*extent, at,
+                    "expected [x_min, y_min, x_max, y_max] with x_max > x_min and y_max > y_min");
+      ok = false;
+    } else {
+      support.extent = WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
+    }
+  }
   reader.finish();
   if (!ok) return std::nullopt;
   return support;

@@ -68,7 +68,13 @@ std::string sceneToYaml(const Scene& scene) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << scene.name;
   out << YAML::Key << "support" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "friction" << YAML::Value << number(scene.support.friction) << YAML::EndMap;
+      << "friction" << YAML::Value << number(scene.support.friction);
+  if (const auto& e = scene.support.extent) {
+    out << YAML::Key << "extent" << YAML::Value << YAML::Flow << YAML::BeginSeq
+        << number(e->min.x()) << number(e->min.y()) << number(e->max.x()) << number(e->max.y())
+        << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
   out << YAML::Key << "hand" << YAML::Value;
   emitHand(out, scene.hand);
   out << YAML::Key << "physics" << YAML::Value << YAML::BeginMap;

@@ -160,6 +160,34 @@ class WorldTrack {
     if (b > a) out.push_back(b);
   }
 
+  /// The first travel in [a, b] at which the centre of mass is outside `rect` (for a bounded
+  /// prediction: any pose of its bound, or within the bound's margin of an edge). Checking the
+  /// samples is enough: between them the centre moves on a straight line and `rect` is convex.
+  std::optional<double> leaves(const WorldRect& rect, double a, double b) const {
+    std::vector<double> travels;
+    travelsIn(a, b, travels);
+    for (double t : travels) {
+      if (!result_.bounded) {
+        if (!rect.contains(positionAt(t))) return t;
+        continue;
+      }
+      std::array<Vec2, kMaxBoundPoses + 1> centres;
+      centres[0] = positionAt(t);
+      BoundPoses bound;
+      const int n = result_.boundsAt(t, bound);
+      for (int j = 0; j < n; ++j) centres[static_cast<std::size_t>(j + 1)] = X_WH0_ * bound[static_cast<std::size_t>(j)].translation();
+      double spread = 0.0;
+      for (int j = 0; j <= n; ++j) {
+        for (int l = 0; l < j; ++l) spread = std::max(spread, (centres[static_cast<std::size_t>(j)] - centres[static_cast<std::size_t>(l)]).norm());
+      }
+      const double margin = kBoundMargin + kBoundSpreadGrowth * spread;
+      for (int j = 0; j <= n; ++j) {
+        if (rect.inset(centres[static_cast<std::size_t>(j)]) < margin) return t;
+      }
+    }
+    return std::nullopt;
+  }
+
   /// A box holding every footprint from travel a to b, for the broad phase: the centres' box
   /// grown by the outline's reach (any turn); the sweep's own box for a bounded prediction.
   Aabb reachBox(double a, double b, const ShapeOutline& outline) const {
@@ -456,6 +484,7 @@ struct SweepHit {
   std::optional<std::pair<std::size_t, std::size_t>> mover;  // (n, q)
   std::string other;
   double travel = 0.0;
+  bool offSupport = false;  // instead: mover m's centre of mass leaves the support
 };
 
 // Steps 2 to 5 from the start pose e.X_WH_start (step 1). With `bounded`, lookups in doubt about
@@ -745,6 +774,11 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
         const ShapeOutline& outline = context.objectOutline(mover.object);
         for (std::size_t p = 0; p < pressureCount; ++p) {
           if (!mover.moved[p]) continue;
+          if (scene.support.extent) {
+            if (auto at = mover.trajectories[p].leaves(*scene.support.extent, from, s)) {
+              return SweepHit{m, p, std::nullopt, {}, *at, true};
+            }
+          }
           const std::size_t i = m * pressureCount + p;
           context.staticGrid().query(boxes[i], ids);
           for (int id : ids) {
@@ -823,6 +857,13 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       continue;
     }
     const std::string& name = scene.objects[mover.object].name;
+    if (hit->offSupport) {
+      return reject(std::move(e), reason::kPushedOffSupport,
+                    fmt::format("pushed object '{}' is pushed over the support's edge after "
+                                "{:.3f} m (pressure {}{})",
+                                name, hit->travel, toString(pressures[hit->p]),
+                                sampleSuffix(mover.sample)));
+    }
     if (!hit->mover) {
       return reject(std::move(e), reason::kPushedObjectCollides,
                     fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})", name,

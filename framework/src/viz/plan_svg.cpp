@@ -20,6 +20,8 @@ const char* reasonColour(const std::string& code) {
       {"", "#2e7d32"},
       {reason::kHandHitsObstacle, "#c62828"},
       {reason::kPushedObjectCollides, "#ef6c00"},
+      {reason::kPushedOffSupport, "#8d6e63"},
+      {reason::kTargetTooWide, "#9e9d24"},
       {reason::kTargetNotGraspable, "#6a1b9a"},
       {reason::kHandBlocked, "#ad1457"},
       {reason::kTouchesOtherObject, "#1565c0"},

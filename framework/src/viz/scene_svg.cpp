@@ -34,6 +34,10 @@ std::pair<Vec2, Vec2> sceneBounds(const Scene& scene, double margin) {
   Vec2 hi = -lo;
   for (const auto& o : scene.objects) growBounds(lo, hi, o.shape, o.X_WO);
   for (const auto& o : scene.obstacles) growBounds(lo, hi, o.shape, o.X_WO);
+  if (const auto& e = scene.support.extent) {
+    lo = lo.cwiseMin(e->min);
+    hi = hi.cwiseMax(e->max);
+  }
   if (!lo.allFinite()) {
     lo = Vec2::Zero();
     hi = Vec2(0.1, 0.1);
@@ -42,6 +46,12 @@ std::pair<Vec2, Vec2> sceneBounds(const Scene& scene, double margin) {
 }
 
 void drawScene(SvgCanvas& canvas, const Scene& scene) {
+  if (const auto& e = scene.support.extent) {  // the support's rim, dashed
+    canvas.beginGroup("support");
+    canvas.polygon({e->min, Vec2(e->max.x(), e->min.y()), e->max, Vec2(e->min.x(), e->max.y())},
+                   SvgStyle{"none", "#8d6e63", 1.5, 1.0, "8 4"});
+    canvas.endGroup();
+  }
   canvas.beginGroup("obstacles");
   for (const auto& o : scene.obstacles) canvas.shape(o.shape, o.X_WO, kObstacleStyle);
   canvas.endGroup();

@@ -1,11 +1,13 @@
 // Pushed footprints are checked continuously along the push (docs/primitives.md, step 4c): a
 // prediction that swings an object onto a post and back between two 5 mm check points is caught,
 // where checking the footprint at those points alone would pass it (the fidelity issue's cause 6).
+// And where the scene gives the support's extent, an object pushed over its edge fails.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "clutterplan/io/primitive_parameters.hpp"
 #include "clutterplan/io/scene_loader.hpp"
+#include "clutterplan/io/scene_writer.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
 
 namespace clutterplan {
@@ -68,6 +70,52 @@ TEST(ContinuousChecks, AFootprintSwungOntoAPostBetweenTwoCheckPointsIsCaught) {
   model->detour = 0.0;
   const CandidateEvaluation straight = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
   EXPECT_TRUE(straight.feasible) << straight.reasonCode << ": " << straight.reason;
+}
+
+TEST(SupportEdge, AnObjectPushedOverTheEdgeOfTheSupportFails) {
+  Scene scene = sceneWithPost();
+  scene.obstacles.clear();
+  auto model = std::make_shared<DetourModel>();
+  model->detour = 0.0;  // the box drifts outward by half the hand's travel: y = 0.35 + s/2
+  const GraspPolicy clutter{true, true, 0.5, 5e-3};
+  scene.support.extent = WorldRect{Vec2(0.0, 0.0), Vec2(0.8, 0.36)};
+  {
+    PlanningContext context(scene, ParameterSet(graspParameters()), model);
+    const CandidateEvaluation e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+    EXPECT_EQ(e.reasonCode, reason::kPushedOffSupport) << e.reason;
+    EXPECT_THAT(e.reason, HasSubstr("pushed object 'box' is pushed over the support's edge after "
+                                    "0.021 m (pressure center)"));
+  }
+  scene.support.extent->max.y() = 0.5;  // room enough
+  PlanningContext context(scene, ParameterSet(graspParameters()), model);
+  const CandidateEvaluation e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+  EXPECT_TRUE(e.feasible) << e.reasonCode << ": " << e.reason;
+}
+
+TEST(SupportEdge, TheExtentIsReadAndWritten) {
+  const auto result = loadSceneString(R"(name: edge
+support: {friction: 0.4, extent: [0, 0, 0.8, 0.6]}
+objects:
+  - {name: can, shape: {type: circle, radius: 0.03}, pose: [0.3, 0.3, 0], target: true}
+)",
+                                      "edge.yaml");
+  ASSERT_TRUE(result.scene) << result.diagnostics.format();
+  ASSERT_TRUE(result.scene->support.extent);
+  EXPECT_DOUBLE_EQ(result.scene->support.extent->max.x(), 0.8);
+  const auto again = loadSceneString(sceneToYaml(*result.scene), "again.yaml");
+  ASSERT_TRUE(again.scene) << again.diagnostics.format();
+  EXPECT_DOUBLE_EQ(again.scene->support.extent->max.y(), 0.6);
+  const auto bad = loadSceneString(R"(name: edge
+support: {extent: [0.8, 0, 0.2, 0.6]}
+objects:
+  - {name: can, shape: {type: circle, radius: 0.03}, pose: [0.3, 0.3, 0], target: true}
+)",
+                                   "bad.yaml");
+  EXPECT_FALSE(bad.scene);
+  EXPECT_THAT(
+      bad.diagnostics.format(),
+      HasSubstr("bad.yaml:2:19: error: support.extent: expected [x_min, y_min, x_max, y_max] with "
+                "x_max > x_min and y_max > y_min"));
 }
 
 TEST(ContinuousChecks, CheckStepIsDeprecatedWithALocatedWarning) {

@@ -22,6 +22,7 @@ struct GraspCandidate {
 namespace reason {
 inline constexpr const char* kHandHitsObstacle = "hand_hits_obstacle";
 inline constexpr const char* kPushedObjectCollides = "pushed_object_collides";
+inline constexpr const char* kPushedOffSupport = "pushed_off_support";
 inline constexpr const char* kTargetNotGraspable = "target_not_graspable";
 inline constexpr const char* kHandBlocked = "hand_blocked";
 inline constexpr const char* kTargetTooWide = "target_too_wide";

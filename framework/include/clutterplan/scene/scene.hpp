@@ -2,6 +2,7 @@
 // The scene model: a support plane, a hand, movable objects (exactly one is the target), immovable
 // obstacles, physics parameters and the planner's search space. Plain typed structs, filled by the
 // YAML loader (clutterplan/io/scene_loader.hpp) or by code. SI units: metres and radians.
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -47,8 +48,24 @@ struct CLUTTERPLAN_API Obstacle {
   Pose2 X_WO;
 };
 
+/// An axis-aligned rectangle in the world frame [m].
+struct WorldRect {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+  bool contains(const Vec2& p) const {
+    return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
+  }
+  /// Distance from p (inside) to the nearest edge; negative outside.
+  double inset(const Vec2& p) const {
+    return std::min({p.x() - min.x(), max.x() - p.x(), p.y() - min.y(), max.y() - p.y()});
+  }
+};
+
 struct SupportPlane {
   double friction = 0.5;  // object–support friction μ_s; cancels out of quasi-static predictions
+  /// Where the support ends, if the scene says: an object whose centre of mass is pushed past
+  /// an edge falls off (a table's rim). Unbounded when not given.
+  std::optional<WorldRect> extent;
 };
 
 struct CLUTTERPLAN_API PhysicsParams {
