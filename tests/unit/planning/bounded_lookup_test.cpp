@@ -11,14 +11,13 @@
 #include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
 #include "clutterplan/pushdb/push_database.hpp"
+#include "random_push_queries.hpp"
 
 namespace clutterplan {
 namespace {
 
-std::shared_ptr<const PushTable> paperTable(const Shape& shape, PressureDistribution pressure) {
-  static PushDatabase database(defaultPushCacheDir(), PushGridSpec{}, PushBuildOptions{2, {}, {}});
-  return database.entry(Hand::pr2(), shape, pressure, 0.6).table;
-}
+using testing::paperTable;
+using testing::RandomPushQueries;
 
 // How far the footprint at X_HO sticks out of `region` (0 when inside): over its outline's
 // points, or 32 points around a disc.
@@ -71,31 +70,21 @@ TEST(RoundedConvexHull, HoldsEveryRegionAndGrowsByTheMargin) {
 
 TEST(BoundedLookups, TheEngineEndsWithinTheBoundOfTheRows) {
   const Hand hand = Hand::pr2();
-  std::vector<Vec2> hexagon;
-  for (int i = 0; i < 6; ++i)
-    hexagon.emplace_back(0.035 * std::cos(i * kPi / 3), 0.035 * std::sin(i * kPi / 3));
-  const std::vector<Shape> shapes = {Box(Vec2(0.06, 0.088)), Circle(0.033), ConvexPolygon(hexagon)};
+  const std::vector<Shape> shapes = testing::propertyShapes();
   for (const Shape& shape : shapes) {
     for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
       const auto table = paperTable(shape, pressure);
       PushSimulator engine(hand, shape, pressure, 0.6);
       const ShapeOutline outline(shape);
-      std::mt19937_64 rng(11);
-      std::uniform_real_distribution<double> yOf(-0.09, 0.09);
-      std::uniform_real_distribution<double> yawOf(-kPi, kPi);
-      std::uniform_real_distribution<double> ahead(0.0, 0.05);
-      std::uniform_real_distribution<double> distanceOf(0.01, 0.3);
+      RandomPushQueries queries(table, 11, 0.01, 0.3);
       int bounded = 0;
       int within = 0;
       int within5 = 0;
       for (int i = 0; i < 3000 && bounded < 300; ++i) {
-        const double y = yOf(rng);
-        const double yaw = yawOf(rng);
-        const auto contact = table->contactX(y, yaw);
-        const double offset = ahead(rng);
-        const double distance = distanceOf(rng);
-        if (!contact) continue;
-        const Pose2 X_HO(*contact + offset, y, yaw);
+        const auto draw = queries.next();
+        if (!draw) continue;
+        const Pose2& X_HO = draw->X_HO;
+        const double distance = draw->distance;
         const PushQuery query = table->query(X_HO);
         if (query.outcomeAt(distance) != PushOutcome::kPushed || !query.boundable()) continue;
         if (query.doubtAt(distance) == PushLookupDoubt::kNone) continue;

@@ -9,22 +9,15 @@
 
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/pushdb/push_database.hpp"
+#include "random_push_queries.hpp"
 
 namespace clutterplan {
 namespace {
 
-std::shared_ptr<const PushTable> paperTable(const Shape& shape, PressureDistribution pressure) {
-  static PushDatabase database(defaultPushCacheDir(), PushGridSpec{}, PushBuildOptions{2, {}, {}});
-  return database.entry(Hand::pr2(), shape, pressure, 0.6).table;
-}
+using testing::paperTable;
+using testing::RandomPushQueries;
 
-std::vector<Shape> shapes() {
-  std::vector<Vec2> hexagon;
-  for (int i = 0; i < 6; ++i) {
-    hexagon.emplace_back(0.035 * std::cos(i * kPi / 3), 0.035 * std::sin(i * kPi / 3));
-  }
-  return {Box(Vec2(0.06, 0.088)), Circle(0.033), ConvexPolygon(hexagon)};
-}
+std::vector<Shape> shapes() { return testing::propertyShapes(); }
 
 double deepestPenetration(const Hand& hand, const Shape& object, const Pose2& X_HO) {
   double deepest = 0.0;
@@ -40,22 +33,15 @@ TEST(LookupFidelity, TrustedLookupsStayOutOfTheHandAndAreGraspableWhereTheySay) 
   for (const Shape& shape : shapes()) {
     for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
       const auto table = paperTable(shape, pressure);
-      std::mt19937_64 rng(7);
-      std::uniform_real_distribution<double> yOf(-0.09, 0.09);
-      std::uniform_real_distribution<double> yawOf(-kPi, kPi);
-      std::uniform_real_distribution<double> ahead(0.0, 0.05);
-      std::uniform_real_distribution<double> distanceOf(0.0, 0.3);
+      RandomPushQueries queries(table, 7, 0.0, 0.3);
       int pushed = 0;
       int trusted = 0;
       double worst = 0.0;
       for (int i = 0; i < 10000; ++i) {
-        const double y = yOf(rng);
-        const double yaw = yawOf(rng);
-        const auto contact = table->contactX(y, yaw);
-        const double offset = ahead(rng);
-        const double distance = distanceOf(rng);
-        if (!contact) continue;
-        const Pose2 X_HO(*contact + offset, y, yaw);
+        const auto query = queries.next();
+        if (!query) continue;
+        const Pose2& X_HO = query->X_HO;
+        const double distance = query->distance;
         const PushPrediction p = table->predict(X_HO, distance);
         if (p.outcome != PushOutcome::kPushed) continue;
         ++pushed;
