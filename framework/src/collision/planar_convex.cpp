@@ -153,7 +153,8 @@ RoundedConvex RoundedConvex::hullOf(const RoundedConvex* regions, int count, dou
   double radius = 0.0;
   for (int r = 0; r < count; ++r) {
     const RoundedConvex& region = regions[r];
-    for (int i = 0; i < region.count_; ++i) points.push_back(region.core_[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < region.count_; ++i)
+      points.push_back(region.core_[static_cast<std::size_t>(i)]);
     radius = std::max(radius, region.radius_);
   }
   return hullOfPoints(std::move(points), radius + margin);

@@ -40,14 +40,14 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
   out["candidates"] = result.candidates;
   out["time_to_first_s"] = result.timeToFirstS;
   out["time_per_evaluation_s"] = result.timePerEvaluationS;
-  out["predictions"] = {{"count", result.predictions},
-                        {"engine_fallbacks", result.fallbacks},
-                        {"fallback_share", result.predictions > 0
-                                               ? static_cast<double>(result.fallbacks) /
-                                                     static_cast<double>(result.predictions)
-                                               : 0.0},
-                        {"bounded", result.bounded},
-                        {"refined", result.refined}};
+  out["predictions"] = {
+      {"count", result.predictions},
+      {"engine_fallbacks", result.fallbacks},
+      {"fallback_share", result.predictions > 0 ? static_cast<double>(result.fallbacks) /
+                                                      static_cast<double>(result.predictions)
+                                                : 0.0},
+      {"bounded", result.bounded},
+      {"refined", result.refined}};
   auto& reasons = out["predictions"]["fallback_reasons"] = Json::object();
   for (const auto& [why, n] : result.fallbackReasons) reasons[why] = n;
   if (plan) {

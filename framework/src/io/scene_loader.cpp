@@ -302,7 +302,8 @@ std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& 
                     "expected [x_min, y_min, x_max, y_max] with x_max > x_min and y_max > y_min");
       ok = false;
     } else {
-      support.extent = WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
+      support.extent =
+          WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
     }
   }
   reader.finish();

@@ -43,8 +43,10 @@ class HandAtYaw {
     RoundedConvex region;
     for (const auto& part : context.handOutlines()) {
       Part& p = parts_[static_cast<std::size_t>(count_++)];
-      p = {&part.outline, X_WH.rotate(part.X_HS.translation()),
-           Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw())), {}};
+      p = {&part.outline,
+           X_WH.rotate(part.X_HS.translation()),
+           Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw())),
+           {}};
       Aabb stretch;
       for (const Vec2& end : {from, to}) {
         p.outline->placeInto(p.rotation, p.offset + end, region);
@@ -109,9 +111,9 @@ double turnBulge(const ShapeOutline& outline, double turn) {
   return outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(std::abs(turn), kPi)));
 }
 
-// A predicted trajectory in the world. The checks read it every check step (5 mm) of a 1 mm
-// trajectory, so samples are looked up (push database) and moved to the world only when read,
-// with the same numbers as transforming the whole trajectory and interpolating it.
+// A predicted trajectory in the world. Samples are looked up (push database) and moved to the
+// world only when a check reads them, with the same numbers as transforming the whole
+// trajectory and interpolating it.
 class WorldTrack {
  public:
   WorldTrack(const Pose2& X_WH0, LazyPushResult result)
@@ -175,10 +177,15 @@ class WorldTrack {
       centres[0] = positionAt(t);
       BoundPoses bound;
       const int n = result_.boundsAt(t, bound);
-      for (int j = 0; j < n; ++j) centres[static_cast<std::size_t>(j + 1)] = X_WH0_ * bound[static_cast<std::size_t>(j)].translation();
+      for (int j = 0; j < n; ++j)
+        centres[static_cast<std::size_t>(j + 1)] =
+            X_WH0_ * bound[static_cast<std::size_t>(j)].translation();
       double spread = 0.0;
       for (int j = 0; j <= n; ++j) {
-        for (int l = 0; l < j; ++l) spread = std::max(spread, (centres[static_cast<std::size_t>(j)] - centres[static_cast<std::size_t>(l)]).norm());
+        for (int l = 0; l < j; ++l)
+          spread = std::max(
+              spread,
+              (centres[static_cast<std::size_t>(j)] - centres[static_cast<std::size_t>(l)]).norm());
       }
       const double margin = kBoundMargin + kBoundSpreadGrowth * spread;
       for (int j = 0; j <= n; ++j) {
@@ -239,12 +246,15 @@ class WorldTrack {
       if (result_.bounded) {
         BoundPoses bound;
         const int k = result_.boundsAt(travels[i], bound);
-        for (int j = 0; j < k; ++j) poses[static_cast<std::size_t>(n++)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
+        for (int j = 0; j < k; ++j)
+          poses[static_cast<std::size_t>(n++)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
       }
       for (int j = 0; j < n; ++j) {
         const Pose2& pose = poses[static_cast<std::size_t>(j)];
         for (int l = 0; l < j; ++l) {
-          spread = std::max(spread, (pose.translation() - poses[static_cast<std::size_t>(l)].translation()).norm());
+          spread = std::max(
+              spread,
+              (pose.translation() - poses[static_cast<std::size_t>(l)].translation()).norm());
         }
         const double turn = wrapAngle(pose.yaw() - yaw0);
         yawLo = std::min(yawLo, turn);
@@ -262,7 +272,7 @@ class WorldTrack {
   }
 
   /// The footprint at travel s; for a bounded prediction, a region holding every footprint the
-  /// bound allows (boundRegion over at(s) and the bound's poses).
+  /// bound allows (boundedFootprint over at(s) and the bound's poses).
   void regionAt(double s, const ShapeOutline& outline, RoundedConvex& out) const {
     if (!result_.bounded) {
       outline.placeInto(at(s), out);
@@ -272,7 +282,8 @@ class WorldTrack {
     poses[0] = at(s);
     BoundPoses bound;
     const int n = result_.boundsAt(s, bound);
-    for (int i = 0; i < n; ++i) poses[static_cast<std::size_t>(i + 1)] = X_WH0_ * bound[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      poses[static_cast<std::size_t>(i + 1)] = X_WH0_ * bound[static_cast<std::size_t>(i)];
     boundedFootprint(outline, poses.data(), n + 1, out);
   }
 
@@ -366,21 +377,23 @@ void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count
                       RoundedConvex& out) {
   std::array<RoundedConvex, kMaxBoundPoses + 1> regions;
   if (count < 1 || count > static_cast<int>(regions.size())) {
-    throw InvalidArgument(fmt::format("a bounded footprint needs 1 to {} poses, got {}",
-                                      regions.size(), count));
+    throw InvalidArgument(
+        fmt::format("a bounded footprint needs 1 to {} poses, got {}", regions.size(), count));
   }
   double lo = 0.0;
   double hi = 0.0;
   double spread = 0.0;
   for (int i = 0; i < count; ++i) {
-    for (int j = 0; j < i; ++j) spread = std::max(spread, (poses[i].translation() - poses[j].translation()).norm());
+    for (int j = 0; j < i; ++j)
+      spread = std::max(spread, (poses[i].translation() - poses[j].translation()).norm());
     outline.placeInto(poses[i], regions[static_cast<std::size_t>(i)]);
     const double turn = wrapAngle(poses[i].yaw() - poses[0].yaw());
     lo = std::min(lo, turn);
     hi = std::max(hi, turn);
   }
-  out = RoundedConvex::hullOf(regions.data(), count,
-                              kBoundMargin + turnBulge(outline, hi - lo) + kBoundSpreadGrowth * spread);
+  out = RoundedConvex::hullOf(
+      regions.data(), count,
+      kBoundMargin + turnBulge(outline, hi - lo) + kBoundSpreadGrowth * spread);
 }
 
 std::vector<ParameterDecl> graspParameters() {
@@ -457,7 +470,8 @@ TargetAtClose targetAtClose(const LazyPushResult& result, const GraspRegion& gra
   if (result.bounded) {
     BoundPoses bound;
     const int n = result.boundsAt(result.finalTravel(), bound);
-    for (int i = 0; i < n; ++i) X_HO[static_cast<std::size_t>(count++)] = bound[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i)
+      X_HO[static_cast<std::size_t>(count++)] = bound[static_cast<std::size_t>(i)];
   }
   for (int i = 0; i < count; ++i) {
     Pose2& pose = X_HO[static_cast<std::size_t>(i)];
@@ -556,7 +570,8 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
       const Pose2 X_H0O = X_H0W * context.samplesOf(targetIndex)[k];
       for (auto pressure : pressures) {
-        LazyPushResult result = predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
+        LazyPushResult result =
+            predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
         std::optional<double> graspable = result.graspableTravel;
         if (result.bounded && graspable) {
           if (!boundGraspableAt(result, graspRegion, *graspable)) {
@@ -763,8 +778,8 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       for (std::size_t m = 0; m < moving.size(); ++m) {
         for (std::size_t p = 0; p < pressureCount; ++p) {
           const std::size_t i = m * pressureCount + p;
-          boxes[i] = moving[m].trajectories[p].reachBox(from, s,
-                                                        context.objectOutline(moving[m].object));
+          boxes[i] =
+              moving[m].trajectories[p].reachBox(from, s, context.objectOutline(moving[m].object));
           swept[i] = 0;
           hulls[i].reset();
         }
@@ -817,8 +832,9 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                   !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
                 continue;
               }
-              if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving[n].trajectories[q],
-                                           context.objectOutline(moving[n].object), from, s)) {
+              if (auto at =
+                      pairSegmentHit(mover.trajectories[p], outline, moving[n].trajectories[q],
+                                     context.objectOutline(moving[n].object), from, s)) {
                 return SweepHit{m, p, std::make_pair(n, q), {}, *at};
               }
             }
@@ -858,11 +874,11 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
     }
     const std::string& name = scene.objects[mover.object].name;
     if (hit->offSupport) {
-      return reject(std::move(e), reason::kPushedOffSupport,
-                    fmt::format("pushed object '{}' is pushed over the support's edge after "
-                                "{:.3f} m (pressure {}{})",
-                                name, hit->travel, toString(pressures[hit->p]),
-                                sampleSuffix(mover.sample)));
+      return reject(
+          std::move(e), reason::kPushedOffSupport,
+          fmt::format("pushed object '{}' is pushed over the support's edge after "
+                      "{:.3f} m (pressure {}{})",
+                      name, hit->travel, toString(pressures[hit->p]), sampleSuffix(mover.sample)));
     }
     if (!hit->mover) {
       return reject(std::move(e), reason::kPushedObjectCollides,
@@ -883,8 +899,8 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
     return reject(std::move(e), reason::kPushedObjectCollides,
                   fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
                               scene.objects[first.object].name,
-                              scene.objects[(aMoved ? moving[n] : mover).object].name,
-                              hit->travel, pressureText, sampleSuffix(first.sample)));
+                              scene.objects[(aMoved ? moving[n] : mover).object].name, hit->travel,
+                              pressureText, sampleSuffix(first.sample)));
   }
 
   // A target that stands still must fit between the fingers where it stands (checked after the
@@ -894,13 +910,13 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       const Pose2 X_HO = X_H0W * context.samplesOf(targetIndex)[k];
       const double width = widthAcrossFingers(context.objectOutline(targetIndex), X_HO);
       if (width > fitWidth) {
-        return reject(std::move(e), reason::kTargetTooWide,
-                      fmt::format("target '{}' is {:.3f} m across the fingers where they close, "
-                                  "more than the {:.3f} m opening less a {:.0f} mm margin "
-                                  "(pressure {}{})",
-                                  target.name, width, scene.hand.gripper()->opening,
-                                  kClosingFitMargin * 1e3, toString(pressures.front()),
-                                  sampleSuffix(k)));
+        return reject(
+            std::move(e), reason::kTargetTooWide,
+            fmt::format("target '{}' is {:.3f} m across the fingers where they close, "
+                        "more than the {:.3f} m opening less a {:.0f} mm margin "
+                        "(pressure {}{})",
+                        target.name, width, scene.hand.gripper()->opening, kClosingFitMargin * 1e3,
+                        toString(pressures.front()), sampleSuffix(k)));
       }
     }
   }

@@ -52,7 +52,8 @@ struct CLUTTERPLAN_API CandidateEvaluation {
   int predictions = 0;  // object pushes predicted by the model for this evaluation
   int fallbacks = 0;    // of them, answered by the engine instead of a lookup (push database)
   std::map<std::string, int> fallbackReasons;  // why (LazyPushResult::fallbackReason) → count
-  int bounded = 0;  // of them, answered with a bound over the table's rows (LazyPushResult::bounded)
+  /// Of them, answered with a bound over the table's rows (LazyPushResult::bounded).
+  int bounded = 0;
   /// Bounded predictions that could not decide a check, so were made again without a bound (the
   /// engine answering); counted in `predictions` too.
   int refined = 0;

@@ -15,7 +15,8 @@ struct GraspPolicy {
   bool othersMayMove = true;     // false: the hand may not touch any other object
   double maxPushDistance = 0.5;  // longest push, and longest back-up for the start pose [m]
   /// Stretch of hand travel checked at once with the region its footprints sweep (checks are
-  /// continuous; this only sets how coarse the first pass is, and the spacing of reported paths) [m].
+  /// continuous; this only sets how coarse the first pass is, and the spacing of reported paths)
+  /// [m].
   double trajectoryStep = 5e-3;
   /// Where a lookup is in doubt about a pose only, decide first with a bound over the table's
   /// rows (PushOptions::allowBounded), and evaluate again with the engine answering those

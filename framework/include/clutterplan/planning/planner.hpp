@@ -38,8 +38,8 @@ struct CLUTTERPLAN_API PlanResult {
   long predictions = 0;
   long fallbacks = 0;
   std::map<std::string, long> fallbackReasons;  // why → count
-  long bounded = 0;             // predictions answered with a bound (CandidateEvaluation::bounded)
-  long refined = 0;  // bounded predictions made again without a bound (CandidateEvaluation::refined)
+  long bounded = 0;  // predictions answered with a bound (CandidateEvaluation::bounded)
+  long refined = 0;  // of them, made again without a bound (CandidateEvaluation::refined)
 
   const CandidateEvaluation* plan() const {
     return firstFeasible ? &evaluations[*firstFeasible] : nullptr;
