@@ -85,6 +85,10 @@ Scene generateScene(const SceneGeneratorOptions& options) {
                                         i + 1, options.objects, options.maxAttemptsPerObject));
     }
   }
+  if (options.uncertainty) {
+    for (auto& object : scene.objects) object.uncertainty = options.uncertainty;
+    scene.planner.uncertaintySamples = options.uncertaintySamples;
+  }
   return scene;
 }
 

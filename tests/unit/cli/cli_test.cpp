@@ -151,5 +151,18 @@ TEST(CliGenerate, WritesTheSameValidSceneForTheSameSeed) {
   EXPECT_EQ(run("generate --area 0.4by0.5").exitCode, 2);
 }
 
+TEST(CliGenerate, UncertaintyComesWithSamples) {
+  const auto uncertain = run("-q generate --seed 7 --uncertainty 0.005,0.005,3 2>&1");
+  ASSERT_EQ(uncertain.exitCode, 0) << uncertain.output;
+  EXPECT_THAT(uncertain.output, HasSubstr("uncertainty: [0.005, 0.005, 3"));
+  EXPECT_THAT(uncertain.output, HasSubstr("uncertainty_samples: 10"));
+  EXPECT_THAT(run("-q generate --seed 7 --uncertainty 0.005,0.005,3 --samples 4").output,
+              HasSubstr("uncertainty_samples: 4"));
+  const auto negative = run("generate --uncertainty 0.005,-1,3 2>&1");
+  EXPECT_EQ(negative.exitCode, 2);
+  EXPECT_THAT(negative.output, HasSubstr("'-1' is not a standard deviation (a number >= 0)"));
+  EXPECT_EQ(run("generate --samples 4 2>&1").exitCode, 2);  // needs --uncertainty
+}
+
 }  // namespace
 }  // namespace clutterplan

@@ -78,5 +78,22 @@ TEST(SceneGenerator, ImpossibleRequestsSayWhy) {
   EXPECT_THROW(generateScene(options), InvalidArgument);
 }
 
+TEST(SceneGenerator, UncertaintyIsGivenToEveryObjectWithoutMovingThem) {
+  SceneGeneratorOptions options;
+  options.seed = 5;
+  const Scene certain = generateScene(options);
+  options.uncertainty = PoseUncertainty{0.005, 0.005, degToRad(3.0)};
+  options.uncertaintySamples = 10;
+  const Scene uncertain = generateScene(options);
+  ASSERT_EQ(certain.objects.size(), uncertain.objects.size());
+  EXPECT_EQ(uncertain.planner.uncertaintySamples, 10);
+  for (std::size_t i = 0; i < certain.objects.size(); ++i) {
+    EXPECT_FALSE(certain.objects[i].uncertainty);
+    ASSERT_TRUE(uncertain.objects[i].uncertainty);
+    EXPECT_DOUBLE_EQ(uncertain.objects[i].uncertainty->sigmaYaw, degToRad(3.0));
+    EXPECT_EQ(uncertain.objects[i].X_WO.translation(), certain.objects[i].X_WO.translation());
+  }
+}
+
 }  // namespace
 }  // namespace clutterplan

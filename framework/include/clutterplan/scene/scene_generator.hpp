@@ -2,6 +2,7 @@
 // Random scenes as in the paper's Section III: objects of household sizes placed uniformly at
 // random in a rectangle, redrawn when footprints overlap, one of them the target.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,11 @@ struct SceneGeneratorOptions {
   std::uint64_t seed = 1;        // the same seed gives the same scene on every platform
   bool shelf = false;            // walls on the left, right and back of the area
   int maxAttemptsPerObject = 10000;  // redraws before giving up (InvalidArgument)
+  /// Every object's pose estimate uncertain by these standard deviations, planned with
+  /// `uncertaintySamples` samples (scene.planner.uncertaintySamples). Placement does not depend
+  /// on them: the same seed gives the same poses with or without.
+  std::optional<PoseUncertainty> uncertainty;
+  int uncertaintySamples = 0;
 };
 
 /// A valid scene: no footprints overlap, exactly one target, the area's corner at the origin.
