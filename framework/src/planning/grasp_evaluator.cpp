@@ -173,23 +173,19 @@ class WorldTrack {
         if (!rect.contains(positionAt(t))) return t;
         continue;
       }
-      std::array<Vec2, kMaxBoundPoses + 1> centres;
-      centres[0] = positionAt(t);
-      BoundPoses bound;
-      const int n = result_.boundsAt(t, bound);
-      for (int j = 0; j < n; ++j)
-        centres[static_cast<std::size_t>(j + 1)] =
-            X_WH0_ * bound[static_cast<std::size_t>(j)].translation();
+      std::array<Pose2, kMaxBoundPoses + 1> poses;
+      const int n = posesAt(t, poses);
       double spread = 0.0;
-      for (int j = 0; j <= n; ++j) {
-        for (int l = 0; l < j; ++l)
-          spread = std::max(
-              spread,
-              (centres[static_cast<std::size_t>(j)] - centres[static_cast<std::size_t>(l)]).norm());
+      for (int j = 0; j < n; ++j) {
+        for (int l = 0; l < j; ++l) {
+          spread = std::max(spread, (poses[static_cast<std::size_t>(j)].translation() -
+                                     poses[static_cast<std::size_t>(l)].translation())
+                                        .norm());
+        }
       }
       const double margin = kBoundMargin + kBoundSpreadGrowth * spread;
-      for (int j = 0; j <= n; ++j) {
-        if (rect.inset(centres[static_cast<std::size_t>(j)]) < margin) return t;
+      for (int j = 0; j < n; ++j) {
+        if (rect.inset(poses[static_cast<std::size_t>(j)].translation()) < margin) return t;
       }
     }
     return std::nullopt;
@@ -241,14 +237,7 @@ class WorldTrack {
     RoundedConvex placed;
     std::array<Pose2, kMaxBoundPoses + 1> poses;
     for (int i = 0; i < count; ++i) {
-      poses[0] = at(travels[i]);
-      int n = 1;
-      if (result_.bounded) {
-        BoundPoses bound;
-        const int k = result_.boundsAt(travels[i], bound);
-        for (int j = 0; j < k; ++j)
-          poses[static_cast<std::size_t>(n++)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
-      }
+      const int n = posesAt(travels[i], poses);
       for (int j = 0; j < n; ++j) {
         const Pose2& pose = poses[static_cast<std::size_t>(j)];
         for (int l = 0; l < j; ++l) {
@@ -279,15 +268,22 @@ class WorldTrack {
       return;
     }
     std::array<Pose2, kMaxBoundPoses + 1> poses;
-    poses[0] = at(s);
-    BoundPoses bound;
-    const int n = result_.boundsAt(s, bound);
-    for (int i = 0; i < n; ++i)
-      poses[static_cast<std::size_t>(i + 1)] = X_WH0_ * bound[static_cast<std::size_t>(i)];
+    const int n = posesAt(s, poses) - 1;
     boundedFootprint(outline, poses.data(), n + 1, out);
   }
 
  private:
+  // at(t), then (for a bounded prediction) the bound's poses at t in the world; returns how many.
+  int posesAt(double t, std::array<Pose2, kMaxBoundPoses + 1>& out) const {
+    out[0] = at(t);
+    if (!result_.bounded) return 1;
+    BoundPoses bound;
+    const int n = result_.boundsAt(t, bound);
+    for (int j = 0; j < n; ++j)
+      out[static_cast<std::size_t>(j + 1)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
+    return n + 1;
+  }
+
   // The first sample with travel ≥ s (std::lower_bound's answer).
   std::size_t firstAtOrAbove(double s) const {
     std::size_t lo = 0;
