@@ -111,6 +111,45 @@ double turnBulge(const ShapeOutline& outline, double turn) {
   return outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(std::abs(turn), kPi)));
 }
 
+// Footprints gathered into one hull: their core points and box, the turn between their yaws,
+// and the largest distance between the poses of one group (a bound's poses at one travel).
+struct FootprintSpan {
+  std::vector<Vec2> points;
+  Aabb bounds;
+  double yaw0 = 0.0;
+  double yawLo = 0.0;
+  double yawHi = 0.0;
+  double spread = 0.0;
+
+  void clear() {
+    points.clear();  // keeps its capacity
+    bounds = Aabb{};
+    yaw0 = yawLo = yawHi = spread = 0.0;
+  }
+  /// One group of poses (the first group's first pose sets the reference yaw).
+  void add(const ShapeOutline& outline, const Pose2* poses, int count) {
+    if (points.empty()) yaw0 = poses[0].yaw();
+    RoundedConvex placed;
+    for (int j = 0; j < count; ++j) {
+      for (int l = 0; l < j; ++l) {
+        spread = std::max(spread, (poses[j].translation() - poses[l].translation()).norm());
+      }
+      const double turn = wrapAngle(poses[j].yaw() - yaw0);
+      yawLo = std::min(yawLo, turn);
+      yawHi = std::max(yawHi, turn);
+      outline.placeInto(poses[j], placed);
+      for (int v = 0; v < placed.size(); ++v) points.push_back(placed.vertex(v));
+      bounds.extend(placed.bounds());
+    }
+  }
+  /// The rounding that makes the points' hull hold every footprint and the turn between them;
+  /// for a bound also its margin and spread growth.
+  double radius(const ShapeOutline& outline, bool bounded) const {
+    return outline.rounding() + turnBulge(outline, yawHi - yawLo) +
+           (bounded ? kBoundMargin + kBoundSpreadGrowth * spread : 0.0);
+  }
+};
+
 // A predicted trajectory in the world. Samples are looked up (push database) and moved to the
 // world only when a check reads them, with the same numbers as transforming the whole
 // trajectory and interpolating it.
@@ -166,9 +205,8 @@ class WorldTrack {
   /// prediction: any pose of its bound, or within the bound's margin of an edge). Checking the
   /// samples is enough: between them the centre moves on a straight line and `rect` is convex.
   std::optional<double> leaves(const WorldRect& rect, double a, double b) const {
-    std::vector<double> travels;
-    travelsIn(a, b, travels);
-    for (double t : travels) {
+    travelsIn(a, b, scratch_);
+    for (double t : scratch_) {
       if (!result_.bounded) {
         if (!rect.contains(positionAt(t))) return t;
         continue;
@@ -199,10 +237,9 @@ class WorldTrack {
       sweep(a, b, outline, all);
       return all.bounds;
     }
-    std::vector<double> travels;
-    travelsIn(a, b, travels);
+    travelsIn(a, b, scratch_);
     Aabb box;
-    for (double t : travels) {
+    for (double t : scratch_) {
       const Vec2 p = positionAt(t);
       box.extend(Aabb{p, p});
     }
@@ -217,45 +254,22 @@ class WorldTrack {
   /// whole motion (the turn's bulge over all their yaws; for a bound, its margin and spread
   /// growth too). Cheap to box; hulled only where the box meets something.
   struct Sweep {
-    std::vector<Vec2> points;
+    FootprintSpan span;
     double radius = 0.0;
     Aabb bounds;
-    RoundedConvex region() const { return RoundedConvex::hullOfPoints(points, radius); }
+    RoundedConvex region() const { return RoundedConvex::hullOfPoints(span.points, radius); }
   };
   void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
-    std::vector<double> travels;
-    travelsIn(a, b, travels);
-    sweep(travels.data(), static_cast<int>(travels.size()), outline, out);
+    travelsIn(a, b, scratch_);
+    sweep(scratch_.data(), static_cast<int>(scratch_.size()), outline, out);
   }
   void sweep(const double* travels, int count, const ShapeOutline& outline, Sweep& out) const {
-    out.points.clear();
-    out.bounds = Aabb{};
-    double yawLo = 0.0;
-    double yawHi = 0.0;
-    double spread = 0.0;
-    const double yaw0 = at(travels[0]).yaw();
-    RoundedConvex placed;
+    out.span.clear();
     std::array<Pose2, kMaxBoundPoses + 1> poses;
-    for (int i = 0; i < count; ++i) {
-      const int n = posesAt(travels[i], poses);
-      for (int j = 0; j < n; ++j) {
-        const Pose2& pose = poses[static_cast<std::size_t>(j)];
-        for (int l = 0; l < j; ++l) {
-          spread = std::max(
-              spread,
-              (pose.translation() - poses[static_cast<std::size_t>(l)].translation()).norm());
-        }
-        const double turn = wrapAngle(pose.yaw() - yaw0);
-        yawLo = std::min(yawLo, turn);
-        yawHi = std::max(yawHi, turn);
-        outline.placeInto(pose, placed);
-        for (int v = 0; v < placed.size(); ++v) out.points.push_back(placed.vertex(v));
-        out.bounds.extend(placed.bounds());
-      }
-    }
-    out.radius = outline.rounding() + turnBulge(outline, yawHi - yawLo) +
-                 (result_.bounded ? kBoundMargin + kBoundSpreadGrowth * spread : 0.0);
+    for (int i = 0; i < count; ++i) out.span.add(outline, poses.data(), posesAt(travels[i], poses));
+    out.radius = out.span.radius(outline, result_.bounded);
     const double grow = out.radius - outline.rounding();
+    out.bounds = out.span.bounds;
     out.bounds.min -= Vec2::Constant(grow);
     out.bounds.max += Vec2::Constant(grow);
   }
@@ -312,6 +326,7 @@ class WorldTrack {
   LazyPushResult result_;
   mutable std::vector<Pose2> world_;
   mutable std::vector<char> known_;
+  mutable std::vector<double> scratch_;  // travelsIn's answer for one check (no allocation each)
 };
 
 // The model's prediction (sample by sample where the model can), counted in the evaluation.
@@ -371,25 +386,13 @@ CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string 
 
 void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count,
                       RoundedConvex& out) {
-  std::array<RoundedConvex, kMaxBoundPoses + 1> regions;
-  if (count < 1 || count > static_cast<int>(regions.size())) {
-    throw InvalidArgument(
-        fmt::format("a bounded footprint needs 1 to {} poses, got {}", regions.size(), count));
+  if (count < 1 || count > kMaxBoundPoses + 1) {
+    throw InvalidArgument(fmt::format("a bounded footprint needs 1 to {} poses, got {}",
+                                      kMaxBoundPoses + 1, count));
   }
-  double lo = 0.0;
-  double hi = 0.0;
-  double spread = 0.0;
-  for (int i = 0; i < count; ++i) {
-    for (int j = 0; j < i; ++j)
-      spread = std::max(spread, (poses[i].translation() - poses[j].translation()).norm());
-    outline.placeInto(poses[i], regions[static_cast<std::size_t>(i)]);
-    const double turn = wrapAngle(poses[i].yaw() - poses[0].yaw());
-    lo = std::min(lo, turn);
-    hi = std::max(hi, turn);
-  }
-  out = RoundedConvex::hullOf(
-      regions.data(), count,
-      kBoundMargin + turnBulge(outline, hi - lo) + kBoundSpreadGrowth * spread);
+  FootprintSpan span;
+  span.add(outline, poses, count);
+  out = RoundedConvex::hullOfPoints(std::move(span.points), span.radius(outline, true));
 }
 
 std::vector<ParameterDecl> graspParameters() {
