@@ -19,11 +19,20 @@ const char* boolean(bool v) { return v ? "true" : "false"; }
 }  // namespace
 
 std::vector<std::string> benchCsvColumns(bool checked) {
-  std::vector<std::string> columns = {
-      "scene",          "complexity",       "primitive",         "grasps_evaluated",
-      "grasps_feasible", "time_to_first_s", "time_per_evaluation_s", "seed",
-      "static_grasps",  "candidates",       "evaluated_to_first", "found",
-      "predictions",    "engine_fallbacks"};
+  std::vector<std::string> columns = {"scene",
+                                      "complexity",
+                                      "primitive",
+                                      "grasps_evaluated",
+                                      "grasps_feasible",
+                                      "time_to_first_s",
+                                      "time_per_evaluation_s",
+                                      "seed",
+                                      "static_grasps",
+                                      "candidates",
+                                      "evaluated_to_first",
+                                      "found",
+                                      "predictions",
+                                      "engine_fallbacks"};
   if (checked) {
     columns.emplace_back("check_target_grasped");
     columns.emplace_back("check_agrees");
@@ -38,13 +47,12 @@ std::string benchRunsCsv(const BenchResult& result) {
   out += "\n";
   for (const BenchRun& run : result.runs) {
     const BenchScene& scene = result.scenes.at(static_cast<std::size_t>(run.scene));
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", run.scene,
-                       number(scene.complexity),
-                       run.primitive, run.graspsEvaluated, run.graspsFeasible,
-                       number(run.timeToFirstS), number(run.timePerEvaluationS), scene.seed,
-                       scene.staticGrasps >= 0 ? std::to_string(scene.staticGrasps) : "",
-                       run.candidates, run.evaluatedToFirst, boolean(run.found), run.predictions,
-                       run.fallbacks);
+    out += fmt::format(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{}", run.scene, number(scene.complexity),
+        run.primitive, run.graspsEvaluated, run.graspsFeasible, number(run.timeToFirstS),
+        number(run.timePerEvaluationS), scene.seed,
+        scene.staticGrasps >= 0 ? std::to_string(scene.staticGrasps) : "", run.candidates,
+        run.evaluatedToFirst, boolean(run.found), run.predictions, run.fallbacks);
     if (result.checked) {
       out += run.check ? fmt::format(",{},{}", boolean(run.check->targetGrasped),
                                      boolean(run.check->agrees))

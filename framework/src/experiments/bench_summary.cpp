@@ -144,11 +144,10 @@ void fallbacks(std::string& out, const BenchResult& result) {
       predictions += result.run(s, p).predictions;
       fallbacks += result.run(s, p).fallbacks;
     }
-    out += fmt::format("| {} | {} | {} | {:.2f} % |\n", result.primitives[p], predictions,
-                       fallbacks,
-                       predictions > 0 ? 100.0 * static_cast<double>(fallbacks) /
-                                             static_cast<double>(predictions)
-                                       : 0.0);
+    out += fmt::format(
+        "| {} | {} | {} | {:.2f} % |\n", result.primitives[p], predictions, fallbacks,
+        predictions > 0 ? 100.0 * static_cast<double>(fallbacks) / static_cast<double>(predictions)
+                        : 0.0);
   }
   out += "\n";
 }

@@ -387,8 +387,8 @@ CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string 
 void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count,
                       RoundedConvex& out) {
   if (count < 1 || count > kMaxBoundPoses + 1) {
-    throw InvalidArgument(fmt::format("a bounded footprint needs 1 to {} poses, got {}",
-                                      kMaxBoundPoses + 1, count));
+    throw InvalidArgument(
+        fmt::format("a bounded footprint needs 1 to {} poses, got {}", kMaxBoundPoses + 1, count));
   }
   FootprintSpan span;
   span.add(outline, poses, count);

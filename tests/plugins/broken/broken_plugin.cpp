@@ -40,13 +40,9 @@ class Named final : public ActionPrimitive {
 [[maybe_unused]] void* createNull() { return nullptr; }
 
 #if defined(BROKEN_ABI_MISMATCH)
-const ClutterplanPluginInfo kInfo = {999u,
-                                     "primitive",
-                                     "abi_mismatch",
-                                     "Built for another ABI.",
-                                     "0.1.0",
-                                     createAborts,
-                                     destroyAborts};
+const ClutterplanPluginInfo kInfo = {
+    999u,    "primitive",  "abi_mismatch", "Built for another ABI.",
+    "0.1.0", createAborts, destroyAborts};
 #elif defined(BROKEN_CREATE_THROWS)
 const ClutterplanPluginInfo kInfo = {
     CLUTTERPLAN_PLUGIN_ABI_VERSION, "primitive",  "create_throws", "create() throws.",

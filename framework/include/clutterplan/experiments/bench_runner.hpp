@@ -59,29 +59,29 @@ struct BenchOptions {
   /// Defines complexity (the paper: static_grasp). Reused when it is also in `primitives`,
   /// otherwise evaluated on every candidate for the complexity alone. Null: complexity is NaN.
   std::shared_ptr<const ActionPrimitive> complexityPrimitive;
-  int threads = 1;                       // scenes evaluated at once (≥ 1)
-  BenchPushModelFactory pushModel;       // empty: the quasi-static engine (DirectPushModel)
-  BenchCheck check;                      // empty: no check columns
+  int threads = 1;                  // scenes evaluated at once (≥ 1)
+  BenchPushModelFactory pushModel;  // empty: the quasi-static engine (DirectPushModel)
+  BenchCheck check;                 // empty: no check columns
   /// Progress in runs (scene × primitive) done of total; called from one thread at a time.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 /// One primitive on one scene.
 struct BenchRun {
-  int scene = 0;                 // index, 0-based
+  int scene = 0;  // index, 0-based
   std::string primitive;
-  int candidates = 0;            // size of the search space (the same for every primitive)
+  int candidates = 0;  // size of the search space (the same for every primitive)
   // All candidates evaluated (the planner's --all):
   int graspsEvaluated = 0;
   int graspsFeasible = 0;
-  double timePerEvaluationS = 0.0;  // mean of individually timed evaluations
+  double timePerEvaluationS = 0.0;        // mean of individually timed evaluations
   std::map<std::string, int> rejections;  // reason code → count
-  long predictions = 0;          // object pushes predicted over all candidates
-  long fallbacks = 0;            // of them, answered by the engine (PlanResult::fallbacks)
+  long predictions = 0;                   // object pushes predicted over all candidates
+  long fallbacks = 0;                     // of them, answered by the engine (PlanResult::fallbacks)
   // The paper's way: shuffled order, stop at the first feasible one:
-  int evaluatedToFirst = 0;      // evaluations up to and including the first feasible (or all)
+  int evaluatedToFirst = 0;  // evaluations up to and including the first feasible (or all)
   bool found = false;
-  double timeToFirstS = 0.0;     // PlanResult::timeToFirstS of that run, one thread
+  double timeToFirstS = 0.0;  // PlanResult::timeToFirstS of that run, one thread
   std::optional<BenchCheckVerdict> check;
 };
 
@@ -90,8 +90,8 @@ struct BenchScene {
   std::uint64_t seed = 0;
   std::string name;
   int objects = 0;
-  int staticGrasps = -1;         // grasps the complexity primitive found; −1 without one
-  double complexity = 0.0;       // sceneComplexity(staticGrasps), NaN without one
+  int staticGrasps = -1;    // grasps the complexity primitive found; −1 without one
+  double complexity = 0.0;  // sceneComplexity(staticGrasps), NaN without one
 };
 
 struct BenchResult {
@@ -101,9 +101,9 @@ struct BenchResult {
   bool checked = false;                 // a check callback was given (check columns exist)
   SceneGeneratorOptions generator;      // the first scene's seed in generator.seed
   int threads = 1;
-  std::string pushModel;                // ObjectPushModel::name() of the predictions
-  double preparationSeconds = 0.0;      // generating scenes, loading or building push tables
-  double runSeconds = 0.0;              // evaluating, wall time
+  std::string pushModel;            // ObjectPushModel::name() of the predictions
+  double preparationSeconds = 0.0;  // generating scenes, loading or building push tables
+  double runSeconds = 0.0;          // evaluating, wall time
 
   const BenchRun& run(std::size_t scene, std::size_t primitive) const {
     return runs[scene * primitives.size() + primitive];

@@ -13,9 +13,9 @@
 namespace clutterplan {
 
 struct GraspCandidate {
-  int index = 0;              // position in the primitive's candidate list
-  double approachDeg = 0.0;   // approach direction in the world frame [deg]
-  double lateralOffset = 0.0; // hand offset along its +y from the target's COM [m]
+  int index = 0;               // position in the primitive's candidate list
+  double approachDeg = 0.0;    // approach direction in the world frame [deg]
+  double lateralOffset = 0.0;  // hand offset along its +y from the target's COM [m]
 };
 
 /// Reason codes of rejected candidates (docs/primitives.md explains each).
@@ -47,10 +47,10 @@ struct CLUTTERPLAN_API CandidateEvaluation {
   std::string reasonCode;  // empty when feasible
   std::string reason;      // a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
   Pose2 X_WH_start;        // hand pose where the push starts
-  double pushDistance = 0.0;  // hand travel until the fingers close [m]
+  double pushDistance = 0.0;             // hand travel until the fingers close [m]
   std::vector<ObjectOutcome> predicted;  // every object × pressure distribution, scene order
-  int predictions = 0;  // object pushes predicted by the model for this evaluation
-  int fallbacks = 0;    // of them, answered by the engine instead of a lookup (push database)
+  int predictions = 0;                   // object pushes predicted by the model for this evaluation
+  int fallbacks = 0;  // of them, answered by the engine instead of a lookup (push database)
   std::map<std::string, int> fallbackReasons;  // why (LazyPushResult::fallbackReason) → count
   /// Of them, answered with a bound over the table's rows (LazyPushResult::bounded).
   int bounded = 0;

@@ -11,18 +11,18 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/geometry/pose2.hpp"
 #include "clutterplan/geometry/shape.hpp"
-#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/mechanics/push_simulator.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
 #include "clutterplan/scene/hand.hpp"
@@ -125,7 +125,7 @@ struct PushPrediction {
   double contactTravel = 0.0;  // hand travel before first contact [m] (∞ if never)
   /// First travel at which the predicted pose (the same blend as X_H0O) is graspable.
   std::optional<double> graspableTravel;
-  int row = -1;                           // nearest grid row, −1 if none
+  int row = -1;                                    // nearest grid row, −1 if none
   PushLookupDoubt doubt = PushLookupDoubt::kNone;  // kNone unless outcome is kPushed
 };
 
@@ -195,7 +195,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   double pushedFrom_ = std::numeric_limits<double>::infinity();
   std::optional<double> freeGraspable_;
   std::array<Corner, 4> corners_{};
-  int cornerCount_ = 0;  // bilinear corners with contact and weight > 0
+  int cornerCount_ = 0;       // bilinear corners with contact and weight > 0
   bool stillCorner_ = false;  // a bilinear corner with weight > 0 has no contact
   Corner nearest_;
   int row_ = -1;
