@@ -50,7 +50,10 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
     // disagreement about it is no reason to ask the engine.
     doubt = PushLookupDoubt::kNone;
   }
-  const PushQuery::RowGraspability rows = query->rowGraspability(options.distance);
+  // What the rows say about graspability matters only to a bounded answer.
+  const PushQuery::RowGraspability rows = options.allowBounded
+                                              ? query->rowGraspability(options.distance)
+                                              : PushQuery::RowGraspability{};
   if (doubt == PushLookupDoubt::kGraspability && options.allowBounded && rows.rows > 0 &&
       rows.graspable == rows.rows) {
     // Every row becomes graspable but the blend's crossing is in doubt: a bound over the rows
