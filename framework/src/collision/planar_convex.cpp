@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "clutterplan/core/error.hpp"
@@ -145,6 +146,32 @@ double ShapeOutline::coreRadius() const {
   double r = 0.0;
   for (int i = 0; i < count_; ++i) r = std::max(r, vertices_[static_cast<std::size_t>(i)].norm());
   return r;
+}
+
+double ShapeOutline::widthAlongYOverTurn(double yawFrom, double yawTo) const {
+  if (!(yawTo >= yawFrom)) {
+    throw InvalidArgument(fmt::format("a turn from {} to {} rad runs backwards", yawFrom, yawTo));
+  }
+  if (count_ == 0) return 2.0 * radius_;
+  // A vertex at angle φ and distance r from the origin, turned by θ, is at y = r·sin(θ + φ): over
+  // the turn it reaches r where θ + φ = π/2 lies in it (−r where −π/2 does), else an end.
+  const double turn = yawTo - yawFrom;
+  auto reaches = [&](double phase) {  // is θ + φ = phase (mod 2π) for some θ in the turn?
+    const double since = std::fmod(std::fmod(phase - yawFrom, 2.0 * kPi) + 2.0 * kPi, 2.0 * kPi);
+    return turn >= 2.0 * kPi || since <= turn;
+  };
+  double high = -std::numeric_limits<double>::infinity();
+  double low = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count_; ++i) {
+    const Vec2& v = vertices_[static_cast<std::size_t>(i)];
+    const double r = v.norm();
+    const double phi = std::atan2(v.y(), v.x());
+    const double atFrom = r * std::sin(yawFrom + phi);
+    const double atTo = r * std::sin(yawTo + phi);
+    high = std::max(high, reaches(0.5 * kPi - phi) ? r : std::max(atFrom, atTo));
+    low = std::min(low, reaches(-0.5 * kPi - phi) ? -r : std::min(atFrom, atTo));
+  }
+  return high - low;
 }
 
 RoundedConvex RoundedConvex::hullOf(const RoundedConvex* regions, int count, double margin) {

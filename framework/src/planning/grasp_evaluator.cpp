@@ -450,6 +450,22 @@ std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspC
   return advanced(onTarget, -backup);
 }
 
+double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses, int count) {
+  if (count < 1 || count > kMaxBoundPoses + 1) {
+    throw InvalidArgument(
+        fmt::format("a bounded width needs 1 to {} poses, got {}", kMaxBoundPoses + 1, count));
+  }
+  double lo = 0.0;
+  double hi = 0.0;
+  for (int i = 1; i < count; ++i) {
+    const double turn = wrapAngle(poses[i].yaw() - poses[0].yaw());
+    lo = std::min(lo, turn);
+    hi = std::max(hi, turn);
+  }
+  return outline.widthAlongYOverTurn(poses[0].yaw() + lo - kBoundYawMargin,
+                                     poses[0].yaw() + hi + kBoundYawMargin);
+}
+
 namespace {
 
 // The target where the fingers close: whether they hold it, and its width across them.
@@ -482,9 +498,7 @@ TargetAtClose targetAtClose(const LazyPushResult& result, const GraspRegion& gra
   if (!result.bounded) {
     at.width = widthAcrossFingers(outline, X_HO[0]);
   } else {
-    RoundedConvex all;
-    boundedFootprint(outline, X_HO.data(), count, all);
-    at.width = all.bounds().max.y() - all.bounds().min.y();
+    at.width = boundedWidthAlongY(outline, X_HO.data(), count);
   }
   return at;
 }

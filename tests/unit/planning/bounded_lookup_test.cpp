@@ -80,6 +80,7 @@ TEST(BoundedLookups, TheEngineEndsWithinTheBoundOfTheRows) {
       int bounded = 0;
       int within = 0;
       int within5 = 0;
+      int narrower = 0;  // the engine's width across the hand within the bound's
       for (int i = 0; i < 3000 && bounded < 300; ++i) {
         const auto draw = queries.next();
         if (!draw) continue;
@@ -99,6 +100,8 @@ TEST(BoundedLookups, TheEngineEndsWithinTheBoundOfTheRows) {
         const double out = protrusion(shape, truth, region);
         within += out == 0.0;
         within5 += out <= 5e-3;
+        narrower += outline.widthAlongYOverTurn(truth.yaw(), truth.yaw()) <=
+                    boundedWidthAlongY(outline, bound.data(), n) + 1e-9;
       }
       const std::string name = std::string(toString(shape.type())) + "_" + toString(pressure);
       RecordProperty(name + "_bounded", bounded);
@@ -108,8 +111,10 @@ TEST(BoundedLookups, TheEngineEndsWithinTheBoundOfTheRows) {
       // inside it (98.7–100 % when written), and 99 % within 5 mm of it.
       EXPECT_GE(within, 0.97 * bounded) << name;
       EXPECT_GE(within5, 0.99 * bounded) << name;
-      std::printf("%s: %d bounded, %d within (%.1f %%), %d within 5 mm\n", name.c_str(), bounded,
-                  within, 100.0 * within / bounded, within5);
+      EXPECT_GE(narrower, 0.97 * bounded) << name;
+      std::printf("%s: %d bounded, %d within (%.1f %%), %d within 5 mm, %d narrower (%.1f %%)\n",
+                  name.c_str(), bounded, within, 100.0 * within / bounded, within5, narrower,
+                  100.0 * narrower / bounded);
     }
   }
 }

@@ -86,6 +86,11 @@ class CLUTTERPLAN_API ShapeOutline {
   double coreRadius() const;
   /// The rounding of its placed regions (the disc's radius, 0 for a polygon).
   double rounding() const { return radius_; }
+  /// Largest extent along y of the outline turned by any yaw in [yawFrom, yawTo] (yawTo ≥
+  /// yawFrom): an upper bound, the sum of the highest and the lowest any vertex reaches over the
+  /// turn; exact where the two are reached at the same yaw, as for a shape symmetric about its
+  /// origin, and at yawFrom == yawTo.
+  double widthAlongYOverTurn(double yawFrom, double yawTo) const;
 
  private:
   std::array<Vec2, RoundedConvex::kMaxVertices / 2> vertices_{};

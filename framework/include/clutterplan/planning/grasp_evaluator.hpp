@@ -30,6 +30,13 @@ struct GraspPolicy {
 CLUTTERPLAN_API void boundedFootprint(const ShapeOutline& outline, const Pose2* poses, int count,
                                       RoundedConvex& out);
 
+/// The largest width along the hand's y a bounded prediction allows: the outline turned by any
+/// yaw between the lowest and the highest of `poses` (1 to kMaxBoundPoses + 1, yaws compared with
+/// the first's), widened by kBoundYawMargin either way. Translation leaves a width unchanged, so
+/// this is tighter than the width of boundedFootprint() where the poses lie side by side.
+CLUTTERPLAN_API double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses,
+                                          int count);
+
 /// The parameters every grasp primitive declares, and the policy they give.
 CLUTTERPLAN_API std::vector<ParameterDecl> graspParameters();
 CLUTTERPLAN_API GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove,
@@ -41,6 +48,9 @@ inline constexpr double kBoundMargin = 2e-3;
 /// ... and by this share of the largest distance between its poses: where rows part ways, the
 /// engine's answer may lie beyond the farthest of them.
 inline constexpr double kBoundSpreadGrowth = 0.5;
+/// The yaws a bounded prediction allows are those between its poses' widened by this [rad]
+/// either way (planning.BoundedLookups measures how often the engine's width falls within).
+inline constexpr double kBoundYawMargin = 2.0 * kPi / 180.0;
 /// Predicted footprints may overlap by less than this before it counts as a collision [m]; the
 /// engine itself resolves contact to 0.1 mm.
 inline constexpr double kPredictionOverlapTolerance = 1e-4;
