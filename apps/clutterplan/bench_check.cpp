@@ -23,8 +23,9 @@ std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const s
       for (const auto& object : pressure.objects) {
         if (!object.predictedMoved && !object.simulatedMoved) continue;
         const SceneObject* source = scene.findObject(object.name);
-        verdict.movedObjects.push_back({object.name, pressure.pressure, source && source->target,
-                                        object.positionError, object.yawErrorDeg, object.yawChecked});
+        verdict.movedObjects.push_back({object.name, object.pressure, source && source->target,
+                                        object.positionError, object.yawErrorDeg,
+                                        object.yawChecked});
       }
     }
     return verdict;

@@ -217,7 +217,7 @@ class Replay {
     supported.startPosition = body->GetPosition();
     supported.startAngle = body->GetAngle();
     supported.maxForce = scene_.support.friction * static_cast<double>(body->GetMass()) * kGravity;
-    supported.c = limitSurfaceRadius(object.shape, request_.pressure) * kUnitsPerMeter;
+    supported.c = limitSurfaceRadius(object.shape, request_.pressureOf(index)) * kUnitsPerMeter;
     b2FrictionJointDef joint;
     joint.bodyA = ground_;
     joint.bodyB = body;
@@ -429,6 +429,10 @@ std::vector<std::vector<Vec2>> splitConvexPolygon(const std::vector<Vec2>& verti
 
 ReplayResult replayInBox2d(const Scene& scene, const ReplayRequest& request, const Box2dSettings& settings) {
   validate(request, settings);
+  if (!request.objectPressures.empty() && request.objectPressures.size() != scene.objects.size()) {
+    throw InvalidArgument(fmt::format("{} per-object pressure distributions for {} objects",
+                                      request.objectPressures.size(), scene.objects.size()));
+  }
   // Box2D 2.4.1 counts GJK and time-of-impact calls in unsynchronised globals (b2_gjkCalls, …):
   // replays on several threads would race on them, so they take turns.
   static std::mutex box2dGlobals;

@@ -52,7 +52,10 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
     all.insert(all.end(), p.contacts.begin(), p.contacts.end());
     Json block;
     block["engine"] = check.engine;
-    block["pressure"] = toString(p.pressure);
+    block["pressure"] = p.mixed() ? "mixed" : toString(p.pressure);
+    Json perObject = Json::object();
+    for (const auto& o : p.objects) perObject[o.name] = toString(o.pressure);
+    block["object_pressures"] = std::move(perObject);
     block["target_grasped"] = p.targetGrasped;
     block["agrees"] = p.agrees;
     block["contacts"] = contactPairs(p.contacts);
@@ -63,8 +66,8 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
     block["first_touch"] = std::move(firstTouch);
     Json blockObjects = Json::array();
     for (const auto& o : p.objects) {
-      blockObjects.push_back(objectJson(o, p.pressure));
-      objects.push_back(objectJson(o, p.pressure));
+      blockObjects.push_back(objectJson(o, o.pressure));
+      objects.push_back(objectJson(o, o.pressure));
     }
     block["objects"] = std::move(blockObjects);
     block["disagreements"] = p.disagreements;

@@ -25,10 +25,14 @@ const ObjectOutcome* predictionFor(const std::vector<ObjectOutcome>& predicted,
 }
 
 PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
-                              PressureDistribution pressure, const ReplayResult& replay,
-                              const CheckTolerance& tolerance) {
+                              const std::vector<PressureDistribution>& pressures,
+                              const ReplayResult& replay, const CheckTolerance& tolerance) {
   PressureCheck check;
-  check.pressure = pressure;
+  check.objectPressures = pressures;
+  check.pressure = pressures.front();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].target) check.pressure = pressures[i];
+  }
   check.targetGrasped = replay.targetGrasped.value_or(false);
   check.contacts = replay.contacts;
   check.steps = replay.steps;
@@ -42,7 +46,8 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
     const auto& object = scene.objects[i];
     ObjectCheck entry;
     entry.name = object.name;
-    const ObjectOutcome* predicted = predictionFor(grasp.predicted, object.name, pressure);
+    entry.pressure = pressures[i];
+    const ObjectOutcome* predicted = predictionFor(grasp.predicted, object.name, pressures[i]);
     entry.predictedFinal = predicted ? predicted->final : object.X_WO;
     entry.predictedMoved = predicted ? predicted->moved : false;
     entry.simulatedFinal = replay.trajectories_W.at(i).back().X_H0O;
@@ -66,6 +71,11 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
 
 }  // namespace
 
+bool PressureCheck::mixed() const {
+  return std::any_of(objectPressures.begin(), objectPressures.end(),
+                     [&](PressureDistribution p) { return p != objectPressures.front(); });
+}
+
 bool GraspCheck::targetGrasped() const {
   return !pressures.empty() &&
          std::all_of(pressures.begin(), pressures.end(), [](const auto& p) { return p.targetGrasped; });
@@ -76,6 +86,55 @@ bool GraspCheck::agrees() const {
          std::all_of(pressures.begin(), pressures.end(), [](const auto& p) { return p.agrees; });
 }
 
+std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
+    const Scene& scene, const std::vector<ObjectOutcome>& predicted) {
+  const auto& distributions = scene.physics.pressure;
+  const std::size_t objects = scene.objects.size();
+  std::vector<std::vector<PressureDistribution>> out;
+  for (const PressureDistribution p : distributions) out.emplace_back(objects, p);
+  std::vector<std::size_t> moved;  // objects the plan moves under some distribution
+  for (std::size_t i = 0; i < objects; ++i) {
+    const bool moves = std::any_of(predicted.begin(), predicted.end(), [&](const ObjectOutcome& o) {
+      return o.name == scene.objects[i].name && o.moved;
+    });
+    if (moves) moved.push_back(i);
+  }
+  const std::size_t n = distributions.size();
+  if (n < 2 || moved.size() < 2) return out;
+  auto mixed = [](const std::vector<PressureDistribution>& c) {
+    return std::any_of(c.begin(), c.end(), [&](PressureDistribution p) { return p != c.front(); });
+  };
+  std::size_t all = 1;  // n^|moved|, stopping once past the cap
+  for (std::size_t k = 0; k < moved.size() && all <= kMaxPressureCombinations; ++k) all *= n;
+  if (all <= kMaxPressureCombinations) {
+    for (std::size_t code = 0; code < all; ++code) {  // digit k: moved[k]'s distribution
+      std::vector<PressureDistribution> c(objects);
+      std::size_t rest = code;
+      std::vector<PressureDistribution> ofMoved;
+      for (std::size_t k = 0; k < moved.size(); ++k, rest /= n) {
+        ofMoved.push_back(distributions[rest % n]);
+      }
+      for (std::size_t i = 0; i < objects; ++i) c[i] = ofMoved.front();
+      for (std::size_t k = 0; k < moved.size(); ++k) c[moved[k]] = ofMoved[k];
+      if (mixed(c)) out.push_back(std::move(c));
+    }
+    return out;
+  }
+  for (std::size_t a = 0; a < moved.size(); ++a) {
+    for (std::size_t b = a + 1; b < moved.size(); ++b) {
+      for (const PressureDistribution p : distributions) {
+        for (const PressureDistribution q : distributions) {
+          if (p == q) continue;
+          std::vector<PressureDistribution> c(objects, p);
+          c[moved[b]] = q;
+          out.push_back(std::move(c));
+        }
+      }
+    }
+  }
+  return out;
+}
+
 GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
                       const Scene& scene, const GraspToCheck& grasp,
                       const CheckTolerance& tolerance) {
@@ -83,14 +142,15 @@ GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters
   GraspCheck out;
   out.engine = checker.name();
   out.tolerance = tolerance;
-  for (const PressureDistribution pressure : scene.physics.pressure) {
+  for (auto& pressures : replayPressureCombinations(scene, grasp.predicted)) {
     ReplayRequest request;
     request.X_WH0 = grasp.X_WH_start;
     request.distance = grasp.pushDistance;
-    request.pressure = pressure;
+    request.pressure = pressures.front();
+    request.objectPressures = pressures;
     request.closeFingers = true;
     const ReplayResult replay = checker.replay(scene, parameters, request);
-    out.pressures.push_back(comparePressure(scene, grasp, pressure, replay, tolerance));
+    out.pressures.push_back(comparePressure(scene, grasp, pressures, replay, tolerance));
   }
   return out;
 }

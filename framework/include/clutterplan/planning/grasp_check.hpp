@@ -21,6 +21,7 @@ struct CheckTolerance {
 
 struct ObjectCheck {
   std::string name;
+  PressureDistribution pressure = PressureDistribution::kUniform;  // the one it was replayed with
   Pose2 predictedFinal;  // X_WO the planner predicted where the fingers close
   Pose2 simulatedFinal;  // X_WO the checker simulated at the end of the push
   double positionError = 0.0;  // [m]
@@ -30,9 +31,12 @@ struct ObjectCheck {
   bool yawChecked = true;  // false for discs: a disc's yaw does not change its footprint
 };
 
-/// One replay under one pressure distribution.
-struct PressureCheck {
+/// One replay under one combination of the objects' pressure distributions.
+struct CLUTTERPLAN_API PressureCheck {
+  /// The distribution every object rests with; where they differ (mixed()), the target's.
   PressureDistribution pressure = PressureDistribution::kUniform;
+  std::vector<PressureDistribution> objectPressures;  // per object, scene order
+  bool mixed() const;
   bool targetGrasped = false;
   /// Grasped, no object–object or object–obstacle contact, every object within tolerance (a
   /// disc's yaw excepted).
@@ -46,7 +50,9 @@ struct PressureCheck {
 struct CLUTTERPLAN_API GraspCheck {
   std::string engine;
   CheckTolerance tolerance;
-  std::vector<PressureCheck> pressures;  // in the scene's physics.pressure order
+  /// One replay per combination replayPressureCombinations() gives: the scene's distributions
+  /// shared by every object first (physics.pressure order), then the mixed ones.
+  std::vector<PressureCheck> pressures;
 
   bool targetGrasped() const;  // under every pressure distribution
   bool agrees() const;         // under every pressure distribution
@@ -62,7 +68,19 @@ struct GraspToCheck {
 /// Objects whose simulated pose changed by more than this count as moved [m, rad].
 inline constexpr double kReplayMovedTolerance = 1e-4;
 
-/// Replays `grasp` under each of the scene's pressure distributions and compares.
+/// Most replays of one grasp over mixed pressure combinations before only pairs are mixed.
+inline constexpr std::size_t kMaxPressureCombinations = 16;
+
+/// The combinations of per-object pressure distributions worth replaying for `predicted`: each
+/// of the scene's distributions for every object; then, over the objects the plan moves under
+/// some distribution (only they can meet one another as predicted), every assignment of
+/// distributions when there are at most kMaxPressureCombinations of them, else every mixed
+/// assignment of each pair of them (the others at the first one's). Objects the plan leaves
+/// alone take the first moved object's distribution: one that is touched disagrees anyway.
+CLUTTERPLAN_API std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
+    const Scene& scene, const std::vector<ObjectOutcome>& predicted);
+
+/// Replays `grasp` under each combination of replayPressureCombinations() and compares.
 CLUTTERPLAN_API GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
                                       const Scene& scene, const GraspToCheck& grasp,
                                       const CheckTolerance& tolerance = {});

@@ -19,9 +19,17 @@ struct ReplayRequest {
   Pose2 X_WH0;                     // hand start pose in the world
   double distance = 0.0;           // hand travel along the hand's +x [m], ≥ 0
   PressureDistribution pressure = PressureDistribution::kUniform;  // support friction model
+  /// Each object's own distribution (scene order), where they differ: each object's is its own
+  /// unknown (docs/validation.md, "Pressure combinations"). Empty: `pressure` for every object.
+  std::vector<PressureDistribution> objectPressures;
   bool stopWhenGraspable = false;  // end the push once the target is graspable (grippers)
   bool closeFingers = false;       // grippers: close the fingers after the push
   double sampleSpacing = 1e-3;     // trajectory resolution in hand travel [m]
+
+  /// The distribution scene.objects[object] rests with.
+  PressureDistribution pressureOf(std::size_t object) const {
+    return object < objectPressures.size() ? objectPressures[object] : pressure;
+  }
 };
 
 /// Two bodies that touched: object–object or object–obstacle (the hand touching objects is the
