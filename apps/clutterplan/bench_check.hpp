@@ -6,6 +6,7 @@
 
 #include "clutterplan/experiments/bench_runner.hpp"
 #include "clutterplan/planning/grasp_check.hpp"
+#include "clutterplan/planning/perturbation_check.hpp"
 #include "clutterplan/planning/plugin.hpp"
 
 namespace clutterplan::app {
@@ -13,7 +14,10 @@ namespace clutterplan::app {
 /// The check for `bench --check`: checker `name` from `registry` with its default parameters,
 /// comparing within `tolerance`; nullopt when no such checker is loaded. The function returned is
 /// called concurrently from the benchmark's worker threads (each replay builds its own world).
+/// With perturbation.draws > 0, each plan is also replayed on that many draws of the true poses
+/// (checkUnderPerturbation), seeded by perturbation.seed mixed with the scene's planner.seed.
 std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const std::string& name,
-                                         const CheckTolerance& tolerance);
+                                         const CheckTolerance& tolerance,
+                                         const PerturbationOptions& perturbation);
 
 }  // namespace clutterplan::app

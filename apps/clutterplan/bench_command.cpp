@@ -13,22 +13,23 @@
 #include "area_option.hpp"
 #include "bench_check.hpp"
 #include "bench_scaling.hpp"
+#include "checker_options.hpp"
 #include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/core/version.hpp"
-#include "checker_options.hpp"
 #include "clutterplan/experiments/bench_csv.hpp"
-#include "clutterplan/experiments/check_validation.hpp"
 #include "clutterplan/experiments/bench_figures.hpp"
 #include "clutterplan/experiments/bench_statistics.hpp"
 #include "clutterplan/experiments/bench_summary.hpp"
+#include "clutterplan/experiments/check_validation.hpp"
 #include "clutterplan/experiments/machine_info.hpp"
 #include "clutterplan/experiments/ompl_benchmark_log.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "progress_bar.hpp"
 #include "push_model_options.hpp"
+#include "uncertainty_option.hpp"
 
 namespace clutterplan::app {
 namespace {
@@ -44,6 +45,9 @@ struct BenchCommandOptions {
   std::size_t mostComplex = 60;
   bool check = false;
   std::shared_ptr<CheckerOptions> checker;  // --checker and tolerances, for --check
+  std::shared_ptr<UncertaintyOption> uncertainty;  // --uncertainty and --samples
+  int perturb = 0;                                 // --perturb K, with --check
+  std::uint64_t perturbSeed = 1;
   std::string out = "bench-results";
   bool noProgress = false;
   int threads = 1;
@@ -55,6 +59,7 @@ std::string commandLine(const BenchCommandOptions& o) {
   std::string line = fmt::format("clutterplan bench --scenes {} --objects {} --area {} --seed {}",
                                  o.scenes, o.objects, o.area, o.seed);
   if (o.shelf) line += " --shelf";
+  line += o.uncertainty->commandLine();
   line += " --primitives " + fmt::format("{}", fmt::join(o.primitives, ","));
   line += fmt::format(" --threads {}", o.threads);
   const BenchCommandOptions defaults;
@@ -72,6 +77,8 @@ std::string commandLine(const BenchCommandOptions& o) {
     if (o.checker->tolerance.yawDeg != checkerDefaults.tolerance.yawDeg) {
       line += fmt::format(" --yaw-tolerance {}", o.checker->tolerance.yawDeg);
     }
+    if (o.perturb > 0)
+      line += fmt::format(" --perturb {} --perturb-seed {}", o.perturb, o.perturbSeed);
   }
   return line;
 }
@@ -98,7 +105,15 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   }
   if (o.check) {
     if (!checkerAvailableReporting(registry, o.checker->checker)) return toInt(ExitCode::kUsageError);
-    auto check = benchCheckFrom(registry, o.checker->checker, o.checker->tolerance);
+    PerturbationOptions perturbation;
+    perturbation.draws = o.perturb;
+    perturbation.seed = o.perturbSeed;
+    if (o.perturb > 0 && o.uncertainty->sigmas.empty()) {
+      spdlog::error(
+          "--perturb draws the true poses from the objects' uncertainty: give --uncertainty");
+      return toInt(ExitCode::kUsageError);
+    }
+    auto check = benchCheckFrom(registry, o.checker->checker, o.checker->tolerance, perturbation);
     if (!check) return toInt(ExitCode::kUsageError);
     bench.check = std::move(*check);
   }
@@ -109,6 +124,7 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   bench.generator.areaY = area->second;
   bench.generator.seed = o.seed;
   bench.generator.shelf = o.shelf;
+  o.uncertainty->applyTo(bench.generator);
   bench.threads = o.threads;
   auto stats = std::make_shared<PushModelStats>();
   bench.pushModel = makePushModelFactory(models, stats);
@@ -202,6 +218,17 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
                     "Replay every planned grasp with the cross-checker (adds check columns, "
                     "checks.csv and validation.md)");
   o->checker = addCheckerOptions(*command);
+  auto* perturb =
+      command
+          ->add_option("--perturb", o->perturb,
+                       "With --check: also replay every plan on K draws of the true poses from the "
+                       "scenes' uncertainty (needs --uncertainty; docs/validation.md)")
+          ->check(CLI::Range(1, 10000));
+  perturb->needs(command->get_option("--check"));
+  command->add_option("--perturb-seed", o->perturbSeed, "Seed of the perturbed draws")
+      ->needs(perturb)
+      ->capture_default_str();
+  o->uncertainty = addUncertaintyOption(*command);
   command->add_option("--out", o->out, "Output directory")->capture_default_str();
   command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
   command->add_option("--threads", o->threads, "Scenes evaluated at once (each primitive on one thread)")
@@ -210,8 +237,9 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
   addScalingOptions(*command, o->scaling);
   // The scaling study draws its own scenes and plans with one primitive, unchecked: the
   // benchmark's scene, primitive and check options would be silently ignored, so refuse them.
-  for (const char* benchOnly : {"--scenes", "--objects", "--area", "--shelf", "--primitives",
-                                "--complexity-primitive", "--most-complex", "--check", "--threads"}) {
+  for (const char* benchOnly :
+       {"--scenes", "--objects", "--area", "--shelf", "--primitives", "--complexity-primitive",
+        "--most-complex", "--check", "--threads", "--uncertainty", "--samples"}) {
     command->get_option("--scaling")->excludes(command->get_option(benchOnly));
   }
   auto plugins = addPluginOptions(*command);

@@ -1,11 +1,17 @@
 #include <spdlog/spdlog.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <iostream>
+#include <optional>
 
 #include "checker_options.hpp"
+#include "clutterplan/core/error.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/io/check_json.hpp"
 #include "clutterplan/io/plan_output.hpp"
+#include "clutterplan/planning/perturbation_check.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "scene_input.hpp"
@@ -16,7 +22,20 @@ namespace {
 struct CheckCommandOptions {
   std::string plan;
   bool json = false;
+  int perturb = 0;
+  std::uint64_t perturbSeed = 1;
 };
+
+void printPerturbationSummary(const PerturbationCheck& perturbed) {
+  std::cout << fmt::format(
+      "perturbed replays: {} of {} succeed (true poses drawn from the "
+      "scene's uncertainty, seed {})\n",
+      perturbed.succeeded(), perturbed.replays.size(), perturbed.options.seed);
+  for (std::size_t k = 0; k < perturbed.replays.size(); ++k) {
+    const auto& r = perturbed.replays[k];
+    if (!r.success) std::cout << fmt::format("  draw {}: {}\n", k + 1, r.failure);
+  }
+}
 
 }  // namespace
 
@@ -27,6 +46,15 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<CheckCommandOptions>();
   command->add_option("PLAN", options->plan, "Plan file written by `clutterplan plan --out`")->required();
   command->add_flag("--json", options->json, "Print the report as one JSON object");
+  command
+      ->add_option("--perturb", options->perturb,
+                   "Also replay the plan on K draws of the true poses from the scene's stated "
+                   "uncertainty (docs/validation.md, \"Perturbed replays\")")
+      ->check(CLI::Range(1, 10000));
+  command
+      ->add_option("--perturb-seed", options->perturbSeed,
+                   "Seed of the perturbed draws, independent of the planner's seed")
+      ->capture_default_str();
   auto checkerOptions = addCheckerOptions(*command);
   auto plugins = addPluginOptions(*command);
   command->callback([&action, options, checkerOptions, plugins] {
@@ -45,10 +73,32 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
       const GraspToCheck grasp{plan.grasp.X_WH_start, plan.grasp.pushDistance, plan.grasp.predicted};
       const GraspCheck check =
           checkGrasp(*ready->checker, ready->parameters, plan.scene, grasp, checkerOptions->tolerance);
+      std::optional<PerturbationCheck> perturbed;
+      if (options->perturb > 0) {
+        if (std::none_of(plan.scene.objects.begin(), plan.scene.objects.end(),
+                         [](const SceneObject& o) { return o.uncertainty.has_value(); })) {
+          spdlog::error(
+              "{}: --perturb draws the true poses from the objects' `uncertainty`, and "
+              "no object of the scene states one",
+              options->plan);
+          return toInt(ExitCode::kInvalidInput);
+        }
+        PerturbationOptions perturbation;
+        perturbation.draws = options->perturb;
+        perturbation.seed = options->perturbSeed;
+        try {
+          perturbed = checkUnderPerturbation(*ready->checker, ready->parameters, plan.scene, grasp,
+                                             perturbation);
+        } catch (const InvalidArgument& e) {  // the stated uncertainty leaves no room
+          spdlog::error("{}: {}", options->plan, e.what());
+          return toInt(ExitCode::kInvalidInput);
+        }
+      }
       if (options->json) {
-        std::cout << graspCheckToJson(check);
+        std::cout << (perturbed ? graspCheckToJson(check, *perturbed) : graspCheckToJson(check));
       } else {
         printCheckSummary(check);
+        if (perturbed) printPerturbationSummary(*perturbed);
       }
       return toInt(check.agrees() ? ExitCode::kSuccess : ExitCode::kCheckDisagrees);
     };

@@ -36,6 +36,8 @@ std::vector<std::string> benchCsvColumns(bool checked) {
   if (checked) {
     columns.emplace_back("check_target_grasped");
     columns.emplace_back("check_agrees");
+    columns.emplace_back("perturbed_draws");
+    columns.emplace_back("perturbed_succeeded");
   }
   return columns;
 }
@@ -54,9 +56,10 @@ std::string benchRunsCsv(const BenchResult& result) {
         scene.staticGrasps >= 0 ? std::to_string(scene.staticGrasps) : "", run.candidates,
         run.evaluatedToFirst, boolean(run.found), run.predictions, run.fallbacks);
     if (result.checked) {
-      out += run.check ? fmt::format(",{},{}", boolean(run.check->targetGrasped),
-                                     boolean(run.check->agrees))
-                       : std::string(",,");
+      out += run.check ? fmt::format(",{},{},{},{}", boolean(run.check->targetGrasped),
+                                     boolean(run.check->agrees), run.check->perturbedDraws,
+                                     run.check->perturbedSucceeded)
+                       : std::string(",,,,");
     }
     out += "\n";
   }

@@ -68,9 +68,16 @@ std::string checkValidationMarkdown(const BenchResult& result, const std::string
   out += fmt::format("`{}`: {} scenes; every plan (the first feasible grasp in the planner's random "
                      "order) replayed under each listed pressure distribution.\n\n",
                      command, result.scenes.size());
-  out += "| primitive | plans | target grasped | agrees | with contacts |\n|---|---:|---:|---:|---:|\n";
+  bool perturbed = false;
+  for (const auto& run : result.runs)
+    perturbed = perturbed || (run.check && run.check->perturbedDraws > 0);
+  out += perturbed
+             ? "| primitive | plans | target grasped | agrees | with contacts | perturbed replays "
+               "succeed |\n|---|---:|---:|---:|---:|---:|\n"
+             : "| primitive | plans | target grasped | agrees | with contacts "
+               "|\n|---|---:|---:|---:|---:|\n";
   for (std::size_t p = 0; p < result.primitives.size(); ++p) {
-    int plans = 0, grasped = 0, agrees = 0, contacts = 0;
+    int plans = 0, grasped = 0, agrees = 0, contacts = 0, draws = 0, succeeded = 0;
     for (std::size_t s = 0; s < result.scenes.size(); ++s) {
       const BenchRun& run = result.run(s, p);
       if (!run.check) continue;
@@ -78,9 +85,14 @@ std::string checkValidationMarkdown(const BenchResult& result, const std::string
       grasped += run.check->targetGrasped ? 1 : 0;
       agrees += run.check->agrees ? 1 : 0;
       contacts += run.check->contacts > 0 ? 1 : 0;
+      draws += run.check->perturbedDraws;
+      succeeded += run.check->perturbedSucceeded;
     }
-    out += fmt::format("| {} | {} | {} ({}) | {} ({}) | {} |\n", result.primitives[p], plans, grasped,
+    out += fmt::format("| {} | {} | {} ({}) | {} ({}) | {} |", result.primitives[p], plans, grasped,
                        percent(grasped, plans), agrees, percent(agrees, plans), contacts);
+    out += perturbed
+               ? fmt::format(" {} of {} ({}) |\n", succeeded, draws, percent(succeeded, draws))
+               : std::string("\n");
   }
   out += "\nPredicted vs simulated final pose of moved objects (each object × pressure distribution "
          "of each plan; a disc's yaw is not counted):\n\n";

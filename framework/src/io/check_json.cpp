@@ -39,6 +39,8 @@ Json objectJson(const ObjectCheck& o, PressureDistribution pressure) {
 
 }  // namespace
 
+nlohmann::ordered_json poseJsonValue(const Pose2& X_WO) { return poseJson(X_WO); }
+
 nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
   Json out;
   out["engine"] = check.engine;
@@ -84,6 +86,33 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
 
 std::string graspCheckToJson(const GraspCheck& check, int indent) {
   return detail::checkJsonValue(check).dump(indent) + "\n";
+}
+
+std::string graspCheckToJson(const GraspCheck& check, const PerturbationCheck& perturbed,
+                             int indent) {
+  using Json = nlohmann::ordered_json;
+  Json out = detail::checkJsonValue(check);
+  Json block;
+  block["draws"] = perturbed.options.draws;
+  block["seed"] = perturbed.options.seed;
+  block["succeeded"] = perturbed.succeeded();
+  Json replays = Json::array();
+  for (const auto& r : perturbed.replays) {
+    Json entry;
+    entry["success"] = r.success;
+    entry["failure"] = r.failure;
+    entry["redraws"] = r.redraws;
+    Json poses = Json::array();
+    for (const auto& X : r.X_WO) poses.push_back(detail::poseJsonValue(X));
+    entry["poses"] = std::move(poses);
+    Json pressures = Json::array();
+    for (auto p : r.pressures) pressures.push_back(toString(p));
+    entry["pressures"] = std::move(pressures);
+    replays.push_back(std::move(entry));
+  }
+  block["replays"] = std::move(replays);
+  out["perturbed"] = std::move(block);
+  return out.dump(indent) + "\n";
 }
 
 }  // namespace clutterplan

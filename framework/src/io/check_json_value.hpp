@@ -7,5 +7,7 @@
 namespace clutterplan::detail {
 
 nlohmann::ordered_json checkJsonValue(const GraspCheck& check);
+/// [x, y, yaw_deg], the yaw rounded to 1e-9 degrees.
+nlohmann::ordered_json poseJsonValue(const Pose2& X_WO);
 
 }  // namespace clutterplan::detail

@@ -7,6 +7,8 @@
 
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/mechanics/finger_closing.hpp"
+#include "clutterplan/mechanics/limit_surface.hpp"
 
 namespace clutterplan {
 namespace {
@@ -468,16 +470,24 @@ double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses, int c
 
 namespace {
 
-// The target where the fingers close: whether they hold it, and its width across them.
+// The target where the fingers close: whether its COM lies between them, its width across them,
+// and (checked only where both of those pass) whether closing the fingers holds it.
 struct TargetAtClose {
   bool held = false;
   double width = 0.0;
+  bool closes = true;
+  std::string notHeld;  // why closing the fingers does not hold it
 };
 
-// A bounded prediction is held if every pose of its bound is (the grasp region is convex), and
-// is as wide as the region holding them all.
-TargetAtClose targetAtClose(const LazyPushResult& result, const GraspRegion& graspRegion,
-                            const ShapeOutline& outline) {
+// A bounded prediction is between the fingers if every pose of its bound is (the grasp region
+// is convex), is as wide as the widest its outline gets over the bound's yaws, and is held if it
+// is held at every pose of its bound.
+TargetAtClose targetAtClose(const PlanningContext& context, PressureDistribution pressure,
+                            const LazyPushResult& result, const GraspRegion& graspRegion,
+                            double fitWidth) {
+  const Scene& scene = context.scene();
+  const SceneObject& target = scene.objects[context.targetIndex()];
+  const ShapeOutline& outline = context.objectOutline(context.targetIndex());
   const Vec2 closeTravel(result.finalTravel(), 0.0);
   std::array<Pose2, kMaxBoundPoses + 1> X_HO;  // in the hand frame where they close
   X_HO[0] = result.pose(result.size() - 1);
@@ -495,10 +505,16 @@ TargetAtClose targetAtClose(const LazyPushResult& result, const GraspRegion& gra
   TargetAtClose at;
   at.held = std::all_of(X_HO.begin(), X_HO.begin() + count,
                         [&](const Pose2& pose) { return inGraspRegion(graspRegion, pose); });
-  if (!result.bounded) {
-    at.width = widthAcrossFingers(outline, X_HO[0]);
-  } else {
-    at.width = boundedWidthAlongY(outline, X_HO.data(), count);
+  at.width = result.bounded ? boundedWidthAlongY(outline, X_HO.data(), count)
+                            : widthAcrossFingers(outline, X_HO[0]);
+  if (!at.held || at.width > fitWidth) return at;
+  const double c = limitSurfaceRadius(target.shape, pressure);
+  const double mu = scene.frictionFor(target);
+  for (int i = 0; i < count && at.closes; ++i) {
+    const FingerClosing closing =
+        closeFingersOn(scene.hand, target.shape, c, mu, X_HO[static_cast<std::size_t>(i)]);
+    at.closes = closing.held;
+    at.notHeld = closing.why;
   }
   return at;
 }
@@ -543,16 +559,16 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
   PushOptions toD;  // set once d is known
   auto closeOn = [&](LazyPushResult& result, std::size_t k, std::size_t p,
                      bool refined) -> std::optional<CandidateEvaluation> {
-    const ShapeOutline& outline = context.objectOutline(targetIndex);
-    TargetAtClose at = targetAtClose(result, graspRegion, outline);
-    if (result.bounded && (!at.held || at.width > fitWidth)) {
+    auto fails = [&](const TargetAtClose& a) { return !a.held || a.width > fitWidth || !a.closes; };
+    TargetAtClose at = targetAtClose(context, pressures[p], result, graspRegion, fitWidth);
+    if (result.bounded && fails(at)) {
       result = predictPush(context, e, targetIndex, pressures[p],
                            X_H0W * context.samplesOf(targetIndex)[k], exactly(toD));
       ++e.refined;
       refined = true;
-      at = targetAtClose(result, graspRegion, outline);
+      at = targetAtClose(context, pressures[p], result, graspRegion, fitWidth);
     }
-    if (refined && (!at.held || at.width > fitWidth)) {
+    if (refined && fails(at)) {
       redo = true;
       return e;
     }
@@ -569,6 +585,13 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                                 "than the {:.3f} m opening less a {:.0f} mm margin (pressure {}{})",
                                 target.name, at.width, scene.hand.gripper()->opening,
                                 kClosingFitMargin * 1e3, toString(pressures[p]), sampleSuffix(k)));
+    }
+    if (!at.closes) {
+      return reject(
+          std::move(e), reason::kTargetNotHeld,
+          fmt::format("target '{}' is not held when the fingers close at {:.3f} m: {} "
+                      "(pressure {}{})",
+                      target.name, d, at.notHeld, toString(pressures[p]), sampleSuffix(k)));
     }
     return std::nullopt;
   };
@@ -930,6 +953,17 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                         "(pressure {}{})",
                         target.name, width, scene.hand.gripper()->opening, kClosingFitMargin * 1e3,
                         toString(pressures.front()), sampleSuffix(k)));
+      }
+      for (const auto pressure : pressures) {
+        const FingerClosing closing =
+            closeFingersOn(scene.hand, target.shape, limitSurfaceRadius(target.shape, pressure),
+                           scene.frictionFor(target), Pose2(X_HO.x() - d, X_HO.y(), X_HO.yaw()));
+        if (!closing.held) {
+          return reject(std::move(e), reason::kTargetNotHeld,
+                        fmt::format("target '{}' is not held when the fingers close: {} "
+                                    "(pressure {}{})",
+                                    target.name, closing.why, toString(pressure), sampleSuffix(k)));
+        }
       }
     }
   }

@@ -3,19 +3,9 @@
 #include <random>
 
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/core/seed.hpp"
 
 namespace clutterplan {
-namespace {
-
-// SplitMix64: decorrelates (seed, index) into a generator seed.
-std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t index) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (index + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-}  // namespace
 
 PlanningContext::PlanningContext(const Scene& scene, ParameterSet parameters,
                                  std::shared_ptr<const ObjectPushModel> model)

@@ -22,6 +22,7 @@ const char* reasonColour(const std::string& code) {
       {reason::kPushedObjectCollides, "#ef6c00"},
       {reason::kPushedOffSupport, "#8d6e63"},
       {reason::kTargetTooWide, "#9e9d24"},
+      {reason::kTargetNotHeld, "#5d4037"},
       {reason::kTargetNotGraspable, "#6a1b9a"},
       {reason::kHandBlocked, "#ad1457"},
       {reason::kTouchesOtherObject, "#1565c0"},

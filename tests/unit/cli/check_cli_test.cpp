@@ -97,5 +97,41 @@ TEST(CliCheck, SimulateWithBox2dUsesTheSameSchemaAndReportsContacts) {
   EXPECT_GT(j["objects"][0]["trajectory"].size(), 100u);
 }
 
+TEST(CliCheck, PerturbReplaysOnDrawsOfTheTruePoses) {
+  const auto dir = testing::scratchDir("cli_check_perturb");
+  const std::string uncertain = (dir / "uncertain.yaml").string();
+  const std::string plan = (dir / "plan.yaml").string();
+  ASSERT_EQ(app("-q generate --seed 3 --uncertainty 0.005,0.005,3 --out " + uncertain).exitCode, 0);
+  ASSERT_EQ(app("-q plan " + uncertain + " --out " + plan).exitCode, 0);
+  const auto text = app("check " + plan + " --perturb 3 --perturb-seed 7");
+  EXPECT_EQ(text.exitCode, 0) << text.output;  // the nominal replay decides the exit code
+  EXPECT_THAT(text.output, HasSubstr("of 3 succeed (true poses drawn from the scene's "
+                                     "uncertainty, seed 7)"));
+  const auto json = app("check " + plan + " --perturb 3 --perturb-seed 7 --json", false);
+  ASSERT_EQ(json.exitCode, 0);
+  const auto j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j["perturbed"]["draws"], 3);
+  EXPECT_EQ(j["perturbed"]["seed"], 7);
+  ASSERT_EQ(j["perturbed"]["replays"].size(), 3u);
+  const auto& first = j["perturbed"]["replays"][0];
+  EXPECT_EQ(first["poses"].size(), 6u);  // the generator's six objects
+  EXPECT_EQ(first["pressures"].size(), 6u);
+  // The same seed draws the same poses; another seed others.
+  const auto again = nlohmann::json::parse(
+      app("check " + plan + " --perturb 3 --perturb-seed 7 --json", false).output);
+  EXPECT_EQ(again["perturbed"], j["perturbed"]);
+  const auto other = nlohmann::json::parse(
+      app("check " + plan + " --perturb 3 --perturb-seed 8 --json", false).output);
+  EXPECT_NE(other["perturbed"]["replays"][0]["poses"], first["poses"]);
+
+  // A scene without uncertainty has no true poses to draw.
+  const std::string plain = (dir / "plain.yaml").string();
+  ASSERT_EQ(app("-q generate --seed 3 --out " + (dir / "scene.yaml").string()).exitCode, 0);
+  ASSERT_EQ(app("-q plan " + (dir / "scene.yaml").string() + " --out " + plain).exitCode, 0);
+  const auto refused = app("check " + plain + " --perturb 3");
+  EXPECT_EQ(refused.exitCode, 3) << refused.output;
+  EXPECT_THAT(refused.output, HasSubstr("no object of the scene states one"));
+}
+
 }  // namespace
 }  // namespace clutterplan

@@ -68,11 +68,15 @@ TEST(BenchCsv, AppendsTheCheckColumnsOnlyWhenChecked) {
   BenchResult r = testing::smallBench(1);
   r.checked = true;
   r.runs[0].check = BenchCheckVerdict{true, false};
+  r.runs[0].check->perturbedDraws = 10;
+  r.runs[0].check->perturbedSucceeded = 9;
   const auto rows = lines(benchRunsCsv(r));
-  EXPECT_TRUE(rows[0].ends_with(",engine_fallbacks,check_target_grasped,check_agrees"));
-  EXPECT_TRUE(rows[1].ends_with(",true,false")) << rows[1];
-  EXPECT_TRUE(rows[2].ends_with(",,")) << rows[2];
-  EXPECT_EQ(cells(rows[2]).size(), 16u);
+  EXPECT_TRUE(
+      rows[0].ends_with(",engine_fallbacks,check_target_grasped,check_agrees,"
+                        "perturbed_draws,perturbed_succeeded"));
+  EXPECT_TRUE(rows[1].ends_with(",true,false,10,9")) << rows[1];
+  EXPECT_TRUE(rows[2].ends_with(",,,,")) << rows[2];
+  EXPECT_EQ(cells(rows[2]).size(), 18u);
 }
 
 // Reads the log the way OMPL's ompl_benchmark_statistics does and returns the runs per planner.

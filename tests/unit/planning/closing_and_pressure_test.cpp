@@ -58,7 +58,8 @@ TEST(ClosingChecks, AnObstacleBetweenTheFingersBlocksTheGrasp) {
   EXPECT_TRUE(evaluate(scene, kClutter).feasible);
 }
 
-// A scripted model: the target stays put and is graspable after 4 cm; each listed (object,
+// A scripted model: the target rides on the palm once it reaches it (1 cm in) and is graspable
+// after 4 cm, centred between the fingers; each listed (object,
 // pressure) moves in a straight line to a point given in the hand's start frame, arriving at
 // the end of the push; everything else stays put.
 class ScriptedModel final : public ObjectPushModel {
@@ -75,13 +76,14 @@ class ScriptedModel final : public ObjectPushModel {
     for (int i = 0; i <= 40; ++i) {
       const double s = distance * i / 40.0;
       Pose2 X = X_H0O;
+      if (target) X = Pose2(X_H0O.x() + std::max(0.0, s - 0.01), X_H0O.y(), X_H0O.yaw());
       if (it != destinations.end()) {
         const double w = distance > 0 ? s / distance : 1.0;
         X = Pose2((1 - w) * X_H0O.translation() + w * it->second, X_H0O.yaw());
       }
       r.trajectory.push_back({s, X});
     }
-    r.moved = it != destinations.end();
+    r.moved = target || it != destinations.end();
     if (target) r.graspableTravel = 0.04;
     return r;
   }

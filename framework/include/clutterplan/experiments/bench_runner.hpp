@@ -35,6 +35,8 @@ struct BenchCheckVerdict {
   bool targetGrasped = false;  // the replay ends with the target between the closed fingers
   bool agrees = false;         // the replay agrees with the planner's prediction
   int contacts = 0;            // object–object and object–obstacle contacts in the replay
+  int perturbedDraws = 0;      // replays on drawn true poses (bench --perturb K), 0 without
+  int perturbedSucceeded = 0;  // of them, those that succeeded (PerturbationCheck)
   std::vector<BenchObjectError> movedObjects;
 };
 

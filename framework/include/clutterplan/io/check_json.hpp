@@ -5,11 +5,15 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/planning/grasp_check.hpp"
+#include "clutterplan/planning/perturbation_check.hpp"
 
 namespace clutterplan {
 
 /// One object: the verdict over every pressure distribution, the contacts of any of them, every
 /// object × pressure comparison, and a block per pressure distribution. `indent` < 0: one line.
 CLUTTERPLAN_API std::string graspCheckToJson(const GraspCheck& check, int indent = -1);
+/// The same, with the perturbed replays (`check --perturb K`) under "perturbed".
+CLUTTERPLAN_API std::string graspCheckToJson(const GraspCheck& check,
+                                             const PerturbationCheck& perturbed, int indent = -1);
 
 }  // namespace clutterplan

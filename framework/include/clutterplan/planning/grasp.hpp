@@ -26,6 +26,7 @@ inline constexpr const char* kPushedOffSupport = "pushed_off_support";
 inline constexpr const char* kTargetNotGraspable = "target_not_graspable";
 inline constexpr const char* kHandBlocked = "hand_blocked";
 inline constexpr const char* kTargetTooWide = "target_too_wide";
+inline constexpr const char* kTargetNotHeld = "target_not_held";
 inline constexpr const char* kTouchesOtherObject = "touches_other_object";
 inline constexpr const char* kTargetMoves = "target_moves";
 inline constexpr const char* kNoStartPose = "no_start_pose";

@@ -1,0 +1,181 @@
+#include "clutterplan/mechanics/finger_closing.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/mechanics/push_simulator.hpp"
+
+namespace clutterplan {
+namespace {
+
+// The footprint's outline at X_HO as a polygon (a disc as a 64-gon, within 0.1 % of its
+// radius), clipped to the strip the fingers sweep as they close, 0 ≤ x ≤ fingerLength: only that
+// part can touch them (what lies beyond the fingertips they close past).
+std::vector<Vec2> touchPoints(const Shape& shape, const Pose2& X_HO, double fingerLength) {
+  std::vector<Vec2> polygon;
+  if (const auto* circle = shape.asCircle()) {
+    constexpr int kSides = 64;
+    for (int i = 0; i < kSides; ++i) {
+      const double a = 2.0 * kPi * i / kSides;
+      polygon.push_back(X_HO.translation() + circle->radius() * Vec2(std::cos(a), std::sin(a)));
+    }
+  } else {
+    for (const Vec2& v : shape.vertices()) polygon.push_back(X_HO * v);
+  }
+  // Sutherland–Hodgman against x ≥ 0 and x ≤ fingerLength.
+  auto clip = [](const std::vector<Vec2>& in, double bound, double sign) {
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const Vec2& a = in[i];
+      const Vec2& b = in[(i + 1) % in.size()];
+      const double da = sign * (bound - a.x());  // ≥ 0: inside
+      const double db = sign * (bound - b.x());
+      if (da >= 0.0) out.push_back(a);
+      if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
+    }
+    return out;
+  };
+  polygon = clip(polygon, fingerLength, 1.0);
+  if (!polygon.empty()) polygon = clip(polygon, 0.0, -1.0);
+  return polygon;
+}
+
+struct Extent {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
+};
+
+Extent yExtent(const std::vector<Vec2>& points) {
+  Extent e;
+  for (const Vec2& p : points) {
+    e.low = std::min(e.low, p.y());
+    e.high = std::max(e.high, p.y());
+  }
+  return e;
+}
+
+// The x-interval of the points within kFingerContactBand of the face at y = face (where a finger
+// pressing on that face touches).
+Extent contactSpan(const std::vector<Vec2>& points, double face) {
+  Extent span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const Vec2& p : points) {
+    if (std::abs(p.y() - face) <= kFingerContactBand) {
+      span.low = std::min(span.low, p.x());
+      span.high = std::max(span.high, p.x());
+    }
+  }
+  return span;
+}
+
+// Whether the object at X_HO, touched by both fingers, is held (see the header).
+FingerClosing judge(const GripperGeometry& g, const Shape& object, const Pose2& X_HO) {
+  FingerClosing out;
+  out.X_HO = X_HO;
+  const std::vector<Vec2> points = touchPoints(object, X_HO, g.fingerLength);
+  if (points.empty()) {
+    out.why = "no part of it lies along the fingers";
+    return out;
+  }
+  const Extent y = yExtent(points);
+  const Extent left = contactSpan(points, y.high);
+  const Extent right = contactSpan(points, y.low);
+  // Fingers that both meet the object only with their tips' corners, because it widens on
+  // beyond the fingertips (its extremes across them are where the clipped outline is cut, and
+  // the whole outline reaches farther), hold nothing reliably: the squeeze turns it about those
+  // corners.
+  const double tips = g.fingerLength - 1e-9;
+  const Extent whole = yExtent(touchPoints(object, X_HO, std::numeric_limits<double>::infinity()));
+  const bool leftTip = left.low >= tips && whole.high > y.high + kFingerContactBand;
+  const bool rightTip = right.low >= tips && whole.low < y.low - kFingerContactBand;
+  if (leftTip && rightTip) {
+    out.why = "both fingers touch it only with their tips (it widens beyond the fingertips)";
+    return out;
+  }
+  if (!(X_HO.x() < g.fingerLength + kHeldComBeyondFingertips)) {
+    out.why = "its centre of mass is beyond the fingertips once they close";
+    return out;
+  }
+  out.held = true;
+  return out;
+}
+
+}  // namespace
+
+FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, double mu,
+                             const Pose2& X_HO) {
+  const GripperGeometry* g = hand.gripper();
+  if (g == nullptr) throw InvalidArgument("closing the fingers needs a gripper");
+  const double half = 0.5 * g->opening;
+  const std::vector<Vec2> along = touchPoints(object, X_HO, g->fingerLength);
+  if (along.empty()) {
+    FingerClosing out;
+    out.X_HO = X_HO;
+    out.why = "no part of it lies along the fingers";
+    return out;
+  }
+  const Extent y = yExtent(along);
+  const double gapLeft = half - y.high;
+  const double gapRight = y.low + half;
+  if (gapLeft < -kFingerContactBand || gapRight < -kFingerContactBand) {
+    FingerClosing out;
+    out.X_HO = X_HO;
+    out.why =
+        fmt::format("it reaches {:.1f} mm into the {} finger", -1e3 * std::min(gapLeft, gapRight),
+                    gapLeft < gapRight ? "left" : "right");
+    return out;
+  }
+  // Both fingers close by the smaller gap; where the other's gap is about as small, both touch
+  // at once and nothing is pushed.
+  const bool leftFirst = gapLeft <= gapRight;
+  const double first = std::min(gapLeft, gapRight);
+  const double rest = std::max(gapLeft, gapRight) - first;
+  if (rest <= kFingerContactBand || object.asCircle() != nullptr) {
+    // A disc pushed by a flat finger only translates (the contact normal passes through its
+    // centre) and stays as wide: it ends centred between the fingers.
+    const double shift = leftFirst ? -0.5 * rest : 0.5 * rest;
+    return judge(*g, object, Pose2(X_HO.x(), X_HO.y() + shift, X_HO.yaw()));
+  }
+  // Frame F: the first finger's closing direction as +x, at where it touches.
+  const std::string name = leftFirst ? "left_finger" : "right_finger";
+  const Pose2 X_HF(0.0, leftFirst ? -first : first, leftFirst ? -0.5 * kPi : 0.5 * kPi);
+  const Pose2 X_FH = X_HF.inverse();
+  std::vector<HandPart> finger;
+  for (const HandPart& part : hand.parts()) {
+    if (part.name != name) continue;
+    HandPart moved = part;
+    moved.placed.X_PS = X_FH * part.placed.X_PS;
+    finger.push_back(moved);
+  }
+  PushSimulator simulator(finger, std::nullopt, object, c, mu);
+  PushOptions options;
+  options.distance = rest + kFingerContactBand;
+  options.step = 2.5e-4;
+  options.sampleSpacing = 2.5e-4;
+  const PushResult pushed = simulator.push(X_FH * X_HO, options);
+  // The other finger's face after the first has pushed `t`: it has closed by first + t.
+  for (const PushSample& sample : pushed.trajectory) {
+    const Pose2 X_HOt = X_HF * sample.X_H0O;
+    const std::vector<Vec2> points = touchPoints(object, X_HOt, g->fingerLength);
+    if (points.empty()) continue;
+    const Extent e = yExtent(points);
+    const bool meets =
+        leftFirst ? e.low <= -half + first + sample.travel : e.high >= half - first - sample.travel;
+    if (meets) {
+      FingerClosing out = judge(*g, object, X_HOt);
+      out.pushed = sample.travel;
+      return out;
+    }
+  }
+  FingerClosing out;
+  out.X_HO = X_HF * pushed.finalPose();
+  out.pushed = pushed.finalTravel();
+  out.why = "the first finger to touch it pushes it out of the fingers' reach";
+  return out;
+}
+
+}  // namespace clutterplan
