@@ -72,6 +72,32 @@ Extent contactSpan(const std::vector<Vec2>& points, double face) {
   return span;
 }
 
+// Which fingers touch the footprint at X_HO only with the corners of their tips: where its
+// extreme across the fingers within the strip (`points`, extent `y`) is where the strip cuts it
+// and the whole outline reaches farther, so that it widens on beyond the fingertips.
+struct TipContacts {
+  bool left = false;
+  bool right = false;
+};
+TipContacts tipContacts(const Shape& object, const Pose2& X_HO, const std::vector<Vec2>& points,
+                        const Extent& y, double fingerLength) {
+  const double tips = fingerLength - 1e-9;
+  const Extent whole = yExtent(touchPoints(object, X_HO, std::numeric_limits<double>::infinity()));
+  return {contactSpan(points, y.high).low >= tips && whole.high > y.high + kFingerContactBand,
+          contactSpan(points, y.low).low >= tips && whole.low < y.low - kFingerContactBand};
+}
+
+// True if the footprint is symmetric about its frame's origin (its centre of mass): a disc, a
+// box, any polygon whose vertices are their own negatives.
+bool pointSymmetric(const Shape& shape) {
+  if (shape.asCircle() != nullptr) return true;
+  const std::vector<Vec2> vertices = shape.vertices();
+  return std::all_of(vertices.begin(), vertices.end(), [&](const Vec2& v) {
+    return std::any_of(vertices.begin(), vertices.end(),
+                       [&](const Vec2& w) { return (v + w).norm() <= 1e-9; });
+  });
+}
+
 // Whether the object at X_HO, touched by both fingers, is held (see the header).
 FingerClosing judge(const GripperGeometry& g, const Shape& object, const Pose2& X_HO) {
   FingerClosing out;
@@ -82,17 +108,10 @@ FingerClosing judge(const GripperGeometry& g, const Shape& object, const Pose2& 
     return out;
   }
   const Extent y = yExtent(points);
-  const Extent left = contactSpan(points, y.high);
-  const Extent right = contactSpan(points, y.low);
-  // Fingers that both meet the object only with their tips' corners, because it widens on
-  // beyond the fingertips (its extremes across them are where the clipped outline is cut, and
-  // the whole outline reaches farther), hold nothing reliably: the squeeze turns it about those
-  // corners.
-  const double tips = g.fingerLength - 1e-9;
-  const Extent whole = yExtent(touchPoints(object, X_HO, std::numeric_limits<double>::infinity()));
-  const bool leftTip = left.low >= tips && whole.high > y.high + kFingerContactBand;
-  const bool rightTip = right.low >= tips && whole.low < y.low - kFingerContactBand;
-  if (leftTip && rightTip) {
+  // Fingers that both meet the object only with their tips' corners hold nothing reliably: the
+  // squeeze turns it about those corners.
+  const TipContacts tips = tipContacts(object, X_HO, points, y, g.fingerLength);
+  if (tips.left && tips.right) {
     out.why = "both fingers touch it only with their tips (it widens beyond the fingertips)";
     return out;
   }
@@ -139,6 +158,21 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
     // centre) and stays as wide: it ends centred between the fingers.
     const double shift = leftFirst ? -0.5 * rest : 0.5 * rest;
     return judge(*g, object, Pose2(X_HO.x(), X_HO.y() + shift, X_HO.yaw()));
+  }
+  // A finger that first meets it with its tip's corner, where it widens on beyond the
+  // fingertips, pushes on an edge that slopes away. A footprint symmetric about its centre of
+  // mass turns flat against the finger (the other finger then meets the opposite face); one that
+  // is not can be turned about the corner and out of the fingers (the Box2D checker's cheese
+  // wedges), so it is not counted as held.
+  const TipContacts tips = tipContacts(object, X_HO, along, y, g->fingerLength);
+  if ((leftFirst ? tips.left : tips.right) && !pointSymmetric(object)) {
+    FingerClosing out;
+    out.X_HO = X_HO;
+    out.why = fmt::format(
+        "the {} finger first touches it only with its tip, where it widens "
+        "beyond the fingertips",
+        leftFirst ? "left" : "right");
+    return out;
   }
   // Frame F: the first finger's closing direction as +x, at where it touches.
   const std::string name = leftFirst ? "left_finger" : "right_finger";
