@@ -47,6 +47,7 @@ struct BenchCommandOptions {
   std::shared_ptr<CheckerOptions> checker;  // --checker and tolerances, for --check
   std::shared_ptr<UncertaintyOption> uncertainty;  // --uncertainty and --samples
   int perturb = 0;                                 // --perturb K, with --check
+  bool differential = false;                       // --differential
   std::uint64_t perturbSeed = 1;
   std::string out = "bench-results";
   bool noProgress = false;
@@ -80,6 +81,7 @@ std::string commandLine(const BenchCommandOptions& o) {
     if (o.perturb > 0)
       line += fmt::format(" --perturb {} --perturb-seed {}", o.perturb, o.perturbSeed);
   }
+  if (o.differential) line += " --differential";
   return line;
 }
 
@@ -126,6 +128,7 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   bench.generator.shelf = o.shelf;
   o.uncertainty->applyTo(bench.generator);
   bench.threads = o.threads;
+  bench.differential = o.differential;
   auto stats = std::make_shared<PushModelStats>();
   bench.pushModel = makePushModelFactory(models, stats);
   auto bar = std::make_shared<ProgressBar>(ProgressBar::wanted(o.noProgress));
@@ -229,6 +232,9 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
       ->needs(perturb)
       ->capture_default_str();
   o->uncertainty = addUncertaintyOption(*command);
+  command->add_flag("--differential", o->differential,
+                    "Also evaluate every candidate with the engine predicting every push and count "
+                    "the verdicts that differ (runs.csv columns and a summary section; slow)");
   command->add_option("--out", o->out, "Output directory")->capture_default_str();
   command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
   command->add_option("--threads", o->threads, "Scenes evaluated at once (each primitive on one thread)")
@@ -239,7 +245,7 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
   // benchmark's scene, primitive and check options would be silently ignored, so refuse them.
   for (const char* benchOnly :
        {"--scenes", "--objects", "--area", "--shelf", "--primitives", "--complexity-primitive",
-        "--most-complex", "--check", "--threads", "--uncertainty", "--samples"}) {
+        "--most-complex", "--check", "--threads", "--uncertainty", "--samples", "--differential"}) {
     command->get_option("--scaling")->excludes(command->get_option(benchOnly));
   }
   auto plugins = addPluginOptions(*command);

@@ -18,7 +18,7 @@ const char* boolean(bool v) { return v ? "true" : "false"; }
 
 }  // namespace
 
-std::vector<std::string> benchCsvColumns(bool checked) {
+std::vector<std::string> benchCsvColumns(bool checked, bool differential) {
   std::vector<std::string> columns = {"scene",
                                       "complexity",
                                       "primitive",
@@ -39,12 +39,17 @@ std::vector<std::string> benchCsvColumns(bool checked) {
     columns.emplace_back("perturbed_draws");
     columns.emplace_back("perturbed_succeeded");
   }
+  if (differential) {
+    columns.emplace_back("engine_feasible");
+    columns.emplace_back("accepted_wrongly");
+    columns.emplace_back("missed");
+  }
   return columns;
 }
 
 std::string benchRunsCsv(const BenchResult& result) {
   std::string out;
-  const auto columns = benchCsvColumns(result.checked);
+  const auto columns = benchCsvColumns(result.checked, result.differential);
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += "\n";
   for (const BenchRun& run : result.runs) {
@@ -60,6 +65,12 @@ std::string benchRunsCsv(const BenchResult& result) {
                                      boolean(run.check->agrees), run.check->perturbedDraws,
                                      run.check->perturbedSucceeded)
                        : std::string(",,,,");
+    }
+    if (result.differential) {
+      out += run.differential
+                 ? fmt::format(",{},{},{}", run.differential->engineFeasible,
+                               run.differential->acceptedWrongly, run.differential->missed)
+                 : std::string(",,,");
     }
     out += "\n";
   }

@@ -35,6 +35,21 @@ struct SceneOutcome {
   int staticGrasps = -1;
 };
 
+// Verdict against verdict, candidate by candidate (both plans evaluated every candidate).
+BenchDifferential differentialOf(const PlanResult& run, const PlanResult& engine) {
+  std::map<int, bool> engineFeasible;
+  for (const auto& e : engine.evaluations) engineFeasible[e.candidate.index] = e.feasible;
+  BenchDifferential out;
+  out.engineFeasible = engine.feasibleCount;
+  for (const auto& e : run.evaluations) {
+    const auto it = engineFeasible.find(e.candidate.index);
+    const bool byEngine = it != engineFeasible.end() && it->second;
+    out.acceptedWrongly += e.feasible && !byEngine;
+    out.missed += byEngine && !e.feasible;
+  }
+  return out;
+}
+
 SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index,
                       const std::shared_ptr<const ObjectPushModel>& model,
                       const std::function<void()>& onRunDone) {
@@ -62,6 +77,11 @@ SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index
     run.found = paperWay.plan() != nullptr;
     run.timeToFirstS = paperWay.timeToFirstS;
     if (options.check && run.found) run.check = options.check(scene, paperWay);
+    if (options.differential) {
+      const PlanningContext engine(scene, ParameterSet(primitive->parameters()),
+                                   std::make_shared<DirectPushModel>());
+      run.differential = differentialOf(everything, runPlanner(*primitive, engine, all));
+    }
     if (!complexityDone && primitive->name() == complexity->name()) {
       outcome.staticGrasps = run.graspsFeasible;
       complexityDone = true;
@@ -90,6 +110,7 @@ BenchResult runBench(const BenchOptions& options) {
   result.generator = options.generator;
   result.threads = options.threads;
   result.checked = static_cast<bool>(options.check);
+  result.differential = options.differential;
   for (const auto& primitive : options.primitives) result.primitives.push_back(primitive->name());
 
   // Preparation, untimed by the runs: every scene and its push predictions (building a push

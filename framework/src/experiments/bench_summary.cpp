@@ -152,6 +152,36 @@ void fallbacks(std::string& out, const BenchResult& result) {
   out += "\n";
 }
 
+void differential(std::string& out, const BenchResult& result) {
+  if (!result.differential) return;
+  out += fmt::format(
+      "## Differential check\n\nEvery candidate evaluated again with the quasi-static engine "
+      "predicting every push, verdict against verdict (the predictions above: {}; "
+      "docs/benchmarks.md, \"Prediction fidelity\").\n\n"
+      "| primitive | feasible | of them rejected by the engine | feasible by the engine | of "
+      "them missed |\n|---|---:|---:|---:|---:|\n",
+      result.pushModel);
+  for (std::size_t p = 0; p < result.primitives.size(); ++p) {
+    long feasible = 0, wrong = 0, engine = 0, missed = 0;
+    for (std::size_t s = 0; s < result.scenes.size(); ++s) {
+      const BenchRun& run = result.run(s, p);
+      if (!run.differential) continue;
+      feasible += run.graspsFeasible;
+      wrong += run.differential->acceptedWrongly;
+      engine += run.differential->engineFeasible;
+      missed += run.differential->missed;
+    }
+    auto share = [](long part, long whole) {
+      return whole > 0 ? fmt::format("{:.2f} %",
+                                     100.0 * static_cast<double>(part) / static_cast<double>(whole))
+                       : std::string("–");
+    };
+    out += fmt::format("| {} | {} | {} ({}) | {} | {} ({}) |\n", result.primitives[p], feasible,
+                       wrong, share(wrong, feasible), engine, missed, share(missed, engine));
+  }
+  out += "\n";
+}
+
 }  // namespace
 
 std::string benchSummaryMarkdown(const BenchResult& result, const BenchSummaryContext& context) {
@@ -170,6 +200,7 @@ std::string benchSummaryMarkdown(const BenchResult& result, const BenchSummaryCo
   ordering(out, result, context.mostComplex);
   rejections(out, result);
   fallbacks(out, result);
+  differential(out, result);
   out += fmt::format(
       "## Cost\n\n"
       "| what | |\n|---|---:|\n"

@@ -75,6 +75,39 @@ TEST(BenchCli, CheckReplaysEveryPlanInBox2d) {
   EXPECT_THAT(read(dir / "out" / "validation.md"), HasSubstr("| primitive | plans | target grasped | agrees |"));
 }
 
+TEST(BenchCli, DifferentialComparesEveryVerdictWithTheEngine) {
+  const auto dir = testing::scratchDir("cli_bench_differential");
+  const auto r = bench(
+      "--scenes 2 --primitives clutter_grasp,static_grasp --differential "
+      "--no-progress --out " +
+      (dir / "out").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::istringstream runs(read(dir / "out" / "runs.csv"));
+  std::string header;
+  std::getline(runs, header);
+  EXPECT_TRUE(header.ends_with(",engine_fallbacks,engine_feasible,accepted_wrongly,missed"))
+      << header;
+  int rows = 0;
+  for (std::string line; std::getline(runs, line); ++rows) {
+    std::vector<std::string> cells;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 17u) << line;
+    const int feasible = std::stoi(cells[4]);
+    const int engineFeasible = std::stoi(cells[14]);
+    const int wrong = std::stoi(cells[15]);
+    const int missed = std::stoi(cells[16]);
+    // The counts balance: what the run accepts, less its wrong ones, plus the missed ones, is
+    // what the engine accepts.
+    EXPECT_EQ(feasible - wrong + missed, engineFeasible) << line;
+    if (cells[2] == "static_grasp") EXPECT_EQ(wrong + missed, 0) << line;  // no predictions
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_THAT(read(dir / "out" / "summary.md"), HasSubstr("## Differential check"));
+  const auto refused = bench("--scaling --differential --out " + (dir / "x").string());
+  EXPECT_EQ(refused.exitCode, 2) << refused.output;
+}
+
 TEST(BenchCli, ChecksDoNotDependOnTheThreadCount) {
   const auto one = testing::scratchDir("cli_bench_check_one_thread");
   const auto two = testing::scratchDir("cli_bench_check_two_threads");

@@ -10,7 +10,7 @@ namespace clutterplan {
 
 /// The header's columns: the seven first, then the details; `check_target_grasped` and
 /// `check_agrees` only when the result was checked.
-CLUTTERPLAN_API std::vector<std::string> benchCsvColumns(bool checked);
+CLUTTERPLAN_API std::vector<std::string> benchCsvColumns(bool checked, bool differential = false);
 
 /// The whole file, header included. Complexity is `inf` when static_grasp found nothing and
 /// empty when there was no complexity primitive; check cells are empty for runs without a plan.

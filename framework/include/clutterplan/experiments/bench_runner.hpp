@@ -40,6 +40,14 @@ struct BenchCheckVerdict {
   std::vector<BenchObjectError> movedObjects;
 };
 
+/// The differential check of one run (`bench --differential`): every candidate evaluated again
+/// with the quasi-static engine predicting every push (DirectPushModel), verdict against verdict.
+struct BenchDifferential {
+  int engineFeasible = 0;   // candidates the engine's predictions make feasible
+  int acceptedWrongly = 0;  // feasible with the run's predictions, not with the engine's
+  int missed = 0;           // feasible with the engine's, not with the run's
+};
+
 /// Replays the plan of a run (PlanResult::plan() is never null when called). Called from the
 /// runner's worker threads, so it must be safe to call concurrently; nullopt leaves the row's
 /// check cells empty.
@@ -64,6 +72,9 @@ struct BenchOptions {
   int threads = 1;                  // scenes evaluated at once (≥ 1)
   BenchPushModelFactory pushModel;  // empty: the quasi-static engine (DirectPushModel)
   BenchCheck check;                 // empty: no check columns
+  /// Also evaluate every candidate with the engine and compare verdicts (BenchRun::differential;
+  /// slow: the engine predicts every push).
+  bool differential = false;
   /// Progress in runs (scene × primitive) done of total; called from one thread at a time.
   std::function<void(std::size_t done, std::size_t total)> progress;
 };
@@ -85,6 +96,7 @@ struct BenchRun {
   bool found = false;
   double timeToFirstS = 0.0;  // PlanResult::timeToFirstS of that run, one thread
   std::optional<BenchCheckVerdict> check;
+  std::optional<BenchDifferential> differential;
 };
 
 struct BenchScene {
@@ -101,6 +113,7 @@ struct BenchResult {
   std::vector<std::string> primitives;  // in the order asked for
   std::vector<BenchRun> runs;           // scene-major, primitives in that order
   bool checked = false;                 // a check callback was given (check columns exist)
+  bool differential = false;            // BenchOptions::differential (differential columns exist)
   SceneGeneratorOptions generator;      // the first scene's seed in generator.seed
   int threads = 1;
   std::string pushModel;            // ObjectPushModel::name() of the predictions
