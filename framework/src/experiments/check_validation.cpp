@@ -65,9 +65,10 @@ std::string benchChecksCsv(const BenchResult& result) {
 
 std::string checkValidationMarkdown(const BenchResult& result, const std::string& command) {
   std::string out = "# Cross-check of planned grasps\n\n";
-  out += fmt::format("`{}`: {} scenes; every plan (the first feasible grasp in the planner's random "
-                     "order) replayed under each listed pressure distribution.\n\n",
-                     command, result.scenes.size());
+  out += fmt::format(
+      "`{}`: {} scenes; every plan (the first feasible grasp in the planner's random "
+      "order) replayed under every pressure combination that matters (docs/validation.md).\n\n",
+      command, result.scenes.size());
   bool perturbed = false;
   for (const auto& run : result.runs)
     perturbed = perturbed || (run.check && run.check->perturbedDraws > 0);

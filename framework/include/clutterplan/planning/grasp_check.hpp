@@ -1,7 +1,8 @@
 #pragma once
 // Cross-checking a planned grasp: replay it (push, then close the fingers) with a checker under
-// every pressure distribution the scene lists, and compare each object's simulated pose at the
-// end of the push with the planner's prediction. docs/validation.md defines the verdict.
+// every combination of the objects' pressure distributions that matters, and compare each
+// object's simulated pose at the end of the push with the planner's prediction under its own
+// distribution. docs/validation.md defines the verdict.
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,8 +55,8 @@ struct CLUTTERPLAN_API GraspCheck {
   /// shared by every object first (physics.pressure order), then the mixed ones.
   std::vector<PressureCheck> pressures;
 
-  bool targetGrasped() const;  // under every pressure distribution
-  bool agrees() const;         // under every pressure distribution
+  bool targetGrasped() const;  // in every replay
+  bool agrees() const;         // in every replay
 };
 
 /// The planned grasp to check: where the hand starts, how far it pushes, and the prediction.
