@@ -11,6 +11,12 @@ namespace clutterplan {
 
 namespace {
 
+// True if the objects do not all rest with the same distribution.
+bool differ(const std::vector<PressureDistribution>& pressures) {
+  return std::any_of(pressures.begin(), pressures.end(),
+                     [&](PressureDistribution p) { return p != pressures.front(); });
+}
+
 bool poseChanged(const Pose2& a, const Pose2& b) {
   return (a.translation() - b.translation()).norm() > kReplayMovedTolerance ||
          std::abs(wrapAngle(a.yaw() - b.yaw())) > kReplayMovedTolerance;
@@ -71,10 +77,7 @@ PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
 
 }  // namespace
 
-bool PressureCheck::mixed() const {
-  return std::any_of(objectPressures.begin(), objectPressures.end(),
-                     [&](PressureDistribution p) { return p != objectPressures.front(); });
-}
+bool PressureCheck::mixed() const { return differ(objectPressures); }
 
 bool GraspCheck::targetGrasped() const {
   return !pressures.empty() &&
@@ -101,9 +104,6 @@ std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
   }
   const std::size_t n = distributions.size();
   if (n < 2 || moved.size() < 2) return out;
-  auto mixed = [](const std::vector<PressureDistribution>& c) {
-    return std::any_of(c.begin(), c.end(), [&](PressureDistribution p) { return p != c.front(); });
-  };
   std::size_t all = 1;  // n^|moved|, stopping once past the cap
   for (std::size_t k = 0; k < moved.size() && all <= kMaxPressureCombinations; ++k) all *= n;
   if (all <= kMaxPressureCombinations) {
@@ -116,7 +116,7 @@ std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
       }
       for (std::size_t i = 0; i < objects; ++i) c[i] = ofMoved.front();
       for (std::size_t k = 0; k < moved.size(); ++k) c[moved[k]] = ofMoved[k];
-      if (mixed(c)) out.push_back(std::move(c));
+      if (differ(c)) out.push_back(std::move(c));
     }
     return out;
   }

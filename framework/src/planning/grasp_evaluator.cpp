@@ -113,6 +113,17 @@ double turnBulge(const ShapeOutline& outline, double turn) {
   return outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(std::abs(turn), kPi)));
 }
 
+// The largest distance between two of `poses`' positions.
+double largestDistance(const Pose2* poses, int count) {
+  double out = 0.0;
+  for (int j = 0; j < count; ++j) {
+    for (int l = 0; l < j; ++l) {
+      out = std::max(out, (poses[j].translation() - poses[l].translation()).norm());
+    }
+  }
+  return out;
+}
+
 // Footprints gathered into one hull: their core points and box, the turn between their yaws,
 // and the largest distance between the poses of one group (a bound's poses at one travel).
 struct FootprintSpan {
@@ -132,10 +143,8 @@ struct FootprintSpan {
   void add(const ShapeOutline& outline, const Pose2* poses, int count) {
     if (points.empty()) yaw0 = poses[0].yaw();
     RoundedConvex placed;
+    spread = std::max(spread, largestDistance(poses, count));
     for (int j = 0; j < count; ++j) {
-      for (int l = 0; l < j; ++l) {
-        spread = std::max(spread, (poses[j].translation() - poses[l].translation()).norm());
-      }
       const double turn = wrapAngle(poses[j].yaw() - yaw0);
       yawLo = std::min(yawLo, turn);
       yawHi = std::max(yawHi, turn);
@@ -215,15 +224,7 @@ class WorldTrack {
       }
       std::array<Pose2, kMaxBoundPoses + 1> poses;
       const int n = posesAt(t, poses);
-      double spread = 0.0;
-      for (int j = 0; j < n; ++j) {
-        for (int l = 0; l < j; ++l) {
-          spread = std::max(spread, (poses[static_cast<std::size_t>(j)].translation() -
-                                     poses[static_cast<std::size_t>(l)].translation())
-                                        .norm());
-        }
-      }
-      const double margin = kBoundMargin + kBoundSpreadGrowth * spread;
+      const double margin = kBoundMargin + kBoundSpreadGrowth * largestDistance(poses.data(), n);
       for (int j = 0; j < n; ++j) {
         if (rect.inset(poses[static_cast<std::size_t>(j)].translation()) < margin) return t;
       }
@@ -495,8 +496,13 @@ TargetAtClose targetAtClose(const PlanningContext& context, PressureDistribution
   if (result.bounded) {
     BoundPoses bound;
     const int n = result.boundsAt(result.finalTravel(), bound);
-    for (int i = 0; i < n; ++i)
-      X_HO[static_cast<std::size_t>(count++)] = bound[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n; ++i) {
+      // The bound names the blend itself too (PushQuery::boundsAt): once is enough, since each
+      // pose may cost a closing push.
+      const Pose2& pose = bound[static_cast<std::size_t>(i)];
+      if (pose.translation() == X_HO[0].translation() && pose.yaw() == X_HO[0].yaw()) continue;
+      X_HO[static_cast<std::size_t>(count++)] = pose;
+    }
   }
   for (int i = 0; i < count; ++i) {
     Pose2& pose = X_HO[static_cast<std::size_t>(i)];
