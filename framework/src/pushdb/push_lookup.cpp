@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/pushdb/push_table.hpp"
 #include "pushdb/table_storage.hpp"
@@ -22,8 +23,10 @@ using pushdb_detail::Tail;
 
 namespace {
 
-// A query this close to (or inside) the contact pose counts as touching it [m].
-constexpr double kContactTolerance = 1e-9;
+// A query this close to (or inside) the contact pose counts as touching it [m]: the planner's
+// start poses touch the target within the collision layer's tolerance (kContactTolerance, 1 µm),
+// so a start that deep is touching, not overlapping.
+constexpr double kTouchingTolerance = 2.0 * kContactTolerance;
 // The blend is checked against the hand this much inside the promised limit, so that a pose
 // measured by another kernel still meets kLookupPenetrationLimit [m].
 constexpr double kPenetrationCheckMargin = 5e-5;
@@ -167,7 +170,7 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
   std::optional<pushdb_detail::XInterval> iv;
   if (std::abs(y) <= maxHandY_) iv = cachedInterval(storage_->region, key_, y, yaw);
   if (!iv || x <= iv->lo) return q;  // never touched: it stays put
-  if (x < iv->hi - kContactTolerance) {
+  if (x < iv->hi - kTouchingTolerance) {
     q.overlapping_ = true;
     return q;
   }
