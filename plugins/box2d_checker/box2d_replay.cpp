@@ -203,7 +203,7 @@ class Replay {
     b2Body* body = createBody(world_, b2_dynamicBody, object.X_WO);
     b2FixtureDef fixture = fixtureFor(scene_, BodyKind::kObject, index);
     fixture.density = 1.0f;  // mass ∝ footprint area; only ratios between objects matter
-    addShapeFixtures(body, object.shape, Pose2(), fixture);
+    addShapeFixtures(body, object.replayShape(), Pose2(), fixture);
     // The object frame's origin is the COM (the scene model's convention), whatever the
     // footprint's area centroid; the inertia stays Box2D's, about that origin.
     b2MassData mass;
@@ -217,7 +217,8 @@ class Replay {
     supported.startPosition = body->GetPosition();
     supported.startAngle = body->GetAngle();
     supported.maxForce = scene_.support.friction * static_cast<double>(body->GetMass()) * kGravity;
-    supported.c = limitSurfaceRadius(object.shape, request_.pressureOf(index)) * kUnitsPerMeter;
+    supported.c =
+        limitSurfaceRadius(object.replayShape(), request_.pressureOf(index)) * kUnitsPerMeter;
     b2FrictionJointDef joint;
     joint.bodyA = ground_;
     joint.bodyB = body;
@@ -232,7 +233,8 @@ class Replay {
   void addObstacle(std::size_t index) {
     const Obstacle& obstacle = scene_.obstacles[index];
     b2Body* body = createBody(world_, b2_staticBody, obstacle.X_WO);
-    addShapeFixtures(body, obstacle.shape, Pose2(), fixtureFor(scene_, BodyKind::kObstacle, index));
+    addShapeFixtures(body, obstacle.replayShape(), Pose2(),
+                     fixtureFor(scene_, BodyKind::kObstacle, index));
   }
 
   // Each hand part is its own kinematic body with its origin at the hand frame's, so the fingers

@@ -83,6 +83,16 @@ double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
   return std::sqrt(best);
 }
 
+// The planner's kernel holds outlines of up to kMaxOutlineVertices; scenes simplify larger ones.
+void checkOutlineSize(std::size_t vertices) {
+  if (vertices > static_cast<std::size_t>(RoundedConvex::kMaxOutlineVertices)) {
+    throw InvalidArgument(fmt::format(
+        "the planner takes polygons of at most {} vertices, got {}: plan the scene through "
+        "simplifyFootprints() (scene/scene.hpp), as the scene loader does",
+        RoundedConvex::kMaxOutlineVertices, vertices));
+  }
+}
+
 }  // namespace
 
 void RoundedConvex::finish() {
@@ -103,10 +113,7 @@ RoundedConvex RoundedConvex::fromShape(const Shape& shape, const Pose2& X_WS) {
     out.radius_ = circle->radius();
   } else {
     const auto vertices = shape.vertices();
-    if (static_cast<int>(vertices.size()) > kMaxVertices / 2) {
-      throw InvalidArgument(fmt::format("polygons may have at most {} vertices, got {}",
-                                        kMaxVertices / 2, vertices.size()));
-    }
+    checkOutlineSize(vertices.size());
     for (const auto& v : vertices) out.core_[static_cast<std::size_t>(out.count_++)] = X_WS * v;
   }
   out.finish();
@@ -119,10 +126,7 @@ ShapeOutline::ShapeOutline(const Shape& shape) {
     return;
   }
   const auto vertices = shape.vertices();
-  if (static_cast<int>(vertices.size()) > RoundedConvex::kMaxVertices / 2) {
-    throw InvalidArgument(fmt::format("polygons may have at most {} vertices, got {}",
-                                      RoundedConvex::kMaxVertices / 2, vertices.size()));
-  }
+  checkOutlineSize(vertices.size());
   for (const auto& v : vertices) vertices_[static_cast<std::size_t>(count_++)] = v;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/geometry/convex_hull.hpp"
 
 namespace clutterplan {
 namespace {
@@ -57,6 +58,16 @@ double polygonArea(const std::vector<Vec2>& v) {
   return 0.5 * twiceArea;
 }
 
+// What to do about a concave outline: footprints are convex, and the hull contains the outline,
+// so planning with it never misses a collision (it is only more cautious about dents).
+std::string concaveHint(const std::vector<Vec2>& v) {
+  const std::size_t hull = convexHull(v).size();
+  return fmt::format(
+      "footprints must be convex: give the outline's convex hull instead ({} of "
+      "these {} vertices, counter-clockwise)",
+      hull, v.size());
+}
+
 // Number of trapezoid samples for periodic integrals over a circle; the integrands are smooth
 // and periodic, so the rule converges exponentially.
 constexpr int kCircleQuadrature = 512;
@@ -100,9 +111,12 @@ std::optional<std::string> ConvexPolygon::validate(const std::vector<Vec2>& v) {
     const Vec2& c = v[(i + 1) % n];
     const double turn = cross(b - a, c - b);
     if (std::abs(turn) <= kRelativeDegeneracy * scale * scale) {
-      return fmt::format("vertex {} is collinear with its neighbours", i);
+      return fmt::format("vertex {} is collinear with its neighbours; leave it out", i);
     }
-    if (turn < 0) return fmt::format("not convex: the boundary turns clockwise at vertex {}", i);
+    if (turn < 0) {
+      return fmt::format("not convex: the boundary turns clockwise at vertex {}; {}", i,
+                         concaveHint(v));
+    }
   }
   // A star polygon can turn left at every vertex yet wind twice: total turning must be 2π.
   double winding = 0.0;
@@ -112,7 +126,7 @@ std::optional<std::string> ConvexPolygon::validate(const std::vector<Vec2>& v) {
     winding += std::atan2(cross(e0, e1), e0.dot(e1));
   }
   if (std::abs(winding - 2.0 * kPi) > 1e-6) {
-    return std::string("not convex: the boundary crosses itself");
+    return "not convex: the boundary crosses itself; " + concaveHint(v);
   }
   return std::nullopt;
 }

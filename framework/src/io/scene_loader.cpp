@@ -6,14 +6,12 @@
 #include <sstream>
 
 #include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/geometry/enclosing_polygon.hpp"
 #include "io/scene_reader.hpp"
 
 namespace clutterplan {
 namespace detail {
 namespace {
-
-// The planner's collision kernel keeps a swept polygon's vertices inline: twice this many.
-constexpr std::size_t kMaxScenePolygonVertices = RoundedConvex::kMaxVertices / 2;
 
 // A polygon's area centroid farther than this from its frame origin (taken as the COM) is
 // probably a mistake in the file, so it gets a warning [m].
@@ -50,14 +48,14 @@ std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader) {
     }
   }) && ok;
   if (!ok) return std::nullopt;
-  if (auto reason = ConvexPolygon::validate(vertices)) {
-    context.error(*points, path, *reason);
-    return std::nullopt;
-  }
   if (vertices.size() > kMaxScenePolygonVertices) {
     context.error(*points, path,
                   fmt::format("a polygon may have at most {} vertices, got {}",
                               kMaxScenePolygonVertices, vertices.size()));
+    return std::nullopt;
+  }
+  if (auto reason = ConvexPolygon::validate(vertices)) {
+    context.error(*points, path, *reason);
     return std::nullopt;
   }
   Shape shape(ConvexPolygon(std::move(vertices)));
@@ -313,10 +311,31 @@ std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& 
 
 struct ObjectFields {
   std::optional<std::string> name;
-  std::optional<Shape> shape;
+  std::optional<Shape> shape;       // what the planner takes
+  std::optional<Shape> givenShape;  // as written, where `shape` simplifies it
   std::optional<Pose2> pose;
   bool ok = true;
 };
+
+// A polygon with more vertices than the planner takes is planned with an enclosing
+// simplification; a warning says so where it reaches further out than the tolerance.
+void planFootprint(YamlContext& context, const YAML::Node& node, const std::string& path,
+                   ObjectFields& fields) {
+  auto planned = plannedFootprint(*fields.shape);
+  if (!planned) return;
+  if (planned->error > kFootprintEnclosureTolerance) {
+    context.warning(
+        node.Mark(), path,
+        fmt::format("the planner takes at most {} vertices: this polygon of {} is planned as one "
+                    "of {} that reaches {:.2f} mm outside it, more than the {:.1f} mm aimed at "
+                    "(the planner is that much more cautious; Box2D replays the polygon as given)",
+                    RoundedConvex::kMaxOutlineVertices, fields.shape->vertices().size(),
+                    planned->shape.vertices().size(), planned->error * 1e3,
+                    kFootprintEnclosureTolerance * 1e3));
+  }
+  fields.givenShape = std::move(fields.shape);
+  fields.shape = std::move(planned->shape);
+}
 
 // Name, shape and pose, shared by objects and obstacles.
 ObjectFields readCommonFields(YamlContext& context, MappingReader& reader) {
@@ -326,6 +345,7 @@ ObjectFields readCommonFields(YamlContext& context, MappingReader& reader) {
   }
   if (auto shape = reader.required("shape", "{type: box|circle|polygon, ...}")) {
     fields.shape = readShape(context, *shape, reader.childPath("shape"));
+    if (fields.shape) planFootprint(context, *shape, reader.childPath("shape"), fields);
   }
   if (auto pose = reader.required("pose", "[x, y, yaw_deg] in the world frame")) {
     fields.pose = readPose(context, *pose, reader.childPath("pose"));
@@ -362,7 +382,8 @@ std::optional<SceneObject> readObject(YamlContext& context, const YAML::Node& no
   }
   reader.finish();
   if (!ok) return std::nullopt;
-  return SceneObject{*common.name, *common.shape, *common.pose, target, uncertainty, friction};
+  return SceneObject{*common.name, *common.shape, *common.pose,     target,
+                     uncertainty,  friction,      common.givenShape};
 }
 
 std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& node,
@@ -372,7 +393,7 @@ std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& nod
   ObjectFields common = readCommonFields(context, reader);
   reader.finish();
   if (!common.ok) return std::nullopt;
-  return Obstacle{*common.name, *common.shape, *common.pose};
+  return Obstacle{*common.name, *common.shape, *common.pose, common.givenShape};
 }
 
 }  // namespace

@@ -89,7 +89,7 @@ std::string sceneToYaml(const Scene& scene) {
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << o.name;
     out << YAML::Key << "shape" << YAML::Value;
-    emitShape(out, o.shape);
+    emitShape(out, o.replayShape());  // as given; the loader simplifies it again
     out << YAML::Key << "pose" << YAML::Value;
     emitPose(out, o.X_WO);
     if (o.target) out << YAML::Key << "target" << YAML::Value << true;
@@ -109,7 +109,7 @@ std::string sceneToYaml(const Scene& scene) {
       out << YAML::BeginMap;
       out << YAML::Key << "name" << YAML::Value << o.name;
       out << YAML::Key << "shape" << YAML::Value;
-      emitShape(out, o.shape);
+      emitShape(out, o.replayShape());
       out << YAML::Key << "pose" << YAML::Value;
       emitPose(out, o.X_WO);
       out << YAML::EndMap;

@@ -6,7 +6,9 @@
 #include <set>
 
 #include "clutterplan/collision/collision.hpp"
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/geometry/enclosing_polygon.hpp"
 
 namespace clutterplan {
 
@@ -112,6 +114,35 @@ std::vector<SceneProblem> validateScene(const Scene& scene) {
     }
   }
   return problems;
+}
+
+std::optional<PlannedFootprint> plannedFootprint(const Shape& given) {
+  const ConvexPolygon* polygon = given.asPolygon();
+  constexpr auto kPlannerVertices = static_cast<std::size_t>(RoundedConvex::kMaxOutlineVertices);
+  if (polygon == nullptr || polygon->size() <= kPlannerVertices) return std::nullopt;
+  EnclosingPolygon simplified =
+      enclosingPolygon(polygon->vertices(), RoundedConvex::kMaxOutlineVertices);
+  return PlannedFootprint{Shape(ConvexPolygon(std::move(simplified.vertices))), simplified.error};
+}
+
+std::vector<FootprintSimplification> simplifyFootprints(Scene& scene) {
+  std::vector<FootprintSimplification> done;
+  auto simplify = [&](auto& item, std::string path) {
+    if (item.givenShape) return;
+    auto planned = plannedFootprint(item.shape);
+    if (!planned) return;
+    done.push_back({std::move(path), item.shape.vertices().size(), planned->shape.vertices().size(),
+                    planned->error});
+    item.givenShape = std::move(item.shape);
+    item.shape = std::move(planned->shape);
+  };
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    simplify(scene.objects[i], fmt::format("objects[{}]", i));
+  }
+  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
+    simplify(scene.obstacles[i], fmt::format("obstacles[{}]", i));
+  }
+  return done;
 }
 
 }  // namespace clutterplan

@@ -2,6 +2,8 @@
 // planned grasps replay as grasps, and a replay is deterministic.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "box2d_checker.hpp"
@@ -54,6 +56,21 @@ TEST(Box2dScene, ObjectDrivenIntoAWallTouchesItWhereTheEnginePredictsTheCollisio
   // The wall stops the box; the isolated prediction pushes it 5 mm into the wall.
   EXPECT_NEAR(predicted.objects.at(0).trajectory_W.back().X_H0O.x(), 0.230, 1e-3);
   EXPECT_LT(replayed.objects.at(0).trajectory_W.back().X_H0O.x(), 0.229);
+}
+
+TEST(Box2dScene, TheFootprintIsReplayedAsGivenNotAsPlanned) {
+  // Planned as the 5 cm box, given as a box 4 cm longer along the push: the given one meets the
+  // wall 4 cm of hand travel earlier (scenes give such pairs for polygons the planner simplifies).
+  Scene scene = boxBeforeAWall();
+  scene.objects[0].givenShape = Shape(Box(Vec2(0.09, 0.05)));
+  ScenePushRequest request;
+  request.distance = 0.2;
+  Box2dChecker checker;
+  const ScenePushPrediction replayed =
+      replayScenePush(checker, ParameterSet(checker.parameters()), scene, request);
+  ASSERT_EQ(replayed.collisions.size(), 1u);
+  // The pusher meets the longer box 2 cm earlier and the wall 2 cm earlier again.
+  EXPECT_NEAR(replayed.collisions[0].travel, 0.195 - 0.04, 1e-3);
 }
 
 TEST(Box2dScene, ReplayIsDeterministic) {
@@ -110,6 +127,37 @@ TEST(Box2dScene, ShelfPlanReplaysAsASuccessfulGraspThatAgrees) {
   }
   EXPECT_TRUE(check.targetGrasped());
   EXPECT_TRUE(check.agrees());
+}
+
+TEST(Box2dScene, AMeshOutlineOf1024VerticesIsPlannedEnclosedAndReplaysAsAGrasp) {
+  // An 80 × 60 mm oval target outlined by 1024 vertices beside a box: the planner takes at most
+  // 64, so it plans the enclosing simplification; Box2D replays the 1024.
+  std::string points;
+  for (int i = 0; i < 1024; ++i) {
+    points += fmt::format("{}[{:.9f}, {:.9f}]", i ? ", " : "", 0.04 * std::cos(2 * kPi * i / 1024),
+                          0.03 * std::sin(2 * kPi * i / 1024));
+  }
+  const auto loaded = loadSceneString(
+      "name: oval\nobjects:\n  - {name: oval, shape: {type: polygon, points: [" + points +
+          "]}, pose: [0.3, 0.25, 0], target: true}\n"
+          "  - {name: box, shape: {type: box, size: [0.06, 0.09]}, pose: [0.3, 0.37, 0]}\n"
+          "planner: {approach_deg: {from: 0, to: 0, step: 10}, "
+          "lateral_offset: {from: 0, to: 0, step: 0.01}}\n",
+      "oval.yaml");
+  ASSERT_TRUE(loaded.scene) << loaded.diagnostics.format();
+  const Scene& scene = *loaded.scene;
+  ASSERT_TRUE(scene.objects[0].givenShape);
+  EXPECT_LE(scene.objects[0].shape.vertices().size(), 64u);
+  const PlanResult result = planShelf(scene, false);
+  ASSERT_NE(result.plan(), nullptr);
+  Box2dChecker checker;
+  const GraspCheck check =
+      checkGrasp(checker, ParameterSet(checker.parameters()), scene, toCheck(*result.plan()));
+  EXPECT_TRUE(check.targetGrasped());
+  EXPECT_TRUE(check.agrees());
+  for (const auto& pressure : check.pressures) {
+    for (const auto& why : pressure.disagreements) ADD_FAILURE() << why;
+  }
 }
 
 // The paper's Fig. 5 grasp moves the can into the bowl in the Fig. 6 scene; the planner rejects

@@ -1,5 +1,6 @@
 #include "clutterplan/geometry/shape.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -120,8 +121,10 @@ TEST(ShapeValidation, PolygonReasons) {
   EXPECT_EQ(reason({{0, 0}, {1, 0}}), "a polygon needs at least 3 vertices, got 2");
   EXPECT_EQ(reason({{0, 0}, {0, 1}, {1, 0}}), "vertices are clockwise; list them counter-clockwise");
   EXPECT_EQ(reason({{0, 0}, {1, 0}, {0.2, 0.2}, {0, 1}}),
-            "not convex: the boundary turns clockwise at vertex 2");
-  EXPECT_EQ(reason({{0, 0}, {0.5, 0}, {1, 0}, {0, 1}}), "vertex 1 is collinear with its neighbours");
+            "not convex: the boundary turns clockwise at vertex 2; footprints must be convex: give "
+            "the outline's convex hull instead (3 of these 4 vertices, counter-clockwise)");
+  EXPECT_EQ(reason({{0, 0}, {0.5, 0}, {1, 0}, {0, 1}}),
+            "vertex 1 is collinear with its neighbours; leave it out");
   EXPECT_EQ(reason({{0, 0}, {1, 0}, {1, 0}, {0, 1}}), "vertices 1 and 2 coincide");
   EXPECT_EQ(reason({{0, 0}, {1, 0}, {2, 0}}), "zero area");
   EXPECT_EQ(reason({{0, 0}, {NAN, 0}, {0, 1}}), "vertex 1 is not finite");
@@ -132,7 +135,8 @@ TEST(ShapeValidation, PolygonReasons) {
     const double a = 2 * kPi * (2 * i) / 5;
     star.emplace_back(std::cos(a), std::sin(a));
   }
-  EXPECT_EQ(reason(star), "not convex: the boundary crosses itself");
+  EXPECT_THAT(reason(star), ::testing::StartsWith("not convex: the boundary crosses itself; "
+                                                  "footprints must be convex"));
   EXPECT_THROW(ConvexPolygon(V{{0, 0}, {0, 1}, {1, 0}}), InvalidArgument);
 }
 

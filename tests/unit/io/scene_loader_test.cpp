@@ -179,20 +179,79 @@ TEST(SceneLoader, BadPolygons) {
       ElementsAre("s.yaml:2:46: error: objects[0].shape.points: vertices are clockwise; list them "
                   "counter-clockwise",
                   "s.yaml:3:46: error: objects[1].shape.points: not convex: the boundary turns "
-                  "clockwise at vertex 2"));
+                  "clockwise at vertex 2; footprints must be convex: give the outline's convex "
+                  "hull instead (3 of these 4 vertices, counter-clockwise)"));
 }
 
-TEST(SceneLoader, PolygonsHaveAtMost32Vertices) {
+// `n` vertices of an ellipse with semi-axes a and b, counter-clockwise, as YAML.
+std::string ellipsePoints(int n, double a, double b) {
   std::string points;
-  for (int i = 0; i < 33; ++i) {
-    points += fmt::format("{}[{:.6f}, {:.6f}]", i ? ", " : "", 0.05 * std::cos(2 * kPi * i / 33),
-                          0.05 * std::sin(2 * kPi * i / 33));
+  for (int i = 0; i < n; ++i) {
+    points += fmt::format("{}[{:.9f}, {:.9f}]", i ? ", " : "", a * std::cos(2 * kPi * i / n),
+                          b * std::sin(2 * kPi * i / n));
   }
-  const auto out = messages("objects:\n  - {name: a, shape: {type: polygon, points: [" + points +
-                            "]}, pose: [0, 0, 0], target: true}\n");
+  return "[" + points + "]";
+}
+
+std::string polygonScene(const std::string& points) {
+  return "objects:\n  - {name: a, shape: {type: polygon, points: " + points +
+         "}, pose: [0, 0, 0], target: true}\n";
+}
+
+TEST(SceneLoader, PolygonsHaveAtMost1024Vertices) {
+  const auto out = messages(polygonScene(ellipsePoints(1025, 0.05, 0.05)));
   ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0], "s.yaml:2:46: error: objects[0].shape.points: a polygon may have at most 32 "
-                    "vertices, got 33");
+  EXPECT_EQ(out[0],
+            "s.yaml:2:46: error: objects[0].shape.points: a polygon may have at most 1024 "
+            "vertices, got 1025");
+}
+
+TEST(SceneLoader, ConcaveOutlinesAreToldToUseTheirHull) {
+  // An L of six vertices: its hull has five.
+  const auto out = messages(
+      polygonScene("[[0, 0], [0.06, 0], [0.06, 0.02], [0.02, 0.02], [0.02, 0.06], [0, 0.06]]"));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0],
+            "s.yaml:2:46: error: objects[0].shape.points: not convex: the boundary turns "
+            "clockwise at vertex 3; footprints must be convex: give the outline's convex hull "
+            "instead (5 of these 6 vertices, counter-clockwise)");
+}
+
+TEST(SceneLoader, OutlinesThePlannerHoldsAreKeptAsGiven) {
+  // The 61-vertex ellipse of a published pushing dataset (semi-axes 52.5 and 65 mm).
+  const auto result = loadSceneString(polygonScene(ellipsePoints(61, 0.0525, 0.065)), "s.yaml");
+  ASSERT_TRUE(result.scene) << result.diagnostics.format();
+  EXPECT_TRUE(result.diagnostics.items().empty()) << result.diagnostics.format();
+  EXPECT_EQ(result.scene->objects[0].shape.vertices().size(), 61u);
+  EXPECT_FALSE(result.scene->objects[0].givenShape);
+}
+
+TEST(SceneLoader, LargerOutlinesArePlannedEnclosedWithinATenthOfAMillimetre) {
+  const auto result = loadSceneString(polygonScene(ellipsePoints(1024, 0.0525, 0.065)), "s.yaml");
+  ASSERT_TRUE(result.scene) << result.diagnostics.format();
+  EXPECT_TRUE(result.diagnostics.items().empty()) << result.diagnostics.format();
+  const SceneObject& object = result.scene->objects[0];
+  ASSERT_TRUE(object.givenShape);
+  EXPECT_EQ(object.givenShape->vertices().size(), 1024u);
+  EXPECT_LE(object.shape.vertices().size(), 64u);
+  for (const Vec2& v : object.givenShape->vertices()) EXPECT_TRUE(object.shape.contains(v, 1e-12));
+  // Written back as given; loaded again, planned the same.
+  const auto again = loadSceneString(sceneToYaml(*result.scene), "again.yaml");
+  ASSERT_TRUE(again.scene) << again.diagnostics.format();
+  EXPECT_EQ(again.scene->objects[0].givenShape->vertices(), object.givenShape->vertices());
+  EXPECT_EQ(again.scene->objects[0].shape.vertices(), object.shape.vertices());
+}
+
+TEST(SceneLoader, AnOutlineTooRoundForTheBudgetIsPlannedWithAWarning) {
+  // A 0.4 m round tray of 1024 vertices: 64 cannot enclose it within 0.1 mm.
+  const auto result = loadSceneString(polygonScene(ellipsePoints(1024, 0.2, 0.2)), "s.yaml");
+  ASSERT_TRUE(result.scene) << result.diagnostics.format();
+  ASSERT_EQ(result.diagnostics.items().size(), 1u);
+  EXPECT_EQ(result.diagnostics.items()[0].format(),
+            "s.yaml:2:22: warning: objects[0].shape: the planner takes at most 64 vertices: this "
+            "polygon of 1024 is planned as one of 64 that reaches 0.24 mm outside it, more than "
+            "the 0.1 mm aimed at (the planner is that much more cautious; Box2D replays the "
+            "polygon as given)");
 }
 
 TEST(SceneLoader, TargetCount) {

@@ -30,10 +30,13 @@ struct Aabb {
 /// clockwise) and a disc of `radius`.
 class CLUTTERPLAN_API RoundedConvex {
  public:
-  static constexpr int kMaxVertices = 64;
+  static constexpr int kMaxVertices = 128;
+  /// The most vertices a placed shape may have, so that a swept one always fits. Scenes'
+  /// larger polygons are planned with an enclosing simplification (simplifyFootprints).
+  static constexpr int kMaxOutlineVertices = kMaxVertices / 2;
 
   RoundedConvex() = default;
-  /// A shape placed in the world. Polygons with more than kMaxVertices / 2 vertices are
+  /// A shape placed in the world. Polygons with more than kMaxOutlineVertices vertices are
   /// rejected (InvalidArgument), so a swept polygon always fits.
   static RoundedConvex fromShape(const Shape& shape, const Pose2& X_WS);
   /// The region swept by `a` translating by `displacement`: hull(core, core + d), same radius.
@@ -93,7 +96,7 @@ class CLUTTERPLAN_API ShapeOutline {
   double widthAlongYOverTurn(double yawFrom, double yawTo) const;
 
  private:
-  std::array<Vec2, RoundedConvex::kMaxVertices / 2> vertices_{};
+  std::array<Vec2, RoundedConvex::kMaxOutlineVertices> vertices_{};
   int count_ = 0;        // 0 for a disc
   double radius_ = 0.0;  // the disc's, 0 for a polygon
 };

@@ -41,6 +41,7 @@ class CLUTTERPLAN_API ConvexPolygon {
 
   /// Why these vertices do not form a valid polygon (≥ 3 finite vertices, counter-clockwise,
   /// strictly convex, no repeated or collinear vertices, non-zero area), or nullopt if they do.
+  /// A concave outline is told to use its convex hull.
   static std::optional<std::string> validate(const std::vector<Vec2>& vertices);
 
   const std::vector<Vec2>& vertices() const { return vertices_; }

@@ -2,6 +2,7 @@
 // Loads scene files (YAML) into clutterplan::Scene, strictly: every error in the file is
 // reported in one pass, each with its location and key path. The format is documented in
 // docs/scene-format.md.
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -11,6 +12,11 @@
 #include "clutterplan/scene/scene.hpp"
 
 namespace clutterplan {
+
+/// The most vertices a scene's polygon may have (outlines from meshes included). The planner
+/// takes up to RoundedConvex::kMaxOutlineVertices (64); larger polygons are planned with an
+/// enclosing simplification and replayed as given (docs/scene-format.md).
+inline constexpr std::size_t kMaxScenePolygonVertices = 1024;
 
 struct SceneLoadResult {
   std::optional<Scene> scene;  // set only when there is no error

@@ -40,12 +40,18 @@ struct CLUTTERPLAN_API SceneObject {
   bool target = false;
   std::optional<PoseUncertainty> uncertainty;
   std::optional<double> friction;  // hand–object friction; overrides physics.hand_object_friction
+  /// The footprint as the scene gave it, where `shape` is its enclosing simplification (a
+  /// polygon with more vertices than the planner takes: simplifyFootprints). Box2D replays it.
+  std::optional<Shape> givenShape;
+  const Shape& replayShape() const { return givenShape ? *givenShape : shape; }
 };
 
 struct CLUTTERPLAN_API Obstacle {
   std::string name;
   Shape shape;
   Pose2 X_WO;
+  std::optional<Shape> givenShape;  // as SceneObject::givenShape
+  const Shape& replayShape() const { return givenShape ? *givenShape : shape; }
 };
 
 /// An axis-aligned rectangle in the world frame [m].
@@ -120,6 +126,30 @@ struct CLUTTERPLAN_API Scene {
   const SceneObject* findObject(const std::string& name) const;
   const Obstacle* findObstacle(const std::string& name) const;
 };
+
+/// A footprint the planner takes instead of a polygon with more vertices than it holds.
+struct PlannedFootprint {
+  Shape shape;  // a polygon of at most RoundedConvex::kMaxOutlineVertices, containing the given
+  double error = 0;  // how far it reaches outside the given footprint [m]
+};
+
+/// The enclosing simplification of `given` (geometry/enclosing_polygon.hpp), or nullopt when the
+/// planner takes `given` as it is.
+CLUTTERPLAN_API std::optional<PlannedFootprint> plannedFootprint(const Shape& given);
+
+/// What simplifyFootprints did to one footprint.
+struct FootprintSimplification {
+  std::string path;  // "objects[2]" or "obstacles[0]"
+  std::size_t givenVertices = 0;
+  std::size_t plannedVertices = 0;
+  double error = 0.0;  // [m]
+};
+
+/// Gives every object and obstacle whose polygon has more vertices than the planner takes its
+/// planned footprint: `shape` becomes the simplification, `givenShape` keeps the original (for
+/// Box2D and for writing the scene back). The scene loader does this; scenes built in code
+/// call it before planning. Footprints simplified already are left alone.
+CLUTTERPLAN_API std::vector<FootprintSimplification> simplifyFootprints(Scene& scene);
 
 /// A problem with a scene found by semantic validation (after parsing).
 struct SceneProblem {
