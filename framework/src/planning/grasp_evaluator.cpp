@@ -536,15 +536,29 @@ struct SweepHit {
   bool offSupport = false;  // instead: mover m's centre of mass leaves the support
 };
 
-// Steps 2 to 5 from the start pose e.X_WH_start (step 1). With `bounded`, lookups in doubt about
-// a pose answer with a bound; where a check fails on a bounded prediction, that prediction is
-// made again without one (the engine answers) and the check repeated. A target made again may
+// How the lookups of one pass of evaluateFrom answer.
+struct PassLookups {
+  bool bounded = false;  // lookups in doubt about a pose may answer with a bound
+  /// The target's graspable travels, which set d, are the engine's wherever a lookup doubts
+  /// them (the second pass); the other predictions may still be bounded.
+  bool exactTravels = false;
+  /// The first pass's target predictions up to where they become graspable that were not
+  /// bounded (sample k, pressure p at k·P + p), for the second pass to reuse.
+  std::vector<std::optional<LazyPushResult>>* travels = nullptr;
+};
+
+// Steps 2 to 5 from the start pose e.X_WH_start (step 1). With lookups.bounded, lookups in doubt
+// about a pose answer with a bound; where a check fails on a bounded prediction, that prediction
+// is made again without one (the engine answers) and the check repeated. A target made again may
 // fail where the fingers close only because d came from bounds: then `redo` is set, and the
-// caller evaluates again without bounds (so the verdict is the one the engine's d gives).
+// caller evaluates again with lookups.exactTravels (so the verdict is the one the engine's d
+// gives).
 CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvaluation e,
                                  const GraspPolicy& policy, const GraspRegion& graspRegion,
-                                 bool bounded, bool& redo) {
+                                 const PassLookups& lookups, bool& redo) {
   redo = false;
+  const bool bounded = lookups.bounded;
+  bool dFromBounds = false;  // some graspable travel d is the maximum of came from a bound
   const Scene& scene = context.scene();
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
@@ -574,7 +588,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       refined = true;
       at = targetAtClose(context, pressures[p], result, graspRegion, fitWidth);
     }
-    if (refined && fails(at)) {
+    if (refined && fails(at) && dFromBounds) {
       redo = true;
       return e;
     }
@@ -607,13 +621,18 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
     PushOptions untilGraspable;
     untilGraspable.distance = maxPush;
     untilGraspable.stopWhenGraspable = true;
-    untilGraspable.allowBounded = bounded;
+    untilGraspable.allowBounded = bounded && !lookups.exactTravels;
     std::vector<LazyPushResult> firstPass;
     for (std::size_t k = 0; k < context.samplesOf(targetIndex).size(); ++k) {
       const Pose2 X_H0O = X_H0W * context.samplesOf(targetIndex)[k];
-      for (auto pressure : pressures) {
+      for (std::size_t p = 0; p < pressures.size(); ++p) {
+        const PressureDistribution pressure = pressures[p];
+        std::optional<LazyPushResult>* known =
+            lookups.travels ? &(*lookups.travels)[k * pressures.size() + p] : nullptr;
         LazyPushResult result =
-            predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
+            lookups.exactTravels && known && *known
+                ? **known
+                : predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
         std::optional<double> graspable = result.graspableTravel;
         if (result.bounded && graspable) {
           if (!boundGraspableAt(result, graspRegion, *graspable)) {
@@ -622,11 +641,19 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
             graspable = result.graspableTravel;
           }
         }
+        if (known && !result.bounded) *known = result;
         if (!graspable) {
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' does not become graspable within {:.2f} m "
                                     "(pressure {}{})",
                                     target.name, maxPush, toString(pressure), sampleSuffix(k)));
+        }
+        // A bound's travel is where the last of its rows becomes graspable, so the engine's is
+        // no later: d is the engine's unless a bound alone sets it.
+        if (*graspable > d) {
+          dFromBounds = result.bounded;
+        } else if (*graspable == d) {
+          dFromBounds = dFromBounds && result.bounded;
         }
         d = std::max(d, *graspable);
         firstPass.push_back(std::move(result));
@@ -1066,10 +1093,13 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
   }
   bool redo = false;
-  CandidateEvaluation first =
-      evaluateFrom(context, e, policy, *region, policy.boundedLookups, redo);
+  std::vector<std::optional<LazyPushResult>> travels(
+      context.samplesOf(context.targetIndex()).size() * context.scene().physics.pressure.size());
+  PassLookups lookups{policy.boundedLookups, false, &travels};
+  CandidateEvaluation first = evaluateFrom(context, e, policy, *region, lookups, redo);
   if (!redo) return first;
-  CandidateEvaluation exact = evaluateFrom(context, std::move(e), policy, *region, false, redo);
+  lookups.exactTravels = true;
+  CandidateEvaluation exact = evaluateFrom(context, std::move(e), policy, *region, lookups, redo);
   exact.predictions += first.predictions;
   exact.fallbacks += first.fallbacks;
   for (const auto& [why, n] : first.fallbackReasons) exact.fallbackReasons[why] += n;
