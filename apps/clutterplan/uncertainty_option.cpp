@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "clutterplan/io/scene_limits.hpp"
+
 namespace clutterplan::app {
 
 void UncertaintyOption::applyTo(SceneGeneratorOptions& generator) const {
@@ -37,7 +39,7 @@ std::shared_ptr<UncertaintyOption> addUncertaintyOption(CLI::App& command) {
   command
       .add_option("--samples", option->samples,
                   "Uncertainty samples the scene is planned with (planner.uncertainty_samples)")
-      ->check(CLI::Range(0, 10000))
+      ->check(CLI::Range(0, limits::kMaxUncertaintySamples))
       ->needs(uncertainty)
       ->capture_default_str();
   return option;

@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/geometry/enclosing_polygon.hpp"
+#include "clutterplan/io/scene_limits.hpp"
 #include "io/scene_reader.hpp"
 
 namespace clutterplan {
@@ -17,45 +19,66 @@ namespace {
 // probably a mistake in the file, so it gets a warning [m].
 constexpr double kCentroidWarningDistance = 1e-3;
 
-std::optional<Shape> readBox(YamlContext& context, MappingReader& reader) {
+std::optional<Shape> readBox(YamlContext& context, MappingReader& reader, double maxExtent) {
   auto size = reader.required("size", "[x, y] extent in metres");
   if (!size) return std::nullopt;
-  auto values = readNumbers(context, *size, reader.childPath("size"), 2, NumberRule::positive());
+  auto values = readNumbers(context, *size, reader.childPath("size"), 2,
+                            NumberRule::between(limits::kMinExtent, maxExtent, kMetresHint));
   if (!values) return std::nullopt;
   return Shape(Box(Vec2((*values)[0], (*values)[1])));
 }
 
-std::optional<Shape> readCircle(YamlContext& context, MappingReader& reader) {
+std::optional<Shape> readCircle(YamlContext& context, MappingReader& reader, double maxExtent) {
   auto radius = reader.required("radius", "radius in metres");
   if (!radius) return std::nullopt;
-  auto value = readNumber(context, *radius, reader.childPath("radius"), NumberRule::positive());
+  auto value =
+      readNumber(context, *radius, reader.childPath("radius"),
+                 NumberRule::between(0.5 * limits::kMinExtent, 0.5 * maxExtent, kMetresHint));
   if (!value) return std::nullopt;
   return Shape(Circle(*value));
 }
 
-std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader) {
+std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader, double maxExtent) {
   auto points = reader.required("points", "list of [x, y] vertices, counter-clockwise");
   if (!points) return std::nullopt;
   const std::string path = reader.childPath("points");
   std::vector<Vec2> vertices;
   bool ok = true;
-  ok = readSequence(context, *points, path, [&](const YAML::Node& item, const std::string& p) {
-    auto xy = readNumbers(context, item, p, 2);
-    if (xy) {
-      vertices.emplace_back((*xy)[0], (*xy)[1]);
-    } else {
-      ok = false;
-    }
-  }) && ok;
-  if (!ok) return std::nullopt;
-  if (vertices.size() > kMaxScenePolygonVertices) {
+  if (points->IsSequence() && points->size() > kMaxScenePolygonVertices) {
     context.error(*points, path,
                   fmt::format("a polygon may have at most {} vertices, got {}",
-                              kMaxScenePolygonVertices, vertices.size()));
+                              kMaxScenePolygonVertices, points->size()));
     return std::nullopt;
   }
+  // A vertex farther out than the largest extent cannot belong to a footprint that small.
+  const NumberRule coordinate = NumberRule::between(-maxExtent, maxExtent, kMetresHint);
+  ok = readSequence(context, *points, path,
+                    [&](const YAML::Node& item, const std::string& p) {
+                      auto xy = readNumbers(context, item, p, 2, coordinate);
+                      if (xy) {
+                        vertices.emplace_back((*xy)[0], (*xy)[1]);
+                      } else {
+                        ok = false;
+                      }
+                    }) &&
+       ok;
+  if (!ok) return std::nullopt;
   if (auto reason = ConvexPolygon::validate(vertices)) {
     context.error(*points, path, *reason);
+    return std::nullopt;
+  }
+  Vec2 lo = vertices.front();
+  Vec2 hi = vertices.front();
+  for (const Vec2& v : vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const Vec2 extent = hi - lo;
+  if (extent.minCoeff() < limits::kMinExtent || extent.maxCoeff() > maxExtent) {
+    context.error(*points, path,
+                  fmt::format("the polygon is {:g} × {:g} m; each side of its bounding box must "
+                              "be from {:g} to {:g} m ({})",
+                              extent.x(), extent.y(), limits::kMinExtent, maxExtent, kMetresHint));
     return std::nullopt;
   }
   Shape shape(ConvexPolygon(std::move(vertices)));
@@ -92,7 +115,9 @@ std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node, const
                                                         {"height", &g.height}};
       for (const auto& [key, field] : fields) {
         if (auto value = reader.optional(key)) {
-          auto number = readNumber(context, *value, reader.childPath(key), NumberRule::positive());
+          auto number =
+              readNumber(context, *value, reader.childPath(key),
+                         NumberRule::positiveUpTo(limits::kMaxGripperDimension, kMetresHint));
           ok = ok && number.has_value();
           if (number) *field = *number;
         }
@@ -100,7 +125,8 @@ std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node, const
       if (ok) hand = Hand("custom", g);
     } else if (typeName == "pusher") {
       if (auto shapeNode = reader.required("shape", "the pusher's shape")) {
-        if (auto shape = readShape(context, *shapeNode, reader.childPath("shape"))) {
+        if (auto shape = readShape(context, *shapeNode, reader.childPath("shape"),
+                                   limits::kMaxObjectExtent)) {
           hand = Hand("custom", PusherGeometry{*shape});
         }
       }
@@ -120,7 +146,8 @@ std::optional<PhysicsParams> readPhysics(YamlContext& context, const YAML::Node&
   PhysicsParams physics;
   bool ok = true;
   if (auto mu = reader.optional("hand_object_friction")) {
-    auto value = readNumber(context, *mu, reader.childPath("hand_object_friction"), NumberRule::nonNegative());
+    auto value = readNumber(context, *mu, reader.childPath("hand_object_friction"),
+                            NumberRule::between(0.0, limits::kMaxFriction));
     ok = ok && value.has_value();
     if (value) physics.handObjectFriction = *value;
   }
@@ -164,7 +191,7 @@ std::optional<PhysicsParams> readPhysics(YamlContext& context, const YAML::Node&
 }
 
 std::optional<SampleRange> readRange(YamlContext& context, const YAML::Node& node,
-                                     const std::string& path, const char* unit) {
+                                     const std::string& path, const char* unit, double largest) {
   MappingReader reader(context, node, path);
   if (!reader.isMapping()) return std::nullopt;
   SampleRange range;
@@ -179,8 +206,9 @@ std::optional<SampleRange> readRange(YamlContext& context, const YAML::Node& nod
     ok = ok && number.has_value();
     if (number) out = *number;
   };
-  field("from", range.from, NumberRule::any());
-  field("to", range.to, NumberRule::any());
+  const NumberRule bounded = NumberRule::between(-largest, largest, unit);
+  field("from", range.from, bounded);
+  field("to", range.to, bounded);
   field("step", range.step, NumberRule::positive());
   reader.finish();
   if (ok && range.to < range.from) {
@@ -245,17 +273,33 @@ std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node&
   PlannerParams params;
   bool ok = true;
   if (auto value = reader.optional("approach_deg")) {
-    auto range = readRange(context, *value, reader.childPath("approach_deg"), "degrees");
+    auto range = readRange(context, *value, reader.childPath("approach_deg"), "degrees",
+                           limits::kMaxApproachDeg);
     ok = ok && range.has_value();
     if (range) params.approachDeg = *range;
   }
   if (auto value = reader.optional("lateral_offset")) {
-    auto range = readRange(context, *value, reader.childPath("lateral_offset"), "metres");
+    auto range = readRange(context, *value, reader.childPath("lateral_offset"), "metres",
+                           limits::kMaxLateralOffset);
     ok = ok && range.has_value();
     if (range) params.lateralOffset = *range;
   }
+  if (ok) {
+    auto samples = [](const SampleRange& r) {
+      return static_cast<double>(std::floor((r.to - r.from) / r.step + 1e-9)) + 1.0;
+    };
+    const double candidates = samples(params.approachDeg) * samples(params.lateralOffset);
+    if (candidates > static_cast<double>(limits::kMaxCandidates)) {
+      context.error(node, path,
+                    fmt::format("approach_deg × lateral_offset make {:.0f} candidates, more than "
+                                "the {} a plan may search; use larger steps",
+                                candidates, limits::kMaxCandidates));
+      ok = false;
+    }
+  }
   if (auto value = reader.optional("uncertainty_samples")) {
-    auto count = readInteger(context, *value, reader.childPath("uncertainty_samples"), 0, 10000);
+    auto count = readInteger(context, *value, reader.childPath("uncertainty_samples"), 0,
+                             limits::kMaxUncertaintySamples);
     ok = ok && count.has_value();
     if (count) params.uncertaintySamples = static_cast<int>(*count);
   }
@@ -285,14 +329,17 @@ std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& 
   SupportPlane support;
   bool ok = true;
   if (auto mu = reader.optional("friction")) {
-    auto value = readNumber(context, *mu, reader.childPath("friction"), NumberRule::positive());
+    auto value = readNumber(context, *mu, reader.childPath("friction"),
+                            NumberRule::positiveUpTo(limits::kMaxFriction));
     ok = value.has_value();
     if (value) support.friction = *value;
   }
   if (auto extent = reader.optional("extent")) {
     // [x_min, y_min, x_max, y_max] in the world frame.
     const std::string at = reader.childPath("extent");
-    auto values = readNumbers(context, *extent, at, 4);
+    auto values = readNumbers(
+        context, *extent, at, 4,
+        NumberRule::between(-limits::kMaxCoordinate, limits::kMaxCoordinate, kMetresHint));
     if (!values) {
       ok = false;
     } else if (!((*values)[2] > (*values)[0] && (*values)[3] > (*values)[1])) {
@@ -338,13 +385,13 @@ void planFootprint(YamlContext& context, const YAML::Node& node, const std::stri
 }
 
 // Name, shape and pose, shared by objects and obstacles.
-ObjectFields readCommonFields(YamlContext& context, MappingReader& reader) {
+ObjectFields readCommonFields(YamlContext& context, MappingReader& reader, double maxExtent) {
   ObjectFields fields;
   if (auto name = reader.required("name", "a unique name")) {
     fields.name = readString(context, *name, reader.childPath("name"));
   }
   if (auto shape = reader.required("shape", "{type: box|circle|polygon, ...}")) {
-    fields.shape = readShape(context, *shape, reader.childPath("shape"));
+    fields.shape = readShape(context, *shape, reader.childPath("shape"), maxExtent);
     if (fields.shape) planFootprint(context, *shape, reader.childPath("shape"), fields);
   }
   if (auto pose = reader.required("pose", "[x, y, yaw_deg] in the world frame")) {
@@ -358,7 +405,7 @@ std::optional<SceneObject> readObject(YamlContext& context, const YAML::Node& no
                                       const std::string& path) {
   MappingReader reader(context, node, path);
   if (!reader.isMapping()) return std::nullopt;
-  ObjectFields common = readCommonFields(context, reader);
+  ObjectFields common = readCommonFields(context, reader, limits::kMaxObjectExtent);
   bool ok = common.ok;
   bool target = false;
   if (auto value = reader.optional("target")) {
@@ -368,8 +415,10 @@ std::optional<SceneObject> readObject(YamlContext& context, const YAML::Node& no
   }
   std::optional<PoseUncertainty> uncertainty;
   if (auto value = reader.optional("uncertainty")) {
-    auto sigmas =
-        readNumbers(context, *value, reader.childPath("uncertainty"), 3, NumberRule::nonNegative());
+    const NumberRule position = NumberRule::between(0.0, limits::kMaxSigmaPosition, kMetresHint);
+    auto sigmas = readNumbers(
+        context, *value, reader.childPath("uncertainty"),
+        {position, position, NumberRule::between(0.0, limits::kMaxSigmaYawDeg, "degrees")});
     ok = ok && sigmas.has_value();
     if (sigmas) {
       uncertainty = PoseUncertainty{(*sigmas)[0], (*sigmas)[1], degToRad((*sigmas)[2])};
@@ -377,7 +426,8 @@ std::optional<SceneObject> readObject(YamlContext& context, const YAML::Node& no
   }
   std::optional<double> friction;
   if (auto value = reader.optional("friction")) {
-    friction = readNumber(context, *value, reader.childPath("friction"), NumberRule::nonNegative());
+    friction = readNumber(context, *value, reader.childPath("friction"),
+                          NumberRule::between(0.0, limits::kMaxFriction));
     ok = ok && friction.has_value();
   }
   reader.finish();
@@ -390,7 +440,7 @@ std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& nod
                                      const std::string& path) {
   MappingReader reader(context, node, path);
   if (!reader.isMapping()) return std::nullopt;
-  ObjectFields common = readCommonFields(context, reader);
+  ObjectFields common = readCommonFields(context, reader, limits::kMaxObstacleExtent);
   reader.finish();
   if (!common.ok) return std::nullopt;
   return Obstacle{*common.name, *common.shape, *common.pose, common.givenShape};
@@ -398,18 +448,19 @@ std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& nod
 
 }  // namespace
 
-std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node, const std::string& path) {
+std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node,
+                               const std::string& path, double maxExtent) {
   MappingReader reader(context, node, path);
   if (!reader.isMapping()) return std::nullopt;
   std::optional<Shape> shape;
   if (auto type = reader.required("type", "box, circle or polygon")) {
     auto typeName = readString(context, *type, reader.childPath("type"));
     if (typeName == "box") {
-      shape = readBox(context, reader);
+      shape = readBox(context, reader, maxExtent);
     } else if (typeName == "circle") {
-      shape = readCircle(context, reader);
+      shape = readCircle(context, reader, maxExtent);
     } else if (typeName == "polygon") {
-      shape = readPolygon(context, reader);
+      shape = readPolygon(context, reader, maxExtent);
     } else if (typeName) {
       context.error(*type, reader.childPath("type"),
                     fmt::format("unknown shape type '{}' (expected box, circle or polygon)",
@@ -445,31 +496,46 @@ std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
     ok = ok && value.has_value();
     if (value) scene.physics = *value;
   }
+  // Too long a list is refused before its items are read (each costs a validation).
+  auto withinCount = [&](const YAML::Node& list, const char* what, std::size_t most) {
+    if (!list.IsSequence() || list.size() <= most) return true;
+    context.error(list, what,
+                  fmt::format("a scene may have at most {} {}, got {}", most, what, list.size()));
+    return false;
+  };
   if (auto objects = root.required("objects", "a list of movable objects, one of them the target")) {
-    ok = readSequence(context, *objects, "objects",
-                      [&](const YAML::Node& item, const std::string& path) {
-                        auto object = readObject(context, item, path);
-                        if (object) {
-                          scene.objects.push_back(std::move(*object));
-                        } else {
-                          ok = false;
-                        }
-                      }) &&
-         ok;
+    if (!withinCount(*objects, "objects", limits::kMaxObjects)) {
+      ok = false;
+    } else {
+      ok = readSequence(context, *objects, "objects",
+                        [&](const YAML::Node& item, const std::string& path) {
+                          auto object = readObject(context, item, path);
+                          if (object) {
+                            scene.objects.push_back(std::move(*object));
+                          } else {
+                            ok = false;
+                          }
+                        }) &&
+           ok;
+    }
   } else {
     ok = false;
   }
   if (auto obstacles = root.optional("obstacles")) {
-    ok = readSequence(context, *obstacles, "obstacles",
-                      [&](const YAML::Node& item, const std::string& path) {
-                        auto obstacle = readObstacle(context, item, path);
-                        if (obstacle) {
-                          scene.obstacles.push_back(std::move(*obstacle));
-                        } else {
-                          ok = false;
-                        }
-                      }) &&
-         ok;
+    if (!withinCount(*obstacles, "obstacles", limits::kMaxObstacles)) {
+      ok = false;
+    } else {
+      ok = readSequence(context, *obstacles, "obstacles",
+                        [&](const YAML::Node& item, const std::string& path) {
+                          auto obstacle = readObstacle(context, item, path);
+                          if (obstacle) {
+                            scene.obstacles.push_back(std::move(*obstacle));
+                          } else {
+                            ok = false;
+                          }
+                        }) &&
+           ok;
+    }
   }
   if (auto planner = root.optional("planner")) {
     auto value = readPlanner(context, *planner, "planner");

@@ -10,7 +10,10 @@
 
 namespace clutterplan::detail {
 
-std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node, const std::string& path);
+/// A footprint whose extent is at most `maxExtent` (limits::kMaxObjectExtent for objects and
+/// pushers, kMaxObstacleExtent for obstacles) and at least limits::kMinExtent.
+std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node,
+                               const std::string& path, double maxExtent);
 
 /// Reads every scene key of the top-level mapping `root` and validates the result semantically.
 /// Does not call root.finish(), so callers can read keys of their own first.

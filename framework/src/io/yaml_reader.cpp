@@ -6,6 +6,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "clutterplan/io/scene_limits.hpp"
+
 namespace clutterplan::detail {
 namespace {
 
@@ -194,19 +196,38 @@ std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
     context.error(node, path, *problem);
     return std::nullopt;
   }
+  const std::string hint = rule.hint ? fmt::format(" ({})", rule.hint) : std::string();
+  const bool below =
+      (rule.exclusiveMin && !(value > *rule.exclusiveMin)) || (rule.min && value < *rule.min);
+  if (rule.max && (below || value > *rule.max)) {  // a range: say both ends
+    std::string expected;
+    if (rule.min) {
+      expected =
+          fmt::format("must be from {} to {}", formatNumber(*rule.min), formatNumber(*rule.max));
+    } else if (rule.exclusiveMin) {
+      expected = fmt::format("must be greater than {} and at most {}",
+                             formatNumber(*rule.exclusiveMin), formatNumber(*rule.max));
+    } else {
+      expected = fmt::format("must be at most {}", formatNumber(*rule.max));
+    }
+    context.error(node, path, fmt::format("{}, got {}{}", expected, text, hint));
+    return std::nullopt;
+  }
   if (rule.exclusiveMin && !(value > *rule.exclusiveMin)) {
-    context.error(node, path, fmt::format("must be greater than {}, got {}",
-                                          formatNumber(*rule.exclusiveMin), text));
+    context.error(node, path,
+                  fmt::format("must be greater than {}, got {}{}", formatNumber(*rule.exclusiveMin),
+                              text, hint));
     return std::nullopt;
   }
   if (rule.min && value < *rule.min) {
-    context.error(node, path,
-                  fmt::format("must be at least {}, got {}", formatNumber(*rule.min), text));
+    context.error(
+        node, path,
+        fmt::format("must be at least {}, got {}{}", formatNumber(*rule.min), text, hint));
     return std::nullopt;
   }
   if (rule.max && value > *rule.max) {
     context.error(node, path,
-                  fmt::format("must be at most {}, got {}", formatNumber(*rule.max), text));
+                  fmt::format("must be at most {}, got {}{}", formatNumber(*rule.max), text, hint));
     return std::nullopt;
   }
   return value;
@@ -252,6 +273,13 @@ std::optional<std::string> readString(YamlContext& context, const YAML::Node& no
 std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML::Node& node,
                                                const std::string& path, std::size_t count,
                                                NumberRule rule) {
+  return readNumbers(context, node, path, std::vector<NumberRule>(count, rule));
+}
+
+std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML::Node& node,
+                                               const std::string& path,
+                                               const std::vector<NumberRule>& rules) {
+  const std::size_t count = rules.size();
   if (!node.IsSequence()) {
     context.error(node, path,
                   fmt::format("expected a list of {} numbers, got {}", count, describe(node)));
@@ -264,7 +292,7 @@ std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML:
   std::vector<double> values;
   bool ok = true;
   for (std::size_t i = 0; i < count; ++i) {
-    auto value = readNumber(context, node[i], fmt::format("{}[{}]", path, i), rule);
+    auto value = readNumber(context, node[i], fmt::format("{}[{}]", path, i), rules[i]);
     ok = ok && value.has_value();
     values.push_back(value.value_or(0.0));
   }
@@ -273,7 +301,10 @@ std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML:
 }
 
 std::optional<Pose2> readPose(YamlContext& context, const YAML::Node& node, const std::string& path) {
-  auto values = readNumbers(context, node, path, 3);
+  const NumberRule position =
+      NumberRule::between(-limits::kMaxCoordinate, limits::kMaxCoordinate, kMetresHint);
+  const NumberRule yaw = NumberRule::between(-limits::kMaxYawDeg, limits::kMaxYawDeg, "degrees");
+  auto values = readNumbers(context, node, path, {position, position, yaw});
   if (!values) return std::nullopt;
   return Pose2::fromDegrees((*values)[0], (*values)[1], (*values)[2]);
 }

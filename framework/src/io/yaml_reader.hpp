@@ -73,11 +73,21 @@ struct NumberRule {
   std::optional<double> min;           // inclusive
   std::optional<double> exclusiveMin;  // value must be greater
   std::optional<double> max;           // inclusive
+  const char* hint = nullptr;          // appended to an out-of-range error ("in metres")
 
   static NumberRule any() { return {}; }
   static NumberRule positive() { return {std::nullopt, 0.0, std::nullopt}; }
   static NumberRule nonNegative() { return {0.0, std::nullopt, std::nullopt}; }
+  static NumberRule between(double lo, double hi, const char* hint = nullptr) {
+    return {lo, std::nullopt, hi, hint};
+  }
+  static NumberRule positiveUpTo(double hi, const char* hint = nullptr) {
+    return {std::nullopt, 0.0, hi, hint};
+  }
 };
+
+/// The hint for lengths: what a scene written in millimetres needs.
+inline constexpr const char* kMetresHint = "scene lengths are in metres";
 
 /// Strict scalar parsing shared by every reader: the reason the text is not a plain decimal
 /// number (or integer), or nullopt with `value` set.
@@ -97,6 +107,10 @@ std::optional<std::string> readString(YamlContext& context, const YAML::Node& no
 std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML::Node& node,
                                                const std::string& path, std::size_t count,
                                                NumberRule rule = {});
+/// A sequence of numbers, entry i obeying rules[i].
+std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML::Node& node,
+                                               const std::string& path,
+                                               const std::vector<NumberRule>& rules);
 /// A pose [x, y, yaw_deg].
 std::optional<Pose2> readPose(YamlContext& context, const YAML::Node& node, const std::string& path);
 

@@ -47,8 +47,8 @@ TEST(Cli, ValidateReportsThreeLocatedErrorsAndExits3) {
   EXPECT_THAT(r.output, HasSubstr(f + ":4:11: error: objects[0].pose: expected 3 numbers, got 2"));
   EXPECT_THAT(r.output,
               HasSubstr(f + ":5:13: error: objects[0].target: expected true or false, got 'maybe'"));
-  EXPECT_THAT(r.output, HasSubstr(f + ":7:35: error: objects[1].shape.radius: must be greater than "
-                                      "0, got 0"));
+  EXPECT_THAT(r.output, HasSubstr(f + ":7:35: error: objects[1].shape.radius: must be from 0.0005 "
+                                      "to 0.5, got 0 (scene lengths are in metres)"));
   EXPECT_THAT(r.output, HasSubstr(f + ": 3 errors"));
 }
 

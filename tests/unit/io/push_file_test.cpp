@@ -32,11 +32,13 @@ TEST(PushFile, LoadsSceneAndPush) {
 }
 
 TEST(PushFile, PushSectionErrorsAreLocated) {
-  EXPECT_THAT(messages(std::string(kScene) + "push: {start: [0, 0], distance: -1, speed: 2}\n"),
-              ElementsAre("p.yaml:3:15: error: push.start: expected 3 numbers, got 2",
-                          "p.yaml:3:33: error: push.distance: must be greater than 0, got -1",
-                          "p.yaml:3:37: error: push.speed: unknown key 'speed' (allowed here: "
-                          "distance, start, stop_when_graspable)"));
+  EXPECT_THAT(
+      messages(std::string(kScene) + "push: {start: [0, 0], distance: -1, speed: 2}\n"),
+      ElementsAre(
+          "p.yaml:3:15: error: push.start: expected 3 numbers, got 2",
+          "p.yaml:3:33: error: push.distance: must be greater than 0 and at most 10, got -1",
+          "p.yaml:3:37: error: push.speed: unknown key 'speed' (allowed here: "
+          "distance, start, stop_when_graspable)"));
   EXPECT_THAT(messages(kScene), ElementsAre("p.yaml:1:1: error: push: missing required key 'push' "
                                             "({start: [x, y, yaw_deg], distance: metres})"));
 }

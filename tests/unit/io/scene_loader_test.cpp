@@ -90,8 +90,8 @@ objects:
     target: true
     colour: red
 )"),
-              ElementsAre("s.yaml:4:37: error: objects[0].shape.size[1]: must be greater than 0, "
-                          "got -0.09",
+              ElementsAre("s.yaml:4:37: error: objects[0].shape.size[1]: must be from 0.001 to 1, "
+                          "got -0.09 (scene lengths are in metres)",
                           "s.yaml:5:11: error: objects[0].pose: expected 3 numbers, got 2",
                           "s.yaml:7:5: error: objects[0].colour: unknown key 'colour' (allowed "
                           "here: friction, name, pose, shape, target, uncertainty)"));
@@ -158,16 +158,18 @@ TEST(SceneLoader, NonFiniteAndAmbiguousNumbers) {
 }
 
 TEST(SceneLoader, NonPositiveSizes) {
-  EXPECT_THAT(messages(R"(objects:
+  EXPECT_THAT(
+      messages(R"(objects:
   - {name: a, shape: {type: box, size: [0, 0.1]}, pose: [0, 0, 0], target: true}
   - {name: b, shape: {type: circle, radius: -1}, pose: [1, 0, 0]}
 hand: {type: gripper, opening: 0}
 )"),
-              ElementsAre("s.yaml:2:41: error: objects[0].shape.size[0]: must be greater than 0, "
-                          "got 0",
-                          "s.yaml:3:45: error: objects[1].shape.radius: must be greater than 0, "
-                          "got -1",
-                          "s.yaml:4:32: error: hand.opening: must be greater than 0, got 0"));
+      ElementsAre("s.yaml:2:41: error: objects[0].shape.size[0]: must be from 0.001 to 1, "
+                  "got 0 (scene lengths are in metres)",
+                  "s.yaml:3:45: error: objects[1].shape.radius: must be from 0.0005 to 0.5, "
+                  "got -1 (scene lengths are in metres)",
+                  "s.yaml:4:32: error: hand.opening: must be greater than 0 and at most "
+                  "0.5, got 0 (scene lengths are in metres)"));
 }
 
 TEST(SceneLoader, BadPolygons) {
@@ -412,6 +414,88 @@ TEST(SceneWriter, RoundTripsShapesPosesAndEverySection) {
   EXPECT_EQ(back.planner.seed, 123456789012345ull);
   // Writing the loaded scene again gives the same text.
   EXPECT_EQ(sceneToYaml(back), yaml);
+}
+
+}  // namespace
+}  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+// The hardening issue's inputs: each gets a located error naming the limit, none reaches FCL,
+// the engine or the push-table builder.
+TEST(SceneLimits, SizesPosesAndCountsOutsideTheDocumentedLimitsAreRefused) {
+  EXPECT_THAT(
+      messages(R"(objects:
+  - {name: a, shape: {type: box, size: [1e300, 1e300]}, pose: [0, 0, 0], target: true}
+  - {name: b, shape: {type: box, size: [1e-300, 5e-324]}, pose: [1, 0, 0]}
+  - {name: c, shape: {type: polygon, points: [[0, 0], [360, 0], [0, 0.05]]}, pose: [2, 0, 0]}
+  - {name: d, shape: {type: circle, radius: 0.03}, pose: [1e9, 0, 1e300]}
+obstacles:
+  - {name: wall, shape: {type: box, size: [1e9, 0.02]}, pose: [0, 1, 0]}
+hand: {type: pusher, shape: {type: circle, radius: 100}}
+)"),
+      ElementsAre("s.yaml:2:41: error: objects[0].shape.size[0]: must be from 0.001 to 1, "
+                  "got 1e300 (scene lengths are in metres)",
+                  "s.yaml:2:48: error: objects[0].shape.size[1]: must be from 0.001 to 1, "
+                  "got 1e300 (scene lengths are in metres)",
+                  "s.yaml:3:41: error: objects[1].shape.size[0]: must be from 0.001 to 1, "
+                  "got 1e-300 (scene lengths are in metres)",
+                  "s.yaml:3:49: error: objects[1].shape.size[1]: must be from 0.001 to 1, "
+                  "got 5e-324 (scene lengths are in metres)",
+                  "s.yaml:4:56: error: objects[2].shape.points[1][0]: must be from -1 to 1, "
+                  "got 360 (scene lengths are in metres)",
+                  "s.yaml:5:59: error: objects[3].pose[0]: must be from -10 to 10, got 1e9 "
+                  "(scene lengths are in metres)",
+                  "s.yaml:5:67: error: objects[3].pose[2]: must be from -3600 to 3600, got "
+                  "1e300 (degrees)",
+                  "s.yaml:7:44: error: obstacles[0].shape.size[0]: must be from 0.001 to "
+                  "5, got 1e9 (scene lengths are in metres)",
+                  "s.yaml:8:52: error: hand.shape.radius: must be from 0.0005 to 0.5, got "
+                  "100 (scene lengths are in metres)"));
+}
+
+TEST(SceneLimits, ASceneWrittenInMillimetresIsToldItsUnits) {
+  const auto out = messages(R"(objects:
+  - {name: a, shape: {type: box, size: [60, 80]}, pose: [300, 250, 0], target: true}
+)");
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[0],
+            "s.yaml:2:41: error: objects[0].shape.size[0]: must be from 0.001 to 1, got 60 "
+            "(scene lengths are in metres)");
+  EXPECT_EQ(out[2],
+            "s.yaml:2:58: error: objects[0].pose[0]: must be from -10 to 10, got 300 "
+            "(scene lengths are in metres)");
+}
+
+TEST(SceneLimits, CountsSamplesAndTheCandidateGridAreBounded) {
+  std::string many = "objects:\n";
+  for (int i = 0; i < 201; ++i) {
+    many += fmt::format(
+        "  - {{name: o{}, shape: {{type: circle, radius: 0.01}}, pose: [{}, 0, 0]{}}}\n", i,
+        0.03 * i - 5.0, i == 0 ? ", target: true" : "");
+  }
+  EXPECT_THAT(messages(many), ElementsAre("s.yaml:2:3: error: objects: a scene may have at most "
+                                          "200 objects, got 201"));
+  EXPECT_THAT(messages(std::string(kValid) + R"(planner:
+  uncertainty_samples: 101
+)"),
+              ElementsAre(::testing::HasSubstr("planner.uncertainty_samples: ")));
+  EXPECT_THAT(messages(std::string(kValid) + R"(planner:
+  approach_deg: {from: 0, to: 359.9, step: 0.01}
+  lateral_offset: {from: -0.06, to: 0.06, step: 0.001}
+)"),
+              ElementsAre("s.yaml:11:3: error: planner: approach_deg × lateral_offset make 4354911 "
+                          "candidates, more than the 100000 a plan may search; use larger steps"));
+  EXPECT_THAT(
+      messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.03}, pose: [0, 0, 0], target: true, uncertainty: [0.1, 0, 45], friction: 50}
+)"),
+      ElementsAre("s.yaml:2:97: error: objects[0].uncertainty[0]: must be from 0 to 0.05, "
+                  "got 0.1 (scene lengths are in metres)",
+                  "s.yaml:2:105: error: objects[0].uncertainty[2]: must be from 0 to 30, got "
+                  "45 (degrees)",
+                  "s.yaml:2:120: error: objects[0].friction: must be from 0 to 5, got 50"));
 }
 
 }  // namespace
