@@ -5,14 +5,17 @@
 #include <algorithm>
 #include <tuple>
 
+#include "clutterplan/core/text.hpp"
+
 namespace clutterplan {
 
 std::string Diagnostic::format() const {
-  std::string out = file;
+  // Whatever a file held is escaped: one diagnostic is one line, whatever bytes it quotes.
+  std::string out = printable(file);
   if (line > 0) out += fmt::format(":{}:{}", line, column);
   out += severity == Severity::kError ? ": error: " : ": warning: ";
-  if (!path.empty()) out += path + ": ";
-  out += message;
+  if (!path.empty()) out += printable(path) + ": ";
+  out += printable(message);
   return out;
 }
 

@@ -556,7 +556,14 @@ std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
 
 std::optional<YAML::Node> parseYaml(YamlContext& context, const std::string& text) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    if (root.IsNull() && root.Mark().line < 0) {  // no document at all, not an explicit null
+      context.error(YAML::Mark(), "",
+                    "the file holds no YAML document (it is empty, or only whitespace and "
+                    "comments): expected a mapping of scene keys (name, objects, ...)");
+      return std::nullopt;
+    }
+    return root;
   } catch (const YAML::ParserException& e) {
     context.error(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
   } catch (const YAML::Exception& e) {

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "clutterplan/core/text.hpp"
 #include "clutterplan/io/scene_limits.hpp"
 
 namespace clutterplan::detail {
@@ -265,6 +266,11 @@ std::optional<std::string> readString(YamlContext& context, const YAML::Node& no
                                       const std::string& path) {
   if (!node.IsScalar() || node.Scalar().empty()) {
     context.error(node, path, fmt::format("expected a non-empty string, got {}", describe(node)));
+    return std::nullopt;
+  }
+  if (auto problem = textProblem(node.Scalar())) {
+    context.error(node, path,
+                  fmt::format("expected UTF-8 text without control characters: {}", *problem));
     return std::nullopt;
   }
   return node.Scalar();

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <thread>
 
 #include "test_paths.hpp"
 
@@ -50,6 +53,41 @@ TEST(AtomicFile, MissingDirectoryIsAnErrorNamingThePath) {
     FAIL() << "expected an exception";
   } catch (const std::system_error& e) {
     EXPECT_NE(std::string(e.what()).find("nonexistent-dir-for-clutterplan"), std::string::npos);
+  }
+}
+
+TEST(AtomicFile, DevicesAndPipesAreWrittenNotReplaced) {
+  // /dev/null stays a character device (renaming over it, as root, would replace the system's).
+  writeFileAtomically("/dev/null", "discarded");
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+
+  const auto dir = testing::scratchDir("atomic_file_fifo");
+  const auto fifo = dir / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] { received = readAll(fifo); });
+  writeFileAtomically(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(received, "through the pipe");
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+}
+
+TEST(AtomicFile, ASymbolicLinkKeepsPointingAtTheReplacedFile) {
+  const auto dir = testing::scratchDir("atomic_file_link");
+  writeFileAtomically(dir / "real.txt", "old");
+  std::filesystem::create_symlink("real.txt", dir / "link.txt");
+  writeFileAtomically(dir / "link.txt", "new");
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.txt"));
+  EXPECT_EQ(readAll(dir / "real.txt"), "new");
+}
+
+TEST(AtomicFile, ADirectoryIsRefusedWithItsName) {
+  const auto dir = testing::scratchDir("atomic_file_dir");
+  try {
+    writeFileAtomically(dir, "x");
+    FAIL() << "expected an exception";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(std::string(e.what()).find("refusing to replace"), std::string::npos) << e.what();
   }
 }
 

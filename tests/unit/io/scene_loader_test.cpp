@@ -294,7 +294,7 @@ TEST(SceneLoader, YamlSyntaxError) {
 TEST(SceneLoader, TopLevelMustBeAMapping) {
   EXPECT_THAT(messages("- 1\n- 2\n"),
               ElementsAre("s.yaml:1:1: error: expected a mapping, got a list of 2"));
-  EXPECT_THAT(messages(""), ElementsAre("s.yaml: error: expected a mapping, got nothing"));
+  EXPECT_THAT(messages("~\n"), ElementsAre("s.yaml:1:1: error: expected a mapping, got nothing"));
 }
 
 TEST(SceneLoader, PressureListErrors) {
@@ -496,6 +496,43 @@ TEST(SceneLimits, CountsSamplesAndTheCandidateGridAreBounded) {
                   "s.yaml:2:105: error: objects[0].uncertainty[2]: must be from 0 to 30, got "
                   "45 (degrees)",
                   "s.yaml:2:120: error: objects[0].friction: must be from 0 to 5, got 50"));
+}
+
+}  // namespace
+}  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+TEST(SceneText, NamesMustBeUtf8WithoutControlCharactersAndErrorsStayOnOneLine) {
+  const auto out = messages(
+      "objects:\n  - {name: \"\xff\xfe\", shape: {type: circle, radius: 0.03}, "
+      "pose: [0, 0, 0], target: true}\n"
+      "  - {name: \"a\\rb\", shape: {type: circle, radius: 0.03}, "
+      "pose: [1, 0, 0]}\n");
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0],
+            "s.yaml:2:12: error: objects[0].name: expected UTF-8 text without control "
+            "characters: byte 0 is not valid UTF-8");
+  EXPECT_EQ(out[1],
+            "s.yaml:3:12: error: objects[1].name: expected UTF-8 text without control "
+            "characters: a control character (U+000D) at byte 1");
+  // A value quoted back in a message is escaped.
+  const auto echoed = messages("name: t\nobjects: \"a\\rb\"\n");
+  ASSERT_EQ(echoed.size(), 1u);
+  EXPECT_EQ(echoed[0].find('\r'), std::string::npos) << echoed[0];
+  EXPECT_NE(echoed[0].find("a\\rb"), std::string::npos) << echoed[0];
+}
+
+TEST(SceneText, FilesWithoutADocumentGetAPosition) {
+  for (const char* text : {"", "   \n\n", "# only a comment\n"}) {
+    const auto out = messages(text);
+    ASSERT_EQ(out.size(), 1u) << '"' << text << '"';
+    EXPECT_EQ(out[0],
+              "s.yaml:1:1: error: the file holds no YAML document (it is empty, or only "
+              "whitespace and comments): expected a mapping of scene keys (name, objects, "
+              "...)");
+  }
 }
 
 }  // namespace

@@ -8,7 +8,10 @@ namespace clutterplan {
 
 /// Writes `content` to a temporary file beside `path`, flushes it to disk and renames it over
 /// `path`, so readers see either the old file or the whole new one, never a half-written file.
-/// Throws std::system_error (with the path in its message) on failure; the temporary is removed.
+/// Where `path` is a symbolic link to a regular file, the file it points to is replaced (the link
+/// stays). A character device or a FIFO (/dev/null, /dev/stdout, a pipe) is written directly,
+/// never replaced; any other kind of file (a directory, a socket) is refused. Throws
+/// std::system_error (with the path in its message) on failure; the temporary is removed.
 CLUTTERPLAN_API void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace clutterplan

@@ -1,0 +1,20 @@
+#pragma once
+// Text from files, checked and printed safely: names must be UTF-8 without control characters,
+// and anything echoed in a message is escaped so that one message stays one line.
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "clutterplan/core/export.hpp"
+
+namespace clutterplan {
+
+/// Why `text` is not UTF-8 text without control characters ("byte 3 is not valid UTF-8",
+/// "a control character (U+000D) at byte 5"), or nullopt if it is.
+CLUTTERPLAN_API std::optional<std::string> textProblem(std::string_view text);
+
+/// `text` with control characters and bytes that are not UTF-8 written as escapes (\r, \t, \n,
+/// \xNN); valid UTF-8 is kept as it is.
+CLUTTERPLAN_API std::string printable(std::string_view text);
+
+}  // namespace clutterplan
