@@ -37,8 +37,12 @@ install_missing() {
 configure_and_build() {
   local generator=()
   command -v ninja >/dev/null && generator=(-G Ninja)
+  # CI keeps the library's build warning-free: there its warnings are errors.
+  local werror=()
+  [ "${CI:-}" = "true" ] && werror=(-DCLUTTERPLAN_WERROR=ON)
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-    cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "${werror[@]}" >/dev/null
   fi
   cmake --build "$build_dir" --parallel "$jobs"
 }

@@ -22,6 +22,10 @@ set_target_properties(clutterplan PROPERTIES
 target_compile_features(clutterplan PUBLIC cxx_std_20)
 target_compile_definitions(clutterplan PRIVATE CLUTTERPLAN_BUILDING_FRAMEWORK)
 target_compile_options(clutterplan PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+option(CLUTTERPLAN_WERROR "Treat the library's compiler warnings as errors (CI turns it on)" OFF)
+if(CLUTTERPLAN_WERROR)
+  target_compile_options(clutterplan PRIVATE -Werror)
+endif()
 target_include_directories(clutterplan
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>

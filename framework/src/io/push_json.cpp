@@ -23,11 +23,11 @@ std::string pushPredictionToJson(const Scene& scene, const ScenePushPrediction& 
   out["hand_travel"] = prediction.distance;
   auto& objects = out["objects"] = nlohmann::ordered_json::array();
   for (const auto& object : prediction.objects) {
-    const auto& source = scene.objects[object.objectIndex];
+    const auto& sceneObject = scene.objects[object.objectIndex];
     nlohmann::ordered_json entry;
-    entry["name"] = source.name;
+    entry["name"] = sceneObject.name;
     entry["pressure"] = toString(object.pressure);
-    entry["initial_pose"] = poseJson(source.X_WO);
+    entry["initial_pose"] = poseJson(sceneObject.X_WO);
     entry["final_pose"] = poseJson(object.trajectory_W.back().X_H0O);
     entry["moved"] = object.result.moved;
     entry["graspable_at"] = object.result.graspableTravel ? nlohmann::ordered_json(*object.result.graspableTravel)

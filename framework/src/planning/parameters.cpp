@@ -61,18 +61,19 @@ std::string formatParameterValue(const ParameterValue& value) {
 
 ParameterDecl ParameterDecl::real(std::string name, double defaultValue, std::optional<double> min,
                                   std::optional<double> max, std::string description) {
-  return {std::move(name), ParameterType::kDouble, defaultValue, min, max, std::move(description)};
+  return {std::move(name), ParameterType::kDouble, defaultValue, min, max, std::move(description),
+          {}};
 }
 
 ParameterDecl ParameterDecl::integer(std::string name, std::int64_t defaultValue,
                                      std::optional<double> min, std::optional<double> max,
                                      std::string description) {
-  return {std::move(name), ParameterType::kInt, defaultValue, min, max, std::move(description)};
+  return {std::move(name), ParameterType::kInt, defaultValue, min, max, std::move(description), {}};
 }
 
 ParameterDecl ParameterDecl::boolean(std::string name, bool defaultValue, std::string description) {
   return {std::move(name), ParameterType::kBool, defaultValue, std::nullopt, std::nullopt,
-          std::move(description)};
+          std::move(description), {}};
 }
 
 std::optional<std::string> ParameterDecl::check(const ParameterValue& value) const {

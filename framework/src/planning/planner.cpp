@@ -13,14 +13,17 @@
 namespace clutterplan {
 namespace {
 
+// The 128-bit product Lemire's method needs (a GCC and Clang extension, marked as one).
+__extension__ typedef unsigned __int128 Uint128;
+
 // Unbiased draw in [0, bound) (Lemire's multiply-and-reject).
 std::uint64_t boundedDraw(std::mt19937_64& rng, std::uint64_t bound) {
-  unsigned __int128 m = static_cast<unsigned __int128>(rng()) * bound;
+  Uint128 m = static_cast<Uint128>(rng()) * bound;
   auto low = static_cast<std::uint64_t>(m);
   if (low < bound) {
     const std::uint64_t threshold = -bound % bound;
     while (low < threshold) {
-      m = static_cast<unsigned __int128>(rng()) * bound;
+      m = static_cast<Uint128>(rng()) * bound;
       low = static_cast<std::uint64_t>(m);
     }
   }

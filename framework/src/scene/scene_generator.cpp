@@ -49,11 +49,11 @@ Scene generateScene(const SceneGeneratorOptions& options) {
   if (options.shelf) {
     const double t = kWallThickness;
     scene.obstacles.push_back({"left_wall", Box(Vec2(t, options.areaY + t)),
-                               Pose2(-0.5 * t, 0.5 * (options.areaY + t), 0.0)});
+                               Pose2(-0.5 * t, 0.5 * (options.areaY + t), 0.0), std::nullopt});
     scene.obstacles.push_back({"right_wall", Box(Vec2(t, options.areaY + t)),
-                               Pose2(options.areaX + 0.5 * t, 0.5 * (options.areaY + t), 0.0)});
+                               Pose2(options.areaX + 0.5 * t, 0.5 * (options.areaY + t), 0.0), std::nullopt});
     scene.obstacles.push_back({"back_wall", Box(Vec2(options.areaX + 2 * t, t)),
-                               Pose2(0.5 * options.areaX, options.areaY + 0.5 * t, 0.0)});
+                               Pose2(0.5 * options.areaX, options.areaY + 0.5 * t, 0.0), std::nullopt});
     scene.planner.approachDeg = {30.0, 150.0, 10.0};  // reach in through the open front
   }
   std::vector<std::size_t> targetKinds;
@@ -76,7 +76,7 @@ Scene generateScene(const SceneGeneratorOptions& options) {
         free = free && !overlaps(shape, X_WO, wall.shape, wall.X_WO, 0.0);
       }
       if (!free) continue;
-      scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}});
+      scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}, {}});
       placed = true;
     }
     if (!placed) {
