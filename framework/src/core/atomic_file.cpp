@@ -1,11 +1,14 @@
 #include "clutterplan/core/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -86,6 +89,36 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view con
     errno = saved;
     fail("cannot rename into", target);
   }
+}
+
+int removeStaleTemporaries(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::directory_iterator it(dir, ec);
+  if (ec) return 0;
+  int removed = 0;
+  for (const auto& entry : it) {
+    // ".NAME.tmp.PID.N", as temporaryBeside makes them.
+    const std::string name = entry.path().filename().string();
+    const auto tmp = name.rfind(".tmp.");
+    if (name.empty() || name[0] != '.' || tmp == std::string::npos || tmp == 0) continue;
+    const std::string rest = name.substr(tmp + 5);
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0) continue;
+    const std::string pidText = rest.substr(0, dot);
+    const std::string counter = rest.substr(dot + 1);
+    auto digits = [](const std::string& t) {
+      return !t.empty() && t.size() <= 10 &&
+             std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+    };
+    if (!digits(pidText) || !digits(counter)) continue;
+    const long pid = std::stol(pidText);
+    // kill(pid, 0) fails with ESRCH only where no such process exists (EPERM: it does).
+    const bool alive = pid > 0 && pid <= std::numeric_limits<pid_t>::max() &&
+                       (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH);
+    if (alive) continue;
+    if (entry.is_regular_file(ec) && std::filesystem::remove(entry.path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace clutterplan

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <system_error>
 
+#include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
 
 namespace clutterplan {
@@ -64,6 +65,8 @@ PushDatabase::PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid,
     throw InvalidArgument(
         fmt::format("push database: threads must be >= 1, got {}", build_.threads));
   }
+  // Tables an interrupted run was writing when it died are never read: clear them away.
+  if (!cacheDir_.empty()) removeStaleTemporaries(cacheDir_);
 }
 
 PushCacheEntry PushDatabase::entry(const PushTableInputs& inputs) {

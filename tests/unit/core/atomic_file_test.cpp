@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,22 @@ TEST(AtomicFile, ADirectoryIsRefusedWithItsName) {
   } catch (const std::system_error& e) {
     EXPECT_NE(std::string(e.what()).find("refusing to replace"), std::string::npos) << e.what();
   }
+}
+
+TEST(AtomicFile, StaleTemporariesAreRemovedALiveWritersAreKept) {
+  const auto dir = testing::scratchDir("atomic_file_stale");
+  auto touch = [&](const std::string& name) { std::ofstream(dir / name) << "partial"; };
+  touch(".table.cpdb.tmp.999999999.0");                           // no such process
+  touch(".table.cpdb.tmp." + std::to_string(::getpid()) + ".3");  // this one: alive
+  touch("table.cpdb");                                            // a finished table
+  touch(".notes.tmp.12x.1");                                      // not a temporary's name
+  EXPECT_EQ(removeStaleTemporaries(dir), 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / ".table.cpdb.tmp.999999999.0"));
+  EXPECT_TRUE(
+      std::filesystem::exists(dir / (".table.cpdb.tmp." + std::to_string(::getpid()) + ".3")));
+  EXPECT_TRUE(std::filesystem::exists(dir / "table.cpdb"));
+  EXPECT_TRUE(std::filesystem::exists(dir / ".notes.tmp.12x.1"));
+  EXPECT_EQ(removeStaleTemporaries(dir / "missing"), 0);
 }
 
 }  // namespace

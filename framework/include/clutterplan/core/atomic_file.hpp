@@ -14,4 +14,9 @@ namespace clutterplan {
 /// std::system_error (with the path in its message) on failure; the temporary is removed.
 CLUTTERPLAN_API void writeFileAtomically(const std::filesystem::path& path, std::string_view content);
 
+/// Removes the temporaries writeFileAtomically left in `dir` (".NAME.tmp.PID.N") whose writer,
+/// process PID, is no longer alive: an interrupted run's leftovers. A live writer's are spared.
+/// Returns how many were removed; a missing or unreadable directory removes none.
+CLUTTERPLAN_API int removeStaleTemporaries(const std::filesystem::path& dir);
+
 }  // namespace clutterplan
