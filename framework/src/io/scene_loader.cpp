@@ -496,46 +496,36 @@ std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
     ok = ok && value.has_value();
     if (value) scene.physics = *value;
   }
-  // Too long a list is refused before its items are read (each costs a validation).
-  auto withinCount = [&](const YAML::Node& list, const char* what, std::size_t most) {
-    if (!list.IsSequence() || list.size() <= most) return true;
-    context.error(list, what,
-                  fmt::format("a scene may have at most {} {}, got {}", most, what, list.size()));
-    return false;
+  // Every item of a list read with `read` into `out`; too long a list is refused before its
+  // items are read (each costs a validation).
+  auto readList = [&](const YAML::Node& list, const char* what, std::size_t most, auto read,
+                      auto& out) {
+    if (list.IsSequence() && list.size() > most) {
+      context.error(list, what,
+                    fmt::format("a scene may have at most {} {}, got {}", most, what, list.size()));
+      return false;
+    }
+    bool all = true;
+    all = readSequence(context, list, what,
+                       [&](const YAML::Node& item, const std::string& path) {
+                         auto value = read(context, item, path);
+                         if (value) {
+                           out.push_back(std::move(*value));
+                         } else {
+                           all = false;
+                         }
+                       }) &&
+          all;
+    return all;
   };
   if (auto objects = root.required("objects", "a list of movable objects, one of them the target")) {
-    if (!withinCount(*objects, "objects", limits::kMaxObjects)) {
-      ok = false;
-    } else {
-      ok = readSequence(context, *objects, "objects",
-                        [&](const YAML::Node& item, const std::string& path) {
-                          auto object = readObject(context, item, path);
-                          if (object) {
-                            scene.objects.push_back(std::move(*object));
-                          } else {
-                            ok = false;
-                          }
-                        }) &&
-           ok;
-    }
+    ok = readList(*objects, "objects", limits::kMaxObjects, readObject, scene.objects) && ok;
   } else {
     ok = false;
   }
   if (auto obstacles = root.optional("obstacles")) {
-    if (!withinCount(*obstacles, "obstacles", limits::kMaxObstacles)) {
-      ok = false;
-    } else {
-      ok = readSequence(context, *obstacles, "obstacles",
-                        [&](const YAML::Node& item, const std::string& path) {
-                          auto obstacle = readObstacle(context, item, path);
-                          if (obstacle) {
-                            scene.obstacles.push_back(std::move(*obstacle));
-                          } else {
-                            ok = false;
-                          }
-                        }) &&
-           ok;
-    }
+    ok = readList(*obstacles, "obstacles", limits::kMaxObstacles, readObstacle, scene.obstacles) &&
+         ok;
   }
   if (auto planner = root.optional("planner")) {
     auto value = readPlanner(context, *planner, "planner");
