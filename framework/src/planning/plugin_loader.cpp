@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -153,6 +154,22 @@ bool PluginRegistry::loadLibrary(const std::filesystem::path& file) {
     impl_->problems.push_back({file, pluginName, path + ": " + message});
     return false;
   };
+
+  // Code anyone may replace is not run: neither a library every user may write nor one in a
+  // folder every user may write (sticky or not: a new file there shadows nothing, but one can
+  // be put in place before we look).
+  for (const auto& [what, where] :
+       {std::pair{"the library", file},
+        std::pair{"its folder",
+                  file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path()}}) {
+    struct stat st {};
+    if (::stat(where.c_str(), &st) == 0 && (st.st_mode & S_IWOTH) != 0) {
+      return fail(
+          fmt::format("not loaded: {} ({}) is writable by every user, so anyone could "
+                      "change the code it runs; remove that permission (chmod o-w)",
+                      what, where.string()));
+    }
+  }
 
   // dlopen searches the library path for a name without a slash; a plugin path is a file.
   std::error_code absoluteError;

@@ -265,6 +265,29 @@ TEST(PluginRegistry, AMissingSearchPathEntryIsAProblemUnlessOptional) {
             "/nonexistent/plugins: plugin path (from the command line) does not exist");
 }
 
+TEST(PluginRegistry, CodeEveryUserMayChangeIsNotLoaded) {
+  namespace fs = std::filesystem;
+  const auto dir = testing::scratchDir("world_writable_plugins");
+  const auto copy = dir / "clutterplan_reject_all.so";
+  fs::copy_file(testPlugin("reject_all"), copy, fs::copy_options::overwrite_existing);
+  auto problemOf = [&] {
+    PluginRegistry registry;
+    EXPECT_FALSE(registry.loadLibrary(copy));
+    EXPECT_EQ(registry.find(kPrimitiveKind, "reject_all"), nullptr);
+    return registry.problems().empty() ? std::string() : registry.problems().back().message;
+  };
+  fs::permissions(copy, fs::perms::others_write, fs::perm_options::add);
+  EXPECT_THAT(problemOf(), HasSubstr("not loaded: the library (" + copy.string() +
+                                     ") is writable by every user"));
+  fs::permissions(copy, fs::perms::others_write, fs::perm_options::remove);
+  fs::permissions(dir, fs::perms::others_write, fs::perm_options::add);
+  EXPECT_THAT(problemOf(),
+              HasSubstr("not loaded: its folder (" + dir.string() + ") is writable by every user"));
+  fs::permissions(dir, fs::perms::others_write, fs::perm_options::remove);
+  PluginRegistry registry;
+  EXPECT_TRUE(registry.loadLibrary(copy));
+}
+
 TEST(PluginSearchPath, CommandLineThenEnvironmentThenInstallPrefix) {
   const auto path =
       pluginSearchPath({"/cli/a", "/cli/b"}, "/env/a::/env/b:", "/opt/clutterplan/bin/clutterplan");
