@@ -558,7 +558,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
                                  const PassLookups& lookups, bool& redo) {
   redo = false;
   const bool bounded = lookups.bounded;
-  bool dFromBounds = false;  // some graspable travel d is the maximum of came from a bound
+  bool dFromBounds = false;  // d, the longest graspable travel, came from a bound alone
   const Scene& scene = context.scene();
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
