@@ -12,6 +12,13 @@
 namespace clutterplan {
 namespace {
 
+// Distance from p to the segment a→b.
+double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 e = b - a;
+  const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+  return (a + t * e - p).norm();
+}
+
 // Distance from p to the convex polygon `poly` (counter-clockwise); 0 inside or on it.
 double distanceToConvex(const Vec2& p, const std::vector<Vec2>& poly) {
   const std::size_t n = poly.size();
@@ -20,19 +27,10 @@ double distanceToConvex(const Vec2& p, const std::vector<Vec2>& poly) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
     const Vec2& b = poly[(i + 1) % n];
-    const Vec2 e = b - a;
-    if (cross(e, p - a) < 0.0) inside = false;
-    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * e - p).norm());
+    if (cross(b - a, p - a) < 0.0) inside = false;
+    best = std::min(best, segmentDistance(p, a, b));
   }
   return inside ? 0.0 : best;
-}
-
-// Distance from p to the segment a→b.
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 e = b - a;
-  const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-  return (a + t * e - p).norm();
 }
 
 // The given polygon's edges as candidate sides: a side on the line of edge i (v_i → v_i+1)
