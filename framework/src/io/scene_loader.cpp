@@ -127,7 +127,16 @@ std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node, const
       if (auto shapeNode = reader.required("shape", "the pusher's shape")) {
         if (auto shape = readShape(context, *shapeNode, reader.childPath("shape"),
                                    limits::kMaxObjectExtent)) {
-          hand = Hand("custom", PusherGeometry{*shape});
+          // The hand is planned as given: no enclosing simplification for it.
+          if (shape->vertices().size() >
+              static_cast<std::size_t>(RoundedConvex::kMaxOutlineVertices)) {
+            context.error(
+                *shapeNode, reader.childPath("shape"),
+                fmt::format("a pusher polygon may have at most {} vertices, got {}",
+                            RoundedConvex::kMaxOutlineVertices, shape->vertices().size()));
+          } else {
+            hand = Hand("custom", PusherGeometry{*shape});
+          }
         }
       }
     } else if (typeName) {

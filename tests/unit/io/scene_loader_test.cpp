@@ -244,6 +244,16 @@ TEST(SceneLoader, LargerOutlinesArePlannedEnclosedWithinATenthOfAMillimetre) {
   EXPECT_EQ(again.scene->objects[0].shape.vertices(), object.shape.vertices());
 }
 
+TEST(SceneLoader, APusherPolygonIsPlannedAsGivenSoHoldsAtMost64Vertices) {
+  const auto out = messages(
+      "hand: {type: pusher, shape: {type: polygon, points: " + ellipsePoints(65, 0.01, 0.01) +
+      "}}\n" + polygonScene(ellipsePoints(4, 0.03, 0.03)));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0],
+            "s.yaml:1:29: error: hand.shape: a pusher polygon may have at most 64 vertices, "
+            "got 65");
+}
+
 TEST(SceneLoader, AnOutlineTooRoundForTheBudgetIsPlannedWithAWarning) {
   // A 0.4 m round tray of 1024 vertices: 64 cannot enclose it within 0.1 mm.
   const auto result = loadSceneString(polygonScene(ellipsePoints(1024, 0.2, 0.2)), "s.yaml");

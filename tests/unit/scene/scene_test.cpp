@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace clutterplan {
 namespace {
 
@@ -75,6 +77,33 @@ TEST(Pressure, NamesRoundTrip) {
     EXPECT_EQ(pressureFromString(toString(p)), p);
   }
   EXPECT_FALSE(pressureFromString("centre").has_value());
+}
+
+TEST(SimplifyFootprints, PolygonsTooLargeForThePlannerAreEnclosedOnceAndKeptAsGiven) {
+  std::vector<Vec2> outline;
+  for (int i = 0; i < 400; ++i) {
+    outline.emplace_back(0.05 * std::cos(2 * kPi * i / 400), 0.03 * std::sin(2 * kPi * i / 400));
+  }
+  Scene scene = twoObjects(Pose2(0.3, 0, 0));
+  scene.objects.push_back({"oval", ConvexPolygon(outline), Pose2(0.6, 0, 0), false, {}, {}, {}});
+  scene.obstacles.push_back({"round_post", ConvexPolygon(outline), Pose2(1.0, 0, 0), std::nullopt});
+  const auto done = simplifyFootprints(scene);
+  ASSERT_EQ(done.size(), 2u);
+  EXPECT_EQ(done[0].path, "objects[2]");
+  EXPECT_EQ(done[1].path, "obstacles[0]");
+  EXPECT_EQ(done[0].givenVertices, 400u);
+  EXPECT_LE(done[0].plannedVertices, 64u);
+  EXPECT_LE(done[0].error, 1e-4);
+  const SceneObject& oval = scene.objects[2];
+  ASSERT_TRUE(oval.givenShape);
+  EXPECT_EQ(oval.replayShape().vertices().size(), 400u);
+  EXPECT_EQ(oval.shape.vertices().size(), done[0].plannedVertices);
+  for (const Vec2& v : outline) EXPECT_TRUE(oval.shape.contains(v, 1e-12));
+  // The box and the disc are the planner's already; a second call changes nothing.
+  EXPECT_FALSE(scene.objects[0].givenShape);
+  EXPECT_FALSE(scene.objects[1].givenShape);
+  EXPECT_TRUE(simplifyFootprints(scene).empty());
+  EXPECT_EQ(scene.objects[2].shape.vertices().size(), done[0].plannedVertices);
 }
 
 }  // namespace
