@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/collision/spatial_grid.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/geometry/enclosing_polygon.hpp"
 
@@ -69,7 +71,7 @@ const Obstacle* Scene::findObstacle(const std::string& obstacleName) const {
   return nullptr;
 }
 
-std::vector<SceneProblem> validateScene(const Scene& scene) {
+std::vector<SceneProblem> validateScene(const Scene& scene, ValidationStats* stats) {
   std::vector<SceneProblem> problems;
   int targets = 0;
   for (const auto& object : scene.objects) targets += object.target ? 1 : 0;
@@ -101,15 +103,43 @@ std::vector<SceneProblem> validateScene(const Scene& scene) {
     problems.push_back({path, fmt::format("footprint overlaps '{}' (penetration {:.1f} mm)", other,
                                           -distance * 1e3)});
   };
+  // Broad phase: each footprint's box is its bounding disc's, grown by the tolerance; one grid
+  // for objects and one for obstacles, each with cells as large as its largest member, so that
+  // a footprint covers at most four cells of its own grid.
+  auto boxOf = [](const Shape& shape, const Pose2& X_WO) {
+    const double r = shape.boundingRadius() + kContactTolerance;
+    return Aabb{X_WO.translation() - Vec2::Constant(r), X_WO.translation() + Vec2::Constant(r)};
+  };
+  auto gridOf = [&](const auto& items) {
+    double largest = 1e-3;
+    for (const auto& item : items) largest = std::max(largest, 2.0 * item.shape.boundingRadius());
+    SpatialGrid grid(largest);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      grid.insert(static_cast<int>(i), boxOf(items[i].shape, items[i].X_WO));
+    }
+    return grid;
+  };
+  const SpatialGrid objectGrid = gridOf(scene.objects);
+  const SpatialGrid obstacleGrid = gridOf(scene.obstacles);
+  std::vector<int> near;
+  auto distance = [&](const Shape& a, const Pose2& X_WA, const Shape& b, const Pose2& X_WB) {
+    if (stats) ++stats->pairTests;
+    return signedDistance(a, X_WA, b, X_WB);
+  };
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const auto& a = scene.objects[i];
-    for (std::size_t j = 0; j < i; ++j) {
-      const auto& b = scene.objects[j];
-      const double d = signedDistance(a.shape, a.X_WO, b.shape, b.X_WO);
+    const Aabb box = boxOf(a.shape, a.X_WO);
+    objectGrid.query(box, near);  // ascending: the problems come in the order they always did
+    for (int j : near) {
+      if (static_cast<std::size_t>(j) >= i) break;
+      const auto& b = scene.objects[static_cast<std::size_t>(j)];
+      const double d = distance(a.shape, a.X_WO, b.shape, b.X_WO);
       if (d < -kContactTolerance) reportOverlap(fmt::format("objects[{}]", i), b.name, d);
     }
-    for (const auto& obstacle : scene.obstacles) {
-      const double d = signedDistance(a.shape, a.X_WO, obstacle.shape, obstacle.X_WO);
+    obstacleGrid.query(box, near);
+    for (int k : near) {
+      const auto& obstacle = scene.obstacles[static_cast<std::size_t>(k)];
+      const double d = distance(a.shape, a.X_WO, obstacle.shape, obstacle.X_WO);
       if (d < -kContactTolerance) reportOverlap(fmt::format("objects[{}]", i), obstacle.name, d);
     }
   }

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <random>
+
+#include "clutterplan/collision/collision.hpp"
 
 namespace clutterplan {
 namespace {
@@ -104,6 +109,67 @@ TEST(SimplifyFootprints, PolygonsTooLargeForThePlannerAreEnclosedOnceAndKeptAsGi
   EXPECT_FALSE(scene.objects[1].givenShape);
   EXPECT_TRUE(simplifyFootprints(scene).empty());
   EXPECT_EQ(scene.objects[2].shape.vertices().size(), done[0].plannedVertices);
+}
+
+}  // namespace
+}  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+// Every overlapping pair, tested pair by pair: what the broad phase must not miss.
+std::size_t bruteForceOverlaps(const Scene& scene) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const auto& a = scene.objects[i];
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& b = scene.objects[j];
+      count += signedDistance(a.shape, a.X_WO, b.shape, b.X_WO) < -kContactTolerance;
+    }
+    for (const auto& o : scene.obstacles) {
+      count += signedDistance(a.shape, a.X_WO, o.shape, o.X_WO) < -kContactTolerance;
+    }
+  }
+  return count;
+}
+
+TEST(ValidateScene, TestsOnlyThePairsWhoseBoxesMeet) {
+  // 200 discs on a 5 cm grid with room between them, two walls along the rows: each disc is
+  // near its eight neighbours at most, so far fewer than the 19 900 object pairs are tested.
+  Scene scene;
+  for (int i = 0; i < 200; ++i) {
+    scene.objects.push_back({fmt::format("o{}", i),
+                             Circle(0.015),
+                             Pose2(0.05 * (i % 20), 0.05 * (i / 20), 0.0),
+                             i == 0,
+                             {},
+                             {},
+                             {}});
+  }
+  scene.obstacles.push_back({"low", Box(Vec2(1.0, 0.01)), Pose2(0.475, -0.05, 0.0), std::nullopt});
+  scene.obstacles.push_back({"high", Box(Vec2(1.0, 0.01)), Pose2(0.475, 0.5, 0.0), std::nullopt});
+  ValidationStats stats;
+  EXPECT_TRUE(validateScene(scene, &stats).empty());
+  EXPECT_LT(stats.pairTests, 200 * 6);
+  EXPECT_GT(stats.pairTests, 0);
+}
+
+TEST(ValidateScene, TheBroadPhaseFindsEveryOverlapBruteForceFinds) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> at(0.0, 0.5);
+  std::uniform_real_distribution<double> size(0.01, 0.12);
+  std::uniform_real_distribution<double> yaw(-kPi, kPi);
+  for (int trial = 0; trial < 20; ++trial) {
+    Scene scene;
+    for (int i = 0; i < 40; ++i) {
+      Shape shape = i % 2 ? Shape(Circle(0.5 * size(rng))) : Shape(Box(Vec2(size(rng), size(rng))));
+      scene.objects.push_back(
+          {fmt::format("o{}", i), shape, Pose2(at(rng), at(rng), yaw(rng)), i == 0, {}, {}, {}});
+    }
+    scene.obstacles.push_back({"wall", Box(Vec2(0.02, 0.6)), Pose2(0.25, 0.25, 0.3), std::nullopt});
+    SCOPED_TRACE(trial);
+    EXPECT_EQ(validateScene(scene).size(), bruteForceOverlaps(scene));
+  }
 }
 
 }  // namespace

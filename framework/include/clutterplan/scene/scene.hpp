@@ -157,8 +157,16 @@ struct SceneProblem {
   std::string message;  // e.g. "overlaps 'can' (penetration 4.1 mm)"
 };
 
+/// What validateScene did, for tests that its cost grows with the pairs that can meet.
+struct ValidationStats {
+  long pairTests = 0;  // footprint pairs whose distance was computed (after the broad phase)
+};
+
 /// Checks what typed construction cannot: exactly one target, unique names, no overlapping
-/// footprints (objects with objects and with obstacles). Returns every problem found.
-CLUTTERPLAN_API std::vector<SceneProblem> validateScene(const Scene& scene);
+/// footprints (objects with objects and with obstacles). Returns every problem found. Only
+/// footprints whose bounding boxes meet are tested (a grid broad phase), so the cost grows with
+/// the pairs that are close, not with the square of the object count.
+CLUTTERPLAN_API std::vector<SceneProblem> validateScene(const Scene& scene,
+                                                        ValidationStats* stats = nullptr);
 
 }  // namespace clutterplan
