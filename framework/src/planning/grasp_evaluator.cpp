@@ -542,8 +542,9 @@ struct PassLookups {
   /// The target's graspable travels, which set d, are the engine's wherever a lookup doubts
   /// them (the second pass); the other predictions may still be bounded.
   bool exactTravels = false;
-  /// The first pass's target predictions up to where they become graspable that were not
-  /// bounded (sample k, pressure p at k·P + p), for the second pass to reuse.
+  /// The first pass's target predictions up to where they become graspable that the engine
+  /// answered (sample k, pressure p at k·P + p; sized on first use), for the second pass to
+  /// reuse: a lookup is cheaper made again than kept.
   std::vector<std::optional<LazyPushResult>>* travels = nullptr;
 };
 
@@ -627,11 +628,11 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       const Pose2 X_H0O = X_H0W * context.samplesOf(targetIndex)[k];
       for (std::size_t p = 0; p < pressures.size(); ++p) {
         const PressureDistribution pressure = pressures[p];
-        std::optional<LazyPushResult>* known =
-            lookups.travels ? &(*lookups.travels)[k * pressures.size() + p] : nullptr;
+        const std::size_t slot = k * pressures.size() + p;
+        auto& travels = *lookups.travels;
         LazyPushResult result =
-            lookups.exactTravels && known && *known
-                ? **known
+            lookups.exactTravels && slot < travels.size() && travels[slot]
+                ? *travels[slot]
                 : predictPush(context, e, targetIndex, pressure, X_H0O, untilGraspable);
         std::optional<double> graspable = result.graspableTravel;
         if (result.bounded && graspable) {
@@ -641,7 +642,10 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
             graspable = result.graspableTravel;
           }
         }
-        if (known && !result.bounded) *known = result;
+        if (!lookups.exactTravels && !result.bounded && result.fallbackReason != nullptr) {
+          travels.resize(context.samplesOf(targetIndex).size() * pressures.size());
+          travels[slot] = result;
+        }
         if (!graspable) {
           return reject(std::move(e), reason::kTargetNotGraspable,
                         fmt::format("target '{}' does not become graspable within {:.2f} m "
@@ -1093,8 +1097,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
     return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
   }
   bool redo = false;
-  std::vector<std::optional<LazyPushResult>> travels(
-      context.samplesOf(context.targetIndex()).size() * context.scene().physics.pressure.size());
+  std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
   PassLookups lookups{policy.boundedLookups, false, &travels};
   CandidateEvaluation first = evaluateFrom(context, e, policy, *region, lookups, redo);
   if (!redo) return first;
