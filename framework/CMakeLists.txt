@@ -1,7 +1,7 @@
 # The framework library. Its layers, lowest first, are listed in docs/architecture.md and in
 # CLUTTERPLAN_LAYERS below; a layer includes only headers of its own or lower layers, which the
 # test `architecture.layering` checks.
-set(CLUTTERPLAN_LAYERS core geometry collision scene mechanics pushdb planning io viz experiments
+set(CLUTTERPLAN_LAYERS core geometry collision scene mechanics pushdb planning io task viz experiments
     CACHE INTERNAL "Framework layers, lowest first")
 
 set(framework_sources "")

@@ -15,9 +15,8 @@ std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const s
   return BenchCheck([checker, parameters, tolerance, perturbation](
                         const Scene& scene,
                         const PlanResult& result) -> std::optional<BenchCheckVerdict> {
-    const CandidateEvaluation& plan = *result.plan();
-    const GraspCheck check = checkGrasp(*checker, *parameters, scene,
-                                        {plan.X_WH_start, plan.pushDistance, plan.predicted}, tolerance);
+    const ActionOutcome& plan = *result.plan();
+    const GraspCheck check = checkGrasp(*checker, *parameters, scene, plan.action, tolerance);
     BenchCheckVerdict verdict;
     verdict.targetGrasped = check.targetGrasped();
     verdict.agrees = check.agrees();
@@ -25,8 +24,7 @@ std::optional<BenchCheck> benchCheckFrom(const PluginRegistry& registry, const s
       PerturbationOptions options = perturbation;
       options.seed = mixSeed(perturbation.seed, scene.planner.seed);
       const PerturbationCheck perturbed =
-          checkUnderPerturbation(*checker, *parameters, scene,
-                                 {plan.X_WH_start, plan.pushDistance, plan.predicted}, options);
+          checkUnderPerturbation(*checker, *parameters, scene, plan.action, options);
       verdict.perturbedDraws = static_cast<int>(perturbed.replays.size());
       verdict.perturbedSucceeded = perturbed.succeeded();
     }

@@ -70,7 +70,7 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
         spdlog::error("{}: the scene's hand is not a gripper, so there is no grasp to check", options->plan);
         return toInt(ExitCode::kInvalidInput);
       }
-      const GraspToCheck grasp{plan.grasp.X_WH_start, plan.grasp.pushDistance, plan.grasp.predicted};
+      const PlannedAction& grasp = plan.grasp;
       const GraspCheck check =
           checkGrasp(*ready->checker, ready->parameters, plan.scene, grasp, checkerOptions->tolerance);
       std::optional<PerturbationCheck> perturbed;

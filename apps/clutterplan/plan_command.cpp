@@ -3,11 +3,11 @@
 
 #include <iostream>
 
+#include "checker_options.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/io/plan_output.hpp"
-#include "clutterplan/io/primitive_parameters.hpp"
+#include "clutterplan/task/plan_scene.hpp"
 #include "clutterplan/viz/plan_svg.hpp"
-#include "checker_options.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
@@ -29,7 +29,8 @@ struct PlanOptions {
 };
 
 void printSummary(const Scene& scene, const PlanResult& result) {
-  const CandidateEvaluation* plan = result.plan();
+  const ActionOutcome* outcome = result.plan();
+  const PlannedAction* plan = outcome ? &outcome->action : nullptr;
   std::cout << fmt::format("{} in '{}': {} of {} candidates evaluated, {} feasible, {:.3f} ms to "
                            "the first, {:.1f} us per evaluation\n",
                            result.primitive, scene.name, result.evaluations.size(),
@@ -79,40 +80,21 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
     action = [options, checkerOptions, plugins, models] {
       auto scene = loadSceneReporting(options->scene);
       if (!scene) return toInt(ExitCode::kInvalidInput);
-      const std::string name = options->primitive.empty() ? scene->planner.primitive : options->primitive;
       const PluginRegistry registry = loadPluginRegistry(*plugins);
-      auto primitive = createPrimitiveReporting(registry, name);
-      if (!primitive) return toInt(ExitCode::kInvalidInput);
-      Diagnostics diagnostics;
-      auto parameters = resolvePrimitiveParameters(*scene, name, primitive->parameters(), diagnostics);
-      std::cerr << diagnostics.format();
-      if (!parameters) return toInt(ExitCode::kInvalidInput);
-      std::optional<ReadyChecker> checker;
-      if (options->check) {
-        if (!checkerAvailableReporting(registry, checkerOptions->checker)) return toInt(ExitCode::kUsageError);
-        checker = prepareCheckerReporting(registry, checkerOptions->checker, *scene);
-        if (!checker) return toInt(ExitCode::kInvalidInput);
-      }
-      for (const auto& [other, values] : scene->planner.params) {
-        if (!registry.find(kPrimitiveKind, other) && !registry.find(kCheckerKind, other)) {
-          spdlog::warn("{}: planner.params.{}: no primitive or checker '{}' is loaded; its values "
-                       "are not checked",
-                       options->scene, other, other);
-        }
-      }
-      PlanningContext context(*scene, std::move(*parameters), makePushModel(*models, *scene));
-      PlanRequest request;
+      ScenePlanRequest request;
+      request.primitive = options->primitive;
       request.evaluateAll = options->all;
       request.threads = options->threads;
-      request.seed = options->seed.value_or(scene->planner.seed);
-      const PlanResult result = runPlanner(*primitive, context, request);
-      std::optional<GraspCheck> check;
-      if (checker && result.plan()) {
-        const CandidateEvaluation& plan = *result.plan();
-        check = checkGrasp(*checker->checker, checker->parameters, *scene,
-                           {plan.X_WH_start, plan.pushDistance, plan.predicted},
-                           checkerOptions->tolerance);
-      }
+      request.seed = options->seed;
+      request.pushModel = [models](const Scene& s) { return makePushModel(*models, s); };
+      if (options->check) request.checker = checkerOptions->checker;
+      request.tolerance = checkerOptions->tolerance;
+      const ScenePlan planned = planScene(*scene, options->scene, registry, request);
+      std::cerr << planned.diagnostics.format();
+      if (planned.error == ScenePlanError::kUnknownChecker) return toInt(ExitCode::kUsageError);
+      if (planned.error != ScenePlanError::kNone) return toInt(ExitCode::kInvalidInput);
+      const PlanResult& result = *planned.result;
+      const auto& check = planned.check;
 
       if (options->json) {
         std::cout << planResultToJson(*scene, result, {options->all, -1, check ? &*check : nullptr});
@@ -126,7 +108,7 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       }
       if (!options->out.empty()) {
         if (result.plan()) {
-          writeOutput(options->out, planFileToYaml(*scene, plannedGraspOf(result)));
+          writeOutput(options->out, planFileToYaml(*scene, result.plan()->action));
           if (options->out != "-") spdlog::info("wrote {}", options->out);
         } else {
           spdlog::warn("no plan to write to {}", options->out);

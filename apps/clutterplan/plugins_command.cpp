@@ -26,6 +26,16 @@ nlohmann::json toJson(const ParameterValue& value) {
   return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
 }
 
+// "acts on the target; may move the target and other objects; ends with the target grasped".
+std::string capabilitiesText(const PrimitiveCapabilities& c) {
+  const char* moves = c.movesTarget
+                          ? (c.movesOthers ? "the target and other objects" : "the target")
+                          : (c.movesOthers ? "other objects" : "nothing");
+  return fmt::format("acts on {}; may move {}{}",
+                     c.actsOn == ActsOn::kTarget ? "the target" : "another object", moves,
+                     c.graspsTarget ? "; ends with the target grasped" : "");
+}
+
 nlohmann::json toJson(const PluginRegistry& registry,
                       const std::vector<PluginSearchEntry>& searchPath) {
   nlohmann::json plugins = nlohmann::json::array();
@@ -47,6 +57,13 @@ nlohmann::json toJson(const PluginRegistry& registry,
          {"built_in", plugin.builtIn()},
          {"framework_version", plugin.frameworkVersion},
          {"parameters", parameters}});
+    if (plugin.kind == kPrimitiveKind) {
+      const auto& c = plugin.capabilities;
+      plugins.back()["capabilities"] = {{"acts_on", toString(c.actsOn)},
+                                        {"moves_target", c.movesTarget},
+                                        {"moves_others", c.movesOthers},
+                                        {"grasps_target", c.graspsTarget}};
+    }
   }
   nlohmann::json problems = nlohmann::json::array();
   for (const auto& problem : registry.problems()) {
@@ -72,6 +89,9 @@ std::string toText(const PluginRegistry& registry,
     if (!plugin.builtIn())
       out += fmt::format(" (built against clutterplan {})", plugin.frameworkVersion);
     out += "\n";
+    if (plugin.kind == kPrimitiveKind) {
+      out += "  capabilities: " + capabilitiesText(plugin.capabilities) + "\n";
+    }
     if (plugin.parameters.empty()) {
       out += "  parameters: none\n";
       continue;

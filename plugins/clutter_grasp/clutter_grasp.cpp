@@ -5,17 +5,17 @@
 
 namespace {
 
-constexpr const char* kName = "clutter_grasp";
-constexpr const char* kDescription =
-    "Grasp through clutter (Dogar et al., RSS 2012): push the target into the hand while shoving other objects aside, if every predicted motion stays collision-free.";
-
 class ClutterGrasp final : public clutterplan::PolicyGraspPrimitive {
  public:
-  ClutterGrasp()
-      : PolicyGraspPrimitive(kName, kDescription, /*targetMayMove=*/true,
-                             /*othersMayMove=*/true) {}
+  static constexpr clutterplan::PrimitiveInfo kInfo{
+      "clutter_grasp",
+      "Grasp through clutter (Dogar et al., RSS 2012): push the target into the hand while shoving "
+      "other objects aside, if every predicted motion stays collision-free.",
+      {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
+
+  ClutterGrasp() : PolicyGraspPrimitive(kInfo) {}
 };
 
 }  // namespace
 
-CLUTTERPLAN_PRIMITIVE_PLUGIN(ClutterGrasp, kName, kDescription)
+CLUTTERPLAN_PRIMITIVE_PLUGIN(ClutterGrasp)

@@ -5,17 +5,16 @@
 
 namespace {
 
-constexpr const char* kName = "push_grasp";
-constexpr const char* kDescription =
-    "Push-grasp baseline: the hand may push the target into the hand but touch no other object.";
-
 class PushGrasp final : public clutterplan::PolicyGraspPrimitive {
  public:
-  PushGrasp()
-      : PolicyGraspPrimitive(kName, kDescription, /*targetMayMove=*/true,
-                             /*othersMayMove=*/false) {}
+  static constexpr clutterplan::PrimitiveInfo kInfo{
+      "push_grasp",
+      "Push-grasp baseline: the hand may push the target into the hand but touch no other object.",
+      {.movesTarget = true, .movesOthers = false, .graspsTarget = true}};
+
+  PushGrasp() : PolicyGraspPrimitive(kInfo) {}
 };
 
 }  // namespace
 
-CLUTTERPLAN_PRIMITIVE_PLUGIN(PushGrasp, kName, kDescription)
+CLUTTERPLAN_PRIMITIVE_PLUGIN(PushGrasp)

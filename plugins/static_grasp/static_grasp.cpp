@@ -5,17 +5,17 @@
 
 namespace {
 
-constexpr const char* kName = "static_grasp";
-constexpr const char* kDescription =
-    "Static baseline: close the hand on the target where it stands, touching nothing before the fingers close.";
-
 class StaticGrasp final : public clutterplan::PolicyGraspPrimitive {
  public:
-  StaticGrasp()
-      : PolicyGraspPrimitive(kName, kDescription, /*targetMayMove=*/false,
-                             /*othersMayMove=*/false) {}
+  static constexpr clutterplan::PrimitiveInfo kInfo{
+      "static_grasp",
+      "Static baseline: close the hand on the target where it stands, touching nothing before the "
+      "fingers close.",
+      {.movesTarget = false, .movesOthers = false, .graspsTarget = true}};
+
+  StaticGrasp() : PolicyGraspPrimitive(kInfo) {}
 };
 
 }  // namespace
 
-CLUTTERPLAN_PRIMITIVE_PLUGIN(StaticGrasp, kName, kDescription)
+CLUTTERPLAN_PRIMITIVE_PLUGIN(StaticGrasp)

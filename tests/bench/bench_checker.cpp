@@ -35,14 +35,17 @@ using bench::sourceRoot;
 struct PlannedScene {
   Scene scene;
   std::unique_ptr<PlanningContext> context;
-  GraspCandidate candidate;
-  GraspToCheck grasp;
+  ActionCandidate candidate;
+  PlannedAction grasp;
 };
 
 struct Fixtures {
   std::filesystem::path cacheDir;
   std::unique_ptr<PushDatabase> database;
-  PolicyGraspPrimitive clutter{"clutter_grasp", "benchmark", true, true};
+  PolicyGraspPrimitive clutter{
+      PrimitiveInfo{"clutter_grasp",
+                    "benchmark",
+                    {.movesTarget = true, .movesOthers = true, .graspsTarget = true}}};
   std::vector<std::unique_ptr<PlannedScene>> scenes;
 
   Fixtures() {
@@ -58,14 +61,14 @@ struct Fixtures {
   void add(Scene scene) {
     auto s = std::make_unique<PlannedScene>();
     s->scene = std::move(scene);
-    s->context = std::make_unique<PlanningContext>(s->scene, ParameterSet(clutter.parameters()),
-                                                   std::make_shared<CachedPushModel>(s->scene, *database));
+    s->context = std::make_unique<PlanningContext>(
+        s->scene, std::make_shared<CachedPushModel>(s->scene, *database));
     PlanRequest request;
     request.seed = s->scene.planner.seed;
     const PlanResult result = runPlanner(clutter, *s->context, request);
     if (!result.plan()) throw std::runtime_error(s->scene.name + ": no feasible grasp to replay");
-    s->candidate = result.plan()->candidate;
-    s->grasp = {result.plan()->X_WH_start, result.plan()->pushDistance, result.plan()->predicted};
+    s->candidate = result.plan()->action.candidate;
+    s->grasp = result.plan()->action;
     scenes.push_back(std::move(s));
   }
 };
@@ -78,9 +81,9 @@ Fixtures& fixtures() {
 void BM_CachedEvaluation(benchmark::State& state, int index) {
   const PlannedScene& s = *fixtures().scenes[static_cast<std::size_t>(index)];
   for (auto _ : state) {
-    const CandidateEvaluation e = fixtures().clutter.evaluate(*s.context, s.candidate);
+    const ActionOutcome e = fixtures().clutter.evaluate(*s.context, s.candidate, {});
     if (!e.feasible) state.SkipWithError("the planned grasp is no longer feasible");
-    benchmark::DoNotOptimize(e.pushDistance);
+    benchmark::DoNotOptimize(e.action.pushDistance);
   }
 }
 

@@ -21,6 +21,7 @@
 #include "bench_support.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
+#include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/planning/planner.hpp"
 #include "clutterplan/pushdb/cached_push_model.hpp"
 
@@ -37,21 +38,14 @@ struct Policy {
 constexpr Policy kPolicies[] = {
     {"clutter", true, true}, {"push", true, false}, {"static", false, false}};
 
-class PolicyPrimitive final : public ActionPrimitive {
+class PolicyPrimitive final : public PolicyGraspPrimitive {
  public:
-  explicit PolicyPrimitive(const Policy& policy) : policy_(policy) {}
-  std::string name() const override { return policy_.name; }
-  std::string description() const override { return "benchmark policy"; }
-  std::vector<ParameterDecl> parameters() const override { return graspParameters(); }
-  CandidateEvaluation evaluate(const PlanningContext& context,
-                               const GraspCandidate& candidate) const override {
-    return evaluateGrasp(
-        context, candidate,
-        graspPolicyFrom(context.parameters(), policy_.targetMayMove, policy_.othersMayMove));
-  }
-
- private:
-  Policy policy_;
+  explicit PolicyPrimitive(const Policy& policy)
+      : PolicyGraspPrimitive({policy.name,
+                              "benchmark policy",
+                              {.movesTarget = policy.targetMayMove,
+                               .movesOthers = policy.othersMayMove,
+                               .graspsTarget = true}}) {}
 };
 
 Scene withUncertainty(Scene scene) {
@@ -69,7 +63,7 @@ struct Fixture {
   Scene scene;
   std::shared_ptr<const ObjectPushModel> model;
   std::unique_ptr<PlanningContext> context;
-  std::vector<GraspCandidate> candidates;
+  std::vector<ActionCandidate> candidates;
 };
 
 struct Fixtures {
@@ -98,8 +92,7 @@ struct Fixtures {
     f->name = std::move(name);
     f->scene = std::move(scene);
     f->model = std::make_shared<CachedPushModel>(f->scene, *database);
-    f->context =
-        std::make_unique<PlanningContext>(f->scene, ParameterSet(graspParameters()), f->model);
+    f->context = std::make_unique<PlanningContext>(f->scene, f->model);
     f->candidates = gridCandidates(f->scene);
     all.push_back(std::move(f));
   }
@@ -123,10 +116,10 @@ void BM_Evaluate(benchmark::State& state, int sceneIndex, int policyIndex) {
     feasible = 0;
     for (std::size_t i = 0; i < f.candidates.size(); ++i) {
       const auto start = std::chrono::steady_clock::now();
-      const CandidateEvaluation e = evaluateGrasp(*f.context, f.candidates[i], policy);
+      const ActionOutcome e = evaluateGrasp(*f.context, f.candidates[i], policy);
       seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       feasible += e.feasible ? 1 : 0;
-      benchmark::DoNotOptimize(e.pushDistance);
+      benchmark::DoNotOptimize(e.action.pushDistance);
     }
   }
   std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());

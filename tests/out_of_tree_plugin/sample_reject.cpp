@@ -9,34 +9,46 @@
 
 namespace {
 
-class SampleReject final : public clutterplan::ActionPrimitive {
+using namespace clutterplan;
+
+class SampleReject final : public ActionPrimitive {
  public:
-  std::string name() const override { return "sample_reject"; }
-  std::string description() const override {
-    return "Accepts only candidates close to the target's centre (an out-of-tree example).";
+  // Name, description and what its actions do, written once (the plugin macro reads it too).
+  static constexpr PrimitiveInfo kInfo{
+      "sample_reject",
+      "Accepts only candidates close to the target's centre (an out-of-tree example).",
+      {.graspsTarget = true}};
+
+  SampleReject() : ActionPrimitive(kInfo) {}
+
+  std::vector<ParameterDecl> parameters() const override {
+    return {
+        ParameterDecl::real("max_offset", 0.01, 0.0, 0.2, "Largest accepted lateral offset [m].")};
   }
-  std::vector<clutterplan::ParameterDecl> parameters() const override {
-    return {clutterplan::ParameterDecl::real("max_offset", 0.01, 0.0, 0.2,
-                                             "Largest accepted lateral offset [m].")};
-  }
-  clutterplan::CandidateEvaluation evaluate(
-      const clutterplan::PlanningContext& context,
-      const clutterplan::GraspCandidate& candidate) const override {
-    clutterplan::CandidateEvaluation evaluation;
-    evaluation.candidate = candidate;
-    const double maxOffset = context.parameters().getDouble("max_offset");
-    evaluation.feasible = std::abs(candidate.lateralOffset) <= maxOffset;
-    if (!evaluation.feasible) {
-      evaluation.reasonCode = "offset_too_large";
-      evaluation.reason = "lateral offset " + std::to_string(candidate.lateralOffset) +
-                          " m exceeds max_offset " + std::to_string(maxOffset) + " m";
+
+  ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
+                         const TerminationCondition& /*stop*/) const override {
+    ActionOutcome outcome;
+    outcome.action.candidate = candidate;
+    outcome.feasible = std::abs(candidate.lateralOffset) <= maxOffset_;
+    if (!outcome.feasible) {
+      outcome.reasonCode = "offset_too_large";
+      outcome.reason = "lateral offset " + std::to_string(candidate.lateralOffset) +
+                       " m exceeds max_offset " + std::to_string(maxOffset_) + " m";
     }
-    return evaluation;
+    return outcome;
   }
+
+ protected:
+  // Read once per setup, not on every evaluation.
+  void configure(const ParameterSet& values) override {
+    maxOffset_ = values.getDouble("max_offset");
+  }
+
+ private:
+  double maxOffset_ = 0.01;
 };
 
 }  // namespace
 
-CLUTTERPLAN_PRIMITIVE_PLUGIN(SampleReject, "sample_reject",
-                             "Accepts only candidates close to the target's centre (an "
-                             "out-of-tree example).")
+CLUTTERPLAN_PRIMITIVE_PLUGIN(SampleReject)

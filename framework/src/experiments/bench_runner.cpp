@@ -25,9 +25,10 @@ void checkSameFirst(const PlanResult& all, const PlanResult& first) {
   CLUTTERPLAN_INVARIANT(all.firstFeasible.has_value() == first.firstFeasible.has_value(),
                         "the stop-at-first run disagrees with the full run on feasibility");
   if (!all.firstFeasible) return;
-  CLUTTERPLAN_INVARIANT(first.evaluations.size() == *all.firstFeasible + 1 &&
-                            first.plan()->candidate.index == all.plan()->candidate.index,
-                        "the stop-at-first run stopped at another candidate than the full run");
+  CLUTTERPLAN_INVARIANT(
+      first.evaluations.size() == *all.firstFeasible + 1 &&
+          first.plan()->action.candidate.index == all.plan()->action.candidate.index,
+      "the stop-at-first run stopped at another candidate than the full run");
 }
 
 struct SceneOutcome {
@@ -38,11 +39,11 @@ struct SceneOutcome {
 // Verdict against verdict, candidate by candidate (both plans evaluated every candidate).
 BenchDifferential differentialOf(const PlanResult& run, const PlanResult& engine) {
   std::map<int, bool> engineFeasible;
-  for (const auto& e : engine.evaluations) engineFeasible[e.candidate.index] = e.feasible;
+  for (const auto& e : engine.evaluations) engineFeasible[e.action.candidate.index] = e.feasible;
   BenchDifferential out;
   out.engineFeasible = engine.feasibleCount;
   for (const auto& e : run.evaluations) {
-    const auto it = engineFeasible.find(e.candidate.index);
+    const auto it = engineFeasible.find(e.action.candidate.index);
     const bool byEngine = it != engineFeasible.end() && it->second;
     out.acceptedWrongly += e.feasible && !byEngine;
     out.missed += byEngine && !e.feasible;
@@ -54,12 +55,15 @@ SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index
                       const std::shared_ptr<const ObjectPushModel>& model,
                       const std::function<void()>& onRunDone) {
   SceneOutcome outcome;
-  PlanRequest all{true, 1, scene.planner.seed};
-  PlanRequest first{false, 1, scene.planner.seed};
+  PlanRequest all;
+  all.evaluateAll = true;
+  all.seed = scene.planner.seed;
+  PlanRequest first;
+  first.seed = scene.planner.seed;
   const ActionPrimitive* complexity = options.complexityPrimitive.get();
   bool complexityDone = complexity == nullptr;
   for (const auto& primitive : options.primitives) {
-    const PlanningContext context(scene, ParameterSet(primitive->parameters()), model);
+    const PlanningContext context(scene, model);
     const PlanResult everything = runPlanner(*primitive, context, all);
     const PlanResult paperWay = runPlanner(*primitive, context, first);
     checkSameFirst(everything, paperWay);
@@ -71,15 +75,14 @@ SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index
     run.graspsFeasible = everything.feasibleCount;
     run.timePerEvaluationS = everything.timePerEvaluationS;
     run.rejections = everything.rejections;
-    run.predictions = everything.predictions;
-    run.fallbacks = everything.fallbacks;
+    run.predictions = everything.counts.predictions;
+    run.fallbacks = everything.counts.fallbacks;
     run.evaluatedToFirst = static_cast<int>(paperWay.evaluations.size());
     run.found = paperWay.plan() != nullptr;
     run.timeToFirstS = paperWay.timeToFirstS;
     if (options.check && run.found) run.check = options.check(scene, paperWay);
     if (options.differential) {
-      const PlanningContext engine(scene, ParameterSet(primitive->parameters()),
-                                   std::make_shared<DirectPushModel>());
+      const PlanningContext engine(scene, std::make_shared<DirectPushModel>());
       run.differential = differentialOf(everything, runPlanner(*primitive, engine, all));
     }
     if (!complexityDone && primitive->name() == complexity->name()) {
@@ -90,7 +93,7 @@ SceneOutcome runScene(const BenchOptions& options, const Scene& scene, int index
     onRunDone();
   }
   if (!complexityDone) {
-    const PlanningContext context(scene, ParameterSet(complexity->parameters()), model);
+    const PlanningContext context(scene, model);
     outcome.staticGrasps = runPlanner(*complexity, context, all).feasibleCount;
   }
   return outcome;

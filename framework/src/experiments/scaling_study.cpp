@@ -71,8 +71,11 @@ ScalingResult runScalingStudy(const ScalingOptions& options) {
         for (auto& object : scene.objects) {
           if (samples > 0) object.uncertainty = options.uncertainty;
         }
-        const PlanningContext context(scene, ParameterSet(options.primitive->parameters()), models[k]);
-        const PlanResult r = runPlanner(*options.primitive, context, {true, 1, scene.planner.seed});
+        const PlanningContext context(scene, models[k]);
+        PlanRequest request;
+        request.evaluateAll = true;
+        request.seed = scene.planner.seed;
+        const PlanResult r = runPlanner(*options.primitive, context, request);
         perScene.push_back(r.timePerEvaluationS);
         seconds += r.timePerEvaluationS * static_cast<double>(r.evaluations.size());
         cell.evaluations += static_cast<int>(r.evaluations.size());

@@ -13,7 +13,8 @@ std::string Diagnostic::format() const {
   // Whatever a file held is escaped: one diagnostic is one line, whatever bytes it quotes.
   std::string out = printable(file);
   if (line > 0) out += fmt::format(":{}:{}", line, column);
-  out += severity == Severity::kError ? ": error: " : ": warning: ";
+  if (!out.empty()) out += ": ";  // a diagnostic about no file (e.g. a plugin) starts bare
+  out += severity == Severity::kError ? "error: " : "warning: ";
   if (!path.empty()) out += printable(path) + ": ";
   out += printable(message);
   return out;

@@ -31,7 +31,7 @@ std::string pose(const Pose2& X) {
 std::string planResultToJson(const Scene& scene, const PlanResult& result,
                              const JsonOptions& options) {
   Json out;
-  const CandidateEvaluation* plan = result.plan();
+  const ActionOutcome* plan = result.plan();
   out["status"] = plan ? "found" : "none";
   out["primitive"] = result.primitive;
   out["scene"] = scene.name;
@@ -40,24 +40,26 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
   out["candidates"] = result.candidates;
   out["time_to_first_s"] = result.timeToFirstS;
   out["time_per_evaluation_s"] = result.timePerEvaluationS;
+  const PredictionCounts& counts = result.counts;
   out["predictions"] = {
-      {"count", result.predictions},
-      {"engine_fallbacks", result.fallbacks},
-      {"fallback_share", result.predictions > 0 ? static_cast<double>(result.fallbacks) /
-                                                      static_cast<double>(result.predictions)
+      {"count", counts.predictions},
+      {"engine_fallbacks", counts.fallbacks},
+      {"fallback_share", counts.predictions > 0 ? static_cast<double>(counts.fallbacks) /
+                                                      static_cast<double>(counts.predictions)
                                                 : 0.0},
-      {"bounded", result.bounded},
-      {"refined", result.refined}};
+      {"bounded", counts.bounded},
+      {"refined", counts.refined}};
   auto& reasons = out["predictions"]["fallback_reasons"] = Json::object();
-  for (const auto& [why, n] : result.fallbackReasons) reasons[why] = n;
+  for (const auto& [why, n] : counts.fallbackReasons) reasons[why] = n;
   if (plan) {
-    out["grasp"] = {{"approach_deg", plan->candidate.approachDeg},
-                    {"lateral_offset", plan->candidate.lateralOffset},
-                    {"start_pose", poseJson(plan->X_WH_start)},
-                    {"close_pose", poseJson(plan->X_WH_close())},
-                    {"push_distance", plan->pushDistance}};
+    const PlannedAction& grasp = plan->action;
+    out["grasp"] = {{"approach_deg", grasp.candidate.approachDeg},
+                    {"lateral_offset", grasp.candidate.lateralOffset},
+                    {"start_pose", poseJson(grasp.X_WH_start)},
+                    {"close_pose", poseJson(grasp.X_WH_end())},
+                    {"push_distance", grasp.pushDistance}};
     auto& predicted = out["predicted"] = Json::array();
-    for (const auto& o : plan->predicted) {
+    for (const auto& o : grasp.predicted) {
       predicted.push_back({{"name", o.name},
                            {"pressure", toString(o.pressure)},
                            {"initial_pose", poseJson(o.initial)},
@@ -73,8 +75,8 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
   if (options.listCandidates) {
     auto& list = out["evaluations"] = Json::array();
     for (const auto& e : result.evaluations) {
-      list.push_back({{"approach_deg", e.candidate.approachDeg},
-                      {"lateral_offset", e.candidate.lateralOffset},
+      list.push_back({{"approach_deg", e.action.candidate.approachDeg},
+                      {"lateral_offset", e.action.candidate.lateralOffset},
                       {"feasible", e.feasible},
                       {"reason_code", e.reasonCode},
                       {"reason", e.reason}});
@@ -84,19 +86,7 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
   return out.dump(options.indent) + "\n";
 }
 
-PlannedGrasp plannedGraspOf(const PlanResult& result) {
-  const CandidateEvaluation* plan = result.plan();
-  if (plan == nullptr) throw InvalidArgument("the planner found no feasible grasp to store");
-  PlannedGrasp grasp{result.primitive, plan->candidate, plan->X_WH_start, plan->pushDistance, {}};
-  for (const auto& o : plan->predicted) {
-    ObjectOutcome copy = o;
-    copy.path.clear();
-    grasp.predicted.push_back(std::move(copy));
-  }
-  return grasp;
-}
-
-std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp) {
+std::string planFileToYaml(const Scene& scene, const PlannedAction& grasp) {
   std::string out =
       "# A plan written by `clutterplan plan --out`: the scene, then the chosen grasp.\n";
   out += sceneToYaml(scene);
@@ -117,7 +107,7 @@ std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp) {
 PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string& displayName) {
   PlanFileLoadResult result;
   std::optional<Scene> scene;
-  PlannedGrasp grasp;
+  PlannedAction grasp;
   bool ok = false;
   detail::readSceneDocument(
       yaml, displayName, "plan", result.diagnostics,
@@ -203,8 +193,10 @@ PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string
           }
         }
       });
-  if (ok && !result.diagnostics.hasErrors())
+  if (ok && !result.diagnostics.hasErrors()) {
+    grasp.candidate.object = scene->targetIndex();  // a loaded scene has one target
     result.file = PlanFile{std::move(*scene), std::move(grasp)};
+  }
   return result;
 }
 

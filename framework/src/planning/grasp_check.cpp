@@ -30,7 +30,7 @@ const ObjectOutcome* predictionFor(const std::vector<ObjectOutcome>& predicted,
   return nullptr;
 }
 
-PressureCheck comparePressure(const Scene& scene, const GraspToCheck& grasp,
+PressureCheck comparePressure(const Scene& scene, const PlannedAction& grasp,
                               const std::vector<PressureDistribution>& pressures,
                               const ReplayResult& replay, const CheckTolerance& tolerance) {
   PressureCheck check;
@@ -136,7 +136,7 @@ std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
 }
 
 GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
-                      const Scene& scene, const GraspToCheck& grasp,
+                      const Scene& scene, const PlannedAction& grasp,
                       const CheckTolerance& tolerance) {
   if (!scene.hand.isGripper()) throw InvalidArgument("checking a grasp needs a gripper hand");
   GraspCheck out;

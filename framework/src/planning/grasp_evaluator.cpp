@@ -333,17 +333,17 @@ class WorldTrack {
 };
 
 // The model's prediction (sample by sample where the model can), counted in the evaluation.
-LazyPushResult predictPush(const PlanningContext& context, CandidateEvaluation& e,
-                           std::size_t object, PressureDistribution pressure, const Pose2& X_H0O,
+LazyPushResult predictPush(const PlanningContext& context, ActionOutcome& e, std::size_t object,
+                           PressureDistribution pressure, const Pose2& X_H0O,
                            const PushOptions& options) {
   LazyPushResult result =
       context.pushModel().predictLazy(context.scene(), object, pressure, X_H0O, options);
-  ++e.predictions;
+  ++e.counts.predictions;
   if (result.fallbackReason != nullptr) {
-    ++e.fallbacks;
-    ++e.fallbackReasons[result.fallbackReason];
+    ++e.counts.fallbacks;
+    ++e.counts.fallbackReasons[result.fallbackReason];
   }
-  if (result.bounded) ++e.bounded;
+  if (result.bounded) ++e.counts.bounded;
   return result;
 }
 
@@ -377,13 +377,12 @@ struct MovingSample {
   std::vector<bool> moved;
 };
 
-CandidateEvaluation reject(CandidateEvaluation e, const char* code, std::string sentence) {
+ActionOutcome reject(ActionOutcome e, const char* code, std::string sentence) {
   e.feasible = false;
   e.reasonCode = code;
   e.reason = std::move(sentence);
   return e;
 }
-
 
 }  // namespace
 
@@ -421,8 +420,8 @@ GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, 
   return policy;
 }
 
-std::optional<Pose2> graspStartPose(const PlanningContext& context, const GraspCandidate& candidate,
-                                    double maxBackup) {
+std::optional<Pose2> graspStartPose(const PlanningContext& context,
+                                    const ActionCandidate& candidate, double maxBackup) {
   const Scene& scene = context.scene();
   const double yaw = degToRad(candidate.approachDeg);
   const Pose2 onTarget(scene.objects[context.targetIndex()].X_WO.translation() +
@@ -548,15 +547,15 @@ struct PassLookups {
   std::vector<std::optional<LazyPushResult>>* travels = nullptr;
 };
 
-// Steps 2 to 5 from the start pose e.X_WH_start (step 1). With lookups.bounded, lookups in doubt
-// about a pose answer with a bound; where a check fails on a bounded prediction, that prediction
-// is made again without one (the engine answers) and the check repeated. A target made again may
-// fail where the fingers close only because d came from bounds: then `redo` is set, and the
-// caller evaluates again with lookups.exactTravels (so the verdict is the one the engine's d
+// Steps 2 to 5 from the start pose e.action.X_WH_start (step 1). With lookups.bounded, lookups in
+// doubt about a pose answer with a bound; where a check fails on a bounded prediction, that
+// prediction is made again without one (the engine answers) and the check repeated. A target made
+// again may fail where the fingers close only because d came from bounds: then `redo` is set, and
+// the caller evaluates again with lookups.exactTravels (so the verdict is the one the engine's d
 // gives).
-CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvaluation e,
-                                 const GraspPolicy& policy, const GraspRegion& graspRegion,
-                                 const PassLookups& lookups, bool& redo) {
+ActionOutcome evaluateFrom(const PlanningContext& context, ActionOutcome e,
+                           const GraspPolicy& policy, const GraspRegion& graspRegion,
+                           const PassLookups& lookups, bool& redo) {
   redo = false;
   const bool bounded = lookups.bounded;
   bool dFromBounds = false;  // d, the longest graspable travel, came from a bound alone
@@ -564,7 +563,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
   const auto& pressures = scene.physics.pressure;
   const std::size_t targetIndex = context.targetIndex();
   const SceneObject& target = scene.objects[targetIndex];
-  const Pose2 X_WH0 = e.X_WH_start;
+  const Pose2 X_WH0 = e.action.X_WH_start;
   const Pose2 X_H0W = X_WH0.inverse();
   auto exactly = [](PushOptions options) {
     options.allowBounded = false;
@@ -579,13 +578,13 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
   const double fitWidth = scene.hand.gripper()->opening - kClosingFitMargin;
   PushOptions toD;  // set once d is known
   auto closeOn = [&](LazyPushResult& result, std::size_t k, std::size_t p,
-                     bool refined) -> std::optional<CandidateEvaluation> {
+                     bool refined) -> std::optional<ActionOutcome> {
     auto fails = [&](const TargetAtClose& a) { return !a.held || a.width > fitWidth || !a.closes; };
     TargetAtClose at = targetAtClose(context, pressures[p], result, graspRegion, fitWidth);
     if (result.bounded && fails(at)) {
       result = predictPush(context, e, targetIndex, pressures[p],
                            X_H0W * context.samplesOf(targetIndex)[k], exactly(toD));
-      ++e.refined;
+      ++e.counts.refined;
       refined = true;
       at = targetAtClose(context, pressures[p], result, graspRegion, fitWidth);
     }
@@ -593,7 +592,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
       redo = true;
       return e;
     }
-    e.pushDistance = d;  // where the fingers would have closed
+    e.action.pushDistance = d;  // where the fingers would have closed
     if (!at.held) {
       return reject(std::move(e), reason::kTargetNotGraspable,
                     fmt::format("target '{}' leaves the grasp region again before the fingers "
@@ -638,7 +637,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
         if (result.bounded && graspable) {
           if (!boundGraspableAt(result, graspRegion, *graspable)) {
             result = predictPush(context, e, targetIndex, pressure, X_H0O, exactly(untilGraspable));
-            ++e.refined;
+            ++e.counts.refined;
             graspable = result.graspableTravel;
           }
         }
@@ -697,7 +696,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
 
     d = std::max(d, 0.0);
   }
-  e.pushDistance = d;
+  e.action.pushDistance = d;
   const Vec2 direction = X_WH0.xAxis();
   const Vec2 sweep = d * direction;
   // Steps 3 and 4a: what the hand sweeps through on its way.
@@ -919,13 +918,13 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
   };
   // A bounded prediction that meets something is made again without a bound; a target made
   // again is checked where the fingers close again.
-  auto refine = [&](std::size_t m, std::size_t p) -> std::optional<CandidateEvaluation> {
+  auto refine = [&](std::size_t m, std::size_t p) -> std::optional<ActionOutcome> {
     MovingSample& mover = moving[m];
     if (!mover.trajectories[p].bounded()) return std::nullopt;
     const Pose2 X_H0O = X_H0W * context.samplesOf(mover.object)[mover.sample];
     LazyPushResult result =
         predictPush(context, e, mover.object, pressures[p], X_H0O, exactly(options));
-    ++e.refined;
+    ++e.counts.refined;
     if (mover.object == targetIndex) {
       if (auto rejected = closeOn(result, mover.sample, p, true)) return rejected;
     }
@@ -1071,7 +1070,7 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
           outcome.path.push_back(m->trajectories[p].at(std::min(d, k * step)));
         }
       }
-      e.predicted.push_back(std::move(outcome));
+      e.action.predicted.push_back(std::move(outcome));
     }
   }
   e.feasible = true;
@@ -1080,10 +1079,15 @@ CandidateEvaluation evaluateFrom(const PlanningContext& context, CandidateEvalua
 
 }  // namespace
 
-CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCandidate& candidate,
-                                  const GraspPolicy& policy) {
-  CandidateEvaluation e;
-  e.candidate = candidate;
+ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidate& candidate,
+                            const GraspPolicy& policy, const TerminationCondition& stop) {
+  ActionOutcome e;
+  e.action.candidate = candidate;
+  auto budgetExhausted = [&] {
+    return reject(std::move(e), reason::kBudgetExhausted,
+                  "the evaluation was stopped: the planning budget ran out");
+  };
+  if (stop()) return budgetExhausted();
   // Step 1: the start pose.
   const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
   if (!start) {
@@ -1091,7 +1095,7 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
                   fmt::format("no collision-free start pose within {:.2f} m of the target",
                               policy.maxPushDistance));
   }
-  e.X_WH_start = *start;
+  e.action.X_WH_start = *start;
   const auto region = graspRegionOf(context.scene().hand);
   if (!region) {
     return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
@@ -1099,15 +1103,12 @@ CandidateEvaluation evaluateGrasp(const PlanningContext& context, const GraspCan
   bool redo = false;
   std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
   PassLookups lookups{policy.boundedLookups, false, &travels};
-  CandidateEvaluation first = evaluateFrom(context, e, policy, *region, lookups, redo);
+  ActionOutcome first = evaluateFrom(context, e, policy, *region, lookups, redo);
   if (!redo) return first;
+  if (stop()) return budgetExhausted();
   lookups.exactTravels = true;
-  CandidateEvaluation exact = evaluateFrom(context, std::move(e), policy, *region, lookups, redo);
-  exact.predictions += first.predictions;
-  exact.fallbacks += first.fallbacks;
-  for (const auto& [why, n] : first.fallbackReasons) exact.fallbackReasons[why] += n;
-  exact.bounded += first.bounded;
-  exact.refined += first.refined;
+  ActionOutcome exact = evaluateFrom(context, std::move(e), policy, *region, lookups, redo);
+  exact.counts += first.counts;
   return exact;
 }
 

@@ -1,22 +1,28 @@
 #include "clutterplan/planning/grasp_primitive.hpp"
 
+#include "clutterplan/core/error.hpp"
+
 namespace clutterplan {
 
-PolicyGraspPrimitive::PolicyGraspPrimitive(std::string name, std::string description,
-                                           bool targetMayMove, bool othersMayMove)
-    : name_(std::move(name)),
-      description_(std::move(description)),
-      targetMayMove_(targetMayMove),
-      othersMayMove_(othersMayMove) {}
+PolicyGraspPrimitive::PolicyGraspPrimitive(const PrimitiveInfo& info) : ActionPrimitive(info) {
+  if (!info.capabilities.graspsTarget || info.capabilities.actsOn != ActsOn::kTarget) {
+    throw InvalidArgument("a grasp primitive's capabilities must say it grasps the target");
+  }
+  setup(ParameterSet(graspParameters()));  // ready with the defaults
+}
 
 PolicyGraspPrimitive::~PolicyGraspPrimitive() = default;
 
 std::vector<ParameterDecl> PolicyGraspPrimitive::parameters() const { return graspParameters(); }
 
-CandidateEvaluation PolicyGraspPrimitive::evaluate(const PlanningContext& context,
-                                                   const GraspCandidate& candidate) const {
-  return evaluateGrasp(context, candidate,
-                       graspPolicyFrom(context.parameters(), targetMayMove_, othersMayMove_));
+void PolicyGraspPrimitive::configure(const ParameterSet& values) {
+  policy_ = graspPolicyFrom(values, capabilities().movesTarget, capabilities().movesOthers);
+}
+
+ActionOutcome PolicyGraspPrimitive::evaluate(const PlanningContext& context,
+                                             const ActionCandidate& candidate,
+                                             const TerminationCondition& stop) const {
+  return evaluateGrasp(context, candidate, policy_, stop);
 }
 
 }  // namespace clutterplan

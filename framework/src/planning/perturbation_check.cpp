@@ -71,7 +71,7 @@ int PerturbationCheck::succeeded() const {
 }
 
 PerturbationCheck checkUnderPerturbation(const PlanChecker& checker, const ParameterSet& parameters,
-                                         const Scene& scene, const GraspToCheck& grasp,
+                                         const Scene& scene, const PlannedAction& grasp,
                                          const PerturbationOptions& options) {
   if (options.draws < 1 || options.maxRedraws < 0) {
     throw InvalidArgument(

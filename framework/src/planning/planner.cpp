@@ -36,8 +36,8 @@ constexpr int kBatchPerThread = 4;
 
 }  // namespace
 
-std::vector<GraspCandidate> shuffledCandidates(std::vector<GraspCandidate> candidates,
-                                               std::uint64_t seed) {
+std::vector<ActionCandidate> shuffledCandidates(std::vector<ActionCandidate> candidates,
+                                                std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   for (std::size_t i = candidates.size(); i > 1; --i) {
     std::swap(candidates[i - 1], candidates[boundedDraw(rng, i)]);
@@ -48,6 +48,9 @@ std::vector<GraspCandidate> shuffledCandidates(std::vector<GraspCandidate> candi
 PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
                       const PlanRequest& request) {
   if (request.threads < 1) throw InvalidArgument("threads must be at least 1");
+  if (!primitive.isSetup()) {
+    throw InvalidArgument("primitive '" + primitive.name() + "' was not set up before planning");
+  }
   const auto order = shuffledCandidates(primitive.candidates(context), request.seed);
   PlanResult result;
   result.primitive = primitive.name();
@@ -62,14 +65,18 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
   std::size_t done = 0;
   double evaluationSeconds = 0.0;  // summed over the evaluations kept in the result
   while (done < order.size()) {
+    if (request.stop()) {
+      result.terminated = true;
+      break;
+    }
     const std::size_t end = request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
-    std::vector<CandidateEvaluation> evaluations(end - done);
+    std::vector<ActionOutcome> evaluations(end - done);
     std::vector<double> durations(end - done, 0.0);
     std::vector<double> finishedAt(end - done, 0.0);  // seconds since t0
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
         const auto start = std::chrono::steady_clock::now();
-        evaluations[i] = primitive.evaluate(context, order[done + i]);
+        evaluations[i] = primitive.evaluate(context, order[done + i], request.stop);
         const auto finish = std::chrono::steady_clock::now();
         durations[i] = std::chrono::duration<double>(finish - start).count();
         finishedAt[i] = std::chrono::duration<double>(finish - t0).count();
@@ -83,6 +90,11 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
       auto& evaluation = evaluations[i];
       const bool stop = !request.evaluateAll && result.firstFeasible.has_value();
       if (stop) break;  // evaluated past the first feasible one: not part of the result
+      if (evaluation.reasonCode == reason::kBudgetExhausted) {
+        result.terminated = true;  // this one and the rest of its batch have no verdict
+        break;
+      }
+      evaluation.action.primitive = result.primitive;
       if (evaluation.feasible) {
         ++result.feasibleCount;
         if (!result.firstFeasible) {
@@ -93,15 +105,11 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
         ++result.rejections[evaluation.reasonCode];
       }
       evaluationSeconds += durations[i];
-      result.predictions += evaluation.predictions;
-      result.fallbacks += evaluation.fallbacks;
-      for (const auto& [why, n] : evaluation.fallbackReasons) result.fallbackReasons[why] += n;
-      result.bounded += evaluation.bounded;
-      result.refined += evaluation.refined;
+      result.counts += evaluation.counts;
       result.evaluations.push_back(std::move(evaluation));
     }
     done = end;
-    if (!request.evaluateAll && result.firstFeasible) break;
+    if (result.terminated || (!request.evaluateAll && result.firstFeasible)) break;
   }
   if (!result.firstFeasible) result.timeToFirstS = seconds();
   // Each evaluation timed on its own thread: the cost of one evaluation, without the batching

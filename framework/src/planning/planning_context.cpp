@@ -7,9 +7,8 @@
 
 namespace clutterplan {
 
-PlanningContext::PlanningContext(const Scene& scene, ParameterSet parameters,
-                                 std::shared_ptr<const ObjectPushModel> model)
-    : scene_(scene), parameters_(std::move(parameters)), model_(std::move(model)) {
+PlanningContext::PlanningContext(const Scene& scene, std::shared_ptr<const ObjectPushModel> model)
+    : scene_(scene), model_(std::move(model)) {
   CLUTTERPLAN_INVARIANT(model_ != nullptr, "a planning context needs a push model");
   bool found = false;
   samples_.resize(scene.objects.size());

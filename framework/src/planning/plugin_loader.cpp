@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
 #include "clutterplan/core/version_config.hpp"
@@ -134,6 +135,7 @@ void PluginRegistry::addPrimitive(const PrimitiveFactory& factory) {
     descriptor.name = probe->name();
     descriptor.description = probe->description();
     descriptor.parameters = probe->parameters();
+    descriptor.capabilities = probe->capabilities();
     ParameterSet check(descriptor.parameters);  // throws on a bad default or a repeated name
   } catch (const std::exception& e) {
     throw PluginError(fmt::format("built-in primitive '{}': {}", descriptor.name, e.what()));
@@ -251,6 +253,9 @@ bool PluginRegistry::loadLibrary(const std::filesystem::path& file) {
                                 entry.descriptor.name, what, probeName));
       }
       entry.descriptor.parameters = instance->parameters();
+      if constexpr (std::is_same_v<Base, ActionPrimitive>) {
+        entry.descriptor.capabilities = instance->capabilities();
+      }
       ParameterSet check(entry.descriptor.parameters);  // throws on a bad default or repeated name
     } catch (const PluginError& e) {
       impl_->problems.push_back({file, pluginName, e.what()});
@@ -333,14 +338,22 @@ std::vector<std::string> PluginRegistry::names(std::string_view kind) const {
 
 std::shared_ptr<ActionPrimitive> PluginRegistry::createPrimitive(std::string_view name) const {
   const auto& entry = impl_->require(kPrimitiveKind, name);
+  std::shared_ptr<ActionPrimitive> instance;
   if (entry.builtInPrimitive) {
-    std::shared_ptr<ActionPrimitive> instance = entry.builtInPrimitive();
+    instance = entry.builtInPrimitive();
     if (!instance) {
       throw PluginError(fmt::format("built-in primitive '{}': the factory returned null", name));
     }
-    return instance;
+  } else {
+    instance = std::static_pointer_cast<ActionPrimitive>(Impl::createFromLibrary(entry));
   }
-  return std::static_pointer_cast<ActionPrimitive>(Impl::createFromLibrary(entry));
+  try {
+    instance->setup(ParameterSet(instance->parameters()));
+  } catch (const std::exception& e) {
+    throw PluginError(fmt::format("{}: setting up primitive '{}' with its defaults failed: {}",
+                                  entry.descriptor.origin(), name, e.what()));
+  }
+  return instance;
 }
 
 std::shared_ptr<PlanChecker> PluginRegistry::createChecker(std::string_view name) const {

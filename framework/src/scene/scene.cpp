@@ -46,9 +46,11 @@ std::vector<double> SampleRange::values() const {
   return out;
 }
 
-const SceneObject& Scene::target() const {
-  for (const auto& object : objects) {
-    if (object.target) return object;
+const SceneObject& Scene::target() const { return objects[targetIndex()]; }
+
+std::size_t Scene::targetIndex() const {
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (objects[i].target) return i;
   }
   throw InvalidArgument(fmt::format("scene '{}' has no target object", name));
 }

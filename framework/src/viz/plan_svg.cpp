@@ -41,12 +41,14 @@ std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
   std::map<std::string, int> shown;
   for (const auto& e : result.evaluations) {
     if (result.plan() == &e) continue;
-    const double yaw = degToRad(e.candidate.approachDeg);
+    const double yaw = degToRad(e.action.candidate.approachDeg);
     const Vec2 u(std::cos(yaw), std::sin(yaw));
-    const Vec2 tip = X_WT.translation() + e.candidate.lateralOffset * perp(u) - 0.5 * scene.target().shape.boundingRadius() * u;
-    const Vec2 tail = e.reasonCode == reason::kNoStartPose || e.X_WH_start.translation().isZero()
-                          ? tip - kCandidateArrow * u
-                          : e.X_WH_start.translation();
+    const Vec2 tip = X_WT.translation() + e.action.candidate.lateralOffset * perp(u) -
+                     0.5 * scene.target().shape.boundingRadius() * u;
+    const Vec2 tail =
+        e.reasonCode == reason::kNoStartPose || e.action.X_WH_start.translation().isZero()
+            ? tip - kCandidateArrow * u
+            : e.action.X_WH_start.translation();
     const std::string colour = reasonColour(e.reasonCode);
     canvas.arrow(tail, tip, SvgStyle{"none", colour, 1.0, 0.35, ""}, 5.0);
     ++shown[e.feasible ? "feasible" : e.reasonCode];
@@ -54,7 +56,8 @@ std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
   canvas.endGroup();
 
   drawScene(canvas, scene);
-  if (const CandidateEvaluation* plan = result.plan()) {
+  if (const ActionOutcome* outcome = result.plan()) {
+    const PlannedAction* plan = &outcome->action;
     drawHandPush(canvas, scene.hand, plan->X_WH_start, plan->pushDistance);
     canvas.beginGroup("predicted");
     for (const auto& o : plan->predicted) {

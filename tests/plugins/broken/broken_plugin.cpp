@@ -14,15 +14,15 @@ using namespace clutterplan;
 class Named final : public ActionPrimitive {
  public:
 #if defined(BROKEN_WRONG_NAME)
-  std::string name() const override { return "not_wrong_name"; }
+  static constexpr PrimitiveInfo kInfo{"not_wrong_name", "A broken test plugin.", {}};
 #else
-  std::string name() const override { return "reject_all"; }
+  static constexpr PrimitiveInfo kInfo{"reject_all", "A broken test plugin.", {}};
 #endif
-  std::string description() const override { return "A broken test plugin."; }
-  CandidateEvaluation evaluate(const PlanningContext& /*context*/,
-                               const GraspCandidate& candidate) const override {
-    CandidateEvaluation evaluation;
-    evaluation.candidate = candidate;
+  Named() : ActionPrimitive(kInfo) {}
+  ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
+                         const TerminationCondition& /*stop*/) const override {
+    ActionOutcome evaluation;
+    evaluation.action.candidate = candidate;
     evaluation.reasonCode = "rejected_by_test";
     evaluation.reason = "broken test plugin";
     return evaluation;

@@ -11,17 +11,18 @@ using namespace clutterplan;
 
 class RejectAll final : public ActionPrimitive {
  public:
-  std::string name() const override { return "reject_all"; }
-  std::string description() const override { return "Rejects every candidate (plugin tests)."; }
+  static constexpr PrimitiveInfo kInfo{
+      "reject_all", "Rejects every candidate (plugin tests).", {.graspsTarget = true}};
+  RejectAll() : ActionPrimitive(kInfo) {}
   std::vector<ParameterDecl> parameters() const override {
     return {ParameterDecl::real("clearance", 0.01, 0.0, 0.1, "Extra clearance [m]."),
             ParameterDecl::integer("attempts", 3, 1, std::nullopt, "Tries per candidate."),
             ParameterDecl::boolean("verbose", false, "Explain more.")};
   }
-  CandidateEvaluation evaluate(const PlanningContext& /*context*/,
-                               const GraspCandidate& candidate) const override {
-    CandidateEvaluation evaluation;
-    evaluation.candidate = candidate;
+  ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
+                         const TerminationCondition& /*stop*/) const override {
+    ActionOutcome evaluation;
+    evaluation.action.candidate = candidate;
     evaluation.feasible = false;
     evaluation.reasonCode = "rejected_by_test";
     evaluation.reason = "candidate " + std::to_string(candidate.index) +
@@ -32,4 +33,4 @@ class RejectAll final : public ActionPrimitive {
 
 }  // namespace
 
-CLUTTERPLAN_PRIMITIVE_PLUGIN(RejectAll, "reject_all", "Rejects every candidate (plugin tests).")
+CLUTTERPLAN_PRIMITIVE_PLUGIN(RejectAll)

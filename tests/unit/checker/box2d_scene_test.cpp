@@ -96,13 +96,12 @@ TEST(Box2dScene, ReplayIsDeterministic) {
   EXPECT_EQ(a.handTouched, b.handTouched);
 }
 
-GraspToCheck toCheck(const CandidateEvaluation& evaluation) {
-  return {evaluation.X_WH_start, evaluation.pushDistance, evaluation.predicted};
-}
+PlannedAction toCheck(const ActionOutcome& evaluation) { return evaluation.action; }
 
 PlanResult planShelf(const Scene& scene, bool all) {
-  const PolicyGraspPrimitive clutter("clutter_grasp", "test", true, true);
-  PlanningContext context(scene, ParameterSet(clutter.parameters()), std::make_shared<DirectPushModel>());
+  const PolicyGraspPrimitive clutter(PrimitiveInfo{
+      "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}});
+  PlanningContext context(scene, std::make_shared<DirectPushModel>());
   PlanRequest request;
   request.evaluateAll = all;
   request.seed = scene.planner.seed;
@@ -164,14 +163,15 @@ TEST(Box2dScene, AMeshOutlineOf1024VerticesIsPlannedEnclosedAndReplaysAsAGrasp) 
 // it for that predicted collision, and Box2D shows the contact.
 TEST(Box2dScene, GraspThePlannerRejectsForACollisionTouchesInBox2d) {
   const Scene scene = loadScene("shelf_fig6_object.yaml");
-  const PolicyGraspPrimitive clutter("clutter_grasp", "test", true, true);
-  PlanningContext context(scene, ParameterSet(clutter.parameters()), std::make_shared<DirectPushModel>());
-  GraspCandidate fig5{0, 80.0, -0.02};
-  const CandidateEvaluation evaluation = clutter.evaluate(context, fig5);
+  const PolicyGraspPrimitive clutter(PrimitiveInfo{
+      "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}});
+  PlanningContext context(scene, std::make_shared<DirectPushModel>());
+  ActionCandidate fig5{0, 80.0, -0.02};
+  const ActionOutcome evaluation = clutter.evaluate(context, fig5, {});
   ASSERT_FALSE(evaluation.feasible);
   ASSERT_EQ(evaluation.reasonCode, reason::kPushedObjectCollides);
   Box2dChecker checker;
-  GraspToCheck grasp = toCheck(evaluation);
+  PlannedAction grasp = toCheck(evaluation);
   if (grasp.pushDistance <= 0.0) grasp.pushDistance = 0.2;
   const GraspCheck check = checkGrasp(checker, ParameterSet(checker.parameters()), scene, grasp);
   bool canTouchedBowl = false;
@@ -187,7 +187,8 @@ TEST(Box2dScene, TargetOutsideTheFingersIsNotGrasped) {
   scene.physics.pressure = {PressureDistribution::kUniform};
   scene.objects.push_back({"box", Box(Vec2(0.05, 0.05)), Pose2(0.10, 0.2, 0.0), true, std::nullopt, std::nullopt});
   Box2dChecker checker;
-  const GraspCheck check = checkGrasp(checker, ParameterSet(checker.parameters()), scene, {Pose2(), 0.1, {}});
+  const GraspCheck check = checkGrasp(checker, ParameterSet(checker.parameters()), scene,
+                                      PlannedAction{"", {}, Pose2(), 0.1, {}});
   EXPECT_FALSE(check.targetGrasped());
   EXPECT_FALSE(check.agrees());
 }

@@ -45,8 +45,8 @@ Scene threeObjects(double sigma) {
   return scene;
 }
 
-GraspToCheck pushing(const std::string& name) {
-  GraspToCheck grasp;
+PlannedAction pushing(const std::string& name) {
+  PlannedAction grasp;
   ObjectOutcome o;
   o.name = name;
   o.moved = true;
@@ -157,7 +157,7 @@ TEST(PerturbedReplays, SuccessNeedsTheGraspAndNothingUnintended) {
   checker.script = [](const Scene&, ReplayResult& r) {
     r.contacts.push_back({"target", "pushed", 0.1, true});
   };
-  GraspToCheck both = pushing("pushed");
+  PlannedAction both = pushing("pushed");
   both.predicted.push_back(both.predicted.front());
   both.predicted.back().name = "target";
   const auto check =
@@ -173,7 +173,7 @@ TEST(PerturbedReplays, ALoneTargetIsGraspedInBox2dWhereverItIsDrawn) {
   scene.objects.push_back({"target", Circle(0.03), Pose2(0.3, 0.0, 0.0), true,
                            PoseUncertainty{0.005, 0.005, degToRad(3.0)}, std::nullopt});
   // The palm 12 cm behind the can, pushing 10 cm: the fingers close around it.
-  GraspToCheck grasp;
+  PlannedAction grasp;
   grasp.X_WH_start = Pose2(0.18, 0.0, 0.0);
   grasp.pushDistance = 0.1;
   ObjectOutcome target;

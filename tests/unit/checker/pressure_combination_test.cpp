@@ -136,7 +136,7 @@ TEST(PressureCombinations, ACheckSeesAContactThatHappensOnlyUnderMixedDistributi
         {name, Box(Vec2(0.05, 0.05)), Pose2(), false, std::nullopt, std::nullopt});
   }
   scene.objects[0].target = true;
-  GraspToCheck grasp;
+  PlannedAction grasp;
   for (auto p : {kC, kP}) {
     for (const char* name : {"a", "b"}) grasp.predicted.push_back(outcome(name, p, true));
   }

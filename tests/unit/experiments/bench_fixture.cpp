@@ -7,9 +7,17 @@
 namespace clutterplan::testing {
 
 std::vector<std::shared_ptr<const ActionPrimitive>> graspPolicies() {
-  return {std::make_shared<PolicyGraspPrimitive>("clutter_grasp", "test", true, true),
-          std::make_shared<PolicyGraspPrimitive>("push_grasp", "test", true, false),
-          std::make_shared<PolicyGraspPrimitive>("static_grasp", "test", false, false)};
+  return {
+      std::make_shared<PolicyGraspPrimitive>(
+          PrimitiveInfo{"clutter_grasp",
+                        "test",
+                        {.movesTarget = true, .movesOthers = true, .graspsTarget = true}}),
+      std::make_shared<PolicyGraspPrimitive>(PrimitiveInfo{
+          "push_grasp", "test", {.movesTarget = true, .movesOthers = false, .graspsTarget = true}}),
+      std::make_shared<PolicyGraspPrimitive>(
+          PrimitiveInfo{"static_grasp",
+                        "test",
+                        {.movesTarget = false, .movesOthers = false, .graspsTarget = true}})};
 }
 
 BenchOptions smallBenchOptions(int threads) {

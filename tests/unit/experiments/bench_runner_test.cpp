@@ -66,7 +66,7 @@ TEST(BenchRunner, TheCheckHookSeesEveryPlanAndFillsTheVerdicts) {
   options.check = [&calls](const Scene&, const PlanResult& plan) -> std::optional<BenchCheckVerdict> {
     EXPECT_NE(plan.plan(), nullptr);
     ++calls;
-    return BenchCheckVerdict{true, plan.plan()->candidate.index % 2 == 0};
+    return BenchCheckVerdict{true, plan.plan()->action.candidate.index % 2 == 0};
   };
   const BenchResult r = runBench(options);
   EXPECT_TRUE(r.checked);

@@ -9,14 +9,19 @@ namespace clutterplan {
 namespace {
 
 PlanResult fakeResult(const Scene& scene) {
-  CandidateEvaluation e;
-  e.candidate = {3, 80.0, -0.02};
+  ActionOutcome e;
+  e.action.primitive = "clutter_grasp";
+  e.action.candidate = {3, 80.0, -0.02, scene.targetIndex()};
   e.feasible = true;
-  e.X_WH_start = Pose2(0.21, 0.03, degToRad(80.0));
-  e.pushDistance = 0.036;
+  e.action.X_WH_start = Pose2(0.21, 0.03, degToRad(80.0));
+  e.action.pushDistance = 0.036;
   for (const auto& o : scene.objects) {
-    e.predicted.push_back({o.name, PressureDistribution::kCenter, o.X_WO,
-                           Pose2(o.X_WO.x() + 0.01, o.X_WO.y(), 0.2), true, {o.X_WO}});
+    e.action.predicted.push_back({o.name,
+                                  PressureDistribution::kCenter,
+                                  o.X_WO,
+                                  Pose2(o.X_WO.x() + 0.01, o.X_WO.y(), 0.2),
+                                  true,
+                                  {o.X_WO}});
   }
   PlanResult result;
   result.primitive = "clutter_grasp";
@@ -29,15 +34,16 @@ PlanResult fakeResult(const Scene& scene) {
 
 TEST(PlanFile, RoundTripsSceneAndGrasp) {
   const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
-  const PlannedGrasp grasp = plannedGraspOf(fakeResult(scene));
+  const PlannedAction grasp = fakeResult(scene).plan()->action;
   const std::string yaml = planFileToYaml(scene, grasp);
   const auto loaded = loadPlanFileString(yaml, "plan.yaml");
   ASSERT_TRUE(loaded.file.has_value()) << loaded.diagnostics.format() << yaml;
   EXPECT_EQ(loaded.file->scene.objects.size(), scene.objects.size());
-  const PlannedGrasp& back = loaded.file->grasp;
+  const PlannedAction& back = loaded.file->grasp;
   EXPECT_EQ(back.primitive, "clutter_grasp");
   EXPECT_EQ(back.candidate.approachDeg, 80.0);
   EXPECT_EQ(back.candidate.lateralOffset, -0.02);
+  EXPECT_EQ(back.candidate.object, scene.targetIndex());
   EXPECT_EQ(back.pushDistance, 0.036);
   EXPECT_NEAR(back.X_WH_start.yaw(), degToRad(80.0), 1e-15);
   ASSERT_EQ(back.predicted.size(), scene.objects.size());
@@ -48,7 +54,7 @@ TEST(PlanFile, RoundTripsSceneAndGrasp) {
 
 TEST(PlanFile, ErrorsAreLocated) {
   const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
-  std::string yaml = planFileToYaml(scene, plannedGraspOf(fakeResult(scene)));
+  std::string yaml = planFileToYaml(scene, fakeResult(scene).plan()->action);
   yaml.replace(yaml.find("push_distance: 0.036"), 20, "push_distance: far");
   const auto loaded = loadPlanFileString(yaml, "plan.yaml");
   EXPECT_FALSE(loaded.file.has_value());

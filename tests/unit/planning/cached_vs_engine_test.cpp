@@ -21,9 +21,8 @@ struct Verdicts {
 void compare(const Scene& scene, PushDatabase& database, Verdicts& out) {
   const ParameterSet parameters(graspParameters());
   const GraspPolicy policy = graspPolicyFrom(parameters, true, true);
-  const PlanningContext cached(scene, parameters,
-                               std::make_shared<CachedPushModel>(scene, database));
-  const PlanningContext engine(scene, parameters, std::make_shared<DirectPushModel>());
+  const PlanningContext cached(scene, std::make_shared<CachedPushModel>(scene, database));
+  const PlanningContext engine(scene, std::make_shared<DirectPushModel>());
   for (const auto& candidate : gridCandidates(scene)) {
     const bool a = evaluateGrasp(cached, candidate, policy).feasible;
     const bool b = evaluateGrasp(engine, candidate, policy).feasible;

@@ -17,10 +17,10 @@ using ::testing::HasSubstr;
 constexpr GraspPolicy kClutter{true, true, 0.5, 5e-3};
 constexpr GraspPolicy kStatic{false, false, 0.5, 5e-3};
 
-CandidateEvaluation evaluate(
+ActionOutcome evaluate(
     const Scene& scene, const GraspPolicy& policy,
     std::shared_ptr<const ObjectPushModel> model = std::make_shared<DirectPushModel>()) {
-  PlanningContext context(scene, ParameterSet(graspParameters()), std::move(model));
+  PlanningContext context(scene, std::move(model));
   return evaluateGrasp(context, {0, 0.0, 0.0}, policy);
 }
 

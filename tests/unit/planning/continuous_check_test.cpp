@@ -61,14 +61,14 @@ Scene sceneWithPost() {
 TEST(ContinuousChecks, AFootprintSwungOntoAPostBetweenTwoCheckPointsIsCaught) {
   const Scene scene = sceneWithPost();
   auto model = std::make_shared<DetourModel>();
-  PlanningContext context(scene, ParameterSet(graspParameters()), model);
+  PlanningContext context(scene, model);
   const GraspPolicy clutter{true, true, 0.5, 5e-3};
-  const CandidateEvaluation e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+  const ActionOutcome e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
   EXPECT_EQ(e.reasonCode, reason::kPushedObjectCollides) << e.reason;
   EXPECT_THAT(e.reason, HasSubstr("pushed object 'box' hits 'post' after 0.007 m"));
   // Without the swing the same grasp is feasible: the post was met only between check points.
   model->detour = 0.0;
-  const CandidateEvaluation straight = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+  const ActionOutcome straight = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
   EXPECT_TRUE(straight.feasible) << straight.reasonCode << ": " << straight.reason;
 }
 
@@ -80,15 +80,15 @@ TEST(SupportEdge, AnObjectPushedOverTheEdgeOfTheSupportFails) {
   const GraspPolicy clutter{true, true, 0.5, 5e-3};
   scene.support.extent = WorldRect{Vec2(0.0, 0.0), Vec2(0.8, 0.36)};
   {
-    PlanningContext context(scene, ParameterSet(graspParameters()), model);
-    const CandidateEvaluation e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+    PlanningContext context(scene, model);
+    const ActionOutcome e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
     EXPECT_EQ(e.reasonCode, reason::kPushedOffSupport) << e.reason;
     EXPECT_THAT(e.reason, HasSubstr("pushed object 'box' is pushed over the support's edge after "
                                     "0.021 m (pressure center)"));
   }
   scene.support.extent->max.y() = 0.5;  // room enough
-  PlanningContext context(scene, ParameterSet(graspParameters()), model);
-  const CandidateEvaluation e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
+  PlanningContext context(scene, model);
+  const ActionOutcome e = evaluateGrasp(context, {0, 0.0, 0.0}, clutter);
   EXPECT_TRUE(e.feasible) << e.reasonCode << ": " << e.reason;
 }
 

@@ -23,30 +23,33 @@ TEST(GraspRegionAtClose, RejectedTargetsWereGraspableButAreOutsideTheFingersAtD)
     SceneGeneratorOptions options;
     options.seed = seed;
     const Scene scene = generateScene(options);
-    const PolicyGraspPrimitive clutter("clutter_grasp", "test", true, true);
+    PolicyGraspPrimitive clutter(PrimitiveInfo{
+        "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}});
     PushDatabase database(defaultPushCacheDir());  // the build tree's test cache under CTest
     const auto model = std::make_shared<CachedPushModel>(scene, database);
     // Without bounded lookups, every prediction is one the model stands by alone (a bounded first
     // pass may call a target graspable that the engine, asked again, does not).
     ParameterSet parameters(clutter.parameters());
     ASSERT_FALSE(parameters.set("bounded_lookups", false));
-    PlanningContext context(scene, parameters, model);
+    clutter.setup(parameters);
+    PlanningContext context(scene, model);
     const SceneObject& target = scene.target();
     std::size_t targetIndex = 0;
     while (!scene.objects[targetIndex].target) ++targetIndex;
     const GraspRegion region = *graspRegionOf(scene.hand);
     const std::regex sentence(R"(close at ([0-9.]+) m \(pressure (\w+)\))");
     for (const auto& candidate : clutter.candidates(context)) {
-      const CandidateEvaluation e = clutter.evaluate(context, candidate);
+      const ActionOutcome e = clutter.evaluate(context, candidate, {});
       if (e.feasible || e.reason.find("leaves the grasp region again") == std::string::npos)
         continue;
       EXPECT_EQ(e.reasonCode, reason::kTargetNotGraspable);
       std::smatch match;
       ASSERT_TRUE(std::regex_search(e.reason, match, sentence)) << e.reason;
-      const double d = e.pushDistance;  // set on this rejection: where the fingers would close
+      const double d =
+          e.action.pushDistance;  // set on this rejection: where the fingers would close
       EXPECT_NEAR(std::stod(match[1].str()), d, 5e-4);
       const PressureDistribution pressure = *pressureFromString(match[2].str());
-      const Pose2 X_H0O = e.X_WH_start.inverse() * target.X_WO;
+      const Pose2 X_H0O = e.action.X_WH_start.inverse() * target.X_WO;
       PushOptions push;
       push.distance = d;
       const PushResult result = model->predict(scene, targetIndex, pressure, X_H0O, push);

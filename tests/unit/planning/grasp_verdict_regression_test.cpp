@@ -19,11 +19,11 @@ namespace {
 using Counts = std::map<std::string, int>;  // reason code ("feasible" for feasible) → candidates
 
 Counts clutterVerdicts(const Scene& scene, std::shared_ptr<const ObjectPushModel> model) {
-  const PlanningContext context(scene, ParameterSet(graspParameters()), std::move(model));
+  const PlanningContext context(scene, std::move(model));
   const GraspPolicy policy = graspPolicyFrom(ParameterSet(graspParameters()), true, true);
   Counts counts;
   for (const auto& candidate : gridCandidates(scene)) {
-    const CandidateEvaluation e = evaluateGrasp(context, candidate, policy);
+    const ActionOutcome e = evaluateGrasp(context, candidate, policy);
     ++counts[e.feasible ? std::string("feasible") : e.reasonCode];
   }
   return counts;

@@ -16,9 +16,9 @@ constexpr GraspPolicy kClutter{true, true, 0.5, 5e-3};
 constexpr GraspPolicy kPush{true, false, 0.5, 5e-3};
 constexpr GraspPolicy kStatic{false, false, 0.5, 5e-3};
 
-CandidateEvaluation evaluate(const Scene& scene, double approachDeg, double offset,
-                             const GraspPolicy& policy) {
-  PlanningContext context(scene, ParameterSet(graspParameters()), std::make_shared<DirectPushModel>());
+ActionOutcome evaluate(const Scene& scene, double approachDeg, double offset,
+                       const GraspPolicy& policy) {
+  PlanningContext context(scene, std::make_shared<DirectPushModel>());
   return evaluateGrasp(context, {0, approachDeg, offset}, policy);
 }
 
@@ -39,7 +39,7 @@ TEST(GraspEvaluation, Fig5GraspMovesTheCanAndFig6RejectsIt) {
   const auto fig5 = evaluate(bundled("shelf.yaml"), 80, -0.02, kClutter);
   ASSERT_TRUE(fig5.feasible) << fig5.reason;
   bool canMoves = false;
-  for (const auto& o : fig5.predicted) canMoves |= o.name == "can" && o.moved;
+  for (const auto& o : fig5.action.predicted) canMoves |= o.name == "can" && o.moved;
   EXPECT_TRUE(canMoves);
 
   const auto blocked = evaluate(bundled("shelf_fig6_object.yaml"), 80, -0.02, kClutter);
@@ -61,8 +61,8 @@ TEST(GraspEvaluation, FeasibleOnAnOpenTableForEveryPolicy) {
     // Backing up from the box's centre frees the hand once the palm clears the box's back face
     // (x = 0.27): the fingers already straddle the box and its centre is behind the fingertips,
     // so no push is needed (the paper's step 1 then step 2 with d = 0).
-    EXPECT_NEAR(e.X_WH_start.x(), 0.27, 1e-4);
-    EXPECT_NEAR(e.pushDistance, 0.0, 1e-3);
+    EXPECT_NEAR(e.action.X_WH_start.x(), 0.27, 1e-4);
+    EXPECT_NEAR(e.action.pushDistance, 0.0, 1e-3);
   }
 }
 
@@ -101,7 +101,7 @@ TEST(GraspEvaluation, PushGraspMayNotTouchOthersButClutterGraspMay) {
   const auto clutter = evaluate(scene, 0, 0.0, kClutter);
   EXPECT_TRUE(clutter.feasible) << clutter.reason;
   bool canMoves = false;
-  for (const auto& o : clutter.predicted) canMoves |= o.name == "can" && o.moved;
+  for (const auto& o : clutter.action.predicted) canMoves |= o.name == "can" && o.moved;
   EXPECT_TRUE(canMoves);
 }
 
@@ -159,10 +159,10 @@ TEST(GraspEvaluation, UncertaintySamplesAreSeededAndIndependentOfOtherObjects) {
   Scene scene = openTable();
   scene.objects[0].uncertainty = PoseUncertainty{0.01, 0.01, 0.1};
   scene.planner.uncertaintySamples = 5;
-  PlanningContext a(scene, ParameterSet(graspParameters()), std::make_shared<DirectPushModel>());
+  PlanningContext a(scene, std::make_shared<DirectPushModel>());
   scene.objects.push_back({"far", Circle(0.02), Pose2(1.0, 1.0, 0.0), false,
                            PoseUncertainty{0.01, 0.01, 0.1}, {}});
-  PlanningContext b(scene, ParameterSet(graspParameters()), std::make_shared<DirectPushModel>());
+  PlanningContext b(scene, std::make_shared<DirectPushModel>());
   ASSERT_EQ(a.samplesOf(0).size(), 6u);
   for (std::size_t k = 0; k < 6; ++k) {
     EXPECT_EQ(a.samplesOf(0)[k].x(), b.samplesOf(0)[k].x());

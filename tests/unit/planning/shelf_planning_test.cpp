@@ -16,17 +16,19 @@ Scene shelf(const std::string& file) {
 }
 
 PlanResult planWith(const Scene& scene, const PolicyGraspPrimitive& primitive, bool all) {
-  PlanningContext context(scene, ParameterSet(primitive.parameters()),
-                          std::make_shared<DirectPushModel>());
+  PlanningContext context(scene, std::make_shared<DirectPushModel>());
   PlanRequest request;
   request.evaluateAll = all;
   request.seed = scene.planner.seed;
   return runPlanner(primitive, context, request);
 }
 
-const PolicyGraspPrimitive kClutter("clutter_grasp", "test", true, true);
-const PolicyGraspPrimitive kPush("push_grasp", "test", true, false);
-const PolicyGraspPrimitive kStatic("static_grasp", "test", false, false);
+const PolicyGraspPrimitive kClutter(PrimitiveInfo{
+    "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}});
+const PolicyGraspPrimitive kPush(PrimitiveInfo{
+    "push_grasp", "test", {.movesTarget = true, .movesOthers = false, .graspsTarget = true}});
+const PolicyGraspPrimitive kStatic(PrimitiveInfo{
+    "static_grasp", "test", {.movesTarget = false, .movesOthers = false, .graspsTarget = true}});
 
 TEST(ShelfPlanning, ClutterGraspMovesObstaclesWhereStaticGraspFindsNothing) {
   const Scene scene = shelf("shelf.yaml");
@@ -41,7 +43,7 @@ TEST(ShelfPlanning, ClutterGraspMovesObstaclesWhereStaticGraspFindsNothing) {
   bool movesObstacle = false;
   for (const auto& e : clutter.evaluations) {
     if (!e.feasible) continue;
-    for (const auto& o : e.predicted) movesObstacle |= o.moved && o.name != "juice";
+    for (const auto& o : e.action.predicted) movesObstacle |= o.moved && o.name != "juice";
   }
   EXPECT_TRUE(movesObstacle);
   std::string counts;

@@ -26,15 +26,15 @@ std::filesystem::path testPlugin(const std::string& name) {
 
 class Stay : public ActionPrimitive {
  public:
-  std::string name() const override { return "stay"; }
-  std::string description() const override { return "Never moves."; }
+  static constexpr PrimitiveInfo kInfo{"stay", "Never moves.", {}};
+  explicit Stay(const PrimitiveInfo& info = kInfo) : ActionPrimitive(info) {}
   std::vector<ParameterDecl> parameters() const override {
     return {ParameterDecl::real("margin", 0.005, 0.0, 0.05, "Clearance [m].")};
   }
-  CandidateEvaluation evaluate(const PlanningContext& /*context*/,
-                               const GraspCandidate& candidate) const override {
-    CandidateEvaluation evaluation;
-    evaluation.candidate = candidate;
+  ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
+                         const TerminationCondition& /*stop*/) const override {
+    ActionOutcome evaluation;
+    evaluation.action.candidate = candidate;
     evaluation.reasonCode = "stays";
     evaluation.reason = "it stays";
     return evaluation;
@@ -104,12 +104,11 @@ TEST(PluginRegistry, APluginPrimitiveRejectsCandidatesWithAReason) {
   ASSERT_TRUE(registry.loadLibrary(testPlugin("reject_all")));
   auto primitive = registry.createPrimitive("reject_all");
   const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
-  PlanningContext context(scene, ParameterSet(primitive->parameters()),
-                          std::make_shared<DirectPushModel>());
+  PlanningContext context(scene, std::make_shared<DirectPushModel>());
   const auto candidates = primitive->candidates(context);
   ASSERT_FALSE(candidates.empty());
   for (const auto& candidate : candidates) {
-    const auto evaluation = primitive->evaluate(context, candidate);
+    const auto evaluation = primitive->evaluate(context, candidate, {});
     EXPECT_FALSE(evaluation.feasible);
     EXPECT_EQ(evaluation.reasonCode, "rejected_by_test");
     EXPECT_THAT(evaluation.reason, HasSubstr("candidate " + std::to_string(candidate.index)));
@@ -208,7 +207,7 @@ TEST(PluginRegistry, ALibraryCannotShadowABuiltIn) {
   PluginRegistry registry;
   registry.addPrimitive([] {
     struct Named final : Stay {
-      std::string name() const override { return "reject_all"; }
+      Named() : Stay({"reject_all", "Never moves.", {}}) {}
     };
     return std::make_unique<Named>();
   });

@@ -21,23 +21,13 @@ struct JsonOptions {
 CLUTTERPLAN_API std::string planResultToJson(const Scene& scene, const PlanResult& result,
                                              const JsonOptions& options = {});
 
-/// The chosen grasp, as stored in a plan file.
-struct PlannedGrasp {
-  std::string primitive;
-  GraspCandidate candidate;
-  Pose2 X_WH_start;
-  double pushDistance = 0.0;
-  std::vector<ObjectOutcome> predicted;  // final poses (paths are not stored)
-};
-
 struct PlanFile {
   Scene scene;
-  PlannedGrasp grasp;
+  PlannedAction grasp;  // predicted final poses only (paths are not stored)
 };
 
 /// The plan file text: the scene (sceneToYaml) followed by the `plan:` section.
-CLUTTERPLAN_API std::string planFileToYaml(const Scene& scene, const PlannedGrasp& grasp);
-CLUTTERPLAN_API PlannedGrasp plannedGraspOf(const PlanResult& result);
+CLUTTERPLAN_API std::string planFileToYaml(const Scene& scene, const PlannedAction& grasp);
 
 struct PlanFileLoadResult {
   std::optional<PlanFile> file;

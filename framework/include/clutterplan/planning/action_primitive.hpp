@@ -1,39 +1,95 @@
 #pragma once
-// The extension point for planners: an action primitive enumerates candidate actions for a scene
-// and evaluates one. Primitives are usually loaded from plugins (clutterplan/planning/plugin.hpp).
+// The extension point for planners: an action primitive proposes candidate actions for a scene
+// and evaluates one. Primitives are usually loaded from plugins (clutterplan/planning/plugin.hpp;
+// docs/plugins.md shows a complete one).
+//
+// Life cycle, as OMPL's planners: construct, setup() with parameter values (the registry's
+// instances come set up with the declared defaults), then candidates() and evaluate() any number
+// of times, concurrently, for any planning context.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "clutterplan/core/export.hpp"
-#include "clutterplan/planning/grasp.hpp"
+#include "clutterplan/planning/action.hpp"
 #include "clutterplan/planning/parameters.hpp"
 #include "clutterplan/planning/planning_context.hpp"
+#include "clutterplan/planning/termination.hpp"
 
 namespace clutterplan {
 
+/// Which object a primitive's actions are aimed at.
+enum class ActsOn {
+  kTarget,       // the scene's target (grasps)
+  kOtherObject,  // one object other than the target, named by each candidate (pushes, pick-ups)
+};
+
+CLUTTERPLAN_API const char* toString(ActsOn actsOn);
+
+/// What a primitive's actions may do, declared once; task planners choose by it, never by name.
+struct PrimitiveCapabilities {
+  bool movesTarget = false;   // the hand may push the target
+  bool movesOthers = false;   // the hand may push objects other than the target
+  bool graspsTarget = false;  // a feasible action ends with the target held (a plan's last step)
+  ActsOn actsOn = ActsOn::kTarget;
+};
+
+/// A primitive's identity, written once as a `static constexpr PrimitiveInfo kInfo` member of
+/// the class: the constructor passes it to ActionPrimitive and CLUTTERPLAN_PRIMITIVE_PLUGIN
+/// reads it.
+struct PrimitiveInfo {
+  const char* name;         // unique, used in scene files and on the command line
+  const char* description;  // one sentence for `clutterplan plugins`
+  PrimitiveCapabilities capabilities;
+};
+
 class CLUTTERPLAN_API ActionPrimitive {
  public:
+  explicit ActionPrimitive(const PrimitiveInfo& info);
   virtual ~ActionPrimitive();
+  ActionPrimitive(const ActionPrimitive&) = delete;
+  ActionPrimitive& operator=(const ActionPrimitive&) = delete;
 
-  /// Unique name, used in scene files and on the command line (e.g. "clutter_grasp").
-  virtual std::string name() const = 0;
-  /// One sentence for `clutterplan plugins`.
-  virtual std::string description() const = 0;
+  const std::string& name() const { return name_; }
+  const std::string& description() const { return description_; }
+  const PrimitiveCapabilities& capabilities() const { return capabilities_; }
+
   /// Parameters a scene's `planner.params.<name>` may set. Default: none.
   virtual std::vector<ParameterDecl> parameters() const;
 
+  /// Takes the parameter values to plan with (declared by parameters(); throws InvalidArgument
+  /// for a set of other declarations), then calls configure(). Not concurrent with planning.
+  void setup(ParameterSet values);
+  bool isSetup() const { return isSetup_; }
+  /// The values of the last setup(); throws InternalError before the first.
+  const ParameterSet& parameterValues() const;
+
   /// Candidate actions, in a fixed order (the planner shuffles them with the scene's seed).
-  /// Default: every approach direction × lateral offset of the scene's planner section.
-  virtual std::vector<GraspCandidate> candidates(const PlanningContext& context) const;
+  /// Default: every approach direction × lateral offset of the scene's planner section, aimed at
+  /// the target.
+  virtual std::vector<ActionCandidate> candidates(const PlanningContext& context) const;
 
   /// Evaluates one candidate. Called concurrently from several threads: must not modify shared
-  /// state. Rejections are outcomes (reason code and sentence), not exceptions.
-  virtual CandidateEvaluation evaluate(const PlanningContext& context,
-                                       const GraspCandidate& candidate) const = 0;
+  /// state. Rejections are outcomes (reason code and sentence), not exceptions. Long evaluations
+  /// call `stop` between their steps and, once it is true, return reason::kBudgetExhausted.
+  virtual ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
+                                 const TerminationCondition& stop) const = 0;
+
+ protected:
+  /// Reads what the primitive needs from the values of setup() (once, not on every evaluation).
+  /// Default: nothing.
+  virtual void configure(const ParameterSet& values);
+
+ private:
+  std::string name_;
+  std::string description_;
+  PrimitiveCapabilities capabilities_;
+  ParameterSet values_;
+  bool isSetup_ = false;
 };
 
-/// The default candidate list: approach directions × lateral offsets, approach-major.
-CLUTTERPLAN_API std::vector<GraspCandidate> gridCandidates(const Scene& scene);
+/// The default candidate list: approach directions × lateral offsets, approach-major, aimed at
+/// the scene's target.
+CLUTTERPLAN_API std::vector<ActionCandidate> gridCandidates(const Scene& scene);
 
 }  // namespace clutterplan

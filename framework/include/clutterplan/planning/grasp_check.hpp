@@ -8,9 +8,9 @@
 #include <vector>
 
 #include "clutterplan/core/export.hpp"
-#include "clutterplan/planning/grasp.hpp"
-#include "clutterplan/planning/plan_checker.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/planning/action.hpp"
+#include "clutterplan/planning/plan_checker.hpp"
 
 namespace clutterplan {
 
@@ -59,13 +59,6 @@ struct CLUTTERPLAN_API GraspCheck {
   bool agrees() const;         // in every replay
 };
 
-/// The planned grasp to check: where the hand starts, how far it pushes, and the prediction.
-struct GraspToCheck {
-  Pose2 X_WH_start;
-  double pushDistance = 0.0;
-  std::vector<ObjectOutcome> predicted;  // every object × pressure distribution (may be empty)
-};
-
 /// Objects whose simulated pose changed by more than this count as moved [m, rad].
 inline constexpr double kReplayMovedTolerance = 1e-4;
 
@@ -83,7 +76,7 @@ CLUTTERPLAN_API std::vector<std::vector<PressureDistribution>> replayPressureCom
 
 /// Replays `grasp` under each combination of replayPressureCombinations() and compares.
 CLUTTERPLAN_API GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
-                                      const Scene& scene, const GraspToCheck& grasp,
+                                      const Scene& scene, const PlannedAction& grasp,
                                       const CheckTolerance& tolerance = {});
 
 /// A push replayed by a checker, in the quasi-static engine's output form (`simulate --engine`):

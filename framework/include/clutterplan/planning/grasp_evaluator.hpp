@@ -5,8 +5,10 @@
 #include <optional>
 
 #include "clutterplan/core/export.hpp"
-#include "clutterplan/planning/grasp.hpp"
+#include "clutterplan/planning/action.hpp"
+#include "clutterplan/planning/parameters.hpp"
 #include "clutterplan/planning/planning_context.hpp"
+#include "clutterplan/planning/termination.hpp"
 
 namespace clutterplan {
 
@@ -67,11 +69,14 @@ inline constexpr double kBackupStep = 5e-3;
 /// until no part overlaps any object (sample) or obstacle. nullopt if that takes more than
 /// `maxBackup`.
 CLUTTERPLAN_API std::optional<Pose2> graspStartPose(const PlanningContext& context,
-                                                    const GraspCandidate& candidate, double maxBackup);
+                                                    const ActionCandidate& candidate,
+                                                    double maxBackup);
 
 /// Steps 1–5 for every uncertainty sample and pressure distribution.
-CLUTTERPLAN_API CandidateEvaluation evaluateGrasp(const PlanningContext& context,
-                                                  const GraspCandidate& candidate,
-                                                  const GraspPolicy& policy);
+/// `stop` is checked before the evaluation and between its passes.
+CLUTTERPLAN_API ActionOutcome evaluateGrasp(const PlanningContext& context,
+                                            const ActionCandidate& candidate,
+                                            const GraspPolicy& policy,
+                                            const TerminationCondition& stop = {});
 
 }  // namespace clutterplan

@@ -1,6 +1,7 @@
 #pragma once
 // A grasp primitive defined by what it lets move: the base of clutter_grasp, push_grasp and
-// static_grasp (plugins/), and of any primitive that only changes that policy.
+// static_grasp (plugins/), and of any primitive that only changes that policy. Its capabilities
+// say what may move (movesTarget, movesOthers); graspsTarget must be set.
 #include <string>
 
 #include "clutterplan/core/export.hpp"
@@ -11,23 +12,24 @@ namespace clutterplan {
 
 class CLUTTERPLAN_API PolicyGraspPrimitive : public ActionPrimitive {
  public:
-  PolicyGraspPrimitive(std::string name, std::string description, bool targetMayMove,
-                       bool othersMayMove);
+  /// Set up with graspParameters()' defaults. Throws InvalidArgument unless `info` declares a
+  /// grasp of the target.
+  explicit PolicyGraspPrimitive(const PrimitiveInfo& info);
   ~PolicyGraspPrimitive() override;
 
-  std::string name() const override { return name_; }
-  std::string description() const override { return description_; }
   /// graspParameters(): max_push_distance, bounded_lookups and the deprecated check_step.
   std::vector<ParameterDecl> parameters() const override;
-  /// evaluateGrasp with this primitive's policy and the context's parameter values.
-  CandidateEvaluation evaluate(const PlanningContext& context,
-                               const GraspCandidate& candidate) const override;
+  /// evaluateGrasp with this primitive's policy.
+  ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
+                         const TerminationCondition& stop) const override;
+
+  const GraspPolicy& policy() const { return policy_; }
+
+ protected:
+  void configure(const ParameterSet& values) override;
 
  private:
-  std::string name_;
-  std::string description_;
-  bool targetMayMove_;
-  bool othersMayMove_;
+  GraspPolicy policy_;
 };
 
 }  // namespace clutterplan

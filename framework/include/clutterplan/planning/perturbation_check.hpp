@@ -44,7 +44,7 @@ struct CLUTTERPLAN_API PerturbationCheck {
 CLUTTERPLAN_API PerturbationCheck checkUnderPerturbation(const PlanChecker& checker,
                                                          const ParameterSet& parameters,
                                                          const Scene& scene,
-                                                         const GraspToCheck& grasp,
+                                                         const PlannedAction& grasp,
                                                          const PerturbationOptions& options);
 
 }  // namespace clutterplan

@@ -10,6 +10,7 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/planning/action_primitive.hpp"
+#include "clutterplan/planning/termination.hpp"
 
 namespace clutterplan {
 
@@ -17,12 +18,15 @@ struct PlanRequest {
   bool evaluateAll = false;  // false: stop at the first feasible candidate (in random order)
   int threads = 1;           // worker threads (≥ 1)
   std::uint64_t seed = 1;    // order of evaluation
+  /// Checked before each batch of candidates and by the evaluations themselves; once true, the
+  /// result holds the candidates finished before it (PlanResult::terminated).
+  TerminationCondition stop;
 };
 
 struct CLUTTERPLAN_API PlanResult {
   std::string primitive;
   /// Evaluations in evaluation order: up to and including the first feasible one, or all.
-  std::vector<CandidateEvaluation> evaluations;
+  std::vector<ActionOutcome> evaluations;    // each action's `primitive` is this one's
   std::optional<std::size_t> firstFeasible;  // index into evaluations
   int candidates = 0;                         // size of the search space
   int feasibleCount = 0;
@@ -33,24 +37,22 @@ struct CLUTTERPLAN_API PlanResult {
   double timeToFirstS = 0.0;
   double timePerEvaluationS = 0.0;   // mean time of one evaluation (each timed on its thread)
   std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
-  /// Object pushes predicted over `evaluations`, and how many of them the model answered with
-  /// the engine instead of a lookup (CandidateEvaluation::fallbacks).
-  long predictions = 0;
-  long fallbacks = 0;
-  std::map<std::string, long> fallbackReasons;  // why → count
-  long bounded = 0;  // predictions answered with a bound (CandidateEvaluation::bounded)
-  long refined = 0;  // of them, made again without a bound (CandidateEvaluation::refined)
+  /// How the push model answered the predictions of `evaluations`, summed.
+  PredictionCounts counts;
+  /// The request's termination condition stopped the search before it was done.
+  bool terminated = false;
 
-  const CandidateEvaluation* plan() const {
+  const ActionOutcome* plan() const {
     return firstFeasible ? &evaluations[*firstFeasible] : nullptr;
   }
 };
 
 /// The candidates in the seeded random order (Fisher–Yates with a 64-bit Mersenne Twister and
 /// unbiased bounded draws, so the order is the same on every platform).
-CLUTTERPLAN_API std::vector<GraspCandidate> shuffledCandidates(std::vector<GraspCandidate> candidates,
-                                                               std::uint64_t seed);
+CLUTTERPLAN_API std::vector<ActionCandidate> shuffledCandidates(
+    std::vector<ActionCandidate> candidates, std::uint64_t seed);
 
+/// Evaluates `primitive`'s candidates (it must be set up) in `context`.
 CLUTTERPLAN_API PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
                                       const PlanRequest& request);
 

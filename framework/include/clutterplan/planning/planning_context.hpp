@@ -1,7 +1,8 @@
 #pragma once
 // Everything an action primitive needs to evaluate candidates in one scene, prepared once per
-// planning query: the scene, the primitive's parameter values, the push predictions (the
-// pre-computed database or the engine) and the uncertainty samples of every object.
+// planning query and shared by every primitive planning in it: the scene, the push predictions
+// (the pre-computed database or the engine) and the uncertainty samples of every object. A
+// primitive's own parameter values are its own (ActionPrimitive::setup).
 #include <memory>
 #include <vector>
 
@@ -9,7 +10,6 @@
 #include "clutterplan/collision/spatial_grid.hpp"
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
-#include "clutterplan/planning/parameters.hpp"
 #include "clutterplan/scene/scene.hpp"
 
 namespace clutterplan {
@@ -17,11 +17,9 @@ namespace clutterplan {
 class CLUTTERPLAN_API PlanningContext {
  public:
   /// `model` must be safe to call concurrently (both built-in models are).
-  PlanningContext(const Scene& scene, ParameterSet parameters,
-                  std::shared_ptr<const ObjectPushModel> model);
+  PlanningContext(const Scene& scene, std::shared_ptr<const ObjectPushModel> model);
 
   const Scene& scene() const { return scene_; }
-  const ParameterSet& parameters() const { return parameters_; }
   const ObjectPushModel& pushModel() const { return *model_; }
 
   /// Pose samples of object i: [0] is the nominal pose; objects with `uncertainty` get
@@ -57,7 +55,6 @@ class CLUTTERPLAN_API PlanningContext {
 
  private:
   const Scene& scene_;
-  ParameterSet parameters_;
   std::shared_ptr<const ObjectPushModel> model_;
   std::vector<std::vector<Pose2>> samples_;
   std::size_t targetIndex_ = 0;

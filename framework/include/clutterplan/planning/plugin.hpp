@@ -43,6 +43,7 @@ struct CLUTTERPLAN_API PluginDescriptor {
   std::string description;
   std::string frameworkVersion;           // the version it was built against
   std::vector<ParameterDecl> parameters;  // primitives and checkers: from parameters()
+  PrimitiveCapabilities capabilities;     // primitives: from capabilities()
   std::filesystem::path file;             // the library; empty when built into the binary
 
   bool builtIn() const { return file.empty(); }
@@ -112,8 +113,9 @@ class CLUTTERPLAN_API PluginRegistry {
   /// Names of the available plugins of one kind, sorted.
   std::vector<std::string> names(std::string_view kind) const;
 
-  /// A new instance of primitive `name`. The library stays loaded while the instance lives.
-  /// Throws PluginError naming the file when the name is unknown or create() fails.
+  /// A new instance of primitive `name`, set up with its declared defaults (setup() again to
+  /// plan with other values). The library stays loaded while the instance lives. Throws
+  /// PluginError naming the file when the name is unknown or create() or setup() fails.
   std::shared_ptr<ActionPrimitive> createPrimitive(std::string_view name) const;
   /// A new instance of checker `name`; throws like createPrimitive.
   std::shared_ptr<PlanChecker> createChecker(std::string_view name) const;

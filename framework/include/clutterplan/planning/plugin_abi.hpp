@@ -12,7 +12,7 @@
 
 #include "clutterplan/core/version_config.hpp"
 
-#define CLUTTERPLAN_PLUGIN_ABI_VERSION 5u
+#define CLUTTERPLAN_PLUGIN_ABI_VERSION 6u
 #define CLUTTERPLAN_PLUGIN_ENTRY_SYMBOL "clutterplan_plugin_info"
 #define CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE "primitive"
 #define CLUTTERPLAN_PLUGIN_KIND_CHECKER "checker"
@@ -51,13 +51,14 @@ typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();
     return &info;                                                                             \
   }
 
-/// Defines the entry point of a plugin providing one action primitive `Class` (default
-/// constructible, derived from clutterplan::ActionPrimitive, whose name() returns `pluginName`).
-/// Use once per plugin library, at namespace scope.
-#define CLUTTERPLAN_PRIMITIVE_PLUGIN(Class, pluginName, pluginDescription)                  \
-  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::ActionPrimitive, Class,                   \
-                                   CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE, pluginName,           \
-                                   pluginDescription)
+/// Defines the entry point of a plugin providing one action primitive `Class`: default
+/// constructible, derived from clutterplan::ActionPrimitive, with a `static constexpr
+/// clutterplan::PrimitiveInfo kInfo` member (name, description, capabilities) that its constructor
+/// passes on, so they are written once. Use once per plugin library, at namespace scope.
+#define CLUTTERPLAN_PRIMITIVE_PLUGIN(Class)                                              \
+  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::ActionPrimitive, Class,                \
+                                   CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE, Class::kInfo.name, \
+                                   Class::kInfo.description)
 
 /// Defines the entry point of a plugin providing one cross-checker `Class` (default
 /// constructible, derived from clutterplan::PlanChecker, whose name() returns `pluginName`).

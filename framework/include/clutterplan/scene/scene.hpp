@@ -120,6 +120,8 @@ struct CLUTTERPLAN_API Scene {
 
   /// The target object (exactly one in a valid scene). Throws InvalidArgument if there is none.
   const SceneObject& target() const;
+  /// Its index in `objects`; throws like target().
+  std::size_t targetIndex() const;
   /// Hand–object friction for this object: its own, else the scene's.
   double frictionFor(const SceneObject& object) const;
   /// Object or obstacle by name, nullptr if absent.

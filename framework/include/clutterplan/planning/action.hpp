@@ -1,0 +1,88 @@
+#pragma once
+// Actions as planners see them. A candidate names what a primitive will try (for grasps, the
+// paper's Section II-C: an approach direction and a lateral offset); a planned action is what the
+// hand does and what the planner predicts of it, the one value type a planner returns, a plan file
+// stores and a checker replays; an outcome says whether the action is feasible and, if not, why.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/pose2.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+struct ActionCandidate {
+  int index = 0;               // position in the primitive's candidate list
+  double approachDeg = 0.0;    // approach direction in the world frame [deg]
+  double lateralOffset = 0.0;  // hand offset along its +y from the object's COM [m]
+  std::size_t object = 0;      // the object acted on (scene index): the target, for grasps
+};
+
+/// Reason codes of rejected candidates (docs/primitives.md explains each).
+namespace reason {
+inline constexpr const char* kHandHitsObstacle = "hand_hits_obstacle";
+inline constexpr const char* kPushedObjectCollides = "pushed_object_collides";
+inline constexpr const char* kPushedOffSupport = "pushed_off_support";
+inline constexpr const char* kTargetNotGraspable = "target_not_graspable";
+inline constexpr const char* kHandBlocked = "hand_blocked";
+inline constexpr const char* kTargetTooWide = "target_too_wide";
+inline constexpr const char* kTargetNotHeld = "target_not_held";
+inline constexpr const char* kTouchesOtherObject = "touches_other_object";
+inline constexpr const char* kTargetMoves = "target_moves";
+inline constexpr const char* kNoStartPose = "no_start_pose";
+/// The termination condition (TerminationCondition) stopped the evaluation before a verdict.
+inline constexpr const char* kBudgetExhausted = "budget_exhausted";
+}  // namespace reason
+
+/// One object's predicted motion under an action (nominal pose sample).
+struct ObjectOutcome {
+  std::string name;
+  PressureDistribution pressure = PressureDistribution::kUniform;
+  Pose2 initial;  // X_WO before the action
+  Pose2 final;    // X_WO where the action ends (for grasps, where the fingers close)
+  bool moved = false;
+  std::vector<Pose2> path;  // X_WO along the push, every trajectory sample (empty if not moved)
+};
+
+/// What the hand does and what the planner predicts: a push of the open hand from X_WH_start
+/// along its +x over pushDistance, then (for grasps) closing the fingers.
+struct CLUTTERPLAN_API PlannedAction {
+  std::string primitive;  // the primitive that planned it (set by the planner)
+  ActionCandidate candidate;
+  Pose2 X_WH_start;                      // hand pose where the push starts
+  double pushDistance = 0.0;             // hand travel until the push ends [m]
+  std::vector<ObjectOutcome> predicted;  // every object × pressure distribution, scene order
+
+  /// The hand pose where the push ends (for grasps, where the fingers close).
+  Pose2 X_WH_end() const {
+    return Pose2(X_WH_start.translation() + pushDistance * X_WH_start.xAxis(), X_WH_start.yaw());
+  }
+};
+
+/// How the push model answered the predictions of one evaluation (or of many, summed).
+struct CLUTTERPLAN_API PredictionCounts {
+  long predictions = 0;  // object pushes predicted by the model
+  long fallbacks = 0;    // of them, answered by the engine instead of a lookup (push database)
+  std::map<std::string, long> fallbackReasons;  // why (LazyPushResult::fallbackReason) → count
+  /// Of them, answered with a bound over the table's rows (LazyPushResult::bounded).
+  long bounded = 0;
+  /// Bounded predictions that could not decide a check, so were made again without a bound (the
+  /// engine answering); counted in `predictions` too.
+  long refined = 0;
+
+  PredictionCounts& operator+=(const PredictionCounts& other);
+};
+
+/// A primitive's verdict on one candidate.
+struct CLUTTERPLAN_API ActionOutcome {
+  PlannedAction action;
+  bool feasible = false;
+  std::string reasonCode;  // empty when feasible
+  std::string reason;      // a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
+  PredictionCounts counts;
+};
+
+}  // namespace clutterplan

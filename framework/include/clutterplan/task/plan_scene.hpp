@@ -1,0 +1,58 @@
+#pragma once
+// One planning query on a loaded scene, the way `clutterplan plan` and `bench` run it: pick the
+// primitive, set it up with the scene's parameter values, prepare the push predictions, plan,
+// and replay the plan with a cross-checker if asked. Problems with the request (an unknown
+// plugin, a bad `planner.params` value) are diagnostics, located where the scene wrote them.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/io/diagnostics.hpp"
+#include "clutterplan/planning/grasp_check.hpp"
+#include "clutterplan/planning/planner.hpp"
+#include "clutterplan/planning/plugin.hpp"
+
+namespace clutterplan {
+
+struct ScenePlanRequest {
+  std::string primitive;  // empty: the scene's planner.primitive
+  bool evaluateAll = false;
+  int threads = 1;
+  std::optional<std::uint64_t> seed;  // order of evaluation; default: the scene's planner.seed
+  /// The push predictions, made only once the request has been validated (building push tables
+  /// takes long; an error in the scene should not wait for it).
+  std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> pushModel;
+  std::string checker;  // non-empty: replay the plan with this checker
+  CheckTolerance tolerance;
+  TerminationCondition stop;
+};
+
+/// Why planScene did not plan.
+enum class ScenePlanError {
+  kNone,
+  kInvalidInput,    // unknown primitive, or a parameter value the scene got wrong
+  kUnknownChecker,  // the checker asked for is not loaded (a usage error: it came from options)
+};
+
+struct CLUTTERPLAN_API ScenePlan {
+  /// Errors (ScenePlanError), then warnings such as `planner.params` for a plugin that is not
+  /// loaded (whose values nobody checks). A plugin that is not available is an error about no
+  /// file (its message lists the available ones).
+  Diagnostics diagnostics;
+  ScenePlanError error = ScenePlanError::kNone;
+  std::optional<PlanResult> result;  // unless error
+  std::optional<GraspCheck> check;   // with a checker, when a plan was found
+
+  const ActionOutcome* plan() const { return result ? result->plan() : nullptr; }
+};
+
+/// Plans `scene` (loaded from `sceneFile`, named in unlocated diagnostics) with the primitives and
+/// checkers of `registry`.
+CLUTTERPLAN_API ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
+                                    const PluginRegistry& registry,
+                                    const ScenePlanRequest& request);
+
+}  // namespace clutterplan
