@@ -58,7 +58,7 @@ endif()
 # The layering check must be able to fail: with the layer order reversed it reports violations.
 add_test(NAME architecture.layering_check_detects_violations
          COMMAND ${CMAKE_COMMAND} -DSOURCE_ROOT=${PROJECT_SOURCE_DIR}
-                 "-DLAYERS=experiments;viz;io;planning;pushdb;mechanics;scene;collision;geometry;core"
+                 "-DLAYERS=experiments;viz;task;io;planning;pushdb;mechanics;scene;collision;geometry;core"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 set_tests_properties(architecture.layering_check_detects_violations PROPERTIES WILL_FAIL TRUE)
 

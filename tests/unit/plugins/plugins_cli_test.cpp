@@ -37,6 +37,8 @@ TEST(PluginsCli, ListsAPluginWithItsParameters) {
   EXPECT_THAT(r.output, HasSubstr("primitive reject_all: Rejects every candidate (plugin tests).\n"
                                   "  file: " +
                                   testPlugin("reject_all").string()));
+  EXPECT_THAT(r.output, HasSubstr("  capabilities: acts on the target; may move nothing; ends with "
+                                  "the target grasped\n"));
   EXPECT_THAT(r.output, HasSubstr("    clearance: number, default 0.01, range [0, 0.1]: Extra "
                                   "clearance [m].\n"));
   EXPECT_THAT(r.output, HasSubstr("    attempts: integer, default 3, range >= 1: Tries per "
@@ -67,6 +69,10 @@ TEST(PluginsCli, JsonListsPluginsProblemsAndTheSearchPath) {
     EXPECT_EQ(plugin["parameters"][0]["max"], 0.1);
     EXPECT_EQ(plugin["parameters"][1]["max"], nullptr);
     EXPECT_EQ(plugin["parameters"][2]["default"], false);
+    EXPECT_EQ(plugin["capabilities"], nlohmann::json({{"acts_on", "target"},
+                                                      {"moves_target", false},
+                                                      {"moves_others", false},
+                                                      {"grasps_target", true}}));
   }
   EXPECT_TRUE(found) << r.output;
   ASSERT_EQ(json["problems"].size(), 1u) << r.output;
@@ -151,6 +157,15 @@ TEST(PluginsCli, TheAppInTheBuildTreeFindsThePluginsBuiltBesideIt) {
     EXPECT_TRUE(listed) << item.path() << " is not listed:\n" << r.output;
   }
   EXPECT_EQ(json["problems"].size(), 0u) << r.output;
+  // The grasp primitives declare what they may move.
+  for (const auto& plugin : json["plugins"]) {
+    if (plugin["name"] == "clutter_grasp") {
+      EXPECT_EQ(plugin["capabilities"]["moves_others"], true);
+      EXPECT_EQ(plugin["capabilities"]["moves_target"], true);
+    }
+    if (plugin["name"] == "static_grasp") EXPECT_EQ(plugin["capabilities"]["moves_target"], false);
+    if (plugin["kind"] == "checker") EXPECT_FALSE(plugin.contains("capabilities"));
+  }
 }
 
 }  // namespace
