@@ -1,0 +1,179 @@
+// The order of the grasp evaluation's steps, and its last two: nothing else between the fingers
+// where they close (4d), and the nominal predictions of a feasible grasp (5).
+#include "grasp_evaluation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "clutterplan/collision/collision.hpp"
+
+namespace clutterplan::detail {
+
+int handRegions(const PlanningContext& context, const Pose2& X_WH, Regions& out) {
+  int n = 0;
+  for (const auto& part : context.handOutlines()) {
+    part.outline.placeInto(X_WH * part.X_HS, out[static_cast<std::size_t>(n++)]);
+  }
+  return n;
+}
+
+std::string sampleSuffix(std::size_t sample) {
+  return sample == 0 ? std::string() : fmt::format(", sample {}", sample);
+}
+
+double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
+                  const RoundedConvex& other, double tolerance) {
+  double lo = 0.0;
+  double hi = d;
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (overlapsDeeperThan(RoundedConvex::swept(part, mid * direction), other, tolerance)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  return hi;
+}
+
+LazyPushResult predictPush(const PlanningContext& context, PredictionCounts& counts,
+                           std::size_t object, PressureDistribution pressure, const Pose2& X_H0O,
+                           const PushOptions& options) {
+  LazyPushResult result =
+      context.pushModel().predictLazy(context.scene(), object, pressure, X_H0O, options);
+  ++counts.predictions;
+  if (result.fallbackReason != nullptr) {
+    ++counts.fallbacks;
+    ++counts.fallbackReasons[result.fallbackReason];
+  }
+  if (result.bounded) ++counts.bounded;
+  return result;
+}
+
+double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
+  const RoundedConvex placed = outline.placed(X_HO);
+  return placed.bounds().max.y() - placed.bounds().min.y();
+}
+
+GraspEvaluation::GraspEvaluation(const PlanningContext& context, const GraspPolicy& policy,
+                                 const GraspRegion& graspRegion, const PassLookups& lookups)
+    : context_(context),
+      scene_(context.scene()),
+      pressures_(context.scene().physics.pressure),
+      targetIndex_(context.targetIndex()),
+      target_(context.scene().objects[context.targetIndex()]),
+      policy_(policy),
+      graspRegion_(graspRegion),
+      lookups_(lookups),
+      fitWidth_(context.scene().hand.gripper()->opening - kClosingFitMargin) {}
+
+ActionOutcome GraspEvaluation::run(ActionOutcome e) {
+  e_ = std::move(e);
+  X_WH0_ = e_.action.X_WH_start;
+  X_H0W_ = X_WH0_.inverse();
+  // Step 2.
+  if (policy_.targetMayMove ? pushDistanceToGrasp() : distanceToStandingTarget()) {
+    return std::move(e_);
+  }
+  e_.action.pushDistance = d_;
+  // Steps 3 and 4a, 4b, 4c.
+  std::vector<std::pair<std::size_t, std::size_t>> touched;  // (object, sample), not the target
+  if (handSweep(touched)) return std::move(e_);
+  predictTouched(touched);
+  if (pushedObjectsCollide()) return std::move(e_);
+  // A target that stands still must fit between the fingers where it stands (checked after the
+  // sweep: a target the fingers run into is `target_moves`).
+  if (!policy_.targetMayMove && standingTargetNotHeld()) return std::move(e_);
+  // Steps 4d and 5.
+  if (somethingBetweenFingers()) return std::move(e_);
+  reportPredictions();
+  e_.feasible = true;
+  return std::move(e_);
+}
+
+bool GraspEvaluation::reject(const char* code, std::string sentence) {
+  e_.feasible = false;
+  e_.reasonCode = code;
+  e_.reason = std::move(sentence);
+  return true;
+}
+
+bool GraspEvaluation::somethingBetweenFingers() {
+  const Pose2 X_WH1 = advanced(X_WH0_, d_);
+  const auto* g = scene_.hand.gripper();
+  const RoundedConvex closing = RoundedConvex::fromShape(
+      Box(Vec2(g->fingerLength, g->opening)), X_WH1 * Pose2(0.5 * g->fingerLength, 0.0, 0.0));
+  context_.staticGrid().query(closing.bounds(), ids_);
+  for (int id : ids_) {
+    if (id >= context_.obstacleCount()) continue;
+    if (overlapsDeeperThan(context_.obstacleRegion(static_cast<std::size_t>(id)), closing,
+                           kPredictionOverlapTolerance)) {
+      return reject(reason::kHandBlocked,
+                    fmt::format("'{}' stands between the fingers where they close",
+                                scene_.obstacles[static_cast<std::size_t>(id)].name));
+    }
+  }
+  RoundedConvex movedRegion;  // reused: a region is 1 kB
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    if (i == targetIndex_) continue;
+    for (std::size_t k = 0; k < context_.samplesOf(i).size(); ++k) {
+      for (std::size_t p = 0; p < pressures_.size(); ++p) {
+        auto mover = std::find_if(moving_.begin(), moving_.end(), [&](const MovingSample& m) {
+          return m.object == i && m.sample == k;
+        });
+        auto endsBetween = [&]() {
+          if (mover == moving_.end()) {
+            return overlapsDeeperThan(context_.objectRegion(i, k), closing,
+                                      kPredictionOverlapTolerance);
+          }
+          mover->trajectories[p].regionAt(d_, context_.objectOutline(i), movedRegion);
+          return overlapsDeeperThan(movedRegion, closing, kPredictionOverlapTolerance);
+        };
+        bool between = endsBetween();
+        if (between && mover != moving_.end() && mover->trajectories[p].bounded()) {
+          if (refine(static_cast<std::size_t>(mover - moving_.begin()), p)) return true;
+          between = endsBetween();
+        }
+        if (between) {
+          return reject(
+              reason::kHandBlocked,
+              fmt::format("'{}' ends between the fingers with the target (pressure {}{})",
+                          scene_.objects[i].name, toString(pressures_[p]), sampleSuffix(k)));
+        }
+      }
+    }
+  }
+  return false;
+}
+
+void GraspEvaluation::reportPredictions() {
+  const double step = policy_.trajectoryStep;
+  const int steps = static_cast<int>(std::ceil(d_ / step - 1e-9));
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    const MovingSample* m = nullptr;
+    for (const auto& candidateSample : moving_) {
+      if (candidateSample.object == i && candidateSample.sample == 0) m = &candidateSample;
+    }
+    for (std::size_t p = 0; p < pressures_.size(); ++p) {
+      ObjectOutcome outcome;
+      outcome.name = scene_.objects[i].name;
+      outcome.pressure = pressures_[p];
+      outcome.initial = scene_.objects[i].X_WO;
+      outcome.final = m ? m->trajectories[p].at(d_) : outcome.initial;
+      outcome.moved =
+          m != nullptr &&
+          ((outcome.final.translation() - outcome.initial.translation()).norm() > 1e-9 ||
+           std::abs(wrapAngle(outcome.final.yaw() - outcome.initial.yaw())) > 1e-9);
+      if (outcome.moved) {
+        for (int k = 0; k <= steps; ++k) {
+          outcome.path.push_back(m->trajectories[p].at(std::min(d_, k * step)));
+        }
+      }
+      e_.action.predicted.push_back(std::move(outcome));
+    }
+  }
+}
+
+}  // namespace clutterplan::detail

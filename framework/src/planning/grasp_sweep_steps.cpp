@@ -1,0 +1,356 @@
+// Steps 3 and 4a–4c of the grasp evaluation: what the hand sweeps through, the objects it
+// touches, and whether their predicted footprints meet anything along the push.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "clutterplan/collision/collision.hpp"
+#include "grasp_evaluation.hpp"
+
+namespace clutterplan::detail {
+namespace {
+
+// A footprint meeting something along the push (step 4c): mover m under pressure p meets an
+// obstacle or a standing object (`other`), or mover n under pressure q.
+struct SweepHit {
+  std::size_t m = 0;
+  std::size_t p = 0;
+  std::optional<std::pair<std::size_t, std::size_t>> mover;  // (n, q)
+  std::string other;
+  double travel = 0.0;
+  bool offSupport = false;  // instead: mover m's centre of mass leaves the support
+};
+
+// The continuous search of step 4c over the movers' predicted trajectories. Each object's
+// pressure distribution is its own unknown: a mover is checked against what stands still under
+// each of its distributions, and two movers under every combination of theirs (P² per pair of
+// moving samples and step; a bounding-box test first makes the pairs that stay apart cost one
+// comparison each). Each stretch of `step` is checked with the region its footprints sweep
+// (WorldTrack::sweep; boxed first, hulled only where the box meets something), and where that
+// region meets something, segment by segment between trajectory samples (where the prediction
+// moves linearly), so nothing slips between two checks.
+class MoverSweep {
+ public:
+  MoverSweep(const PlanningContext& context, const std::vector<MovingSample>& moving, double d,
+             double step, std::vector<int>& ids)
+      : context_(context),
+        scene_(context.scene()),
+        moving_(moving),
+        pressureCount_(scene_.physics.pressure.size()),
+        d_(d),
+        step_(step),
+        steps_(static_cast<int>(std::ceil(d / step - 1e-9))),
+        ids_(ids),
+        pairChecked_(moving.size() * moving.size(), 0),
+        boxes_(moving.size() * pressureCount_),
+        sweeps_(boxes_.size()),
+        swept_(boxes_.size(), 0),
+        hulls_(boxes_.size()) {
+    // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
+    // prediction.
+    for (std::size_t m = 0; m < moving.size(); ++m) {
+      for (std::size_t n = m + 1; n < moving.size(); ++n) {
+        pairChecked_[m * moving.size() + n] =
+            moving[n].object != moving[m].object &&
+            !overlapsDeeperThan(context.objectRegion(moving[m].object, moving[m].sample),
+                                context.objectRegion(moving[n].object, moving[n].sample),
+                                kPredictionOverlapTolerance);
+      }
+    }
+  }
+
+  /// The first meeting along the push, in travel order of the stretches.
+  std::optional<SweepHit> firstHit() {
+    for (int k = 1; k <= steps_; ++k) {
+      from_ = std::min(d_, (k - 1) * step_);
+      s_ = std::min(d_, k * step_);
+      for (std::size_t m = 0; m < moving_.size(); ++m) {
+        for (std::size_t p = 0; p < pressureCount_; ++p) {
+          const std::size_t i = m * pressureCount_ + p;
+          boxes_[i] = moving_[m].trajectories[p].reachBox(
+              from_, s_, context_.objectOutline(moving_[m].object));
+          swept_[i] = 0;
+          hulls_[i].reset();
+        }
+      }
+      for (std::size_t m = 0; m < moving_.size(); ++m) {
+        if (auto hit = standingHit(m)) return hit;
+        if (auto hit = moverHit(m)) return hit;
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  // Mover m leaving the support, or meeting an obstacle or a standing object, in this stretch.
+  std::optional<SweepHit> standingHit(std::size_t m) {
+    const auto& mover = moving_[m];
+    const ShapeOutline& outline = context_.objectOutline(mover.object);
+    for (std::size_t p = 0; p < pressureCount_; ++p) {
+      if (!mover.moved[p]) continue;
+      if (scene_.support.extent) {
+        if (auto at = mover.trajectories[p].leaves(*scene_.support.extent, from_, s_)) {
+          return SweepHit{m, p, std::nullopt, {}, *at, true};
+        }
+      }
+      const std::size_t i = m * pressureCount_ + p;
+      context_.staticGrid().query(boxes_[i], ids_);
+      for (int id : ids_) {
+        if (id < context_.obstacleCount()) {
+          const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
+          if (overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
+            if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
+              return SweepHit{m, p, std::nullopt,
+                              scene_.obstacles[static_cast<std::size_t>(id)].name, *at};
+            }
+          }
+          continue;
+        }
+        const auto ref = context_.sampleOfId(id);
+        if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
+        const auto& other = context_.objectRegion(ref.object, ref.sample);
+        if (overlapsDeeperThan(context_.objectRegion(mover.object, mover.sample), other,
+                               kPredictionOverlapTolerance)) {
+          continue;
+        }
+        if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
+          if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
+            return SweepHit{m, p, std::nullopt, scene_.objects[ref.object].name, *at};
+          }
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Mover m meeting a later mover n, under every combination of their distributions.
+  std::optional<SweepHit> moverHit(std::size_t m) {
+    const auto& mover = moving_[m];
+    const ShapeOutline& outline = context_.objectOutline(mover.object);
+    for (std::size_t n = m + 1; n < moving_.size(); ++n) {
+      if (!pairChecked_[m * moving_.size() + n]) continue;
+      for (std::size_t p = 0; p < pressureCount_; ++p) {
+        for (std::size_t q = 0; q < pressureCount_; ++q) {
+          if (!mover.moved[p] && !moving_[n].moved[q]) continue;
+          const std::size_t a = m * pressureCount_ + p;
+          const std::size_t b = n * pressureCount_ + q;
+          if (!boxes_[a].overlaps(boxes_[b]) ||
+              !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
+            continue;
+          }
+          if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving_[n].trajectories[q],
+                                       context_.objectOutline(moving_[n].object))) {
+            return SweepHit{m, p, std::make_pair(n, q), {}, *at};
+          }
+        }
+      }
+    }
+    return std::nullopt;
+  }
+
+  bool isMoving(std::size_t object, std::size_t sample) const {
+    return std::any_of(moving_.begin(), moving_.end(), [&](const MovingSample& m) {
+      return m.object == object && m.sample == sample;
+    });
+  }
+
+  // The sweep of mover × pressure i over this stretch, hulled on first use.
+  const RoundedConvex& hullOf(std::size_t i) {
+    if (!hulls_[i]) {
+      if (!swept_[i]) {
+        const MovingSample& mover = moving_[i / pressureCount_];
+        mover.trajectories[i % pressureCount_].sweep(
+            from_, s_, context_.objectOutline(mover.object), sweeps_[i]);
+        swept_[i] = 1;
+      }
+      hulls_[i] = sweeps_[i].region();
+    }
+    return *hulls_[i];
+  }
+
+  // Where in this stretch `track` first meets `other`, segment by segment.
+  std::optional<double> segmentHit(const WorldTrack& track, const ShapeOutline& outline,
+                                   const RoundedConvex& other) const {
+    std::vector<double> travels;
+    track.travelsIn(from_, s_, travels);
+    WorldTrack::Sweep segment;
+    for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
+      track.sweep(&travels[i], 2, outline, segment);
+      if (segment.bounds.overlaps(other.bounds()) &&
+          overlapsDeeperThan(segment.region(), other, kPredictionOverlapTolerance)) {
+        return travels[i + 1];
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Where in this stretch two tracks first meet, over the samples of both.
+  std::optional<double> pairSegmentHit(const WorldTrack& one, const ShapeOutline& oneOutline,
+                                       const WorldTrack& two,
+                                       const ShapeOutline& twoOutline) const {
+    std::vector<double> travels;
+    std::vector<double> more;
+    one.travelsIn(from_, s_, travels);
+    two.travelsIn(from_, s_, more);
+    travels.insert(travels.end(), more.begin(), more.end());
+    std::sort(travels.begin(), travels.end());
+    travels.erase(std::unique(travels.begin(), travels.end()), travels.end());
+    WorldTrack::Sweep first;
+    WorldTrack::Sweep second;
+    for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
+      one.sweep(&travels[i], 2, oneOutline, first);
+      two.sweep(&travels[i], 2, twoOutline, second);
+      if (first.bounds.overlaps(second.bounds) &&
+          overlapsDeeperThan(first.region(), second.region(), kPredictionOverlapTolerance)) {
+        return travels[i + 1];
+      }
+    }
+    return std::nullopt;
+  }
+
+  const PlanningContext& context_;
+  const Scene& scene_;
+  const std::vector<MovingSample>& moving_;
+  const std::size_t pressureCount_;
+  const double d_;
+  const double step_;
+  const int steps_;
+  std::vector<int>& ids_;
+  std::vector<char> pairChecked_;
+  // Per mover and pressure [m · P + p], for one stretch: the broad-phase box, and the sweep and
+  // its hull, made only where the box meets something.
+  std::vector<Aabb> boxes_;
+  std::vector<WorldTrack::Sweep> sweeps_;
+  std::vector<char> swept_;
+  std::vector<std::optional<RoundedConvex>> hulls_;
+  double from_ = 0.0;  // the stretch [from_, s_] being checked
+  double s_ = 0.0;
+};
+
+}  // namespace
+
+bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>& touched) {
+  const Vec2 direction = X_WH0_.xAxis();
+  const Vec2 sweep = d_ * direction;
+  Regions parts;
+  const int partCount = handRegions(context_, X_WH0_, parts);
+  for (int p = 0; p < partCount; ++p) {
+    const RoundedConvex& part = parts[static_cast<std::size_t>(p)];
+    const RoundedConvex swept = RoundedConvex::swept(part, sweep);
+    context_.staticGrid().query(swept.bounds(), ids_);
+    for (int id : ids_) {
+      if (id < context_.obstacleCount()) {
+        const auto& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
+        if (overlapsDeeperThan(swept, obstacle, kContactTolerance)) {
+          const double at = firstTouch(part, direction, d_, obstacle, kContactTolerance);
+          return reject(reason::kHandHitsObstacle,
+                        fmt::format("hand hits '{}' after {:.3f} m",
+                                    scene_.obstacles[static_cast<std::size_t>(id)].name, at));
+        }
+        continue;
+      }
+      const auto ref = context_.sampleOfId(id);
+      const auto& other = context_.objectRegion(ref.object, ref.sample);
+      if (!overlapsDeeperThan(swept, other, kContactTolerance)) continue;
+      if (ref.object == targetIndex_) {
+        if (!policy_.targetMayMove) {
+          const double at = firstTouch(part, direction, d_, other, kContactTolerance);
+          return reject(reason::kTargetMoves,
+                        fmt::format("hand touches the target '{}' after {:.3f} m{}", target_.name,
+                                    at, sampleSuffix(ref.sample)));
+        }
+        continue;
+      }
+      if (!policy_.othersMayMove) {
+        const double at = firstTouch(part, direction, d_, other, kContactTolerance);
+        return reject(reason::kTouchesOtherObject,
+                      fmt::format("hand touches '{}' after {:.3f} m{}",
+                                  scene_.objects[ref.object].name, at, sampleSuffix(ref.sample)));
+      }
+      touched.emplace_back(ref.object, ref.sample);
+    }
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  return false;
+}
+
+void GraspEvaluation::predictTouched(
+    const std::vector<std::pair<std::size_t, std::size_t>>& touched) {
+  touchedToD_.distance = std::max(d_, 1e-6);
+  touchedToD_.allowBounded = lookups_.bounded;
+  for (const auto& [object, sample] : touched) {
+    MovingSample m{object, sample, {}, {}};
+    for (auto pressure : pressures_) {
+      LazyPushResult result = predictPush(context_, e_.counts, object, pressure,
+                                          X_H0W_ * sampleOf(object, sample), touchedToD_);
+      m.moved.push_back(result.moved);
+      m.trajectories.emplace_back(X_WH0_, std::move(result));
+    }
+    moving_.push_back(std::move(m));
+  }
+}
+
+bool GraspEvaluation::refine(std::size_t m, std::size_t p) {
+  MovingSample& mover = moving_[m];
+  if (!mover.trajectories[p].bounded()) return false;
+  const Pose2 X_H0O = X_H0W_ * sampleOf(mover.object, mover.sample);
+  LazyPushResult result =
+      predictPush(context_, e_.counts, mover.object, pressures_[p], X_H0O, exactly(touchedToD_));
+  ++e_.counts.refined;
+  // A target made again is checked where the fingers close again.
+  if (mover.object == targetIndex_ && closeOn(result, mover.sample, p, true)) return true;
+  mover.moved[p] = result.moved;
+  mover.trajectories[p] = WorldTrack(X_WH0_, std::move(result));
+  return false;
+}
+
+bool GraspEvaluation::pushedObjectsCollide() {
+  MoverSweep sweep(context_, moving_, d_, policy_.trajectoryStep, ids_);
+  while (const auto hit = sweep.firstHit()) {
+    const MovingSample& mover = moving_[hit->m];
+    const bool moverBounded = mover.trajectories[hit->p].bounded();
+    const bool otherBounded =
+        hit->mover && moving_[hit->mover->first].trajectories[hit->mover->second].bounded();
+    // A bounded prediction that meets something is made again without a bound, and the search
+    // repeated.
+    if (moverBounded || otherBounded) {
+      if (refine(hit->m, hit->p)) return true;
+      if (hit->mover && refine(hit->mover->first, hit->mover->second)) return true;
+      continue;
+    }
+    const std::string& name = scene_.objects[mover.object].name;
+    if (hit->offSupport) {
+      return reject(
+          reason::kPushedOffSupport,
+          fmt::format("pushed object '{}' is pushed over the support's edge after "
+                      "{:.3f} m (pressure {}{})",
+                      name, hit->travel, toString(pressures_[hit->p]), sampleSuffix(mover.sample)));
+    }
+    if (!hit->mover) {
+      return reject(reason::kPushedObjectCollides,
+                    fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})", name,
+                                hit->other, hit->travel, toString(pressures_[hit->p]),
+                                sampleSuffix(mover.sample)));
+    }
+    // Name the one that moved first (the mover, when both did).
+    const auto [n, q] = *hit->mover;
+    const std::size_t p = hit->p;
+    const bool aMoved = mover.moved[p];
+    const auto& first = aMoved ? mover : moving_[n];
+    const std::string pressureText =
+        pressures_.size() == 1 || p == q
+            ? std::string(toString(pressures_[aMoved ? p : q]))
+            : fmt::format("{} for '{}', {} for '{}'", toString(pressures_[p]), name,
+                          toString(pressures_[q]), scene_.objects[moving_[n].object].name);
+    return reject(reason::kPushedObjectCollides,
+                  fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
+                              scene_.objects[first.object].name,
+                              scene_.objects[(aMoved ? moving_[n] : mover).object].name,
+                              hit->travel, pressureText, sampleSuffix(first.sample)));
+  }
+  return false;
+}
+
+}  // namespace clutterplan::detail

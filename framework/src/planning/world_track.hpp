@@ -1,0 +1,242 @@
+#pragma once
+// Predicted trajectories in the world, for the grasp evaluator's continuous checks: footprints
+// gathered into swept hulls, and a trajectory whose samples are moved to the world only when a
+// check reads them. Private to the planning layer.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/planning/grasp_evaluator.hpp"
+
+namespace clutterplan::detail {
+
+// How far a footprint turning by `turn` about its origin leaves the hull of its two ends: a vertex
+// at distance r leaves the chord between its ends by r(1 − cos(turn/2)).
+inline double turnBulge(const ShapeOutline& outline, double turn) {
+  return outline.coreRadius() * (1.0 - std::cos(0.5 * std::min(std::abs(turn), kPi)));
+}
+
+// The largest distance between two of `poses`' positions.
+inline double largestDistance(const Pose2* poses, int count) {
+  double out = 0.0;
+  for (int j = 0; j < count; ++j) {
+    for (int l = 0; l < j; ++l) {
+      out = std::max(out, (poses[j].translation() - poses[l].translation()).norm());
+    }
+  }
+  return out;
+}
+
+// Footprints gathered into one hull: their core points and box, the turn between their yaws,
+// and the largest distance between the poses of one group (a bound's poses at one travel).
+struct FootprintSpan {
+  std::vector<Vec2> points;
+  Aabb bounds;
+  double yaw0 = 0.0;
+  double yawLo = 0.0;
+  double yawHi = 0.0;
+  double spread = 0.0;
+
+  void clear() {
+    points.clear();  // keeps its capacity
+    bounds = Aabb{};
+    yaw0 = yawLo = yawHi = spread = 0.0;
+  }
+  /// One group of poses (the first group's first pose sets the reference yaw).
+  void add(const ShapeOutline& outline, const Pose2* poses, int count) {
+    if (points.empty()) yaw0 = poses[0].yaw();
+    RoundedConvex placed;
+    spread = std::max(spread, largestDistance(poses, count));
+    for (int j = 0; j < count; ++j) {
+      const double turn = wrapAngle(poses[j].yaw() - yaw0);
+      yawLo = std::min(yawLo, turn);
+      yawHi = std::max(yawHi, turn);
+      outline.placeInto(poses[j], placed);
+      for (int v = 0; v < placed.size(); ++v) points.push_back(placed.vertex(v));
+      bounds.extend(placed.bounds());
+    }
+  }
+  /// The rounding that makes the points' hull hold every footprint and the turn between them;
+  /// for a bound also its margin and spread growth.
+  double radius(const ShapeOutline& outline, bool bounded) const {
+    return outline.rounding() + turnBulge(outline, yawHi - yawLo) +
+           (bounded ? kBoundMargin + kBoundSpreadGrowth * spread : 0.0);
+  }
+};
+
+// A predicted trajectory in the world. Samples are looked up (push database) and moved to the
+// world only when a check reads them, with the same numbers as transforming the whole
+// trajectory and interpolating it.
+class WorldTrack {
+ public:
+  WorldTrack(const Pose2& X_WH0, LazyPushResult result)
+      : X_WH0_(X_WH0),
+        result_(std::move(result)),
+        world_(result_.size()),
+        known_(result_.size(), 0) {}
+
+  /// poseAtTravel() of the world trajectory.
+  Pose2 at(double s) const {
+    const std::size_t n = result_.size();
+    if (s <= result_.travel(0)) return sample(0);
+    if (s >= result_.travel(n - 1)) return sample(n - 1);
+    const std::size_t upper = firstAtOrAbove(s);
+    const std::size_t lower = upper - 1;
+    const double span = result_.travel(upper) - result_.travel(lower);
+    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
+    const Pose2& a = sample(lower);
+    const Pose2& b = sample(upper);
+    return Pose2((1 - w) * a.translation() + w * b.translation(),
+                 a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
+  }
+
+  /// at(s).translation(), without the rotation.
+  Vec2 positionAt(double s) const {
+    const std::size_t n = result_.size();
+    if (s <= result_.travel(0)) return sample(0).translation();
+    if (s >= result_.travel(n - 1)) return sample(n - 1).translation();
+    const std::size_t upper = firstAtOrAbove(s);
+    const std::size_t lower = upper - 1;
+    const double span = result_.travel(upper) - result_.travel(lower);
+    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
+    return (1 - w) * sample(lower).translation() + w * sample(upper).translation();
+  }
+
+  bool bounded() const { return result_.bounded; }
+
+  /// The travels a check over [a, b] must see: a, every trajectory sample strictly between, b
+  /// (between two of them the prediction moves linearly, as at() interpolates).
+  void travelsIn(double a, double b, std::vector<double>& out) const {
+    out.clear();
+    out.push_back(a);
+    for (std::size_t i = firstAtOrAbove(a); i < result_.size() && result_.travel(i) < b; ++i) {
+      if (result_.travel(i) > a) out.push_back(result_.travel(i));
+    }
+    if (b > a) out.push_back(b);
+  }
+
+  /// The first travel in [a, b] at which the centre of mass is outside `rect` (for a bounded
+  /// prediction: any pose of its bound, or within the bound's margin of an edge). Checking the
+  /// samples is enough: between them the centre moves on a straight line and `rect` is convex.
+  std::optional<double> leaves(const WorldRect& rect, double a, double b) const {
+    travelsIn(a, b, scratch_);
+    for (double t : scratch_) {
+      if (!result_.bounded) {
+        if (!rect.contains(positionAt(t))) return t;
+        continue;
+      }
+      std::array<Pose2, kMaxBoundPoses + 1> poses;
+      const int n = posesAt(t, poses);
+      const double margin = kBoundMargin + kBoundSpreadGrowth * largestDistance(poses.data(), n);
+      for (int j = 0; j < n; ++j) {
+        if (rect.inset(poses[static_cast<std::size_t>(j)].translation()) < margin) return t;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// A box holding every footprint from travel a to b, for the broad phase: the centres' box
+  /// grown by the outline's reach (any turn); the sweep's own box for a bounded prediction.
+  Aabb reachBox(double a, double b, const ShapeOutline& outline) const {
+    if (result_.bounded) {
+      Sweep all;
+      sweep(a, b, outline, all);
+      return all.bounds;
+    }
+    travelsIn(a, b, scratch_);
+    Aabb box;
+    for (double t : scratch_) {
+      const Vec2 p = positionAt(t);
+      box.extend(Aabb{p, p});
+    }
+    const double reach = outline.coreRadius() + outline.rounding();
+    box.min -= Vec2::Constant(reach);
+    box.max += Vec2::Constant(reach);
+    return box;
+  }
+
+  /// Every footprint from travel a to b (travelsIn(a, b); for a bounded prediction, every pose
+  /// of its bounds there): their core points and the rounding that makes their hull hold the
+  /// whole motion (the turn's bulge over all their yaws; for a bound, its margin and spread
+  /// growth too). Cheap to box; hulled only where the box meets something.
+  struct Sweep {
+    FootprintSpan span;
+    double radius = 0.0;
+    Aabb bounds;
+    RoundedConvex region() const { return RoundedConvex::hullOfPoints(span.points, radius); }
+  };
+  void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
+    travelsIn(a, b, scratch_);
+    sweep(scratch_.data(), static_cast<int>(scratch_.size()), outline, out);
+  }
+  void sweep(const double* travels, int count, const ShapeOutline& outline, Sweep& out) const {
+    out.span.clear();
+    std::array<Pose2, kMaxBoundPoses + 1> poses;
+    for (int i = 0; i < count; ++i) out.span.add(outline, poses.data(), posesAt(travels[i], poses));
+    out.radius = out.span.radius(outline, result_.bounded);
+    const double grow = out.radius - outline.rounding();
+    out.bounds = out.span.bounds;
+    out.bounds.min -= Vec2::Constant(grow);
+    out.bounds.max += Vec2::Constant(grow);
+  }
+
+  /// The footprint at travel s; for a bounded prediction, a region holding every footprint the
+  /// bound allows (boundedFootprint over at(s) and the bound's poses).
+  void regionAt(double s, const ShapeOutline& outline, RoundedConvex& out) const {
+    if (!result_.bounded) {
+      outline.placeInto(at(s), out);
+      return;
+    }
+    std::array<Pose2, kMaxBoundPoses + 1> poses;
+    const int n = posesAt(s, poses) - 1;
+    boundedFootprint(outline, poses.data(), n + 1, out);
+  }
+
+ private:
+  // at(t), then (for a bounded prediction) the bound's poses at t in the world; returns how many.
+  int posesAt(double t, std::array<Pose2, kMaxBoundPoses + 1>& out) const {
+    out[0] = at(t);
+    if (!result_.bounded) return 1;
+    BoundPoses bound;
+    const int n = result_.boundsAt(t, bound);
+    for (int j = 0; j < n; ++j)
+      out[static_cast<std::size_t>(j + 1)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
+    return n + 1;
+  }
+
+  // The first sample with travel ≥ s (std::lower_bound's answer).
+  std::size_t firstAtOrAbove(double s) const {
+    std::size_t lo = 0;
+    std::size_t count = result_.size();
+    while (count > 0) {
+      const std::size_t half = count / 2;
+      if (result_.travel(lo + half) < s) {
+        lo += half + 1;
+        count -= half + 1;
+      } else {
+        count = half;
+      }
+    }
+    return lo;
+  }
+
+  const Pose2& sample(std::size_t i) const {
+    if (!known_[i]) {
+      world_[i] = X_WH0_ * result_.pose(i);
+      known_[i] = 1;
+    }
+    return world_[i];
+  }
+
+  Pose2 X_WH0_;
+  LazyPushResult result_;
+  mutable std::vector<Pose2> world_;
+  mutable std::vector<char> known_;
+  mutable std::vector<double> scratch_;  // travelsIn's answer for one check (no allocation each)
+};
+
+}  // namespace clutterplan::detail
