@@ -27,7 +27,7 @@ class SampleReject final : public ActionPrimitive {
   }
 
   ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
-                         const TerminationCondition& /*stop*/) const override {
+                         const EvaluationRequest& /*request*/) const override {
     ActionOutcome outcome;
     outcome.action.candidate = candidate;
     outcome.feasible = std::abs(candidate.lateralOffset) <= maxOffset_;

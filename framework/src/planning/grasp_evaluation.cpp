@@ -52,13 +52,20 @@ LazyPushResult predictPush(const PlanningContext& context, PredictionCounts& cou
   return result;
 }
 
+LazyPushResult standingStill(const Pose2& X_H0O) {
+  PushResult still;
+  still.trajectory.push_back({0.0, X_H0O});
+  return LazyPushResult(std::move(still));
+}
+
 double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
   const RoundedConvex placed = outline.placed(X_HO);
   return placed.bounds().max.y() - placed.bounds().min.y();
 }
 
 GraspEvaluation::GraspEvaluation(const PlanningContext& context, const GraspPolicy& policy,
-                                 const GraspRegion& graspRegion, const PassLookups& lookups)
+                                 const GraspRegion& graspRegion, const PassLookups& lookups,
+                                 bool predictNextState)
     : context_(context),
       scene_(context.scene()),
       pressures_(context.scene().physics.pressure),
@@ -67,7 +74,8 @@ GraspEvaluation::GraspEvaluation(const PlanningContext& context, const GraspPoli
       policy_(policy),
       graspRegion_(graspRegion),
       lookups_(lookups),
-      fitWidth_(context.scene().hand.gripper()->opening - kClosingFitMargin) {}
+      fitWidth_(context.scene().hand.gripper()->opening - kClosingFitMargin),
+      predictNextState_(predictNextState) {}
 
 ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   e_ = std::move(e);
@@ -89,6 +97,7 @@ ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   // Steps 4d and 5.
   if (somethingBetweenFingers()) return std::move(e_);
   reportPredictions();
+  if (predictNextState_) predictNextState();
   e_.feasible = true;
   return std::move(e_);
 }
@@ -120,6 +129,7 @@ bool GraspEvaluation::somethingBetweenFingers() {
     if (i == targetIndex_) continue;
     for (std::size_t k = 0; k < context_.samplesOf(i).size(); ++k) {
       for (std::size_t p = 0; p < pressures_.size(); ++p) {
+        if (!admits(i, k, p)) continue;
         auto mover = std::find_if(moving_.begin(), moving_.end(), [&](const MovingSample& m) {
           return m.object == i && m.sample == k;
         });
@@ -148,19 +158,52 @@ bool GraspEvaluation::somethingBetweenFingers() {
   return false;
 }
 
+const MovingSample* GraspEvaluation::findMoving(std::size_t object, std::size_t sample) const {
+  for (const auto& m : moving_) {
+    if (m.object == object && m.sample == sample) return &m;
+  }
+  return nullptr;
+}
+
+void GraspEvaluation::predictNextState() {
+  const SceneState& now = context_.state();
+  SceneState next;
+  next.targetHeld = true;
+  next.objects.resize(now.objects.size());
+  for (std::size_t i = 0; i < now.objects.size(); ++i) {
+    for (std::size_t k = 0; k < now.objects[i].size(); ++k) {
+      const PoseSample& sample = now.objects[i][k];
+      const MovingSample* m = findMoving(i, k);
+      const bool moves =
+          m != nullptr && std::find(m->moved.begin(), m->moved.end(), true) != m->moved.end();
+      if (!moves) {  // stays where it is, under whichever distribution holds
+        next.objects[i].push_back(sample);
+        continue;
+      }
+      // One outcome per distribution it admits, committed to it.
+      for (std::size_t p = 0; p < pressures_.size(); ++p) {
+        if (!m->admitted[p]) continue;
+        next.objects[i].push_back({m->trajectories[p].at(d_), pressures_[p]});
+      }
+    }
+  }
+  e_.next = std::move(next);
+}
+
 void GraspEvaluation::reportPredictions() {
   const double step = policy_.trajectoryStep;
   const int steps = static_cast<int>(std::ceil(d_ / step - 1e-9));
+  const SceneState& state = context_.state();
   for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-    const MovingSample* m = nullptr;
-    for (const auto& candidateSample : moving_) {
-      if (candidateSample.object == i && candidateSample.sample == 0) m = &candidateSample;
-    }
     for (std::size_t p = 0; p < pressures_.size(); ++p) {
+      // The object's nominal pose under this distribution (none: every sample rests with another).
+      const auto nominal = state.nominalSample(i, pressures_[p]);
+      if (!nominal) continue;
+      const MovingSample* m = findMoving(i, *nominal);
       ObjectOutcome outcome;
       outcome.name = scene_.objects[i].name;
       outcome.pressure = pressures_[p];
-      outcome.initial = scene_.objects[i].X_WO;
+      outcome.initial = sampleOf(i, *nominal);
       outcome.final = m ? m->trajectories[p].at(d_) : outcome.initial;
       outcome.moved =
           m != nullptr &&

@@ -51,12 +51,19 @@ double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO);
 
 /// One object sample the hand moves, with its trajectory under each pressure distribution
 /// (scene.physics.pressure order).
+/// (scene.physics.pressure order). A distribution the sample was not committed to
+/// (SceneState) is not admitted: it has a trajectory that stays at the start, is not moved, and
+/// no check reads it.
 struct MovingSample {
   std::size_t object;
   std::size_t sample;
   std::vector<WorldTrack> trajectories;
   std::vector<bool> moved;
+  std::vector<bool> admitted;
 };
+
+/// A trajectory that stays at X_H0O: the place of a distribution a sample does not admit.
+LazyPushResult standingStill(const Pose2& X_H0O);
 
 /// How the lookups of one pass answer.
 struct PassLookups {
@@ -78,7 +85,8 @@ struct PassLookups {
 class GraspEvaluation {
  public:
   GraspEvaluation(const PlanningContext& context, const GraspPolicy& policy,
-                  const GraspRegion& graspRegion, const PassLookups& lookups);
+                  const GraspRegion& graspRegion, const PassLookups& lookups,
+                  bool predictNextState);
 
   /// The verdict for the candidate and start pose `e` holds.
   ActionOutcome run(ActionOutcome e);
@@ -108,8 +116,9 @@ class GraspEvaluation {
 
   // Step 4d: nothing but the target ends between the fingers (grasp_evaluation.cpp).
   bool somethingBetweenFingers();
-  // Step 5: the nominal predictions of a feasible grasp.
+  // Step 5: the nominal predictions of a feasible grasp, and (when asked for) the next state.
   void reportPredictions();
+  void predictNextState();
 
   bool reject(const char* code, std::string sentence);
   static PushOptions exactly(PushOptions options) {
@@ -118,6 +127,11 @@ class GraspEvaluation {
   }
   const Pose2& sampleOf(std::size_t object, std::size_t sample) const {
     return context_.samplesOf(object)[sample];
+  }
+  // The moving sample (object, sample), or nullptr if the hand does not move it.
+  const MovingSample* findMoving(std::size_t object, std::size_t sample) const;
+  bool admits(std::size_t object, std::size_t sample, std::size_t p) const {
+    return context_.admits(object, sample, pressures_[p]);
   }
 
   const PlanningContext& context_;
@@ -129,6 +143,7 @@ class GraspEvaluation {
   const GraspRegion& graspRegion_;
   const PassLookups& lookups_;
   const double fitWidth_;  // the target must be at most this wide across the open fingers
+  const bool predictNextState_;
 
   ActionOutcome e_;
   bool redo_ = false;

@@ -167,7 +167,11 @@ double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses, int c
 }
 
 ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidate& candidate,
-                            const GraspPolicy& policy, const TerminationCondition& stop) {
+                            const GraspPolicy& requested, const EvaluationRequest& request) {
+  const TerminationCondition& stop = request.stop;
+  // A state is built on: its poses must be predictions the model stands by alone.
+  GraspPolicy policy = requested;
+  if (request.predictNextState) policy.boundedLookups = false;
   ActionOutcome e;
   e.action.candidate = candidate;
   auto budgetExhausted = [&] {
@@ -189,13 +193,14 @@ ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidat
   }
   std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
   detail::PassLookups lookups{policy.boundedLookups, false, &travels};
-  detail::GraspEvaluation firstPass(context, policy, *region, lookups);
+  detail::GraspEvaluation firstPass(context, policy, *region, lookups, request.predictNextState);
   ActionOutcome first = firstPass.run(e);
   if (!firstPass.redo()) return first;
   if (stop()) return budgetExhausted();
   lookups.exactTravels = true;
   ActionOutcome exact =
-      detail::GraspEvaluation(context, policy, *region, lookups).run(std::move(e));
+      detail::GraspEvaluation(context, policy, *region, lookups, request.predictNextState)
+          .run(std::move(e));
   exact.counts += first.counts;
   return exact;
 }

@@ -21,8 +21,8 @@ void PolicyGraspPrimitive::configure(const ParameterSet& values) {
 
 ActionOutcome PolicyGraspPrimitive::evaluate(const PlanningContext& context,
                                              const ActionCandidate& candidate,
-                                             const TerminationCondition& stop) const {
-  return evaluateGrasp(context, candidate, policy_, stop);
+                                             const EvaluationRequest& request) const {
+  return evaluateGrasp(context, candidate, policy_, request);
 }
 
 }  // namespace clutterplan

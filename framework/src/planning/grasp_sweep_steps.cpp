@@ -133,6 +133,7 @@ class MoverSweep {
       for (std::size_t p = 0; p < pressureCount_; ++p) {
         for (std::size_t q = 0; q < pressureCount_; ++q) {
           if (!mover.moved[p] && !moving_[n].moved[q]) continue;
+          if (!mover.admitted[p] || !moving_[n].admitted[q]) continue;
           const std::size_t a = m * pressureCount_ + p;
           const std::size_t b = n * pressureCount_ + q;
           if (!boxes_[a].overlaps(boxes_[b]) ||
@@ -281,9 +282,15 @@ void GraspEvaluation::predictTouched(
   touchedToD_.distance = std::max(d_, 1e-6);
   touchedToD_.allowBounded = lookups_.bounded;
   for (const auto& [object, sample] : touched) {
-    MovingSample m{object, sample, {}, {}};
-    for (auto pressure : pressures_) {
-      LazyPushResult result = predictPush(context_, e_.counts, object, pressure,
+    MovingSample m{object, sample, {}, {}, {}};
+    for (std::size_t p = 0; p < pressures_.size(); ++p) {
+      m.admitted.push_back(admits(object, sample, p));
+      if (!m.admitted.back()) {
+        m.moved.push_back(false);
+        m.trajectories.emplace_back(X_WH0_, standingStill(X_H0W_ * sampleOf(object, sample)));
+        continue;
+      }
+      LazyPushResult result = predictPush(context_, e_.counts, object, pressures_[p],
                                           X_H0W_ * sampleOf(object, sample), touchedToD_);
       m.moved.push_back(result.moved);
       m.trajectories.emplace_back(X_WH0_, std::move(result));

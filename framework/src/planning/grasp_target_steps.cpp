@@ -125,10 +125,11 @@ bool GraspEvaluation::pushDistanceToGrasp() {
   untilGraspable.distance = policy_.maxPushDistance;
   untilGraspable.stopWhenGraspable = true;
   untilGraspable.allowBounded = lookups_.bounded && !lookups_.exactTravels;
-  std::vector<LazyPushResult> firstPass;
+  std::vector<LazyPushResult> firstPass(sampleCount * pressureCount);
   for (std::size_t k = 0; k < sampleCount; ++k) {
     const Pose2 X_H0O = X_H0W_ * sampleOf(targetIndex_, k);
     for (std::size_t p = 0; p < pressureCount; ++p) {
+      if (!admits(targetIndex_, k, p)) continue;
       const PressureDistribution pressure = pressures_[p];
       const std::size_t slot = k * pressureCount + p;
       auto& travels = *lookups_.travels;
@@ -164,14 +165,20 @@ bool GraspEvaluation::pushDistanceToGrasp() {
         dFromBounds_ = dFromBounds_ && result.bounded;
       }
       d_ = std::max(d_, *graspable);
-      firstPass.push_back(std::move(result));
+      firstPass[slot] = std::move(result);
     }
   }
   toD_.distance = std::max(d_, 1e-6);
   toD_.allowBounded = lookups_.bounded;
   for (std::size_t k = 0; k < sampleCount; ++k) {
-    MovingSample m{targetIndex_, k, {}, {}};
+    MovingSample m{targetIndex_, k, {}, {}, {}};
     for (std::size_t p = 0; p < pressureCount; ++p) {
+      m.admitted.push_back(admits(targetIndex_, k, p));
+      if (!m.admitted.back()) {
+        m.moved.push_back(false);
+        m.trajectories.emplace_back(X_WH0_, standingStill(X_H0W_ * sampleOf(targetIndex_, k)));
+        continue;
+      }
       LazyPushResult& result = firstPass[k * pressureCount + p];
       // Graspable once is not enough: pushed on to d (for another sample or pressure) the
       // target may slide or turn out past the fingertips again; the fingers close at d. The
@@ -218,7 +225,9 @@ bool GraspEvaluation::standingTargetNotHeld() {
                       target_.name, width, scene_.hand.gripper()->opening, kClosingFitMargin * 1e3,
                       toString(pressures_.front()), sampleSuffix(k)));
     }
-    for (const auto pressure : pressures_) {
+    for (std::size_t p = 0; p < pressures_.size(); ++p) {
+      if (!admits(targetIndex_, k, p)) continue;
+      const PressureDistribution pressure = pressures_[p];
       const FingerClosing closing =
           closeFingersOn(scene_.hand, target_.shape, limitSurfaceRadius(target_.shape, pressure),
                          scene_.frictionFor(target_), Pose2(X_HO.x() - d_, X_HO.y(), X_HO.yaw()));

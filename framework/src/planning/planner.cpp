@@ -60,6 +60,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
+  const EvaluationRequest evaluationRequest{request.stop, request.predictNextStates};
   tbb::task_arena arena(request.threads);
   const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
   std::size_t done = 0;
@@ -76,7 +77,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
     arena.execute([&] {
       tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
         const auto start = std::chrono::steady_clock::now();
-        evaluations[i] = primitive.evaluate(context, order[done + i], request.stop);
+        evaluations[i] = primitive.evaluate(context, order[done + i], evaluationRequest);
         const auto finish = std::chrono::steady_clock::now();
         durations[i] = std::chrono::duration<double>(finish - start).count();
         finishedAt[i] = std::chrono::duration<double>(finish - t0).count();

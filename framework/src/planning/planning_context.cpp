@@ -1,36 +1,24 @@
 #include "clutterplan/planning/planning_context.hpp"
 
-#include <random>
-
 #include "clutterplan/core/error.hpp"
-#include "clutterplan/core/seed.hpp"
 
 namespace clutterplan {
 
 PlanningContext::PlanningContext(const Scene& scene, std::shared_ptr<const ObjectPushModel> model)
-    : scene_(scene), model_(std::move(model)) {
+    : PlanningContext(scene, SceneState::initial(scene), std::move(model)) {}
+
+PlanningContext::PlanningContext(const Scene& scene, SceneState state,
+                                 std::shared_ptr<const ObjectPushModel> model)
+    : scene_(scene), state_(std::move(state)), model_(std::move(model)) {
   CLUTTERPLAN_INVARIANT(model_ != nullptr, "a planning context needs a push model");
-  bool found = false;
+  targetIndex_ = scene.targetIndex();  // throws without a target
+  if (auto problem = stateProblem(scene, state_)) {
+    throw InvalidArgument("cannot plan in this scene state: " + *problem);
+  }
   samples_.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const auto& object = scene.objects[i];
-    if (object.target) {
-      targetIndex_ = i;
-      found = true;
-    }
-    samples_[i].push_back(object.X_WO);
-    if (!object.uncertainty || scene.planner.uncertaintySamples <= 0) continue;
-    std::mt19937_64 rng(mixSeed(scene.planner.seed, i));
-    std::normal_distribution<double> normal(0.0, 1.0);
-    for (int k = 0; k < scene.planner.uncertaintySamples; ++k) {
-      const double dx = object.uncertainty->sigmaX * normal(rng);
-      const double dy = object.uncertainty->sigmaY * normal(rng);
-      const double dyaw = object.uncertainty->sigmaYaw * normal(rng);
-      samples_[i].emplace_back(object.X_WO.x() + dx, object.X_WO.y() + dy,
-                               wrapAngle(object.X_WO.yaw() + dyaw));
-    }
+    for (const auto& sample : state_.objects[i]) samples_[i].push_back(sample.X_WO);
   }
-  if (!found) throw InvalidArgument("the scene has no target object");
 
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
     obstacleRegions_.push_back(RoundedConvex::fromShape(scene.obstacles[j].shape, scene.obstacles[j].X_WO));

@@ -20,7 +20,7 @@ class Named final : public ActionPrimitive {
 #endif
   Named() : ActionPrimitive(kInfo) {}
   ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
-                         const TerminationCondition& /*stop*/) const override {
+                         const EvaluationRequest& /*request*/) const override {
     ActionOutcome evaluation;
     evaluation.action.candidate = candidate;
     evaluation.reasonCode = "rejected_by_test";

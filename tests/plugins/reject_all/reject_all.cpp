@@ -20,7 +20,7 @@ class RejectAll final : public ActionPrimitive {
             ParameterDecl::boolean("verbose", false, "Explain more.")};
   }
   ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
-                         const TerminationCondition& /*stop*/) const override {
+                         const EvaluationRequest& /*request*/) const override {
     ActionOutcome evaluation;
     evaluation.action.candidate = candidate;
     evaluation.feasible = false;

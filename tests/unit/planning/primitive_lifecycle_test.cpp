@@ -33,11 +33,11 @@ class Counting final : public ActionPrimitive {
     return {ParameterDecl::real("margin", 0.01, 0.0, 1.0, "A margin [m].")};
   }
   ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
-                         const TerminationCondition& stop) const override {
+                         const EvaluationRequest& request) const override {
     ++evaluations;
     ActionOutcome outcome;
     outcome.action.candidate = candidate;
-    outcome.reasonCode = stop() ? reason::kBudgetExhausted : "counted";
+    outcome.reasonCode = request.stop() ? reason::kBudgetExhausted : "counted";
     return outcome;
   }
   mutable std::atomic<int> evaluations{0};
@@ -164,7 +164,7 @@ TEST(Termination, AGraspEvaluationStoppedBeforeItStartsSaysSo) {
   const auto candidates = grasp.candidates(context);
   ASSERT_FALSE(candidates.empty());
   const ActionOutcome stopped =
-      grasp.evaluate(context, candidates.front(), TerminationCondition::after(0.0));
+      grasp.evaluate(context, candidates.front(), {TerminationCondition::after(0.0)});
   EXPECT_FALSE(stopped.feasible);
   EXPECT_EQ(stopped.reasonCode, reason::kBudgetExhausted);
   const ActionOutcome done = grasp.evaluate(context, candidates.front(), {});

@@ -32,7 +32,7 @@ class Stay : public ActionPrimitive {
     return {ParameterDecl::real("margin", 0.005, 0.0, 0.05, "Clearance [m].")};
   }
   ActionOutcome evaluate(const PlanningContext& /*context*/, const ActionCandidate& candidate,
-                         const TerminationCondition& /*stop*/) const override {
+                         const EvaluationRequest& /*request*/) const override {
     ActionOutcome evaluation;
     evaluation.action.candidate = candidate;
     evaluation.reasonCode = "stays";

@@ -10,6 +10,7 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/geometry/pose2.hpp"
+#include "clutterplan/planning/scene_state.hpp"
 #include "clutterplan/scene/scene.hpp"
 
 namespace clutterplan {
@@ -83,6 +84,9 @@ struct CLUTTERPLAN_API ActionOutcome {
   std::string reasonCode;  // empty when feasible
   std::string reason;      // a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
   PredictionCounts counts;
+  /// The scene after the action, under every pressure distribution and sample (scene_state.hpp):
+  /// for a feasible outcome when EvaluationRequest::predictNextState asked for it.
+  std::optional<SceneState> next;
 };
 
 }  // namespace clutterplan

@@ -18,6 +18,15 @@
 
 namespace clutterplan {
 
+/// What a planner asks of one evaluation.
+struct EvaluationRequest {
+  /// Checked between the evaluation's steps; once true, the outcome is reason::kBudgetExhausted.
+  TerminationCondition stop;
+  /// Also predict the state after the action (ActionOutcome::next) when it is feasible, from
+  /// predictions the model stands by alone (no bounded lookups).
+  bool predictNextState = false;
+};
+
 /// Which object a primitive's actions are aimed at.
 enum class ActsOn {
   kTarget,       // the scene's target (grasps)
@@ -69,11 +78,13 @@ class CLUTTERPLAN_API ActionPrimitive {
   /// the target.
   virtual std::vector<ActionCandidate> candidates(const PlanningContext& context) const;
 
-  /// Evaluates one candidate. Called concurrently from several threads: must not modify shared
-  /// state. Rejections are outcomes (reason code and sentence), not exceptions. Long evaluations
-  /// call `stop` between their steps and, once it is true, return reason::kBudgetExhausted.
+  /// Evaluates one candidate in the context's state. Called concurrently from several threads:
+  /// must not modify shared state. Rejections are outcomes (reason code and sentence), not
+  /// exceptions. Long evaluations call `request.stop` between their steps and, once it is true,
+  /// return reason::kBudgetExhausted. A feasible outcome carries the predicted next state when
+  /// `request.predictNextState` asks for it.
   virtual ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
-                                 const TerminationCondition& stop) const = 0;
+                                 const EvaluationRequest& request) const = 0;
 
  protected:
   /// Reads what the primitive needs from the values of setup() (once, not on every evaluation).

@@ -6,9 +6,9 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/planning/action.hpp"
+#include "clutterplan/planning/action_primitive.hpp"
 #include "clutterplan/planning/parameters.hpp"
 #include "clutterplan/planning/planning_context.hpp"
-#include "clutterplan/planning/termination.hpp"
 
 namespace clutterplan {
 
@@ -73,10 +73,14 @@ CLUTTERPLAN_API std::optional<Pose2> graspStartPose(const PlanningContext& conte
                                                     double maxBackup);
 
 /// Steps 1–5 for every uncertainty sample and pressure distribution.
-/// `stop` is checked before the evaluation and between its passes.
+/// `request.stop` is checked before the evaluation and between its passes. With
+/// `request.predictNextState`, every prediction is one the model stands by alone (as with
+/// boundedLookups off), and a feasible outcome carries the state after the grasp: the target held,
+/// each sample the hand moved at its pose where the fingers close under each distribution it
+/// admits, committed to that distribution.
 CLUTTERPLAN_API ActionOutcome evaluateGrasp(const PlanningContext& context,
                                             const ActionCandidate& candidate,
                                             const GraspPolicy& policy,
-                                            const TerminationCondition& stop = {});
+                                            const EvaluationRequest& request = {});
 
 }  // namespace clutterplan

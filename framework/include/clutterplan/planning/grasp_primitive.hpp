@@ -21,7 +21,7 @@ class CLUTTERPLAN_API PolicyGraspPrimitive : public ActionPrimitive {
   std::vector<ParameterDecl> parameters() const override;
   /// evaluateGrasp with this primitive's policy.
   ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
-                         const TerminationCondition& stop) const override;
+                         const EvaluationRequest& request) const override;
 
   const GraspPolicy& policy() const { return policy_; }
 

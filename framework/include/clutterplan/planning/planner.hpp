@@ -21,6 +21,8 @@ struct PlanRequest {
   /// Checked before each batch of candidates and by the evaluations themselves; once true, the
   /// result holds the candidates finished before it (PlanResult::terminated).
   TerminationCondition stop;
+  /// Feasible outcomes carry their predicted next state (EvaluationRequest::predictNextState).
+  bool predictNextStates = false;
 };
 
 struct CLUTTERPLAN_API PlanResult {

@@ -1,8 +1,9 @@
 #pragma once
-// Everything an action primitive needs to evaluate candidates in one scene, prepared once per
-// planning query and shared by every primitive planning in it: the scene, the push predictions
-// (the pre-computed database or the engine) and the uncertainty samples of every object. A
-// primitive's own parameter values are its own (ActionPrimitive::setup).
+// Everything an action primitive needs to evaluate candidates in one scene state, prepared once
+// per state and shared by every primitive planning in it: the scene, the state (every object's
+// pose samples, scene_state.hpp), the push predictions (the pre-computed database or the engine)
+// and broad-phase structures over them. A primitive's own parameter values are its own
+// (ActionPrimitive::setup).
 #include <memory>
 #include <vector>
 
@@ -10,23 +11,32 @@
 #include "clutterplan/collision/spatial_grid.hpp"
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/planning/scene_state.hpp"
 #include "clutterplan/scene/scene.hpp"
 
 namespace clutterplan {
 
 class CLUTTERPLAN_API PlanningContext {
  public:
-  /// `model` must be safe to call concurrently (both built-in models are).
+  /// The scene before any action (SceneState::initial). `model` must be safe to call
+  /// concurrently (both built-in models are). Throws InvalidArgument without a target.
   PlanningContext(const Scene& scene, std::shared_ptr<const ObjectPushModel> model);
+  /// The scene in `state` (for instance an action's predicted next state). Throws
+  /// InvalidArgument if stateProblem() finds one.
+  PlanningContext(const Scene& scene, SceneState state,
+                  std::shared_ptr<const ObjectPushModel> model);
 
   const Scene& scene() const { return scene_; }
   const ObjectPushModel& pushModel() const { return *model_; }
 
-  /// Pose samples of object i: [0] is the nominal pose; objects with `uncertainty` get
-  /// scene.planner.uncertaintySamples more, drawn from N(nominal, σ) with a generator seeded by
-  /// (scene seed, object index), so the samples do not depend on thread count or on the other
-  /// objects.
+  const SceneState& state() const { return state_; }
+  /// Pose samples of object i, state().objects[i]'s poses (in the initial state, [0] is the
+  /// nominal pose and the draws of its `uncertainty` follow).
   const std::vector<Pose2>& samplesOf(std::size_t objectIndex) const { return samples_[objectIndex]; }
+  /// Whether sample k of object i may rest with `pressure` (it was not committed to another).
+  bool admits(std::size_t object, std::size_t sample, PressureDistribution pressure) const {
+    return state_.objects[object][sample].admits(pressure);
+  }
   std::size_t targetIndex() const { return targetIndex_; }
 
   /// Footprints at their initial poses, prepared for fast collision tests.
@@ -55,6 +65,7 @@ class CLUTTERPLAN_API PlanningContext {
 
  private:
   const Scene& scene_;
+  SceneState state_;
   std::shared_ptr<const ObjectPushModel> model_;
   std::vector<std::vector<Pose2>> samples_;
   std::size_t targetIndex_ = 0;
