@@ -97,12 +97,12 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   const PluginRegistry registry = loadPluginRegistry(plugins);
   BenchOptions bench;
   for (const auto& name : o.primitives) {
-    auto primitive = createPrimitiveReporting(registry, name);
+    auto primitive = createGraspPrimitiveReporting(registry, name);
     if (!primitive) return toInt(ExitCode::kInvalidInput);
     bench.primitives.push_back(std::move(primitive));
   }
   if (!o.complexityPrimitive.empty()) {
-    bench.complexityPrimitive = createPrimitiveReporting(registry, o.complexityPrimitive);
+    bench.complexityPrimitive = createGraspPrimitiveReporting(registry, o.complexityPrimitive);
     if (!bench.complexityPrimitive) return toInt(ExitCode::kInvalidInput);
   }
   if (o.check) {

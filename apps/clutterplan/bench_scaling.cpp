@@ -35,7 +35,7 @@ int runScalingCommand(const ScalingCommandOptions& o, const std::string& out, bo
                       const PluginOptions& plugins, const PushModelOptions& models) {
   const PluginRegistry registry = loadPluginRegistry(plugins);
   ScalingOptions study;
-  study.primitive = createPrimitiveReporting(registry, o.primitive);
+  study.primitive = createGraspPrimitiveReporting(registry, o.primitive);
   if (!study.primitive) return toInt(ExitCode::kInvalidInput);
   study.objects = o.objects;
   study.samples = o.samples;

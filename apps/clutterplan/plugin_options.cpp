@@ -44,4 +44,17 @@ std::shared_ptr<ActionPrimitive> createPrimitiveReporting(const PluginRegistry& 
   }
 }
 
+std::shared_ptr<ActionPrimitive> createGraspPrimitiveReporting(const PluginRegistry& registry,
+                                                               const std::string& name) {
+  auto primitive = createPrimitiveReporting(registry, name);
+  if (primitive && !primitive->capabilities().graspsTarget) {
+    spdlog::error(
+        "primitive '{}' does not end with the target grasped; only grasp primitives are "
+        "compared here",
+        name);
+    return nullptr;
+  }
+  return primitive;
+}
+
 }  // namespace clutterplan::app

@@ -29,5 +29,9 @@ PluginRegistry loadPluginRegistry(const PluginOptions& options, bool logProblems
 /// every load problem of a library that would have provided it (callers exit with kInvalidInput).
 std::shared_ptr<ActionPrimitive> createPrimitiveReporting(const PluginRegistry& registry,
                                                           const std::string& name);
+/// The same for a primitive that must end with the target grasped (what `bench` compares): logs
+/// an error and returns nullptr for one that does not (a push, say).
+std::shared_ptr<ActionPrimitive> createGraspPrimitiveReporting(const PluginRegistry& registry,
+                                                               const std::string& name);
 
 }  // namespace clutterplan::app

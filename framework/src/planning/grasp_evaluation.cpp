@@ -63,10 +63,11 @@ double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
   return placed.bounds().max.y() - placed.bounds().min.y();
 }
 
-GraspEvaluation::GraspEvaluation(const PlanningContext& context, const GraspPolicy& policy,
-                                 const GraspRegion& graspRegion, const PassLookups& lookups,
-                                 bool predictNextState)
-    : context_(context),
+GraspEvaluation::GraspEvaluation(ActionKind kind, const PlanningContext& context,
+                                 const GraspPolicy& policy, const GraspRegion& graspRegion,
+                                 const PassLookups& lookups, bool predictNextState)
+    : kind_(kind),
+      context_(context),
       scene_(context.scene()),
       pressures_(context.scene().physics.pressure),
       targetIndex_(context.targetIndex()),
@@ -74,15 +75,20 @@ GraspEvaluation::GraspEvaluation(const PlanningContext& context, const GraspPoli
       policy_(policy),
       graspRegion_(graspRegion),
       lookups_(lookups),
-      fitWidth_(context.scene().hand.gripper()->opening - kClosingFitMargin),
+      fitWidth_(context.scene().hand.gripper() != nullptr
+                    ? context.scene().hand.gripper()->opening - kClosingFitMargin
+                    : 0.0),
       predictNextState_(predictNextState) {}
 
 ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   e_ = std::move(e);
   X_WH0_ = e_.action.X_WH_start;
   X_H0W_ = X_WH0_.inverse();
-  // Step 2.
-  if (policy_.targetMayMove ? pushDistanceToGrasp() : distanceToStandingTarget()) {
+  const bool grasp = kind_ == ActionKind::kGrasp;
+  // Step 2 (a push travels as far as its candidate says).
+  if (!grasp) {
+    d_ = e_.action.candidate.distance;
+  } else if (policy_.targetMayMove ? pushDistanceToGrasp() : distanceToStandingTarget()) {
     return std::move(e_);
   }
   e_.action.pushDistance = d_;
@@ -90,12 +96,16 @@ ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   std::vector<std::pair<std::size_t, std::size_t>> touched;  // (object, sample), not the target
   if (handSweep(touched)) return std::move(e_);
   predictTouched(touched);
+  if (!grasp && objectNotMoved()) return std::move(e_);
   if (pushedObjectsCollide()) return std::move(e_);
-  // A target that stands still must fit between the fingers where it stands (checked after the
-  // sweep: a target the fingers run into is `target_moves`).
-  if (!policy_.targetMayMove && standingTargetNotHeld()) return std::move(e_);
-  // Steps 4d and 5.
-  if (somethingBetweenFingers()) return std::move(e_);
+  if (grasp) {
+    // A target that stands still must fit between the fingers where it stands (checked after
+    // the sweep: a target the fingers run into is `target_moves`).
+    if (!policy_.targetMayMove && standingTargetNotHeld()) return std::move(e_);
+    // Step 4d.
+    if (somethingBetweenFingers()) return std::move(e_);
+  }
+  // Step 5.
   reportPredictions();
   if (predictNextState_) predictNextState();
   e_.feasible = true;
@@ -107,6 +117,28 @@ bool GraspEvaluation::reject(const char* code, std::string sentence) {
   e_.reasonCode = code;
   e_.reason = std::move(sentence);
   return true;
+}
+
+bool GraspEvaluation::objectNotMoved() {
+  const std::size_t object = e_.action.candidate.object;
+  const std::string& name = scene_.objects[object].name;
+  for (std::size_t k = 0; k < context_.samplesOf(object).size(); ++k) {
+    const MovingSample* m = findMoving(object, k);
+    for (std::size_t p = 0; p < pressures_.size(); ++p) {
+      if (!admits(object, k, p)) continue;
+      if (m == nullptr) {
+        return reject(reason::kObjectNotMoved,
+                      fmt::format("the hand does not touch '{}' within {:.3f} m{}", name, d_,
+                                  sampleSuffix(k)));
+      }
+      if (!m->moved[p]) {
+        return reject(reason::kObjectNotMoved,
+                      fmt::format("'{}' does not move within {:.3f} m (pressure {}{})", name, d_,
+                                  toString(pressures_[p]), sampleSuffix(k)));
+      }
+    }
+  }
+  return false;
 }
 
 bool GraspEvaluation::somethingBetweenFingers() {
@@ -168,7 +200,7 @@ const MovingSample* GraspEvaluation::findMoving(std::size_t object, std::size_t 
 void GraspEvaluation::predictNextState() {
   const SceneState& now = context_.state();
   SceneState next;
-  next.targetHeld = true;
+  next.targetHeld = kind_ == ActionKind::kGrasp;
   next.objects.resize(now.objects.size());
   for (std::size_t i = 0; i < now.objects.size(); ++i) {
     for (std::size_t k = 0; k < now.objects[i].size(); ++k) {

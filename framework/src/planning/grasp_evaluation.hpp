@@ -77,6 +77,11 @@ struct PassLookups {
   std::vector<std::optional<LazyPushResult>>* travels = nullptr;
 };
 
+/// What one pass evaluates: a grasp (d where the target becomes graspable, then the fingers
+/// close), or a push of candidate.object over candidate.distance (steps 3, 4a–4c and 5 of a
+/// grasp; the hand may not touch the target, and must move the object).
+enum class ActionKind { kGrasp, kPush };
+
 /// Steps 2 to 5 from the start pose (step 1). With lookups.bounded, lookups in doubt about a
 /// pose answer with a bound; where a check fails on a bounded prediction, that prediction is made
 /// again without one (the engine answers) and the check repeated. A target made again may fail
@@ -84,7 +89,7 @@ struct PassLookups {
 /// evaluates again with lookups.exactTravels (so the verdict is the one the engine's d gives).
 class GraspEvaluation {
  public:
-  GraspEvaluation(const PlanningContext& context, const GraspPolicy& policy,
+  GraspEvaluation(ActionKind kind, const PlanningContext& context, const GraspPolicy& policy,
                   const GraspRegion& graspRegion, const PassLookups& lookups,
                   bool predictNextState);
 
@@ -114,6 +119,8 @@ class GraspEvaluation {
   // A bounded prediction that met something, made again without a bound.
   bool refine(std::size_t m, std::size_t p);
 
+  // A push moves the object it is aimed at, under every distribution it admits.
+  bool objectNotMoved();
   // Step 4d: nothing but the target ends between the fingers (grasp_evaluation.cpp).
   bool somethingBetweenFingers();
   // Step 5: the nominal predictions of a feasible grasp, and (when asked for) the next state.
@@ -134,13 +141,14 @@ class GraspEvaluation {
     return context_.admits(object, sample, pressures_[p]);
   }
 
+  const ActionKind kind_;
   const PlanningContext& context_;
   const Scene& scene_;
   const std::vector<PressureDistribution>& pressures_;
   const std::size_t targetIndex_;
   const SceneObject& target_;
   const GraspPolicy& policy_;
-  const GraspRegion& graspRegion_;
+  const GraspRegion graspRegion_;
   const PassLookups& lookups_;
   const double fitWidth_;  // the target must be at most this wide across the open fingers
   const bool predictNextState_;

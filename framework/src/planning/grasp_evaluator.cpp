@@ -120,9 +120,13 @@ GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, 
 
 std::optional<Pose2> graspStartPose(const PlanningContext& context,
                                     const ActionCandidate& candidate, double maxBackup) {
-  const Scene& scene = context.scene();
+  return startPoseOn(context, context.targetIndex(), candidate, maxBackup);
+}
+
+std::optional<Pose2> startPoseOn(const PlanningContext& context, std::size_t object,
+                                 const ActionCandidate& candidate, double maxBackup) {
   const double yaw = degToRad(candidate.approachDeg);
-  const Pose2 onTarget(scene.objects[context.targetIndex()].X_WO.translation() +
+  const Pose2 onTarget(context.samplesOf(object).front().translation() +
                            candidate.lateralOffset * Vec2(-std::sin(yaw), std::cos(yaw)),
                        yaw);
   // advanced(onTarget, s).translation(), without building the pose.
@@ -193,14 +197,15 @@ ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidat
   }
   std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
   detail::PassLookups lookups{policy.boundedLookups, false, &travels};
-  detail::GraspEvaluation firstPass(context, policy, *region, lookups, request.predictNextState);
+  detail::GraspEvaluation firstPass(detail::ActionKind::kGrasp, context, policy, *region, lookups,
+                                    request.predictNextState);
   ActionOutcome first = firstPass.run(e);
   if (!firstPass.redo()) return first;
   if (stop()) return budgetExhausted();
   lookups.exactTravels = true;
-  ActionOutcome exact =
-      detail::GraspEvaluation(context, policy, *region, lookups, request.predictNextState)
-          .run(std::move(e));
+  ActionOutcome exact = detail::GraspEvaluation(detail::ActionKind::kGrasp, context, policy,
+                                                *region, lookups, request.predictNextState)
+                            .run(std::move(e));
   exact.counts += first.counts;
   return exact;
 }

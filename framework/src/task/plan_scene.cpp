@@ -52,6 +52,13 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
+  if (!primitive->capabilities().graspsTarget) {
+    addError(out, fmt::format("primitive '{}' does not end with the target grasped, and a plan "
+                              "of one action must; choose a grasp primitive",
+                              name));
+    out.error = ScenePlanError::kInvalidInput;
+    return out;
+  }
   auto parameters =
       resolvePrimitiveParameters(scene, name, primitive->parameters(), out.diagnostics);
   if (!parameters) {
@@ -84,8 +91,14 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
+  try {
+    primitive->setup(std::move(*parameters));
+  } catch (const InvalidArgument& e) {  // values valid one by one that do not fit together
+    out.diagnostics.add({Severity::kError, sceneFile, 0, 0, "planner.params." + name, e.what()});
+    out.error = ScenePlanError::kInvalidInput;
+    return out;
+  }
   warnUnclaimedParameters(scene, sceneFile, registry, out.diagnostics);
-  primitive->setup(std::move(*parameters));
 
   const PlanningContext context(scene, request.pushModel(scene));
   PlanRequest plan;

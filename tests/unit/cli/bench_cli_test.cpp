@@ -131,6 +131,10 @@ TEST(BenchCli, UnknownCheckerIsRefusedBeforeAnythingRuns) {
 TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {
   const auto dir = testing::scratchDir("cli_bench_bad");
   EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 3);
+  const auto push = bench("--scenes 1 --primitives push --out " + dir.string());
+  EXPECT_EQ(push.exitCode, 3);
+  EXPECT_THAT(push.output,
+              ::testing::HasSubstr("primitive 'push' does not end with the target grasped"));
   EXPECT_EQ(bench("--scenes 0").exitCode, 2);
   EXPECT_EQ(bench("--scaling --check").exitCode, 2);  // the study would ignore it
   EXPECT_EQ(bench("--scaling --objects 12").exitCode, 2);

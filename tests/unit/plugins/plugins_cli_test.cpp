@@ -164,6 +164,10 @@ TEST(PluginsCli, TheAppInTheBuildTreeFindsThePluginsBuiltBesideIt) {
       EXPECT_EQ(plugin["capabilities"]["moves_target"], true);
     }
     if (plugin["name"] == "static_grasp") EXPECT_EQ(plugin["capabilities"]["moves_target"], false);
+    if (plugin["name"] == "push") {
+      EXPECT_EQ(plugin["capabilities"]["acts_on"], "other_object");
+      EXPECT_EQ(plugin["capabilities"]["grasps_target"], false);
+    }
     if (plugin["kind"] == "checker") EXPECT_FALSE(plugin.contains("capabilities"));
   }
 }

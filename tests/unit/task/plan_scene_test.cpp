@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "clutterplan/core/error.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/task/plan_scene.hpp"
@@ -137,6 +138,63 @@ TEST(PlanScene, ValuesForAPluginThatIsNotLoadedWarnWhereTheyAreWritten) {
   EXPECT_EQ(warning.format(),
             "small.yaml:12:21: warning: planner.params.nobody: no primitive or checker 'nobody' "
             "is loaded; its values are not checked");
+}
+
+// A primitive that does not grasp (a push, say) is no plan on its own.
+class Sweep final : public ActionPrimitive {
+ public:
+  static constexpr PrimitiveInfo kInfo{
+      "sweep", "Sweeps others aside.", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+  Sweep() : ActionPrimitive(kInfo) {}
+  ActionOutcome evaluate(const PlanningContext&, const ActionCandidate&,
+                         const EvaluationRequest&) const override {
+    return {};
+  }
+};
+
+// Values each in range that do not fit together are the scene's error, not an internal one.
+class Picky final : public ActionPrimitive {
+ public:
+  static constexpr PrimitiveInfo kInfo{"picky", "Needs low <= high.", {.graspsTarget = true}};
+  Picky() : ActionPrimitive(kInfo) {}
+  std::vector<ParameterDecl> parameters() const override {
+    return {ParameterDecl::real("low", 0.1, 0.0, 1.0, "low [m]"),
+            ParameterDecl::real("high", 0.2, 0.0, 1.0, "high [m]")};
+  }
+  ActionOutcome evaluate(const PlanningContext&, const ActionCandidate&,
+                         const EvaluationRequest&) const override {
+    return {};
+  }
+
+ protected:
+  void configure(const ParameterSet& values) override {
+    if (values.getDouble("low") > values.getDouble("high")) {
+      throw InvalidArgument("low must not exceed high");
+    }
+  }
+};
+
+TEST(PlanScene, APrimitiveThatDoesNotGraspIsNotAPlanOnItsOwn) {
+  auto registry = graspRegistry();
+  registry.addPrimitive<Sweep>();
+  auto request = engineRequest();
+  request.primitive = "sweep";
+  const ScenePlan plan = planScene(load(sceneYaml("")), "small.yaml", registry, request);
+  EXPECT_EQ(plan.error, ScenePlanError::kInvalidInput);
+  EXPECT_THAT(plan.diagnostics.format(),
+              HasSubstr("error: primitive 'sweep' does not end with the target grasped"));
+}
+
+TEST(PlanScene, ParameterValuesThatDoNotFitTogetherAreTheScenesError) {
+  auto registry = graspRegistry();
+  registry.addPrimitive<Picky>();
+  auto request = engineRequest();
+  request.primitive = "picky";
+  const Scene scene = load(sceneYaml("  params:\n    picky: {low: 0.5}\n"));
+  const ScenePlan plan = planScene(scene, "small.yaml", registry, request);
+  EXPECT_EQ(plan.error, ScenePlanError::kInvalidInput);
+  EXPECT_EQ(plan.diagnostics.format(),
+            "small.yaml: error: planner.params.picky: low must not exceed high\n");
 }
 
 TEST(PlanScene, ABudgetAlreadySpentPlansNothing) {

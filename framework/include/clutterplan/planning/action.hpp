@@ -20,6 +20,7 @@ struct ActionCandidate {
   double approachDeg = 0.0;    // approach direction in the world frame [deg]
   double lateralOffset = 0.0;  // hand offset along its +y from the object's COM [m]
   std::size_t object = 0;      // the object acted on (scene index): the target, for grasps
+  double distance = 0.0;       // hand travel, for actions that choose it (pushes) [m]
 };
 
 /// Reason codes of rejected candidates (docs/primitives.md explains each).
@@ -34,6 +35,7 @@ inline constexpr const char* kTargetNotHeld = "target_not_held";
 inline constexpr const char* kTouchesOtherObject = "touches_other_object";
 inline constexpr const char* kTargetMoves = "target_moves";
 inline constexpr const char* kNoStartPose = "no_start_pose";
+inline constexpr const char* kObjectNotMoved = "object_not_moved";
 /// The termination condition (TerminationCondition) stopped the evaluation before a verdict.
 inline constexpr const char* kBudgetExhausted = "budget_exhausted";
 }  // namespace reason

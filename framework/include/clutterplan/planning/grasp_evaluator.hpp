@@ -71,6 +71,10 @@ inline constexpr double kBackupStep = 5e-3;
 CLUTTERPLAN_API std::optional<Pose2> graspStartPose(const PlanningContext& context,
                                                     const ActionCandidate& candidate,
                                                     double maxBackup);
+/// The same on any object: its nominal pose in the context's state (sample 0).
+CLUTTERPLAN_API std::optional<Pose2> startPoseOn(const PlanningContext& context, std::size_t object,
+                                                 const ActionCandidate& candidate,
+                                                 double maxBackup);
 
 /// Steps 1–5 for every uncertainty sample and pressure distribution.
 /// `request.stop` is checked before the evaluation and between its passes. With
