@@ -52,6 +52,18 @@ LazyPushResult predictPush(const PlanningContext& context, PredictionCounts& cou
   return result;
 }
 
+ActionOutcome rejected(ActionOutcome e, const char* code, std::string sentence) {
+  e.feasible = false;
+  e.reasonCode = code;
+  e.reason = std::move(sentence);
+  return e;
+}
+
+ActionOutcome budgetExhausted(ActionOutcome e) {
+  return rejected(std::move(e), reason::kBudgetExhausted,
+                  "the evaluation was stopped: the planning budget ran out");
+}
+
 LazyPushResult standingStill(const Pose2& X_H0O) {
   PushResult still;
   still.trajectory.push_back({0.0, X_H0O});

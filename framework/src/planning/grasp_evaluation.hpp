@@ -62,6 +62,11 @@ struct MovingSample {
   std::vector<bool> admitted;
 };
 
+/// `e` rejected with a reason code and sentence.
+ActionOutcome rejected(ActionOutcome e, const char* code, std::string sentence);
+/// `e` stopped by the planner's termination condition (reason::kBudgetExhausted).
+ActionOutcome budgetExhausted(ActionOutcome e);
+
 /// A trajectory that stays at X_H0O: the place of a distribution a sample does not admit.
 LazyPushResult standingStill(const Pose2& X_H0O);
 

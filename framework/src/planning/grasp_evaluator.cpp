@@ -16,13 +16,6 @@ namespace {
 
 using detail::advanced;
 
-ActionOutcome reject(ActionOutcome e, const char* code, std::string sentence) {
-  e.feasible = false;
-  e.reasonCode = code;
-  e.reason = std::move(sentence);
-  return e;
-}
-
 // The hand's parts at one yaw, to be placed at many translations along the approach (the
 // back-up search): each part's rotation and offset are composed once, with the numbers that
 // composing X_WH * X_HS at every step would give. What a part can meet anywhere along the
@@ -178,22 +171,19 @@ ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidat
   if (request.predictNextState) policy.boundedLookups = false;
   ActionOutcome e;
   e.action.candidate = candidate;
-  auto budgetExhausted = [&] {
-    return reject(std::move(e), reason::kBudgetExhausted,
-                  "the evaluation was stopped: the planning budget ran out");
-  };
-  if (stop()) return budgetExhausted();
+  if (stop()) return detail::budgetExhausted(std::move(e));
   // Step 1: the start pose.
   const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
   if (!start) {
-    return reject(std::move(e), reason::kNoStartPose,
-                  fmt::format("no collision-free start pose within {:.2f} m of the target",
-                              policy.maxPushDistance));
+    return detail::rejected(
+        std::move(e), reason::kNoStartPose,
+        fmt::format("no collision-free start pose within {:.2f} m of the target",
+                    policy.maxPushDistance));
   }
   e.action.X_WH_start = *start;
   const auto region = graspRegionOf(context.scene().hand);
   if (!region) {
-    return reject(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
+    return detail::rejected(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
   }
   std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
   detail::PassLookups lookups{policy.boundedLookups, false, &travels};
@@ -201,7 +191,7 @@ ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidat
                                     request.predictNextState);
   ActionOutcome first = firstPass.run(e);
   if (!firstPass.redo()) return first;
-  if (stop()) return budgetExhausted();
+  if (stop()) return detail::budgetExhausted(std::move(e));
   lookups.exactTravels = true;
   ActionOutcome exact = detail::GraspEvaluation(detail::ActionKind::kGrasp, context, policy,
                                                 *region, lookups, request.predictNextState)

@@ -8,16 +8,6 @@
 #include "grasp_evaluation.hpp"
 
 namespace clutterplan {
-namespace {
-
-ActionOutcome reject(ActionOutcome e, const char* code, std::string sentence) {
-  e.feasible = false;
-  e.reasonCode = code;
-  e.reason = std::move(sentence);
-  return e;
-}
-
-}  // namespace
 
 std::vector<ParameterDecl> pushParameters() {
   return {ParameterDecl::real("min_distance", 0.05, 0.005, 1.0, "shortest push [m]"),
@@ -86,15 +76,12 @@ ActionOutcome evaluatePush(const PlanningContext& context, const ActionCandidate
   if (!(candidate.distance > 0.0) || !std::isfinite(candidate.distance)) {
     throw InvalidArgument(fmt::format("a push needs a distance > 0, got {}", candidate.distance));
   }
-  if (request.stop()) {
-    return reject(std::move(e), reason::kBudgetExhausted,
-                  "the evaluation was stopped: the planning budget ran out");
-  }
+  if (request.stop()) return detail::budgetExhausted(std::move(e));
   const auto start = startPoseOn(context, candidate.object, candidate, policy.maxBackup);
   if (!start) {
-    return reject(std::move(e), reason::kNoStartPose,
-                  fmt::format("no collision-free start pose within {:.2f} m of '{}'",
-                              policy.maxBackup, scene.objects[candidate.object].name));
+    return detail::rejected(std::move(e), reason::kNoStartPose,
+                            fmt::format("no collision-free start pose within {:.2f} m of '{}'",
+                                        policy.maxBackup, scene.objects[candidate.object].name));
   }
   e.action.X_WH_start = *start;
   // The grasp's checks with what a push lets move: other objects, never the target.
