@@ -125,9 +125,7 @@ ActionOutcome GraspEvaluation::run(ActionOutcome e) {
 }
 
 bool GraspEvaluation::reject(const char* code, std::string sentence) {
-  e_.feasible = false;
-  e_.reasonCode = code;
-  e_.reason = std::move(sentence);
+  e_ = rejected(std::move(e_), code, std::move(sentence));
   return true;
 }
 

@@ -13,27 +13,31 @@ void addError(ScenePlan& plan, std::string message) {
   plan.diagnostics.add({Severity::kError, "", 0, 0, "", std::move(message)});
 }
 
+// A diagnostic about planner.params.<owner>, at the first value the scene wrote there (the scene
+// file, unlocated, when it wrote none).
+Diagnostic aboutParameters(Severity severity, const Scene& scene, const std::string& sceneFile,
+                           const std::string& owner, std::string message) {
+  Diagnostic out{severity, sceneFile, 0, 0, "planner.params." + owner, std::move(message)};
+  const auto it = scene.planner.params.find(owner);
+  if (it != scene.planner.params.end() && !it->second.empty()) {
+    const RawParameter& first = it->second.begin()->second;
+    out.file = first.file.empty() ? sceneFile : first.file;
+    out.line = first.line;
+    out.column = first.column;
+  }
+  return out;
+}
+
 // Values under planner.params for a plugin that is not loaded are not checked by anyone: say so,
 // where they were written.
 void warnUnclaimedParameters(const Scene& scene, const std::string& sceneFile,
                              const PluginRegistry& registry, Diagnostics& diagnostics) {
-  for (const auto& [owner, values] : scene.planner.params) {
+  for (const auto& entry : scene.planner.params) {
+    const std::string& owner = entry.first;
     if (registry.find(kPrimitiveKind, owner) || registry.find(kCheckerKind, owner)) continue;
-    Diagnostic warning{Severity::kWarning,
-                       sceneFile,
-                       0,
-                       0,
-                       "planner.params." + owner,
-                       fmt::format("no primitive or checker '{}' is loaded; its values are not "
-                                   "checked",
-                                   owner)};
-    if (!values.empty()) {
-      const RawParameter& first = values.begin()->second;
-      warning.file = first.file.empty() ? sceneFile : first.file;
-      warning.line = first.line;
-      warning.column = first.column;
-    }
-    diagnostics.add(std::move(warning));
+    diagnostics.add(aboutParameters(
+        Severity::kWarning, scene, sceneFile, owner,
+        fmt::format("no primitive or checker '{}' is loaded; its values are not checked", owner)));
   }
 }
 
@@ -94,7 +98,7 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
   try {
     primitive->setup(std::move(*parameters));
   } catch (const InvalidArgument& e) {  // values valid one by one that do not fit together
-    out.diagnostics.add({Severity::kError, sceneFile, 0, 0, "planner.params." + name, e.what()});
+    out.diagnostics.add(aboutParameters(Severity::kError, scene, sceneFile, name, e.what()));
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }

@@ -194,7 +194,7 @@ TEST(PlanScene, ParameterValuesThatDoNotFitTogetherAreTheScenesError) {
   const ScenePlan plan = planScene(scene, "small.yaml", registry, request);
   EXPECT_EQ(plan.error, ScenePlanError::kInvalidInput);
   EXPECT_EQ(plan.diagnostics.format(),
-            "small.yaml: error: planner.params.picky: low must not exceed high\n");
+            "small.yaml:12:18: error: planner.params.picky: low must not exceed high\n");
 }
 
 TEST(PlanScene, ABudgetAlreadySpentPlansNothing) {
