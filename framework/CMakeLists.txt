@@ -35,7 +35,7 @@ target_include_directories(clutterplan
 target_link_libraries(clutterplan
   PUBLIC Eigen3::Eigen
   PRIVATE fcl yaml-cpp fmt::fmt spdlog::spdlog TBB::tbb nlohmann_json::nlohmann_json
-          Boost::headers ${CMAKE_DL_LIBS})
+          Boost::headers clutterplan_deps::ompl ${CMAKE_DL_LIBS})
 
 # The app finds plugins relative to itself: <bindir>/<this>/ (the build tree mirrors the install).
 file(RELATIVE_PATH clutterplan_plugin_dir_from_bindir "/${CMAKE_INSTALL_BINDIR}"

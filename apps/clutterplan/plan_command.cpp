@@ -7,6 +7,7 @@
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/task/plan_scene.hpp"
+#include "clutterplan/task/task_json.hpp"
 #include "clutterplan/viz/plan_svg.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
@@ -26,6 +27,10 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   int threads = 1;
   bool check = false;
+  bool task = false;
+  std::optional<int> maxActions;
+  std::optional<double> timeBudget;
+  long nodeBudget = 200;
 };
 
 void printSummary(const Scene& scene, const PlanResult& result) {
@@ -56,6 +61,73 @@ void printSummary(const Scene& scene, const PlanResult& result) {
   }
 }
 
+std::string poseText(const Pose2& X) {
+  return fmt::format("[{:.4f}, {:.4f}, {:.1f}]", X.x(), X.y(), X.yawDegrees());
+}
+
+void printStep(const Scene& scene, std::size_t i, const TaskStep& step) {
+  const PlannedAction& a = step.action;
+  std::cout << fmt::format(
+      "{}. {} '{}': transit of {} waypoint{}, start {}, approach {:g} deg, push {:.3f} m{}\n",
+      i + 1, a.primitive, scene.objects[a.candidate.object].name, step.transit.size(),
+      step.transit.size() == 1 ? "" : "s", poseText(a.X_WH_start), a.candidate.approachDeg,
+      a.pushDistance, step.backOut > 0 ? fmt::format(", back out {:.3f} m", step.backOut) : "");
+}
+
+void printTaskSummary(const Scene& scene, const TaskResult& result) {
+  std::cout << fmt::format("task plan in '{}': {} after {} state{} expanded, {} evaluations, "
+                           "{:.3f} s{}\n",
+                           scene.name,
+                           result.plan ? fmt::format("{} action{}", result.plan->steps.size(),
+                                                     result.plan->steps.size() == 1 ? "" : "s")
+                                       : "none",
+                           result.nodesExpanded, result.nodesExpanded == 1 ? "" : "s",
+                           result.evaluations, result.planningTimeS,
+                           result.terminated ? " (budget ran out)" : "");
+  if (result.plan) {
+    for (std::size_t i = 0; i < result.plan->steps.size(); ++i) {
+      printStep(scene, i, result.plan->steps[i]);
+    }
+    std::cout << fmt::format("hand travel {:.3f} m\n", result.plan->handTravel);
+    for (const auto& f : finalPoses(scene, result.plan->predicted)) {
+      if (!f.moved) continue;
+      std::cout << fmt::format("  ends '{}' ({}): {}\n", f.name, toString(f.pressure),
+                               poseText(f.X_WO));
+    }
+    return;
+  }
+  const TaskExplanation& e = result.explanation;
+  std::cout << e.summary << "\n";
+  for (const auto& [code, count] : e.graspRejections) {
+    std::cout << fmt::format("  grasps rejected {:>4}: {}\n", count, code);
+  }
+  for (const auto& b : e.blockers) {
+    std::cout << fmt::format("  '{}' blocks {} grasp{}\n", scene.objects[b.object].name,
+                             b.graspsBlocked, b.graspsBlocked == 1 ? "" : "s");
+    for (const auto& [primitive, t] : b.tried) {
+      std::cout << fmt::format("    {}: {} tried, {} feasible, {} without a transit{}\n", primitive,
+                               t.evaluated, t.feasible, t.noTransit,
+                               t.example.empty() ? "" : "; e.g. " + t.example);
+    }
+  }
+  if (!e.bestPartial.empty()) {
+    std::cout << fmt::format("closest: {} action{}, after which {} grasps are still blocked\n",
+                             e.bestPartial.size(), e.bestPartial.size() == 1 ? "" : "s",
+                             e.bestPartialBlocked);
+    for (std::size_t i = 0; i < e.bestPartial.size(); ++i) printStep(scene, i, e.bestPartial[i]);
+  }
+}
+
+// What --task does not do yet, refused before any work.
+std::optional<std::string> unsupportedWithTask(const PlanOptions& o) {
+  if (o.all) return "--all";
+  if (o.check) return "--check";
+  if (!o.svg.empty()) return "--svg";
+  if (!o.out.empty()) return "--out";
+  if (!o.primitive.empty()) return "--primitive (list them in planner.task.primitives)";
+  return std::nullopt;
+}
+
 }  // namespace
 
 void registerPlanCommand(CLI::App& app, CommandAction& action) {
@@ -71,6 +143,22 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--out", options->out, "Write the plan (scene + chosen grasp) as YAML for `check`");
   command->add_option("--seed", options->seed, "Seed of the evaluation order (default: the scene's planner.seed)");
   command->add_option("--threads", options->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  command->add_flag("--task", options->task,
+                    "Plan a sequence of actions that ends with the target grasped "
+                    "(planner.task; docs/task-planner.md)");
+  command->add_option("--max-actions", options->maxActions,
+                      "With --task: most actions, the final grasp included (default: "
+                      "planner.task.max_actions)")
+      ->check(CLI::Range(1, 8));
+  command->add_option("--time-budget", options->timeBudget,
+                      "With --task: wall-clock budget in seconds (default: "
+                      "planner.task.time_budget_s)")
+      ->check(CLI::Range(0.001, 3600.0));
+  command->add_option("--node-budget", options->nodeBudget,
+                      "With --task: most scene states expanded (the budget that keeps plans "
+                      "reproducible)")
+      ->check(CLI::Range(1L, 100000L))
+      ->capture_default_str();
   command->add_flag("--check", options->check,
                     "Replay the plan with the cross-checker (--checker) and report; exit 5 if it disagrees");
   auto checkerOptions = addCheckerOptions(*command);
@@ -78,6 +166,15 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
   auto models = addPushModelOptions(*command);
   command->callback([&action, options, checkerOptions, plugins, models] {
     action = [options, checkerOptions, plugins, models] {
+      if (options->task) {
+        if (auto flag = unsupportedWithTask(*options)) {
+          std::cerr << fmt::format("error: {} does not work with --task yet\n", *flag);
+          return toInt(ExitCode::kUsageError);
+        }
+      } else if (options->maxActions || options->timeBudget) {
+        std::cerr << "error: --max-actions and --time-budget need --task\n";
+        return toInt(ExitCode::kUsageError);
+      }
       auto scene = loadSceneReporting(options->scene);
       if (!scene) return toInt(ExitCode::kInvalidInput);
       const PluginRegistry registry = loadPluginRegistry(*plugins);
@@ -89,10 +186,21 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       request.pushModel = [models](const Scene& s) { return makePushModel(*models, s); };
       if (options->check) request.checker = checkerOptions->checker;
       request.tolerance = checkerOptions->tolerance;
+      if (options->task) {
+        request.task = TaskOverrides{options->maxActions, options->timeBudget, options->nodeBudget};
+      }
       const ScenePlan planned = planScene(*scene, options->scene, registry, request);
       std::cerr << planned.diagnostics.format();
       if (planned.error == ScenePlanError::kUnknownChecker) return toInt(ExitCode::kUsageError);
       if (planned.error != ScenePlanError::kNone) return toInt(ExitCode::kInvalidInput);
+      if (planned.task) {
+        if (options->json) {
+          std::cout << taskResultToJson(*scene, *planned.task);
+        } else {
+          printTaskSummary(*scene, *planned.task);
+        }
+        return toInt(planned.task->plan ? ExitCode::kSuccess : ExitCode::kNoFeasiblePlan);
+      }
       const PlanResult& result = *planned.result;
       const auto& check = planned.check;
 

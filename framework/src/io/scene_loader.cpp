@@ -275,6 +275,65 @@ bool readPrimitiveParams(YamlContext& context, const YAML::Node& node, const std
   return ok;
 }
 
+// planner.task: the task planner's settings (docs/task-planner.md).
+std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& node,
+                                     const std::string& path) {
+  MappingReader reader(context, node, path);
+  if (!reader.isMapping()) return std::nullopt;
+  TaskSettings task;
+  bool ok = true;
+  if (auto value = reader.optional("max_actions")) {
+    auto count =
+        readInteger(context, *value, reader.childPath("max_actions"), 1, limits::kMaxTaskActions);
+    ok = ok && count.has_value();
+    if (count) task.maxActions = static_cast<int>(*count);
+  }
+  if (auto value = reader.optional("time_budget_s")) {
+    auto seconds = readNumber(context, *value, reader.childPath("time_budget_s"),
+                              NumberRule::positiveUpTo(limits::kMaxTaskTimeBudgetS, "seconds"));
+    ok = ok && seconds.has_value();
+    if (seconds) task.timeBudgetS = *seconds;
+  }
+  if (auto value = reader.optional("transit_clearance")) {
+    auto clearance = readNumber(context, *value, reader.childPath("transit_clearance"),
+                                NumberRule::between(0.0, limits::kMaxTransitClearance, kMetresHint));
+    ok = ok && clearance.has_value();
+    if (clearance) task.transitClearance = *clearance;
+  }
+  if (auto value = reader.optional("rest_pose")) {
+    auto pose = readPose(context, *value, reader.childPath("rest_pose"));
+    ok = ok && pose.has_value();
+    if (pose) task.restPose = *pose;
+  }
+  if (auto value = reader.optional("primitives")) {
+    const std::string listPath = reader.childPath("primitives");
+    std::vector<std::string> names;
+    ok = readSequence(context, *value, listPath,
+                      [&](const YAML::Node& item, const std::string& p) {
+                        auto name = readString(context, item, p);
+                        if (!name) {
+                          ok = false;
+                          return;
+                        }
+                        if (std::find(names.begin(), names.end(), *name) != names.end()) {
+                          context.error(item, p, fmt::format("'{}' is listed twice", *name));
+                          ok = false;
+                          return;
+                        }
+                        names.push_back(*name);
+                      }) &&
+         ok;
+    if (value->IsSequence() && value->size() == 0) {
+      context.error(*value, listPath, "list at least one primitive (and one that grasps)");
+      ok = false;
+    }
+    if (ok) task.primitives = std::move(names);
+  }
+  reader.finish();
+  if (!ok) return std::nullopt;
+  return task;
+}
+
 std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node& node,
                                          const std::string& path) {
   MappingReader reader(context, node, path);
@@ -319,6 +378,11 @@ std::optional<PlannerParams> readPlanner(YamlContext& context, const YAML::Node&
   }
   if (auto value = reader.optional("params")) {
     ok = readPrimitiveParams(context, *value, reader.childPath("params"), params.params) && ok;
+  }
+  if (auto value = reader.optional("task")) {
+    auto task = readTask(context, *value, reader.childPath("task"));
+    ok = ok && task.has_value();
+    if (task) params.task = std::move(*task);
   }
   if (auto value = reader.optional("seed")) {
     auto seed = readInteger(context, *value, reader.childPath("seed"), 0,

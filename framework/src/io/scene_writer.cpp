@@ -61,6 +61,27 @@ void emitRange(YAML::Emitter& out, const SampleRange& range) {
   out << YAML::EndMap;
 }
 
+// planner.task, only where it differs from the defaults (scenes that never set it stay as they
+// were written).
+void emitTask(YAML::Emitter& out, const TaskSettings& task) {
+  const TaskSettings defaults;
+  const bool isDefault = task.maxActions == defaults.maxActions &&
+                         task.timeBudgetS == defaults.timeBudgetS &&
+                         task.primitives == defaults.primitives && !task.restPose &&
+                         task.transitClearance == defaults.transitClearance;
+  if (isDefault) return;
+  out << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "max_actions" << YAML::Value << task.maxActions;
+  out << YAML::Key << "time_budget_s" << YAML::Value << number(task.timeBudgetS);
+  out << YAML::Key << "primitives" << YAML::Value << YAML::Flow << task.primitives;
+  if (task.restPose) {
+    out << YAML::Key << "rest_pose" << YAML::Value;
+    emitPose(out, *task.restPose);
+  }
+  out << YAML::Key << "transit_clearance" << YAML::Value << number(task.transitClearance);
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string sceneToYaml(const Scene& scene) {
@@ -141,6 +162,7 @@ std::string sceneToYaml(const Scene& scene) {
     }
     out << YAML::EndMap;
   }
+  emitTask(out, scene.planner.task);
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

@@ -129,6 +129,16 @@ bool GraspEvaluation::reject(const char* code, std::string sentence) {
   return true;
 }
 
+bool GraspEvaluation::reject(const char* code, std::string sentence,
+                             std::initializer_list<std::size_t> blockers) {
+  for (std::size_t object : blockers) {
+    if (object != targetIndex_) e_.blockers.push_back(object);
+  }
+  std::sort(e_.blockers.begin(), e_.blockers.end());
+  e_.blockers.erase(std::unique(e_.blockers.begin(), e_.blockers.end()), e_.blockers.end());
+  return reject(code, std::move(sentence));
+}
+
 bool GraspEvaluation::objectNotMoved() {
   const std::size_t object = e_.action.candidate.object;
   const std::string& name = scene_.objects[object].name;
@@ -192,7 +202,8 @@ bool GraspEvaluation::somethingBetweenFingers() {
           return reject(
               reason::kHandBlocked,
               fmt::format("'{}' ends between the fingers with the target (pressure {}{})",
-                          scene_.objects[i].name, toString(pressures_[p]), sampleSuffix(k)));
+                          scene_.objects[i].name, toString(pressures_[p]), sampleSuffix(k)),
+              {i});
         }
       }
     }

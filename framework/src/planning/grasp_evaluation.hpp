@@ -7,6 +7,7 @@
 // steps 3 and 4a–4c), and the rest (grasp_evaluation.cpp: the order of the steps, 4d and 5).
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <utility>
@@ -133,6 +134,8 @@ class GraspEvaluation {
   void predictNextState();
 
   bool reject(const char* code, std::string sentence);
+  /// As reject(), naming the objects in the way (ActionOutcome::blockers; the target is left out).
+  bool reject(const char* code, std::string sentence, std::initializer_list<std::size_t> blockers);
   static PushOptions exactly(PushOptions options) {
     options.allowBounded = false;
     return options;

@@ -18,6 +18,7 @@ struct SweepHit {
   std::size_t p = 0;
   std::optional<std::pair<std::size_t, std::size_t>> mover;  // (n, q)
   std::string other;
+  std::optional<std::size_t> otherObject;  // `other` is this standing object (scene index)
   double travel = 0.0;
   bool offSupport = false;  // instead: mover m's centre of mass leaves the support
 };
@@ -91,7 +92,7 @@ class MoverSweep {
       if (!mover.moved[p]) continue;
       if (scene_.support.extent) {
         if (auto at = mover.trajectories[p].leaves(*scene_.support.extent, from_, s_)) {
-          return SweepHit{m, p, std::nullopt, {}, *at, true};
+          return SweepHit{m, p, std::nullopt, {}, std::nullopt, *at, true};
         }
       }
       const std::size_t i = m * pressureCount_ + p;
@@ -102,7 +103,8 @@ class MoverSweep {
           if (overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
             if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
               return SweepHit{m, p, std::nullopt,
-                              scene_.obstacles[static_cast<std::size_t>(id)].name, *at};
+                              scene_.obstacles[static_cast<std::size_t>(id)].name, std::nullopt,
+                              *at};
             }
           }
           continue;
@@ -116,7 +118,7 @@ class MoverSweep {
         }
         if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
           if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
-            return SweepHit{m, p, std::nullopt, scene_.objects[ref.object].name, *at};
+            return SweepHit{m, p, std::nullopt, scene_.objects[ref.object].name, ref.object, *at};
           }
         }
       }
@@ -142,7 +144,7 @@ class MoverSweep {
           }
           if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving_[n].trajectories[q],
                                        context_.objectOutline(moving_[n].object))) {
-            return SweepHit{m, p, std::make_pair(n, q), {}, *at};
+            return SweepHit{m, p, std::make_pair(n, q), {}, std::nullopt, *at};
           }
         }
       }
@@ -267,7 +269,8 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
         const double at = firstTouch(part, direction, d_, other, kContactTolerance);
         return reject(reason::kTouchesOtherObject,
                       fmt::format("hand touches '{}' after {:.3f} m{}",
-                                  scene_.objects[ref.object].name, at, sampleSuffix(ref.sample)));
+                                  scene_.objects[ref.object].name, at, sampleSuffix(ref.sample)),
+                      {ref.object});
       }
       touched.emplace_back(ref.object, ref.sample);
     }
@@ -333,13 +336,15 @@ bool GraspEvaluation::pushedObjectsCollide() {
           reason::kPushedOffSupport,
           fmt::format("pushed object '{}' is pushed over the support's edge after "
                       "{:.3f} m (pressure {}{})",
-                      name, hit->travel, toString(pressures_[hit->p]), sampleSuffix(mover.sample)));
+                      name, hit->travel, toString(pressures_[hit->p]), sampleSuffix(mover.sample)),
+          {mover.object});
     }
     if (!hit->mover) {
       return reject(reason::kPushedObjectCollides,
                     fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})", name,
                                 hit->other, hit->travel, toString(pressures_[hit->p]),
-                                sampleSuffix(mover.sample)));
+                                sampleSuffix(mover.sample)),
+                    {mover.object, hit->otherObject.value_or(mover.object)});
     }
     // Name the one that moved first (the mover, when both did).
     const auto [n, q] = *hit->mover;
@@ -355,7 +360,8 @@ bool GraspEvaluation::pushedObjectsCollide() {
                   fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
                               scene_.objects[first.object].name,
                               scene_.objects[(aMoved ? moving_[n] : mover).object].name,
-                              hit->travel, pressureText, sampleSuffix(first.sample)));
+                              hit->travel, pressureText, sampleSuffix(first.sample)),
+                  {mover.object, moving_[n].object});
   }
   return false;
 }

@@ -47,11 +47,20 @@ std::vector<ActionCandidate> shuffledCandidates(std::vector<ActionCandidate> can
 
 PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
                       const PlanRequest& request) {
-  if (request.threads < 1) throw InvalidArgument("threads must be at least 1");
   if (!primitive.isSetup()) {
     throw InvalidArgument("primitive '" + primitive.name() + "' was not set up before planning");
   }
-  const auto order = shuffledCandidates(primitive.candidates(context), request.seed);
+  return runPlannerInOrder(primitive, context,
+                           shuffledCandidates(primitive.candidates(context), request.seed), request);
+}
+
+PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningContext& context,
+                             std::vector<ActionCandidate> order, const PlanRequest& request) {
+  if (request.threads < 1) throw InvalidArgument("threads must be at least 1");
+  if (request.feasibleLimit < 1) throw InvalidArgument("feasibleLimit must be at least 1");
+  if (!primitive.isSetup()) {
+    throw InvalidArgument("primitive '" + primitive.name() + "' was not set up before planning");
+  }
   PlanResult result;
   result.primitive = primitive.name();
   result.candidates = static_cast<int>(order.size());
@@ -61,6 +70,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const EvaluationRequest evaluationRequest{request.stop, request.predictNextStates};
+  auto enough = [&] { return !request.evaluateAll && result.feasibleCount >= request.feasibleLimit; };
   tbb::task_arena arena(request.threads);
   const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
   std::size_t done = 0;
@@ -89,8 +99,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
     for (std::size_t i = 0; i < evaluations.size(); ++i) {
       knownAt = std::max(knownAt, finishedAt[i]);
       auto& evaluation = evaluations[i];
-      const bool stop = !request.evaluateAll && result.firstFeasible.has_value();
-      if (stop) break;  // evaluated past the first feasible one: not part of the result
+      if (enough()) break;  // evaluated past the last feasible one asked for: not in the result
       if (evaluation.reasonCode == reason::kBudgetExhausted) {
         result.terminated = true;  // this one and the rest of its batch have no verdict
         break;
@@ -110,7 +119,7 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
       result.evaluations.push_back(std::move(evaluation));
     }
     done = end;
-    if (result.terminated || (!request.evaluateAll && result.firstFeasible)) break;
+    if (result.terminated || enough()) break;
   }
   if (!result.firstFeasible) result.timeToFirstS = seconds();
   // Each evaluation timed on its own thread: the cost of one evaluation, without the batching

@@ -41,31 +41,86 @@ void warnUnclaimedParameters(const Scene& scene, const std::string& sceneFile,
   }
 }
 
-}  // namespace
-
-ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
-                    const PluginRegistry& registry, const ScenePlanRequest& request) {
-  if (!request.pushModel) throw InvalidArgument("planScene needs a push model");
-  ScenePlan out;
-  const std::string name = request.primitive.empty() ? scene.planner.primitive : request.primitive;
+// The primitive `name`, set up with the scene's planner.params values; nullptr after adding the
+// diagnostics that say why not.
+std::shared_ptr<ActionPrimitive> setUpPrimitive(const Scene& scene, const std::string& sceneFile,
+                                                const PluginRegistry& registry,
+                                                const std::string& name, ScenePlan& out) {
   std::shared_ptr<ActionPrimitive> primitive;
   try {
     primitive = registry.createPrimitive(name);
   } catch (const PluginError& e) {
     addError(out, e.what());
-    out.error = ScenePlanError::kInvalidInput;
-    return out;
-  }
-  if (!primitive->capabilities().graspsTarget) {
-    addError(out, fmt::format("primitive '{}' does not end with the target grasped, and a plan "
-                              "of one action must; choose a grasp primitive",
-                              name));
-    out.error = ScenePlanError::kInvalidInput;
-    return out;
+    return nullptr;
   }
   auto parameters =
       resolvePrimitiveParameters(scene, name, primitive->parameters(), out.diagnostics);
-  if (!parameters) {
+  if (!parameters) return nullptr;
+  try {
+    primitive->setup(std::move(*parameters));
+  } catch (const InvalidArgument& e) {  // values valid one by one that do not fit together
+    out.diagnostics.add(aboutParameters(Severity::kError, scene, sceneFile, name, e.what()));
+    return nullptr;
+  }
+  return primitive;
+}
+
+// The task planner over the scene's planner.task.primitives.
+ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
+                        const PluginRegistry& registry, const ScenePlanRequest& request) {
+  ScenePlan out;
+  const TaskSettings& settings = scene.planner.task;
+  std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
+  bool grasps = false;
+  for (const std::string& name : settings.primitives) {
+    auto primitive = setUpPrimitive(scene, sceneFile, registry, name, out);
+    if (!primitive) continue;
+    grasps = grasps || primitive->capabilities().graspsTarget;
+    primitives.push_back(std::move(primitive));
+  }
+  if (primitives.size() != settings.primitives.size()) {
+    out.error = ScenePlanError::kInvalidInput;
+    return out;
+  }
+  if (!grasps) {
+    out.diagnostics.add({Severity::kError, sceneFile, 0, 0, "planner.task.primitives",
+                         "none of the primitives ends with the target grasped, and a task plan "
+                         "must; add a grasp primitive such as clutter_grasp"});
+    out.error = ScenePlanError::kInvalidInput;
+    return out;
+  }
+  warnUnclaimedParameters(scene, sceneFile, registry, out.diagnostics);
+  TaskRequest task;
+  task.maxActions = request.task->maxActions.value_or(settings.maxActions);
+  task.timeBudgetS = request.task->timeBudgetS.value_or(settings.timeBudgetS);
+  task.nodeBudget = request.task->nodeBudget;
+  task.threads = request.threads;
+  task.seed = request.seed.value_or(scene.planner.seed);
+  task.X_WH_rest = settings.restPose.value_or(defaultRestPose(scene));
+  task.transitClearance = settings.transitClearance;
+  task.stop = request.stop;
+  out.task = planTask(scene, primitives, request.pushModel(scene), task);
+  return out;
+}
+
+}  // namespace
+
+ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
+                    const PluginRegistry& registry, const ScenePlanRequest& request) {
+  if (!request.pushModel) throw InvalidArgument("planScene needs a push model");
+  if (request.task) return planTaskScene(scene, sceneFile, registry, request);
+  ScenePlan out;
+  const std::string name = request.primitive.empty() ? scene.planner.primitive : request.primitive;
+  const PluginDescriptor* found = registry.find(kPrimitiveKind, name);
+  if (!found) {
+    setUpPrimitive(scene, sceneFile, registry, name, out);  // the registry's message
+    out.error = ScenePlanError::kInvalidInput;
+    return out;
+  }
+  if (!found->capabilities.graspsTarget) {
+    addError(out, fmt::format("primitive '{}' does not end with the target grasped, and a plan "
+                              "of one action must; choose a grasp primitive",
+                              name));
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
@@ -81,6 +136,9 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
       out.error = ScenePlanError::kUnknownChecker;
       return out;
     }
+  }
+  const auto primitive = setUpPrimitive(scene, sceneFile, registry, name, out);
+  if (!request.checker.empty()) {
     try {
       checker = registry.createChecker(request.checker);
     } catch (const PluginError& e) {
@@ -91,14 +149,7 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
     checkerParameters =
         resolvePrimitiveParameters(scene, request.checker, checker->parameters(), out.diagnostics);
   }
-  if (checker && !checkerParameters) {
-    out.error = ScenePlanError::kInvalidInput;
-    return out;
-  }
-  try {
-    primitive->setup(std::move(*parameters));
-  } catch (const InvalidArgument& e) {  // values valid one by one that do not fit together
-    out.diagnostics.add(aboutParameters(Severity::kError, scene, sceneFile, name, e.what()));
+  if (!primitive || (checker && !checkerParameters)) {
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }

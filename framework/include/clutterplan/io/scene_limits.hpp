@@ -35,5 +35,11 @@ inline constexpr std::size_t kMaxCandidates = 100000;
 /// Largest |value| of a range of the planner's grid (approach_deg [deg] and lateral_offset [m]).
 inline constexpr double kMaxApproachDeg = 3600.0;
 inline constexpr double kMaxLateralOffset = 1.0;
+/// Most actions of a task plan (planner.task.max_actions), the final grasp included.
+inline constexpr int kMaxTaskActions = 8;
+/// Longest time budget of a task plan (planner.task.time_budget_s) [s].
+inline constexpr double kMaxTaskTimeBudgetS = 3600.0;
+/// Largest clearance transits keep (planner.task.transit_clearance) [m].
+inline constexpr double kMaxTransitClearance = 0.05;
 
 }  // namespace clutterplan::limits

@@ -85,6 +85,10 @@ struct CLUTTERPLAN_API ActionOutcome {
   bool feasible = false;
   std::string reasonCode;  // empty when feasible
   std::string reason;      // a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
+  /// Movable objects (scene indices, ascending, never the target) the rejection names as in the
+  /// way: moved first, they might let the action through. Task planners move these. Empty when
+  /// feasible or when nothing movable is to blame (an obstacle, the target itself).
+  std::vector<std::size_t> blockers;
   PredictionCounts counts;
   /// The scene after the action, under every pressure distribution and sample (scene_state.hpp):
   /// for a feasible outcome when EvaluationRequest::predictNextState asked for it.

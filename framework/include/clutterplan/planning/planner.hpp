@@ -15,7 +15,9 @@
 namespace clutterplan {
 
 struct PlanRequest {
-  bool evaluateAll = false;  // false: stop at the first feasible candidate (in random order)
+  bool evaluateAll = false;  // false: stop at the first feasible candidates (in random order)
+  /// Without evaluateAll, how many feasible candidates to find before stopping (≥ 1).
+  int feasibleLimit = 1;
   int threads = 1;           // worker threads (≥ 1)
   std::uint64_t seed = 1;    // order of evaluation
   /// Checked before each batch of candidates and by the evaluations themselves; once true, the
@@ -54,8 +56,16 @@ struct CLUTTERPLAN_API PlanResult {
 CLUTTERPLAN_API std::vector<ActionCandidate> shuffledCandidates(
     std::vector<ActionCandidate> candidates, std::uint64_t seed);
 
-/// Evaluates `primitive`'s candidates (it must be set up) in `context`.
+/// Evaluates `primitive`'s candidates (it must be set up) in `context`, in the order
+/// shuffledCandidates gives with request.seed.
 CLUTTERPLAN_API PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& context,
                                       const PlanRequest& request);
+
+/// As runPlanner, over `order` as given (request.seed unused): for planners that choose which
+/// candidates to try first, such as a task planner trying first the grasps an action unblocked.
+CLUTTERPLAN_API PlanResult runPlannerInOrder(const ActionPrimitive& primitive,
+                                             const PlanningContext& context,
+                                             std::vector<ActionCandidate> order,
+                                             const PlanRequest& request);
 
 }  // namespace clutterplan

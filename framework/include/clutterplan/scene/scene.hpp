@@ -99,6 +99,18 @@ struct RawParameter {
   int column = 0;       // 1-based
 };
 
+/// The task planner's settings, `planner.task` (docs/task-planner.md).
+struct CLUTTERPLAN_API TaskSettings {
+  int maxActions = 3;         // actions in a plan, the final grasp included
+  double timeBudgetS = 10.0;  // wall-clock budget of one task plan [s]
+  /// The primitives the task planner may sequence, by plugin name; grasps among them are tried
+  /// in this order.
+  std::vector<std::string> primitives = {"clutter_grasp", "push"};
+  /// Where the hand waits before the first action (X_WH); default: defaultRestPose(scene).
+  std::optional<Pose2> restPose;
+  double transitClearance = 0.005;  // distance transits keep from everything [m]
+};
+
 struct CLUTTERPLAN_API PlannerParams {
   SampleRange approachDeg{0.0, 350.0, 10.0};       // approach directions in the world frame [deg]
   SampleRange lateralOffset{-0.06, 0.06, 0.01};    // relative to the target's COM [m]
@@ -107,6 +119,7 @@ struct CLUTTERPLAN_API PlannerParams {
   std::string primitive = "clutter_grasp";         // what `clutterplan plan` runs by default
   /// Per-primitive parameter values: primitive name → parameter name → value as written.
   std::map<std::string, std::map<std::string, RawParameter>> params;
+  TaskSettings task;
 };
 
 struct CLUTTERPLAN_API Scene {

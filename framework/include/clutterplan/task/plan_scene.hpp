@@ -14,11 +14,21 @@
 #include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/planner.hpp"
 #include "clutterplan/planning/plugin.hpp"
+#include "clutterplan/task/task_planner.hpp"
 
 namespace clutterplan {
 
+/// A task plan instead of a single action: the scene's planner.task, with these overrides.
+struct TaskOverrides {
+  std::optional<int> maxActions;
+  std::optional<double> timeBudgetS;
+  long nodeBudget = 200;  // TaskRequest::nodeBudget
+};
+
 struct ScenePlanRequest {
-  std::string primitive;  // empty: the scene's planner.primitive
+  std::string primitive;  // empty: the scene's planner.primitive (not with `task`)
+  /// Plan a sequence with the task planner (planner.task.primitives) instead of one action.
+  std::optional<TaskOverrides> task;
   bool evaluateAll = false;
   int threads = 1;
   std::optional<std::uint64_t> seed;  // order of evaluation; default: the scene's planner.seed
@@ -43,8 +53,9 @@ struct CLUTTERPLAN_API ScenePlan {
   /// file (its message lists the available ones).
   Diagnostics diagnostics;
   ScenePlanError error = ScenePlanError::kNone;
-  std::optional<PlanResult> result;  // unless error
-  std::optional<GraspCheck> check;   // with a checker, when a plan was found
+  std::optional<PlanResult> result;  // a single action's, unless error
+  std::optional<TaskResult> task;    // instead, when the request asked for a task plan
+  std::optional<GraspCheck> check;   // with a checker, when a single action was found
 
   const ActionOutcome* plan() const { return result ? result->plan() : nullptr; }
 };

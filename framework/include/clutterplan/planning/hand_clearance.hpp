@@ -1,0 +1,32 @@
+#pragma once
+// How far the open hand is from everything in a planning context's state: for motions between
+// actions (transits), which must keep clear of every obstacle and every pose sample of every
+// object.
+#include <optional>
+#include <string>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/pose2.hpp"
+#include "clutterplan/planning/planning_context.hpp"
+
+namespace clutterplan {
+
+struct HandClearance {
+  /// Smallest distance from a hand part to an obstacle or object sample, capped at the query's
+  /// `upTo`; 0 when something touches or overlaps the hand.
+  double distance = 0.0;
+  /// What is that near (an obstacle's or object's name), empty when nothing is within `upTo`.
+  std::string nearest;
+  std::optional<std::size_t> nearestObject;  // its scene index, when it is an object
+};
+
+/// The hand at X_WH against the context's obstacles and object samples within `upTo` [m].
+CLUTTERPLAN_API HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH,
+                                            double upTo);
+
+/// Whether a hand part at X_WH overlaps an obstacle or an object sample by more than
+/// `tolerance` [m] (touching is not overlapping).
+CLUTTERPLAN_API bool handOverlaps(const PlanningContext& context, const Pose2& X_WH,
+                                  double tolerance);
+
+}  // namespace clutterplan

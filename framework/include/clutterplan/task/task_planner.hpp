@@ -1,0 +1,113 @@
+#pragma once
+// The task planner: sequences action primitives until the target can be grasped. A best-first
+// search over predicted scene states, ordered by the number of actions and then hand travel,
+// that moves only the objects blocking the target's grasps (docs/task-planner.md argues the
+// choice). It knows no primitive by name: primitives whose capabilities say they grasp the target
+// end a plan; the others reconfigure the scene before it. Between actions the hand moves along
+// planned transits (transit.hpp).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/geometry/pose2.hpp"
+#include "clutterplan/planning/action_primitive.hpp"
+#include "clutterplan/planning/scene_state.hpp"
+#include "clutterplan/planning/termination.hpp"
+#include "clutterplan/scene/scene.hpp"
+
+namespace clutterplan {
+
+struct TaskRequest {
+  int maxActions = 3;         // actions in a plan, the final grasp included (≥ 1)
+  double timeBudgetS = 10.0;  // wall clock; the best plan so far when it runs out
+  /// Scene states expanded at most: with it (not the wall clock) cutting the search, the plan
+  /// depends only on the scene and the seed, not on the machine or the thread count.
+  long nodeBudget = 200;
+  int threads = 1;
+  std::uint64_t seed = 1;
+  Pose2 X_WH_rest;                  // where the hand starts (defaultRestPose)
+  double transitClearance = 0.005;  // transits keep this far from everything [m]
+  /// Per state: the objects that block the most grasps are moved, at most this many of them.
+  int blockersPerState = 3;
+  /// Per blocking object and primitive: feasible actions kept as successors, at most.
+  int actionsPerBlocker = 3;
+  /// Per state: feasible grasps tried (for a transit, then the least travel), at most.
+  int graspsPerState = 3;
+  /// After the first plan, the other states of its depth are tried for less hand travel (within
+  /// the budgets).
+  bool refineTravel = true;
+  TerminationCondition stop;
+};
+
+/// One step of a task plan: move the hand along `transit`, perform the action, and (after a
+/// push) back out along the approach by `backOut`.
+struct CLUTTERPLAN_API TaskStep {
+  PlannedAction action;  // primitive, candidate (object acted on), start pose, push, predictions
+  /// X_WH waypoints from where the hand was (the rest pose, or where the previous step left it)
+  /// to action.X_WH_start; the last equals it.
+  std::vector<Pose2> transit;
+  double backOut = 0.0;  // [m] along the hand's −x after the push; 0 for the final grasp
+  /// Where the hand is when the step ends.
+  Pose2 X_WH_after() const;
+  /// Transit, push and back-out [m].
+  double travel() const;
+};
+
+/// What one object reports of the search, when no plan was found.
+struct CLUTTERPLAN_API BlockerReport {
+  std::size_t object = 0;
+  int graspsBlocked = 0;  // target grasps of the initial state it is in the way of
+  /// Per primitive, actions on it evaluated, feasible, and transits that could not be planned.
+  struct Tried {
+    int evaluated = 0;
+    int feasible = 0;
+    int noTransit = 0;
+    std::map<std::string, int> rejections;  // reason code → count
+    std::string example;                    // the sentence of the most common rejection
+  };
+  std::map<std::string, Tried> tried;
+};
+
+struct CLUTTERPLAN_API TaskExplanation {
+  int graspCandidates = 0;                     // the grasp primitives' candidates in the scene
+  std::map<std::string, int> graspRejections;  // reason code → count, initial state
+  std::vector<BlockerReport> blockers;         // most blocking first
+  /// The sequence that came closest (its state leaves the fewest grasps blocked by objects),
+  /// empty if no action was feasible.
+  std::vector<TaskStep> bestPartial;
+  int bestPartialBlocked = 0;  // grasps still blocked by objects after it
+  std::string summary;         // one sentence
+};
+
+struct CLUTTERPLAN_API TaskPlan {
+  std::vector<TaskStep> steps;  // the last one grasps the target
+  SceneState predicted;         // after the last step (the target held)
+  double handTravel = 0.0;      // [m]
+};
+
+struct CLUTTERPLAN_API TaskResult {
+  std::optional<TaskPlan> plan;
+  TaskExplanation explanation;  // filled when there is no plan
+  long nodesExpanded = 0;
+  long evaluations = 0;  // candidate evaluations over every primitive
+  double planningTimeS = 0.0;
+  bool terminated = false;  // a budget (time, nodes, the stop condition) cut the search
+  PredictionCounts counts;
+};
+
+/// The default rest pose: facing the scene's mean approach direction (0° where its approach
+/// directions cover the circle), 0.25 m beyond everything in the scene on the side the hand
+/// comes from, centred on the scene.
+CLUTTERPLAN_API Pose2 defaultRestPose(const Scene& scene);
+
+/// Plans with `primitives` (set up; at least one grasps the target).
+CLUTTERPLAN_API TaskResult planTask(const Scene& scene,
+                                    const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
+                                    std::shared_ptr<const ObjectPushModel> model,
+                                    const TaskRequest& request);
+
+}  // namespace clutterplan

@@ -1,0 +1,221 @@
+// The OMPL adapter for transits: SE(2) for the hand's pose, a validity checker over the planning
+// context's state, RRTConnect seeded locally, and a deterministic greedy shortcut instead of
+// OMPL's randomised simplifier (whose generator cannot be seeded per call in OMPL 1.5).
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "clutterplan/planning/hand_clearance.hpp"
+#include "clutterplan/task/transit.hpp"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace clutterplan {
+namespace {
+
+// OMPL's console goes to the project's logger (its informational lines at debug level).
+class SpdlogOutput final : public ompl::msg::OutputHandler {
+ public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override {
+    switch (level) {
+      case ompl::msg::LOG_ERROR:
+        spdlog::error("OMPL: {}", text);
+        break;
+      case ompl::msg::LOG_WARN:
+        spdlog::warn("OMPL: {}", text);
+        break;
+      default:
+        spdlog::debug("OMPL: {}", text);
+    }
+  }
+};
+
+void routeOmplOutput() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    static SpdlogOutput output;
+    ompl::msg::useOutputHandler(&output);
+    ompl::msg::setLogLevel(ompl::msg::LOG_DEBUG);
+  });
+}
+
+// Uniform SE(2) samples from a generator of its own, so a transit depends on its seed only.
+class SeededSe2Sampler final : public ob::StateSampler {
+ public:
+  SeededSe2Sampler(const ob::StateSpace* space, std::uint32_t seed) : ob::StateSampler(space) {
+    rng_.setLocalSeed(seed);
+  }
+  void sampleUniform(ob::State* state) override {
+    const auto& b = space_->as<ob::SE2StateSpace>()->getBounds();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    const auto* n = near->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(n->getX() + rng_.uniformReal(-distance, distance),
+             n->getY() + rng_.uniformReal(-distance, distance));
+    s->setYaw(n->getYaw() + rng_.uniformReal(-distance, distance));
+    space_->enforceBounds(state);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stdDev) override {
+    const auto* n = mean->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(rng_.gaussian(n->getX(), stdDev), rng_.gaussian(n->getY(), stdDev));
+    s->setYaw(rng_.gaussian(n->getYaw(), stdDev));
+    space_->enforceBounds(state);
+  }
+};
+
+Pose2 poseOf(const ob::State* state) {
+  const auto* s = state->as<ob::SE2StateSpace::StateType>();
+  return Pose2(s->getX(), s->getY(), s->getYaw());
+}
+
+void setState(ob::State* state, const Pose2& X) {
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  s->setXY(X.translation().x(), X.translation().y());
+  s->setYaw(X.yaw());
+}
+
+// Each waypoint joined to the farthest later one the hand reaches in a straight motion.
+std::vector<Pose2> shortcut(const ob::SpaceInformation& si, const og::PathGeometric& path) {
+  std::vector<Pose2> out;
+  const std::size_t n = path.getStateCount();
+  std::size_t i = 0;
+  out.push_back(poseOf(path.getState(0)));
+  while (i + 1 < n) {
+    std::size_t j = n - 1;
+    while (j > i + 1 && !si.checkMotion(path.getState(i), path.getState(j))) --j;
+    out.push_back(poseOf(path.getState(j)));
+    i = j;
+  }
+  return out;
+}
+
+}  // namespace
+
+double Transit::length() const {
+  double total = 0.0;
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    total += (waypoints[i].translation() - waypoints[i - 1].translation()).norm();
+  }
+  return total;
+}
+
+WorldRect transitBounds(const PlanningContext& context, const std::vector<Pose2>& extra) {
+  Aabb box;
+  for (std::size_t i = 0; i < context.scene().obstacles.size(); ++i) {
+    box.extend(context.obstacleRegion(i).bounds());
+  }
+  for (std::size_t i = 0; i < context.scene().objects.size(); ++i) {
+    for (std::size_t k = 0; k < context.samplesOf(i).size(); ++k) {
+      box.extend(context.objectRegion(i, k).bounds());
+    }
+  }
+  for (const Pose2& X : extra) box.extend(Aabb{X.translation(), X.translation()});
+  double reach = 0.0;  // how far the hand's footprint reaches from its origin
+  for (const auto& part : context.handOutlines()) {
+    const Aabb b = part.outline.placed(part.X_HS).bounds();
+    reach = std::max({reach, b.min.norm(), b.max.norm(), Vec2(b.min.x(), b.max.y()).norm(),
+                      Vec2(b.max.x(), b.min.y()).norm()});
+  }
+  const double grow = reach + 0.05;
+  return WorldRect{box.min - Vec2::Constant(grow), box.max + Vec2::Constant(grow)};
+}
+
+bool handIsClear(const PlanningContext& context, const Pose2& X_WH, double clearance,
+                 const WorldRect& bounds) {
+  if (!bounds.contains(X_WH.translation())) return false;
+  return handClearance(context, X_WH, clearance).distance >= clearance;
+}
+
+Transit planTransit(const PlanningContext& context, const TransitRequest& request) {
+  routeOmplOutput();
+  Transit out;
+  auto describe = [&](const Pose2& X, const char* which) {
+    const HandClearance c = handClearance(context, X, request.clearance);
+    if (!request.bounds.contains(X.translation())) {
+      return fmt::format("the hand's {} pose is outside the workspace", which);
+    }
+    return fmt::format("the hand's {} pose is within {:.1f} mm of '{}' (clearance {:.1f} mm)",
+                       which, c.distance * 1e3, c.nearest, request.clearance * 1e3);
+  };
+  if (!handIsClear(context, request.X_WH_from, request.clearance, request.bounds)) {
+    out.failure = describe(request.X_WH_from, "start");
+    return out;
+  }
+  if (!handIsClear(context, request.X_WH_to, request.clearance, request.bounds)) {
+    out.failure = describe(request.X_WH_to, "goal");
+    return out;
+  }
+
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, request.bounds.min.x());
+  bounds.setLow(1, request.bounds.min.y());
+  bounds.setHigh(0, request.bounds.max.x());
+  bounds.setHigh(1, request.bounds.max.y());
+  space->setBounds(bounds);
+  const auto seed = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
+  space->setStateSamplerAllocator([seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSe2Sampler>(s, seed);
+  });
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker([&](const ob::State* state) {
+    return handIsClear(context, poseOf(state), request.clearance, request.bounds);
+  });
+  // Checked every 2 mm of the hand's origin (and 2 mm of arc at its 10 cm reach).
+  const double extent = space->getMaximumExtent();
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(0.002 / extent);
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  setState(start.get(), request.X_WH_from);
+  setState(goal.get(), request.X_WH_to);
+  setup.setStartAndGoalStates(start, goal);
+  setup.getSpaceInformation()->setup();
+  const auto& si = *setup.getSpaceInformation();
+  if (si.checkMotion(start.get(), goal.get())) {
+    out.found = true;
+    out.waypoints = {request.X_WH_from, request.X_WH_to};
+    return out;
+  }
+  auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  planner->setRange(0.05);
+  setup.setPlanner(planner);
+  setup.setup();
+  int iterations = 0;
+  const TerminationCondition stop = request.stop;
+  const int maxIterations = request.maxIterations;
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return ++iterations > maxIterations || stop(); });
+  const ob::PlannerStatus status = setup.solve(ptc);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    out.failure = stop() ? "the time budget ran out while planning the transit"
+                         : fmt::format("no collision-free motion found in {} RRTConnect "
+                                       "iterations (clearance {:.1f} mm)",
+                                       maxIterations, request.clearance * 1e3);
+    return out;
+  }
+  out.found = true;
+  out.waypoints = shortcut(si, setup.getSolutionPath());
+  out.waypoints.front() = request.X_WH_from;
+  out.waypoints.back() = request.X_WH_to;
+  return out;
+}
+
+}  // namespace clutterplan

@@ -1,0 +1,539 @@
+#include "clutterplan/task/task_planner.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/core/seed.hpp"
+#include "clutterplan/planning/hand_clearance.hpp"
+#include "clutterplan/planning/planner.hpp"
+#include "clutterplan/task/transit.hpp"
+
+namespace clutterplan {
+namespace {
+
+// The hand may sink this far into a predicted footprint while it approaches an action's start
+// or backs out of a push (predictions and start poses touch within about a tenth of this).
+constexpr double kSinkTolerance = 1e-3;
+constexpr double kStraightStep = 0.002;  // the straight approach and back-out, checked every [m]
+constexpr double kMaxApproach = 0.15;    // longest straight approach to a start pose [m]
+constexpr double kMaxBackOut = 0.30;     // longest back-out after a push [m]
+// Feasible actions on a blocker found per one kept as a successor: the kept ones are those that
+// take it farthest from the target.
+constexpr int kConsideredPerKept = 3;
+
+Pose2 advanced(const Pose2& X_WH, double s) {
+  return Pose2(X_WH.translation() + s * X_WH.xAxis(), X_WH.yaw());
+}
+
+// The first distance s ∈ (0, longest] behind X_WH (along its −x) where the hand keeps the
+// clearance, with the hand sinking into nothing on the way; nullopt if there is none.
+std::optional<double> clearBehind(const PlanningContext& context, const Pose2& X_WH,
+                                  double clearance, const WorldRect& bounds, double longest) {
+  for (int i = 1; i * kStraightStep <= longest + 1e-12; ++i) {
+    const double s = i * kStraightStep;
+    const Pose2 X = advanced(X_WH, -s);
+    if (handOverlaps(context, X, kSinkTolerance)) return std::nullopt;
+    if (handIsClear(context, X, clearance, bounds)) return s;
+  }
+  return std::nullopt;
+}
+
+bool samePoses(const std::vector<PoseSample>& a, const std::vector<PoseSample>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if ((a[k].X_WO.translation() - b[k].X_WO.translation()).norm() > 0.0 ||
+        a[k].X_WO.yaw() != b[k].X_WO.yaw() || a[k].pressure != b[k].pressure) {
+      return false;
+    }
+  }
+  return true;
+}
+
+struct Node {
+  long id = 0;
+  SceneState state;
+  std::vector<TaskStep> steps;
+  double travel = 0.0;  // hand travel so far [m]
+  Pose2 X_WH;           // where the hand is
+  bool backedOut = true;  // false: the last push's back-out is still to be found (in `state`)
+  /// Grasp candidates (by index) the last action's object was blocking: tried first.
+  std::vector<int> tryFirst;
+  /// Per grasp primitive, candidates (by index, ascending) rejected for reasons of the target and
+  /// the obstacles alone: while the target stays where it is, they stay rejected.
+  std::map<std::string, std::vector<int>> settled;
+};
+
+// Fewest actions, then least travel, then first made.
+struct Later {
+  bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
+    if (a->steps.size() != b->steps.size()) return a->steps.size() > b->steps.size();
+    if (a->travel != b->travel) return a->travel > b->travel;
+    return a->id > b->id;
+  }
+};
+
+// What one state's grasp test found.
+struct GoalTest {
+  std::optional<TaskStep> grasp;
+  std::map<std::string, std::vector<int>> settled;  // Node::settled, with this test's
+  std::optional<SceneState> predicted;
+  std::map<std::size_t, std::vector<int>> blockedBy;  // object → grasp candidates it blocks
+  std::map<std::string, int> rejections;
+  int candidates = 0;
+  int blocked = 0;  // rejected grasps that name a movable object
+  int noTransit = 0;  // feasible grasps the hand cannot reach
+};
+
+class Search {
+ public:
+  Search(const Scene& scene, const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
+         std::shared_ptr<const ObjectPushModel> model, const TaskRequest& request)
+      : scene_(scene),
+        model_(std::move(model)),
+        request_(request),
+        stop_(TerminationCondition::either(request.stop,
+                                           TerminationCondition::after(request.timeBudgetS))) {
+    for (const auto& p : primitives) {
+      if (!p || !p->isSetup()) {
+        throw InvalidArgument("the task planner's primitives must be set up");
+      }
+      (p->capabilities().graspsTarget ? grasps_ : movers_).push_back(p);
+    }
+    if (grasps_.empty()) {
+      throw InvalidArgument("the task planner needs a primitive that grasps the target");
+    }
+    if (request.maxActions < 1) throw InvalidArgument("maxActions must be at least 1");
+  }
+
+  TaskResult run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto root = std::make_shared<Node>();
+    root->id = nextId_++;
+    root->state = SceneState::initial(scene_);
+    root->X_WH = request_.X_WH_rest;
+    open_.push(root);
+    while (!open_.empty()) {
+      if (stop_() || result_.nodesExpanded >= request_.nodeBudget) {
+        result_.terminated = true;
+        break;
+      }
+      auto node = open_.top();
+      open_.pop();
+      if (best_ && !mayImprove(*node)) break;
+      ++result_.nodesExpanded;
+      expand(node);
+      if (best_ && !request_.refineTravel) break;
+    }
+    result_.plan = std::move(best_);
+    if (!result_.plan) explain();
+    result_.planningTimeS =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(result_);
+  }
+
+ private:
+  // A state of the best plan's depth may still give a plan with less travel.
+  bool mayImprove(const Node& node) const {
+    return node.steps.size() + 1 == best_->steps.size() && node.travel < best_->handTravel;
+  }
+
+  void expand(const std::shared_ptr<Node>& node) {
+    const PlanningContext context(scene_, node->state, model_);
+    const WorldRect bounds = transitBounds(context, {request_.X_WH_rest, node->X_WH});
+    if (!node->backedOut && !backOut(*node, context, bounds)) return;
+    GoalTest goal = testGoal(*node, context, bounds);
+    spdlog::debug("task: state {} after {} action{}, travel {:.3f} m: {}, {} grasps blocked by {} "
+                  "object{}",
+                  node->id, node->steps.size(), node->steps.size() == 1 ? "" : "s", node->travel,
+                  goal.grasp ? "a grasp" : fmt::format("no grasp ({} unreachable)", goal.noTransit), goal.blocked, goal.blockedBy.size(),
+                  goal.blockedBy.size() == 1 ? "" : "s");
+    if (node->steps.empty()) root_ = goal;
+    if (goal.grasp) {
+      TaskPlan plan;
+      plan.steps = node->steps;
+      plan.steps.push_back(std::move(*goal.grasp));
+      plan.handTravel = node->travel + plan.steps.back().travel();
+      plan.predicted = std::move(*goal.predicted);
+      if (!best_ || plan.handTravel < best_->handTravel) best_ = std::move(plan);
+      return;
+    }
+    if (!node->steps.empty() &&
+        (!partial_ || goal.blocked < partialBlocked_ ||
+         (goal.blocked == partialBlocked_ && node->steps.size() < partial_->size()))) {
+      partial_ = node->steps;
+      partialBlocked_ = goal.blocked;
+    }
+    if (best_ || static_cast<int>(node->steps.size()) + 2 > request_.maxActions) return;
+    addSuccessors(node, context, bounds, goal);
+  }
+
+  // After a push, the hand backs out along its approach until it keeps the clearance.
+  bool backOut(Node& node, const PlanningContext& context, const WorldRect& bounds) {
+    TaskStep& last = node.steps.back();
+    const auto s = clearBehind(context, last.action.X_WH_end(), request_.transitClearance,
+                               bounds, kMaxBackOut);
+    if (!s) {
+      ++reports_[last.action.candidate.object].tried[last.action.primitive].noTransit;
+      return false;
+    }
+    last.backOut = *s;
+    node.travel += *s;
+    node.X_WH = last.X_WH_after();
+    node.backedOut = true;
+    return true;
+  }
+
+  // The hand's way from where it is to an action's start: a transit to a pose behind the start
+  // that keeps the clearance, then straight along the approach. Without one, `blockers` are the
+  // objects in the straight line's way.
+  struct Way {
+    std::optional<std::vector<Pose2>> waypoints;
+    std::vector<std::size_t> blockers;
+  };
+  Way wayTo(const Node& node, const PlanningContext& context, const WorldRect& bounds,
+            const Pose2& X_WH_start) {
+    Way out;
+    const auto approach =
+        clearBehind(context, X_WH_start, request_.transitClearance, bounds, kMaxApproach);
+    const Pose2 X_WH_goal = advanced(X_WH_start, -approach.value_or(0.0));
+    if (approach) {
+      TransitRequest transit;
+      transit.X_WH_from = node.X_WH;
+      transit.X_WH_to = X_WH_goal;
+      transit.clearance = request_.transitClearance;
+      transit.bounds = bounds;
+      transit.seed = mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node.id)),
+                             transitCount_++);
+      transit.stop = stop_;
+      Transit found = planTransit(context, transit);
+      if (found.found) {
+        found.waypoints.push_back(X_WH_start);
+        out.waypoints = std::move(found.waypoints);
+        return out;
+      }
+    }
+    out.blockers = objectsInTheWay(context, node.X_WH, X_WH_goal);
+    return out;
+  }
+
+  // Objects the hand comes within the clearance of on the straight motion between two poses
+  // (every centimetre), the target left out.
+  std::vector<std::size_t> objectsInTheWay(const PlanningContext& context, const Pose2& from,
+                                           const Pose2& to) const {
+    std::vector<std::size_t> out;
+    const double length = (to.translation() - from.translation()).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.01)));
+    const double turn = wrapAngle(to.yaw() - from.yaw());
+    for (int i = 0; i <= steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      const Pose2 X(from.translation() + t * (to.translation() - from.translation()),
+                    from.yaw() + t * turn);
+      const HandClearance c = handClearance(context, X, request_.transitClearance);
+      if (c.distance < request_.transitClearance && c.nearestObject &&
+          *c.nearestObject != context.targetIndex()) {
+        out.push_back(*c.nearestObject);
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  PlanResult evaluate(const ActionPrimitive& primitive, const PlanningContext& context,
+                      std::vector<ActionCandidate> order, int feasibleLimit) {
+    PlanRequest plan;
+    plan.feasibleLimit = feasibleLimit;
+    plan.threads = request_.threads;
+    plan.stop = stop_;
+    PlanResult r = runPlannerInOrder(primitive, context, std::move(order), plan);
+    result_.evaluations += static_cast<long>(r.evaluations.size());
+    result_.counts += r.counts;
+    if (r.terminated) result_.terminated = true;
+    return r;
+  }
+
+  // A feasible outcome evaluated again for the state after it (from predictions the model
+  // stands by alone, which the search's bounded verdicts may not be); nullopt if that verdict
+  // differs.
+  std::optional<ActionOutcome> withNextState(const ActionPrimitive& primitive,
+                                             const PlanningContext& context,
+                                             const ActionOutcome& outcome) {
+    ActionOutcome exact = primitive.evaluate(context, outcome.action.candidate, {stop_, true});
+    ++result_.evaluations;
+    result_.counts += exact.counts;
+    if (!exact.feasible || !exact.next) return std::nullopt;
+    exact.action.primitive = primitive.name();
+    return exact;
+  }
+
+  GoalTest testGoal(const Node& node, const PlanningContext& context, const WorldRect& bounds) {
+    GoalTest goal;
+    goal.settled = node.settled;
+    for (const auto& primitive : grasps_) {
+      // The order a single plan takes, with the grasps the last action may have unblocked
+      // first, and without those still settled.
+      auto order = shuffledCandidates(primitive->candidates(context), request_.seed);
+      goal.candidates += static_cast<int>(order.size());
+      std::vector<int>& settled = goal.settled[primitive->name()];
+      std::erase_if(order, [&](const ActionCandidate& c) {
+        return std::binary_search(settled.begin(), settled.end(), c.index);
+      });
+      std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
+        return std::binary_search(node.tryFirst.begin(), node.tryFirst.end(), c.index);
+      });
+      // In rounds of graspsPerState feasible ones, until one the hand reaches.
+      for (std::size_t from = 0; from < order.size() && !goal.grasp && !stop_();) {
+        std::vector<ActionCandidate> round(order.begin() + static_cast<long>(from), order.end());
+        PlanResult r = evaluate(*primitive, context, std::move(round), request_.graspsPerState);
+        from += r.evaluations.size();
+        if (r.terminated) break;
+        testGrasps(node, context, bounds, *primitive, r, goal, settled);
+      }
+      std::sort(settled.begin(), settled.end());
+      if (goal.grasp) break;
+    }
+    return goal;
+  }
+
+  void testGrasps(const Node& node, const PlanningContext& context, const WorldRect& bounds,
+                  const ActionPrimitive& primitive, PlanResult& r, GoalTest& goal,
+                  std::vector<int>& settled) {
+      for (auto& outcome : r.evaluations) {
+        if (!outcome.feasible) {
+          ++goal.rejections[outcome.reasonCode];
+          if (!outcome.blockers.empty()) ++goal.blocked;
+          for (std::size_t b : outcome.blockers) {
+            goal.blockedBy[b].push_back(outcome.action.candidate.index);
+          }
+          if (outcome.blockers.empty() && outcome.reasonCode != reason::kNoStartPose &&
+              outcome.reasonCode != reason::kBudgetExhausted) {
+            settled.push_back(outcome.action.candidate.index);
+          }
+          continue;
+        }
+        Way way = wayTo(node, context, bounds, outcome.action.X_WH_start);
+        if (!way.waypoints) {
+          ++goal.noTransit;
+          if (!way.blockers.empty()) ++goal.blocked;
+          for (std::size_t b : way.blockers) {
+            goal.blockedBy[b].push_back(outcome.action.candidate.index);
+          }
+          continue;
+        }
+        TaskStep step{outcome.action, std::move(*way.waypoints), 0.0};
+        if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
+        auto exact = withNextState(primitive, context, outcome);
+        if (!exact) continue;
+        step.action = exact->action;
+        goal.grasp = std::move(step);
+        goal.predicted = std::move(exact->next);
+      }
+  }
+
+  // The objects blocking the most grasps, most first (then in scene order).
+  std::vector<std::size_t> rankedBlockers(const GoalTest& goal) const {
+    std::vector<std::size_t> out;
+    for (const auto& entry : goal.blockedBy) out.push_back(entry.first);
+    std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
+      return goal.blockedBy.at(a).size() > goal.blockedBy.at(b).size();
+    });
+    if (static_cast<int>(out.size()) > request_.blockersPerState) {
+      out.resize(static_cast<std::size_t>(request_.blockersPerState));
+    }
+    return out;
+  }
+
+  void addSuccessors(const std::shared_ptr<Node>& node, const PlanningContext& context,
+                     const WorldRect& bounds, const GoalTest& goal) {
+    const Vec2 target = context.samplesOf(context.targetIndex())[0].translation();
+    for (std::size_t blocker : rankedBlockers(goal)) {
+      const Vec2 away = context.samplesOf(blocker)[0].translation() - target;
+      for (const auto& primitive : movers_) {
+        if (primitive->capabilities().actsOn != ActsOn::kOtherObject) continue;
+        std::vector<ActionCandidate> order;
+        for (const auto& c : primitive->candidates(context)) {
+          if (c.object == blocker) order.push_back(c);
+        }
+        order = shuffledCandidates(
+            std::move(order), mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node->id)),
+                                      blocker));
+        // Pushes away from the target first.
+        std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
+          const double a = c.approachDeg * M_PI / 180.0;
+          return std::cos(a) * away.x() + std::sin(a) * away.y() > 0.0;
+        });
+        PlanResult r = evaluate(*primitive, context, std::move(order),
+                                kConsideredPerKept * request_.actionsPerBlocker);
+        BlockerReport::Tried& tried = reports_[blocker].tried[primitive->name()];
+        record(tried, r);
+        // The ones that take the blocker farthest from the target first.
+        std::vector<const ActionOutcome*> feasible;
+        for (const auto& outcome : r.evaluations) {
+          if (outcome.feasible) feasible.push_back(&outcome);
+        }
+        const SceneObject& moved = scene_.objects[blocker];
+        auto clearing = [&](const ActionOutcome* o) {
+          double least = std::numeric_limits<double>::infinity();
+          for (const auto& p : o->action.predicted) {
+            if (p.name == moved.name) least = std::min(least, (p.final.translation() - target).norm());
+          }
+          return least;
+        };
+        std::stable_sort(feasible.begin(), feasible.end(),
+                         [&](const auto* a, const auto* b) { return clearing(a) > clearing(b); });
+        int kept = 0;
+        for (const ActionOutcome* candidate : feasible) {
+          if (kept == request_.actionsPerBlocker) break;
+          const ActionOutcome& outcome = *candidate;
+          Way way = wayTo(*node, context, bounds, outcome.action.X_WH_start);
+          if (!way.waypoints) {
+            ++tried.noTransit;
+            continue;
+          }
+          auto exact = withNextState(*primitive, context, outcome);
+          if (!exact) continue;
+          auto child = std::make_shared<Node>();
+          child->id = nextId_++;
+          const bool targetStays =
+              samePoses(exact->next->objects[context.targetIndex()],
+                        node->state.objects[context.targetIndex()]);
+          if (targetStays) child->settled = goal.settled;
+          child->state = std::move(*exact->next);
+          child->steps = node->steps;
+          child->steps.push_back(TaskStep{exact->action, std::move(*way.waypoints), 0.0});
+          child->travel = node->travel + child->steps.back().travel();
+          child->X_WH = exact->action.X_WH_end();
+          child->backedOut = false;
+          child->tryFirst = goal.blockedBy.at(blocker);
+          std::sort(child->tryFirst.begin(), child->tryFirst.end());
+          open_.push(std::move(child));
+          ++kept;
+        }
+      }
+    }
+  }
+
+  static void record(BlockerReport::Tried& tried, const PlanResult& r) {
+    tried.evaluated += static_cast<int>(r.evaluations.size());
+    tried.feasible += r.feasibleCount;
+    std::map<std::string, std::string> sentences;
+    for (const auto& outcome : r.evaluations) {
+      if (outcome.feasible) continue;
+      ++tried.rejections[outcome.reasonCode];
+      sentences.emplace(outcome.reasonCode, outcome.reason);
+    }
+    const auto most = std::max_element(
+        tried.rejections.begin(), tried.rejections.end(),
+        [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (most != tried.rejections.end() && sentences.count(most->first)) {
+      tried.example = sentences[most->first];
+    }
+  }
+
+  void explain() {
+    TaskExplanation& e = result_.explanation;
+    if (!root_) {
+      e.summary = "the search stopped before the initial state was tested";
+      return;
+    }
+    e.graspCandidates = root_->candidates;
+    e.graspRejections = root_->rejections;
+    for (const auto& [object, blocked] : root_->blockedBy) {
+      BlockerReport report = reports_[object];
+      report.object = object;
+      report.graspsBlocked = static_cast<int>(blocked.size());
+      e.blockers.push_back(std::move(report));
+    }
+    std::stable_sort(e.blockers.begin(), e.blockers.end(), [](const auto& a, const auto& b) {
+      return a.graspsBlocked > b.graspsBlocked;
+    });
+    if (partial_) {
+      e.bestPartial = *partial_;
+      e.bestPartialBlocked = partialBlocked_;
+    }
+    std::vector<std::string> names;
+    for (const auto& b : e.blockers) {
+      names.push_back(fmt::format("'{}' ({})", scene_.objects[b.object].name, b.graspsBlocked));
+    }
+    const std::string within =
+        result_.terminated ? "before the budget ran out"
+                           : fmt::format("within {} action{}", request_.maxActions,
+                                         request_.maxActions == 1 ? "" : "s");
+    e.summary =
+        names.empty()
+            ? fmt::format("no plan {}: none of the {} grasps is blocked by an object that could "
+                          "be moved first",
+                          within, e.graspCandidates)
+            : fmt::format("no plan {}: of {} grasps, {} are blocked by movable objects: {}",
+                          within, e.graspCandidates, root_->blocked, fmt::join(names, ", "));
+  }
+
+  const Scene& scene_;
+  std::shared_ptr<const ObjectPushModel> model_;
+  const TaskRequest& request_;
+  TerminationCondition stop_;
+  std::vector<std::shared_ptr<const ActionPrimitive>> grasps_;
+  std::vector<std::shared_ptr<const ActionPrimitive>> movers_;
+  std::priority_queue<std::shared_ptr<Node>, std::vector<std::shared_ptr<Node>>, Later> open_;
+  long nextId_ = 0;
+  std::uint64_t transitCount_ = 0;
+  TaskResult result_;
+  std::optional<TaskPlan> best_;
+  std::optional<GoalTest> root_;
+  std::optional<std::vector<TaskStep>> partial_;
+  int partialBlocked_ = 0;
+  std::map<std::size_t, BlockerReport> reports_;
+};
+
+}  // namespace
+
+Pose2 TaskStep::X_WH_after() const { return advanced(action.X_WH_end(), -backOut); }
+
+double TaskStep::travel() const {
+  double total = action.pushDistance + backOut;
+  for (std::size_t i = 1; i < transit.size(); ++i) {
+    total += (transit[i].translation() - transit[i - 1].translation()).norm();
+  }
+  return total;
+}
+
+Pose2 defaultRestPose(const Scene& scene) {
+  // The mean approach direction, if the approaches do not cover the circle.
+  Vec2 mean = Vec2::Zero();
+  const auto approaches = scene.planner.approachDeg.values();
+  for (double deg : approaches) {
+    mean += Vec2(std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0));
+  }
+  const bool directed = !approaches.empty() && mean.norm() > 0.1 * approaches.size();
+  const Vec2 u = directed ? Vec2(mean.normalized()) : Vec2(1.0, 0.0);
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  auto extend = [&](const Shape& shape, const Pose2& X_WO) {
+    const Vec2 r = Vec2::Constant(shape.boundingRadius());
+    lo = lo.cwiseMin(X_WO.translation() - r);
+    hi = hi.cwiseMax(X_WO.translation() + r);
+  };
+  for (const auto& o : scene.objects) extend(o.shape, o.X_WO);
+  for (const auto& o : scene.obstacles) extend(o.shape, o.X_WO);
+  const Vec2 centre = 0.5 * (lo + hi);
+  const Vec2 half = 0.5 * (hi - lo);
+  // Back from the centre against the approach, past the scene's box and 0.25 m more.
+  const double behind = std::abs(u.x()) * half.x() + std::abs(u.y()) * half.y() + 0.25;
+  return Pose2(centre - behind * u, std::atan2(u.y(), u.x()));
+}
+
+TaskResult planTask(const Scene& scene,
+                    const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
+                    std::shared_ptr<const ObjectPushModel> model, const TaskRequest& request) {
+  return Search(scene, primitives, std::move(model), request).run();
+}
+
+}  // namespace clutterplan
