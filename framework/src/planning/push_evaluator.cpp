@@ -99,4 +99,30 @@ ActionOutcome evaluatePush(const PlanningContext& context, const ActionCandidate
       .run(std::move(e));
 }
 
+PushPrimitive::PushPrimitive(const PrimitiveInfo& info) : ActionPrimitive(info) {
+  if (info.capabilities.graspsTarget || info.capabilities.actsOn != ActsOn::kOtherObject) {
+    throw InvalidArgument("a push primitive's capabilities must say it acts on other objects");
+  }
+  setup(ParameterSet(pushParameters()));  // ready with the defaults
+}
+
+PushPrimitive::~PushPrimitive() = default;
+
+std::vector<ParameterDecl> PushPrimitive::parameters() const { return pushParameters(); }
+
+std::vector<ActionCandidate> PushPrimitive::candidates(const PlanningContext& context) const {
+  return pushCandidates(context.scene(), distances_);
+}
+
+ActionOutcome PushPrimitive::evaluate(const PlanningContext& context,
+                                      const ActionCandidate& candidate,
+                                      const EvaluationRequest& request) const {
+  return evaluatePush(context, candidate, policy_, request);
+}
+
+void PushPrimitive::configure(const ParameterSet& values) {
+  policy_ = pushPolicyFrom(values);
+  distances_ = pushDistancesFrom(values);
+}
+
 }  // namespace clutterplan

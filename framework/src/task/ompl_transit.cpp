@@ -4,7 +4,6 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -194,8 +193,7 @@ Transit planTransit(const PlanningContext& context, const TransitRequest& reques
     return out;
   }
   auto planner = std::make_shared<og::RRTConnect>(setup.getSpaceInformation());
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  planner->setRange(0.05);
+  planner->setRange(0.2);
   setup.setPlanner(planner);
   setup.setup();
   int iterations = 0;
@@ -211,6 +209,7 @@ Transit planTransit(const PlanningContext& context, const TransitRequest& reques
                                        maxIterations, request.clearance * 1e3);
     return out;
   }
+  spdlog::debug("transit: RRTConnect found a motion in {} iterations", iterations);
   out.found = true;
   out.waypoints = shortcut(si, setup.getSolutionPath());
   out.waypoints.front() = request.X_WH_from;

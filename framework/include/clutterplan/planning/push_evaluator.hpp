@@ -41,4 +41,25 @@ CLUTTERPLAN_API ActionOutcome evaluatePush(const PlanningContext& context,
                                            const PushPolicy& policy,
                                            const EvaluationRequest& request = {});
 
+/// The push primitive's behaviour (the `push` plugin is this with its PrimitiveInfo): candidates
+/// from pushCandidates over the parameters' distances, evaluated with evaluatePush. Set up with
+/// pushParameters()' defaults. Throws InvalidArgument unless `info` acts on other objects.
+class CLUTTERPLAN_API PushPrimitive : public ActionPrimitive {
+ public:
+  explicit PushPrimitive(const PrimitiveInfo& info);
+  ~PushPrimitive() override;
+
+  std::vector<ParameterDecl> parameters() const override;
+  std::vector<ActionCandidate> candidates(const PlanningContext& context) const override;
+  ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
+                         const EvaluationRequest& request) const override;
+
+ protected:
+  void configure(const ParameterSet& values) override;
+
+ private:
+  PushPolicy policy_;
+  std::vector<double> distances_;
+};
+
 }  // namespace clutterplan

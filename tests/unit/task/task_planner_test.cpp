@@ -1,0 +1,251 @@
+// The task planner on the bundled task scenes: the paper's Fig. 12 situations get short
+// sequences, a scene a single grasp solves gets that grasp, a transit goes around what is in its
+// way, and a scene with no plan is explained. Plans depend on the seed, not on the thread count.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/io/scene_loader.hpp"
+#include "clutterplan/planning/grasp_primitive.hpp"
+#include "clutterplan/planning/hand_clearance.hpp"
+#include "clutterplan/planning/push_evaluator.hpp"
+#include "clutterplan/task/task_json.hpp"
+#include "clutterplan/task/task_planner.hpp"
+#include "clutterplan/task/transit.hpp"
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr PrimitiveInfo kClutterGrasp{
+    "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
+constexpr PrimitiveInfo kPush{"push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+
+Scene bundled(const std::string& name) {
+  auto loaded = loadSceneFile(testing::sourceRoot() / "scenes" / name);
+  EXPECT_TRUE(loaded.scene.has_value()) << loaded.diagnostics.format();
+  return *loaded.scene;
+}
+
+std::vector<std::shared_ptr<const ActionPrimitive>> graspAndPush() {
+  return {std::make_shared<PolicyGraspPrimitive>(kClutterGrasp),
+          std::make_shared<PushPrimitive>(kPush)};
+}
+
+TaskRequest requestFor(const Scene& scene) {
+  TaskRequest request;
+  request.maxActions = scene.planner.task.maxActions;
+  request.seed = scene.planner.seed;
+  request.X_WH_rest = scene.planner.task.restPose.value_or(defaultRestPose(scene));
+  request.timeBudgetS = 600.0;  // the node budget cuts, so results do not depend on the machine
+  return request;
+}
+
+TaskResult plan(const Scene& scene, const TaskRequest& request) {
+  return planTask(scene, graspAndPush(), std::make_shared<DirectPushModel>(), request);
+}
+
+// The hand keeps `clearance` along every segment of the transit (checked every millimetre).
+void expectClearTransit(const PlanningContext& context, const std::vector<Pose2>& transit,
+                        double clearance) {
+  ASSERT_GE(transit.size(), 2u);
+  // The last segment is the straight approach, which may end touching the target.
+  for (std::size_t i = 1; i + 1 < transit.size(); ++i) {
+    const Pose2& a = transit[i - 1];
+    const Pose2& b = transit[i];
+    const double length = (b.translation() - a.translation()).norm();
+    const int steps = std::max(1, static_cast<int>(length / 0.001));
+    for (int s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / steps;
+      const Pose2 X(a.translation() + t * (b.translation() - a.translation()),
+                    a.yaw() + t * wrapAngle(b.yaw() - a.yaw()));
+      EXPECT_GE(handClearance(context, X, clearance).distance, clearance * 0.999)
+          << "segment " << i << " at t = " << t;
+    }
+  }
+}
+
+TEST(TaskPlanner, ASceneOneGraspSolvesGetsThatGrasp) {
+  const Scene scene = bundled("shelf.yaml");
+  const TaskResult result = plan(scene, requestFor(scene));
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  ASSERT_EQ(result.plan->steps.size(), 1u);
+  const TaskStep& grasp = result.plan->steps[0];
+  EXPECT_EQ(grasp.action.primitive, "clutter_grasp");
+  EXPECT_EQ(grasp.action.candidate.object, scene.targetIndex());
+  EXPECT_TRUE(result.plan->predicted.targetHeld);
+  EXPECT_EQ(result.nodesExpanded, 1);
+  // The transit starts at the rest pose and ends at the grasp's start.
+  EXPECT_LT((grasp.transit.front().translation() - defaultRestPose(scene).translation()).norm(),
+            1e-12);
+  EXPECT_LT((grasp.transit.back().translation() - grasp.action.X_WH_start.translation()).norm(),
+            1e-12);
+}
+
+TEST(TaskPlanner, Fig12aTouchingObjectsArePushedApartFirst) {
+  const Scene scene = bundled("task_fig12a_touching.yaml");
+  const TaskResult result = plan(scene, requestFor(scene));
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  const auto& steps = result.plan->steps;
+  ASSERT_GE(steps.size(), 2u);
+  ASSERT_LE(steps.size(), 3u);
+  for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
+    EXPECT_EQ(steps[i].action.primitive, "push");
+    EXPECT_NE(steps[i].action.candidate.object, scene.targetIndex());
+    EXPECT_GT(steps[i].backOut, 0.0);
+  }
+  EXPECT_EQ(steps.back().action.primitive, "clutter_grasp");
+  // Without the push the hand cannot reach any grasp: one action is not enough.
+  TaskRequest one = requestFor(scene);
+  one.maxActions = 1;
+  const TaskResult none = plan(scene, one);
+  EXPECT_FALSE(none.plan.has_value());
+  EXPECT_THAT(none.explanation.summary, HasSubstr("within 1 action"));
+}
+
+TEST(TaskPlanner, Fig12bTheObjectBehindTheTargetIsMovedFirst) {
+  const Scene scene = bundled("task_fig12b_no_room_behind.yaml");
+  const TaskResult result = plan(scene, requestFor(scene));
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  const auto& steps = result.plan->steps;
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].action.primitive, "push");
+  EXPECT_EQ(scene.objects[steps[0].action.candidate.object].name, "cereal");
+  EXPECT_EQ(steps[1].action.primitive, "clutter_grasp");
+  // Each transit keeps its clearance in the state it moves through.
+  const PlanningContext before(scene, std::make_shared<DirectPushModel>());
+  expectClearTransit(before, steps[0].transit, 0.005);
+}
+
+TEST(TaskPlanner, ATransitGoesAroundWhatIsInItsWay) {
+  const Scene scene = bundled("task_transit_around.yaml");
+  const TaskResult result = plan(scene, requestFor(scene));
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  ASSERT_EQ(result.plan->steps.size(), 1u);
+  const auto& transit = result.plan->steps[0].transit;
+  const PlanningContext context(scene, std::make_shared<DirectPushModel>());
+  // The straight way is blocked by the divider; the transit is not.
+  const WorldRect bounds = transitBounds(context, {transit.front()});
+  bool blocked = false;
+  for (int s = 0; s <= 100; ++s) {
+    const double t = s / 100.0;
+    const Pose2 X(transit.front().translation() +
+                      t * (transit[transit.size() - 2].translation() - transit.front().translation()),
+                  0.0);
+    blocked = blocked || !handIsClear(context, X, 0.005, bounds);
+  }
+  EXPECT_TRUE(blocked);
+  EXPECT_GT(transit.size(), 3u);
+  expectClearTransit(context, transit, 0.005);
+}
+
+TEST(TaskPlanner, NoPlanIsExplainedByWhatBlocksAndWhatWasTried) {
+  const Scene scene = bundled("task_no_plan.yaml");
+  const TaskResult result = plan(scene, requestFor(scene));
+  ASSERT_FALSE(result.plan.has_value());
+  EXPECT_FALSE(result.terminated);
+  const TaskExplanation& e = result.explanation;
+  ASSERT_FALSE(e.blockers.empty());
+  EXPECT_EQ(scene.objects[e.blockers[0].object].name, "can");
+  EXPECT_GT(e.blockers[0].graspsBlocked, 0);
+  const auto& tried = e.blockers[0].tried.at("push");
+  EXPECT_GT(tried.evaluated, 0);
+  EXPECT_EQ(tried.feasible, 0);
+  EXPECT_FALSE(tried.example.empty());
+  EXPECT_THAT(e.summary, HasSubstr("'can'"));
+  EXPECT_GT(e.graspRejections.at("pushed_object_collides"), 0);
+}
+
+// Everything but the timing, as the JSON has it.
+std::string withoutTimes(const Scene& scene, const TaskResult& result) {
+  std::string json = taskResultToJson(scene, result);
+  const auto at = json.find("\"planning_time_s\":");
+  const auto end = json.find(',', at);
+  return json.erase(at, end - at);
+}
+
+TEST(TaskPlanner, PlansDependOnTheSeedNotOnTheThreadCount) {
+  const Scene scene = bundled("task_fig12a_touching.yaml");
+  TaskRequest one = requestFor(scene);
+  TaskRequest two = one;
+  two.threads = 2;
+  const TaskResult a = plan(scene, one);
+  const TaskResult b = plan(scene, two);
+  ASSERT_TRUE(a.plan.has_value());
+  EXPECT_EQ(withoutTimes(scene, a), withoutTimes(scene, b));
+  EXPECT_EQ(a.nodesExpanded, b.nodesExpanded);
+}
+
+TEST(TaskPlanner, ABudgetCutsTheSearchAndSaysSo) {
+  const Scene scene = bundled("task_fig12a_touching.yaml");
+  TaskRequest request = requestFor(scene);
+  request.nodeBudget = 1;
+  const TaskResult result = plan(scene, request);
+  EXPECT_FALSE(result.plan.has_value());
+  EXPECT_TRUE(result.terminated);
+  EXPECT_EQ(result.nodesExpanded, 1);
+  EXPECT_THAT(result.explanation.summary, HasSubstr("budget"));
+
+  request.nodeBudget = 200;
+  request.stop = TerminationCondition([] { return true; });
+  const TaskResult stopped = plan(scene, request);
+  EXPECT_TRUE(stopped.terminated);
+  EXPECT_EQ(stopped.nodesExpanded, 0);
+}
+
+TEST(TaskPlanner, NeedsAPrimitiveThatGraspsTheTarget) {
+  const Scene scene = bundled("shelf.yaml");
+  EXPECT_THROW(planTask(scene, {std::make_shared<PushPrimitive>(kPush)},
+                        std::make_shared<DirectPushModel>(), requestFor(scene)),
+               InvalidArgument);
+}
+
+TEST(TaskPlanner, TheDefaultRestPoseFacesTheApproachFromOutsideTheScene) {
+  const Scene shelf = bundled("shelf.yaml");  // approaches 30–150°: the robot is at −y
+  const Pose2 rest = defaultRestPose(shelf);
+  EXPECT_NEAR(rest.yawDegrees(), 90.0, 1e-9);
+  for (const auto& o : shelf.objects) EXPECT_LT(rest.y(), o.X_WO.y() - 0.25);
+  const Scene table = bundled("table_six.yaml");  // every direction: from −x, facing +x
+  EXPECT_NEAR(defaultRestPose(table).yawDegrees(), 0.0, 1e-9);
+}
+
+TEST(Transit, TheStraightMotionWhenItIsClearAndTheSameMotionForTheSameSeed) {
+  const Scene scene = bundled("task_transit_around.yaml");
+  const PlanningContext context(scene, std::make_shared<DirectPushModel>());
+  TransitRequest request;
+  request.X_WH_from = Pose2(-0.3, 0.0, 0.0);
+  request.X_WH_to = Pose2(-0.2, 0.1, 0.5);
+  request.bounds = transitBounds(context, {request.X_WH_from});
+  const Transit straight = planTransit(context, request);
+  ASSERT_TRUE(straight.found) << straight.failure;
+  EXPECT_EQ(straight.waypoints.size(), 2u);
+  EXPECT_NEAR(straight.length(), std::hypot(0.1, 0.1), 1e-12);
+
+  request.X_WH_to = Pose2(0.19, 0.0, 0.0);  // behind the divider
+  const Transit a = planTransit(context, request);
+  const Transit b = planTransit(context, request);
+  ASSERT_TRUE(a.found) << a.failure;
+  ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+  for (std::size_t i = 0; i < a.waypoints.size(); ++i) {
+    EXPECT_EQ(a.waypoints[i].translation(), b.waypoints[i].translation());
+  }
+  EXPECT_GT(a.length(), 0.5);  // round the divider's end, not through it
+}
+
+TEST(Transit, AnEndInCollisionIsAFailureThatSaysWhatItTouches) {
+  const Scene scene = bundled("task_transit_around.yaml");
+  const PlanningContext context(scene, std::make_shared<DirectPushModel>());
+  TransitRequest request;
+  request.X_WH_from = Pose2(-0.3, 0.0, 0.0);
+  request.X_WH_to = Pose2(0.10, 0.0, 0.0);  // on the divider
+  request.bounds = transitBounds(context, {request.X_WH_from});
+  const Transit t = planTransit(context, request);
+  EXPECT_FALSE(t.found);
+  EXPECT_THAT(t.failure, HasSubstr("goal"));
+  EXPECT_THAT(t.failure, HasSubstr("'divider'"));
+}
+
+}  // namespace
+}  // namespace clutterplan
