@@ -1,0 +1,102 @@
+// `clutterplan plan --task` as a user runs it: a plan of several actions, the JSON a program
+// reads, exit 4 with the explanation when there is none, and options that do not fit refused.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+testing::CommandResult run(const std::string& arguments, const char* streams = " 2>&1") {
+  return testing::runShell((testing::binaryDir() / "bin" / "clutterplan").string() + " " +
+                           arguments + streams);
+}
+
+std::string scene(const std::string& name) {
+  return (testing::sourceRoot() / "scenes" / name).string();
+}
+
+TEST(CliTask, Fig12aIsAPushThenAGrasp) {
+  const auto r = run("plan --task --no-cache " + scene("task_fig12a_touching.yaml"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("task plan in 'task_fig12a_touching': 2 actions"));
+  EXPECT_THAT(r.output, HasSubstr("1. push '"));
+  EXPECT_THAT(r.output, HasSubstr("2. clutter_grasp 'juice'"));
+}
+
+TEST(CliTask, JsonHasTheDocumentedFields) {
+  const auto r = run("plan --task --json --no-cache " + scene("task_fig12b_no_room_behind.yaml"),
+                     " 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line";
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_EQ(json["schema_version"], 1);
+  EXPECT_EQ(json["status"], "found");
+  EXPECT_EQ(json["mode"], "task");
+  ASSERT_EQ(json["steps"].size(), 2u);
+  const auto& push = json["steps"][0];
+  EXPECT_EQ(push["primitive"], "push");
+  EXPECT_EQ(push["object"], "cereal");
+  EXPECT_GE(push["transit"].size(), 2u);
+  EXPECT_EQ(push["transit"].back(), push["start_pose"]);
+  EXPECT_GT(push["push_distance"].get<double>(), 0.0);
+  EXPECT_EQ(json["steps"][1]["primitive"], "clutter_grasp");
+  EXPECT_EQ(json["steps"][1]["object"], "juice");
+  // The second transit starts where the push left the hand after backing out.
+  EXPECT_EQ(json["steps"][1]["transit"][0].size(), 3u);
+  // Every object under both pressure distributions.
+  EXPECT_EQ(json["predicted_final"].size(), 4u);
+  for (const char* key : {"planning_time_s", "nodes_expanded", "evaluations", "hand_travel"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_TRUE(json["explanation"].is_null());
+}
+
+TEST(CliTask, NoPlanExits4WithTheExplanation) {
+  const auto r = run("plan --task --no-cache " + scene("task_no_plan.yaml"));
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("no plan within 3 actions"));
+  EXPECT_THAT(r.output, HasSubstr("'can' blocks"));
+  EXPECT_THAT(r.output, HasSubstr("push: "));
+  const auto j = run("plan --task --json --no-cache " + scene("task_no_plan.yaml"), " 2>/dev/null");
+  EXPECT_EQ(j.exitCode, 4);
+  const auto json = nlohmann::json::parse(j.output);
+  EXPECT_EQ(json["status"], "none");
+  EXPECT_EQ(json["explanation"]["blockers"][0]["object"], "can");
+  EXPECT_EQ(json["explanation"]["blockers"][0]["tried"]["push"]["feasible"], 0);
+}
+
+TEST(CliTask, MaxActionsOverridesTheScene) {
+  const auto r =
+      run("plan --task --max-actions 1 --no-cache " + scene("task_fig12a_touching.yaml"));
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("within 1 action"));
+}
+
+TEST(CliTask, OptionsThatDoNotFitAreUsageErrors) {
+  auto r = run("plan --task --svg /tmp/x.svg " + scene("shelf.yaml"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("--svg does not work with --task yet"));
+  r = run("plan --max-actions 2 " + scene("shelf.yaml"));
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("need --task"));
+}
+
+TEST(CliTask, APrimitiveListWithoutAGraspIsTheScenesError) {
+  const std::string dir = testing::scratchDir("task_cli_no_grasp").string();
+  const std::string file = dir + "/s.yaml";
+  testing::runShell("sed 's/primitives: \\[clutter_grasp, push\\]/primitives: [push]/' " +
+                    scene("task_fig12a_touching.yaml") + " > " + file);
+  const auto r = run("plan --task --no-cache " + file);
+  EXPECT_EQ(r.exitCode, 3) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("planner.task.primitives"));
+  EXPECT_THAT(r.output, HasSubstr("ends with the target grasped"));
+}
+
+}  // namespace
+}  // namespace clutterplan
