@@ -75,15 +75,15 @@ void printStep(const Scene& scene, std::size_t i, const TaskStep& step) {
 }
 
 void printTaskSummary(const Scene& scene, const TaskResult& result) {
-  std::cout << fmt::format("task plan in '{}': {} after {} state{} expanded, {} evaluations, "
-                           "{:.3f} s{}\n",
-                           scene.name,
-                           result.plan ? fmt::format("{} action{}", result.plan->steps.size(),
-                                                     result.plan->steps.size() == 1 ? "" : "s")
-                                       : "none",
-                           result.nodesExpanded, result.nodesExpanded == 1 ? "" : "s",
-                           result.evaluations, result.planningTimeS,
-                           result.terminated ? " (budget ran out)" : "");
+  std::cout << fmt::format(
+      "task plan in '{}': {} after {} state{} expanded, {} evaluations, "
+      "{:.3f} s{}\n",
+      scene.name,
+      result.plan ? fmt::format("{} action{}", result.plan->steps.size(),
+                                result.plan->steps.size() == 1 ? "" : "s")
+                  : "none",
+      result.nodesExpanded, result.nodesExpanded == 1 ? "" : "s", result.evaluations,
+      result.planningTimeS, result.terminated ? " (budget ran out)" : "");
   if (result.plan) {
     for (std::size_t i = 0; i < result.plan->steps.size(); ++i) {
       printStep(scene, i, result.plan->steps[i]);
@@ -146,17 +146,20 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
   command->add_flag("--task", options->task,
                     "Plan a sequence of actions that ends with the target grasped "
                     "(planner.task; docs/task-planner.md)");
-  command->add_option("--max-actions", options->maxActions,
-                      "With --task: most actions, the final grasp included (default: "
-                      "planner.task.max_actions)")
+  command
+      ->add_option("--max-actions", options->maxActions,
+                   "With --task: most actions, the final grasp included (default: "
+                   "planner.task.max_actions)")
       ->check(CLI::Range(1, 8));
-  command->add_option("--time-budget", options->timeBudget,
-                      "With --task: wall-clock budget in seconds (default: "
-                      "planner.task.time_budget_s)")
+  command
+      ->add_option("--time-budget", options->timeBudget,
+                   "With --task: wall-clock budget in seconds (default: "
+                   "planner.task.time_budget_s)")
       ->check(CLI::Range(0.001, 3600.0));
-  command->add_option("--node-budget", options->nodeBudget,
-                      "With --task: most scene states expanded (the budget that keeps plans "
-                      "reproducible)")
+  command
+      ->add_option("--node-budget", options->nodeBudget,
+                   "With --task: most scene states expanded (the budget that keeps plans "
+                   "reproducible)")
       ->check(CLI::Range(1L, 100000L))
       ->capture_default_str();
   command->add_flag("--check", options->check,

@@ -295,8 +295,9 @@ std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& nod
     if (seconds) task.timeBudgetS = *seconds;
   }
   if (auto value = reader.optional("transit_clearance")) {
-    auto clearance = readNumber(context, *value, reader.childPath("transit_clearance"),
-                                NumberRule::between(0.0, limits::kMaxTransitClearance, kMetresHint));
+    auto clearance =
+        readNumber(context, *value, reader.childPath("transit_clearance"),
+                   NumberRule::between(0.0, limits::kMaxTransitClearance, kMetresHint));
     ok = ok && clearance.has_value();
     if (clearance) task.transitClearance = *clearance;
   }

@@ -102,8 +102,11 @@ class MoverSweep {
           const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
           if (overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
             if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
-              return SweepHit{m, p, std::nullopt,
-                              scene_.obstacles[static_cast<std::size_t>(id)].name, std::nullopt,
+              return SweepHit{m,
+                              p,
+                              std::nullopt,
+                              scene_.obstacles[static_cast<std::size_t>(id)].name,
+                              std::nullopt,
                               *at};
             }
           }

@@ -50,8 +50,8 @@ PlanResult runPlanner(const ActionPrimitive& primitive, const PlanningContext& c
   if (!primitive.isSetup()) {
     throw InvalidArgument("primitive '" + primitive.name() + "' was not set up before planning");
   }
-  return runPlannerInOrder(primitive, context,
-                           shuffledCandidates(primitive.candidates(context), request.seed), request);
+  return runPlannerInOrder(
+      primitive, context, shuffledCandidates(primitive.candidates(context), request.seed), request);
 }
 
 PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningContext& context,
@@ -70,7 +70,9 @@ PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningCon
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   const EvaluationRequest evaluationRequest{request.stop, request.predictNextStates};
-  auto enough = [&] { return !request.evaluateAll && result.feasibleCount >= request.feasibleLimit; };
+  auto enough = [&] {
+    return !request.evaluateAll && result.feasibleCount >= request.feasibleLimit;
+  };
   tbb::task_arena arena(request.threads);
   const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
   std::size_t done = 0;

@@ -1,6 +1,7 @@
 // The OMPL adapter for transits: SE(2) for the hand's pose, a validity checker over the planning
 // context's state, RRTConnect seeded locally, and a deterministic greedy shortcut instead of
 // OMPL's randomised simplifier (whose generator cannot be seeded per call in OMPL 1.5).
+#include <fmt/format.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -9,7 +10,6 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
-#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -199,14 +199,14 @@ Transit planTransit(const PlanningContext& context, const TransitRequest& reques
   int iterations = 0;
   const TerminationCondition stop = request.stop;
   const int maxIterations = request.maxIterations;
-  const ob::PlannerTerminationCondition ptc(
-      [&] { return ++iterations > maxIterations || stop(); });
+  const ob::PlannerTerminationCondition ptc([&] { return ++iterations > maxIterations || stop(); });
   const ob::PlannerStatus status = setup.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     out.failure = stop() ? "the time budget ran out while planning the transit"
-                         : fmt::format("no collision-free motion found in {} RRTConnect "
-                                       "iterations (clearance {:.1f} mm)",
-                                       maxIterations, request.clearance * 1e3);
+                         : fmt::format(
+                               "no collision-free motion found in {} RRTConnect "
+                               "iterations (clearance {:.1f} mm)",
+                               maxIterations, request.clearance * 1e3);
     return out;
   }
   spdlog::debug("transit: RRTConnect found a motion in {} iterations", iterations);

@@ -10,9 +10,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // Degrees rounded to 1e-9 so that a yaw written as 30 reads back as 30 (as plan_output does).
-Json poseJson(const Pose2& X) {
-  return {X.x(), X.y(), std::round(X.yawDegrees() * 1e9) / 1e9};
-}
+Json poseJson(const Pose2& X) { return {X.x(), X.y(), std::round(X.yawDegrees() * 1e9) / 1e9}; }
 
 Json stepJson(const Scene& scene, const TaskStep& step) {
   const PlannedAction& a = step.action;
@@ -82,8 +80,8 @@ std::vector<FinalPose> finalPoses(const Scene& scene, const SceneState& state) {
       if (!k) continue;
       const Pose2& X = state.objects[i][*k].X_WO;
       const Pose2& X0 = initial.objects[i][0].X_WO;
-      const bool moved = (X.translation() - X0.translation()).norm() > 1e-9 ||
-                         std::abs(X.yaw() - X0.yaw()) > 1e-9;
+      const bool moved =
+          (X.translation() - X0.translation()).norm() > 1e-9 || std::abs(X.yaw() - X0.yaw()) > 1e-9;
       out.push_back({scene.objects[i].name, p, X, moved});
     }
   }
@@ -116,11 +114,12 @@ std::string taskResultToJson(const Scene& scene, const TaskResult& result, int i
   out["evaluations"] = result.evaluations;
   out["terminated"] = result.terminated;
   const PredictionCounts& c = result.counts;
-  out["predictions"] = {{"count", c.predictions},
-                        {"engine_fallbacks", c.fallbacks},
-                        {"fallback_share", c.predictions > 0 ? static_cast<double>(c.fallbacks) /
-                                                                   static_cast<double>(c.predictions)
-                                                             : 0.0}};
+  out["predictions"] = {
+      {"count", c.predictions},
+      {"engine_fallbacks", c.fallbacks},
+      {"fallback_share", c.predictions > 0
+                             ? static_cast<double>(c.fallbacks) / static_cast<double>(c.predictions)
+                             : 0.0}};
   out["explanation"] = result.plan ? Json(nullptr) : explanationJson(scene, result.explanation);
   return out.dump(indent) + "\n";
 }

@@ -61,8 +61,8 @@ struct Node {
   long id = 0;
   SceneState state;
   std::vector<TaskStep> steps;
-  double travel = 0.0;  // hand travel so far [m]
-  Pose2 X_WH;           // where the hand is
+  double travel = 0.0;    // hand travel so far [m]
+  Pose2 X_WH;             // where the hand is
   bool backedOut = true;  // false: the last push's back-out is still to be found (in `state`)
   /// Grasp candidates (by index) the last action's object was blocking: tried first.
   std::vector<int> tryFirst;
@@ -88,7 +88,7 @@ struct GoalTest {
   std::map<std::size_t, std::vector<int>> blockedBy;  // object → grasp candidates it blocks
   std::map<std::string, int> rejections;
   int candidates = 0;
-  int blocked = 0;  // rejected grasps that name a movable object
+  int blocked = 0;    // rejected grasps that name a movable object
   int noTransit = 0;  // feasible grasps the hand cannot reach
 };
 
@@ -150,11 +150,12 @@ class Search {
     const WorldRect bounds = transitBounds(context, {request_.X_WH_rest, node->X_WH});
     if (!node->backedOut && !backOut(*node, context, bounds)) return;
     GoalTest goal = testGoal(*node, context, bounds);
-    spdlog::debug("task: state {} after {} action{}, travel {:.3f} m: {}, {} grasps blocked by {} "
-                  "object{}",
-                  node->id, node->steps.size(), node->steps.size() == 1 ? "" : "s", node->travel,
-                  goal.grasp ? "a grasp" : fmt::format("no grasp ({} unreachable)", goal.noTransit), goal.blocked, goal.blockedBy.size(),
-                  goal.blockedBy.size() == 1 ? "" : "s");
+    spdlog::debug(
+        "task: state {} after {} action{}, travel {:.3f} m: {}, {} grasps blocked by {} "
+        "object{}",
+        node->id, node->steps.size(), node->steps.size() == 1 ? "" : "s", node->travel,
+        goal.grasp ? "a grasp" : fmt::format("no grasp ({} unreachable)", goal.noTransit),
+        goal.blocked, goal.blockedBy.size(), goal.blockedBy.size() == 1 ? "" : "s");
     if (node->steps.empty()) root_ = goal;
     if (goal.grasp) {
       TaskPlan plan;
@@ -178,8 +179,8 @@ class Search {
   // After a push, the hand backs out along its approach until it keeps the clearance.
   bool backOut(Node& node, const PlanningContext& context, const WorldRect& bounds) {
     TaskStep& last = node.steps.back();
-    const auto s = clearBehind(context, last.action.X_WH_end(), request_.transitClearance,
-                               bounds, kMaxBackOut);
+    const auto s = clearBehind(context, last.action.X_WH_end(), request_.transitClearance, bounds,
+                               kMaxBackOut);
     if (!s) {
       ++reports_[last.action.candidate.object].tried[last.action.primitive].noTransit;
       return false;
@@ -210,8 +211,8 @@ class Search {
       transit.X_WH_to = X_WH_goal;
       transit.clearance = request_.transitClearance;
       transit.bounds = bounds;
-      transit.seed = mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node.id)),
-                             transitCount_++);
+      transit.seed =
+          mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node.id)), transitCount_++);
       transit.stop = stop_;
       Transit found = planTransit(context, transit);
       if (found.found) {
@@ -306,36 +307,36 @@ class Search {
   void testGrasps(const Node& node, const PlanningContext& context, const WorldRect& bounds,
                   const ActionPrimitive& primitive, PlanResult& r, GoalTest& goal,
                   std::vector<int>& settled) {
-      for (auto& outcome : r.evaluations) {
-        if (!outcome.feasible) {
-          ++goal.rejections[outcome.reasonCode];
-          if (!outcome.blockers.empty()) ++goal.blocked;
-          for (std::size_t b : outcome.blockers) {
-            goal.blockedBy[b].push_back(outcome.action.candidate.index);
-          }
-          if (outcome.blockers.empty() && outcome.reasonCode != reason::kNoStartPose &&
-              outcome.reasonCode != reason::kBudgetExhausted) {
-            settled.push_back(outcome.action.candidate.index);
-          }
-          continue;
+    for (auto& outcome : r.evaluations) {
+      if (!outcome.feasible) {
+        ++goal.rejections[outcome.reasonCode];
+        if (!outcome.blockers.empty()) ++goal.blocked;
+        for (std::size_t b : outcome.blockers) {
+          goal.blockedBy[b].push_back(outcome.action.candidate.index);
         }
-        Way way = wayTo(node, context, bounds, outcome.action.X_WH_start);
-        if (!way.waypoints) {
-          ++goal.noTransit;
-          if (!way.blockers.empty()) ++goal.blocked;
-          for (std::size_t b : way.blockers) {
-            goal.blockedBy[b].push_back(outcome.action.candidate.index);
-          }
-          continue;
+        if (outcome.blockers.empty() && outcome.reasonCode != reason::kNoStartPose &&
+            outcome.reasonCode != reason::kBudgetExhausted) {
+          settled.push_back(outcome.action.candidate.index);
         }
-        TaskStep step{outcome.action, std::move(*way.waypoints), 0.0};
-        if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
-        auto exact = withNextState(primitive, context, outcome);
-        if (!exact) continue;
-        step.action = exact->action;
-        goal.grasp = std::move(step);
-        goal.predicted = std::move(exact->next);
+        continue;
       }
+      Way way = wayTo(node, context, bounds, outcome.action.X_WH_start);
+      if (!way.waypoints) {
+        ++goal.noTransit;
+        if (!way.blockers.empty()) ++goal.blocked;
+        for (std::size_t b : way.blockers) {
+          goal.blockedBy[b].push_back(outcome.action.candidate.index);
+        }
+        continue;
+      }
+      TaskStep step{outcome.action, std::move(*way.waypoints), 0.0};
+      if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
+      auto exact = withNextState(primitive, context, outcome);
+      if (!exact) continue;
+      step.action = exact->action;
+      goal.grasp = std::move(step);
+      goal.predicted = std::move(exact->next);
+    }
   }
 
   // The objects blocking the most grasps, most first (then in scene order).
@@ -363,8 +364,8 @@ class Search {
           if (c.object == blocker) order.push_back(c);
         }
         order = shuffledCandidates(
-            std::move(order), mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node->id)),
-                                      blocker));
+            std::move(order),
+            mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node->id)), blocker));
         // Pushes away from the target first.
         std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
           const double a = c.approachDeg * M_PI / 180.0;
@@ -383,7 +384,8 @@ class Search {
         auto clearing = [&](const ActionOutcome* o) {
           double least = std::numeric_limits<double>::infinity();
           for (const auto& p : o->action.predicted) {
-            if (p.name == moved.name) least = std::min(least, (p.final.translation() - target).norm());
+            if (p.name == moved.name)
+              least = std::min(least, (p.final.translation() - target).norm());
           }
           return least;
         };
@@ -402,9 +404,8 @@ class Search {
           if (!exact) continue;
           auto child = std::make_shared<Node>();
           child->id = nextId_++;
-          const bool targetStays =
-              samePoses(exact->next->objects[context.targetIndex()],
-                        node->state.objects[context.targetIndex()]);
+          const bool targetStays = samePoses(exact->next->objects[context.targetIndex()],
+                                             node->state.objects[context.targetIndex()]);
           if (targetStays) child->settled = goal.settled;
           child->state = std::move(*exact->next);
           child->steps = node->steps;
@@ -430,9 +431,9 @@ class Search {
       ++tried.rejections[outcome.reasonCode];
       sentences.emplace(outcome.reasonCode, outcome.reason);
     }
-    const auto most = std::max_element(
-        tried.rejections.begin(), tried.rejections.end(),
-        [](const auto& a, const auto& b) { return a.second < b.second; });
+    const auto most =
+        std::max_element(tried.rejections.begin(), tried.rejections.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
     if (most != tried.rejections.end() && sentences.count(most->first)) {
       tried.example = sentences[most->first];
     }
@@ -463,17 +464,18 @@ class Search {
     for (const auto& b : e.blockers) {
       names.push_back(fmt::format("'{}' ({})", scene_.objects[b.object].name, b.graspsBlocked));
     }
-    const std::string within =
-        result_.terminated ? "before the budget ran out"
-                           : fmt::format("within {} action{}", request_.maxActions,
-                                         request_.maxActions == 1 ? "" : "s");
+    const std::string within = result_.terminated
+                                   ? "before the budget ran out"
+                                   : fmt::format("within {} action{}", request_.maxActions,
+                                                 request_.maxActions == 1 ? "" : "s");
     e.summary =
         names.empty()
-            ? fmt::format("no plan {}: none of the {} grasps is blocked by an object that could "
-                          "be moved first",
-                          within, e.graspCandidates)
-            : fmt::format("no plan {}: of {} grasps, {} are blocked by movable objects: {}",
-                          within, e.graspCandidates, root_->blocked, fmt::join(names, ", "));
+            ? fmt::format(
+                  "no plan {}: none of the {} grasps is blocked by an object that could "
+                  "be moved first",
+                  within, e.graspCandidates)
+            : fmt::format("no plan {}: of {} grasps, {} are blocked by movable objects: {}", within,
+                          e.graspCandidates, root_->blocked, fmt::join(names, ", "));
   }
 
   const Scene& scene_;

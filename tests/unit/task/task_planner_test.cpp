@@ -21,7 +21,8 @@ using ::testing::HasSubstr;
 
 constexpr PrimitiveInfo kClutterGrasp{
     "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
-constexpr PrimitiveInfo kPush{"push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+constexpr PrimitiveInfo kPush{
+    "push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
 
 Scene bundled(const std::string& name) {
   auto loaded = loadSceneFile(testing::sourceRoot() / "scenes" / name);
@@ -131,8 +132,8 @@ TEST(TaskPlanner, ATransitGoesAroundWhatIsInItsWay) {
   bool blocked = false;
   for (int s = 0; s <= 100; ++s) {
     const double t = s / 100.0;
-    const Pose2 X(transit.front().translation() +
-                      t * (transit[transit.size() - 2].translation() - transit.front().translation()),
+    const Pose2 X(transit.front().translation() + t * (transit[transit.size() - 2].translation() -
+                                                       transit.front().translation()),
                   0.0);
     blocked = blocked || !handIsClear(context, X, 0.005, bounds);
   }

@@ -105,9 +105,8 @@ struct CLUTTERPLAN_API TaskResult {
 CLUTTERPLAN_API Pose2 defaultRestPose(const Scene& scene);
 
 /// Plans with `primitives` (set up; at least one grasps the target).
-CLUTTERPLAN_API TaskResult planTask(const Scene& scene,
-                                    const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
-                                    std::shared_ptr<const ObjectPushModel> model,
-                                    const TaskRequest& request);
+CLUTTERPLAN_API TaskResult
+planTask(const Scene& scene, const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
+         std::shared_ptr<const ObjectPushModel> model, const TaskRequest& request);
 
 }  // namespace clutterplan
