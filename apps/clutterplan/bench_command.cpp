@@ -13,6 +13,7 @@
 #include "area_option.hpp"
 #include "bench_check.hpp"
 #include "bench_scaling.hpp"
+#include "bench_task.hpp"
 #include "checker_options.hpp"
 #include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
@@ -53,6 +54,7 @@ struct BenchCommandOptions {
   bool noProgress = false;
   int threads = 1;
   ScalingCommandOptions scaling;
+  TaskBenchOptions task;
 };
 
 // The command as it could be typed again (options in a fixed order), for summary.md and bench.log.
@@ -241,17 +243,23 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   addScalingOptions(*command, o->scaling);
+  addTaskBenchOptions(*command, o->task);
   // The scaling study draws its own scenes and plans with one primitive, unchecked: the
   // benchmark's scene, primitive and check options would be silently ignored, so refuse them.
   for (const char* benchOnly :
        {"--scenes", "--objects", "--area", "--shelf", "--primitives", "--complexity-primitive",
         "--most-complex", "--check", "--threads", "--uncertainty", "--samples", "--differential"}) {
     command->get_option("--scaling")->excludes(command->get_option(benchOnly));
+    command->get_option("--task")->excludes(command->get_option(benchOnly));
   }
+  command->get_option("--task")->excludes(command->get_option("--scaling"));
   auto plugins = addPluginOptions(*command);
   auto models = addPushModelOptions(*command);
   command->callback([&action, o, plugins, models] {
     action = [o, plugins, models] {
+      if (o->task.enabled) {
+        return runTaskBenchCommand(o->task, o->seed, o->out, o->noProgress, *plugins, *models);
+      }
       if (o->scaling.enabled) {
         ScalingCommandOptions scaling = o->scaling;
         scaling.seed = o->seed;  // --seed: the first scene of every object count

@@ -99,7 +99,7 @@ ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   const bool grasp = kind_ == ActionKind::kGrasp;
   // Step 2 (a push travels as far as its candidate says).
   if (!grasp) {
-    d_ = e_.action.candidate.distance;
+    d_ = e_.action.candidate.distance + e_.action.candidate.backOff;
   } else if (policy_.targetMayMove ? pushDistanceToGrasp() : distanceToStandingTarget()) {
     return std::move(e_);
   }

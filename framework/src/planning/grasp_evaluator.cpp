@@ -144,6 +144,15 @@ std::optional<Pose2> startPoseOn(const PlanningContext& context, std::size_t obj
     }
     backup = hi;
   }
+  if (candidate.backOff > 0.0) {  // farther back, then free again
+    backup += candidate.backOff;
+    const HandAtYaw behind(context, onTarget, at(-backup), at(-(backup + limit + kBackupStep)));
+    const double most = backup + limit;
+    while (behind.overlapsAnything(at(-backup))) {
+      backup += kBackupStep;
+      if (backup > most) return std::nullopt;
+    }
+  }
   return advanced(onTarget, -backup);
 }
 

@@ -84,6 +84,13 @@ ActionOutcome evaluatePush(const PlanningContext& context, const ActionCandidate
                                         policy.maxBackup, scene.objects[candidate.object].name));
   }
   e.action.X_WH_start = *start;
+  if (candidate.backOff > 0.0) {  // the hand travels as far as it started behind the contact
+    ActionCandidate atContact = candidate;
+    atContact.backOff = 0.0;
+    if (const auto contact = startPoseOn(context, candidate.object, atContact, policy.maxBackup)) {
+      e.action.candidate.backOff = (contact->translation() - start->translation()).norm();
+    }
+  }
   // The grasp's checks with what a push lets move: other objects, never the target.
   GraspPolicy checks;
   checks.targetMayMove = false;

@@ -16,6 +16,28 @@ double unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x
 
 constexpr double kWallThickness = 0.02;
 
+// Walls on the left, right and back of the area [0, x] × [0, y].
+void addShelfWalls(Scene& scene, double x, double y) {
+  const double t = kWallThickness;
+  scene.obstacles.push_back(
+      {"left_wall", Box(Vec2(t, y + t)), Pose2(-0.5 * t, 0.5 * (y + t), 0.0), std::nullopt});
+  scene.obstacles.push_back(
+      {"right_wall", Box(Vec2(t, y + t)), Pose2(x + 0.5 * t, 0.5 * (y + t), 0.0), std::nullopt});
+  scene.obstacles.push_back(
+      {"back_wall", Box(Vec2(x + 2 * t, t)), Pose2(0.5 * x, y + 0.5 * t, 0.0), std::nullopt});
+  scene.planner.approachDeg = {30.0, 150.0, 10.0};  // reach in through the open front
+}
+
+bool freeOf(const Scene& scene, const Shape& shape, const Pose2& X_WO) {
+  for (const auto& other : scene.objects) {
+    if (overlaps(shape, X_WO, other.shape, other.X_WO, 0.0)) return false;
+  }
+  for (const auto& wall : scene.obstacles) {
+    if (overlaps(shape, X_WO, wall.shape, wall.X_WO, 0.0)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const std::vector<CatalogObject>& householdCatalog() {
@@ -46,16 +68,7 @@ Scene generateScene(const SceneGeneratorOptions& options) {
   scene.name = fmt::format("random_{}_objects_seed_{}{}", options.objects, options.seed,
                            options.shelf ? "_shelf" : "");
   scene.planner.seed = options.seed;
-  if (options.shelf) {
-    const double t = kWallThickness;
-    scene.obstacles.push_back({"left_wall", Box(Vec2(t, options.areaY + t)),
-                               Pose2(-0.5 * t, 0.5 * (options.areaY + t), 0.0), std::nullopt});
-    scene.obstacles.push_back({"right_wall", Box(Vec2(t, options.areaY + t)),
-                               Pose2(options.areaX + 0.5 * t, 0.5 * (options.areaY + t), 0.0), std::nullopt});
-    scene.obstacles.push_back({"back_wall", Box(Vec2(options.areaX + 2 * t, t)),
-                               Pose2(0.5 * options.areaX, options.areaY + 0.5 * t, 0.0), std::nullopt});
-    scene.planner.approachDeg = {30.0, 150.0, 10.0};  // reach in through the open front
-  }
+  if (options.shelf) addShelfWalls(scene, options.areaX, options.areaY);
   std::vector<std::size_t> targetKinds;
   for (std::size_t k = 0; k < catalog.size(); ++k) {
     if (catalog[k].canBeTarget) targetKinds.push_back(k);
@@ -68,14 +81,7 @@ Scene generateScene(const SceneGeneratorOptions& options) {
     bool placed = false;
     for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
       const Pose2 X_WO(unit(rng) * options.areaX, unit(rng) * options.areaY, (2.0 * unit(rng) - 1.0) * kPi);
-      bool free = true;
-      for (const auto& other : scene.objects) {
-        free = free && !overlaps(shape, X_WO, other.shape, other.X_WO, 0.0);
-      }
-      for (const auto& wall : scene.obstacles) {
-        free = free && !overlaps(shape, X_WO, wall.shape, wall.X_WO, 0.0);
-      }
-      if (!free) continue;
+      if (!freeOf(scene, shape, X_WO)) continue;
       scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}, {}});
       placed = true;
     }
@@ -88,6 +94,47 @@ Scene generateScene(const SceneGeneratorOptions& options) {
   if (options.uncertainty) {
     for (auto& object : scene.objects) object.uncertainty = options.uncertainty;
     scene.planner.uncertaintySamples = options.uncertaintySamples;
+  }
+  return scene;
+}
+
+Scene generateDenseShelf(const DenseShelfOptions& options) {
+  if (options.cylinders < 1) throw InvalidArgument("a shelf needs at least one cylinder");
+  const double r = options.radius;
+  if (!(r > 0 && options.width > 2 * r && options.depth > 2 * r && options.targetBand > 0)) {
+    throw InvalidArgument(fmt::format("a {} x {} m shelf cannot hold cylinders of radius {} m",
+                                      options.width, options.depth, r));
+  }
+  std::mt19937_64 rng(options.seed);
+  Scene scene;
+  scene.name = fmt::format("dense_shelf_{}_cylinders_seed_{}", options.cylinders, options.seed);
+  scene.planner.seed = options.seed;
+  addShelfWalls(scene, options.width, options.depth);
+  const Shape cylinder = Circle(r);
+  for (int i = 0; i < options.cylinders; ++i) {
+    const bool target = i == 0;
+    // The target's centre in the back band, the others anywhere, every footprint inside.
+    const double yLow = target ? std::max(r, options.depth - options.targetBand) : r;
+    bool placed = false;
+    for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
+      const Pose2 X_WO(r + unit(rng) * (options.width - 2 * r),
+                       yLow + unit(rng) * (options.depth - r - yLow), 0.0);
+      if (!freeOf(scene, cylinder, X_WO)) continue;
+      scene.objects.push_back({target ? std::string("target") : fmt::format("cylinder_{}", i),
+                               cylinder,
+                               X_WO,
+                               target,
+                               {},
+                               {},
+                               {}});
+      placed = true;
+    }
+    if (!placed) {
+      throw InvalidArgument(
+          fmt::format("could not place cylinder {} of {} without overlap in {} "
+                      "attempts",
+                      i + 1, options.cylinders, options.maxAttemptsPerObject));
+    }
   }
   return scene;
 }

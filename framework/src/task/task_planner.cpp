@@ -25,6 +25,16 @@ constexpr double kSinkTolerance = 1e-3;
 constexpr double kStraightStep = 0.002;  // the straight approach and back-out, checked every [m]
 constexpr double kMaxApproach = 0.15;    // longest straight approach to a start pose [m]
 constexpr double kMaxBackOut = 0.30;     // longest back-out after a push [m]
+// Starting an action from outside: a back-off of up to 40 cm, searched every 2 cm, to a pose
+// with a free corridor of 10 cm behind it.
+constexpr double kMaxBackOffFromOutside = 0.40;
+constexpr double kCorridorStep = 0.02;
+constexpr double kCorridor = 0.10;
+// Blockers tried per one moved: the most blocking are tried first, until blockersPerState of
+// them have a successor (many cannot be moved, or not reached).
+constexpr int kBlockersTriedPerMoved = 3;
+// Rounds of a state's grasp test (each up to graspsPerState feasible grasps the hand is sent to).
+constexpr int kGraspRounds = 3;
 // Feasible actions on a blocker found per one kept as a successor: the kept ones are those that
 // take it farthest from the target.
 constexpr int kConsideredPerKept = 3;
@@ -248,6 +258,69 @@ class Search {
     return out;
   }
 
+  // The nearest pose behind X_WH_start (every 2 cm, up to kMaxBackOff) that keeps the
+  // clearance with a free corridor of kCorridor behind it: where the hand can come from the
+  // outside and push through what lies between.
+  std::optional<double> freeCorridorBehind(const PlanningContext& context, const Pose2& X_WH_start,
+                                           const WorldRect& bounds) const {
+    auto clear = [&](double s) {
+      return handIsClear(context, advanced(X_WH_start, -s), request_.transitClearance, bounds);
+    };
+    for (double s = kCorridorStep; s <= kMaxBackOffFromOutside + 1e-12; s += kCorridorStep) {
+      if (!bounds.contains(advanced(X_WH_start, -s).translation())) return std::nullopt;
+      if (!clear(s)) continue;
+      bool corridor = true;
+      for (double t = s + kCorridorStep; corridor && t <= s + kCorridor + 1e-12;
+           t += kCorridorStep) {
+        corridor = clear(t);
+      }
+      if (corridor) return s;
+    }
+    return std::nullopt;
+  }
+
+  // An action's way from where the hand is: to its start, or, where that cannot be reached,
+  // the same action started from farther back along its approach (ActionCandidate::backOff),
+  // pushing through what lies between, if that is feasible and reachable.
+  struct Reached {
+    std::optional<ActionOutcome> outcome;  // the action as reached (with its back-off)
+    std::vector<Pose2> waypoints;
+    std::vector<std::size_t> blockers;  // without a way: the objects in it
+  };
+  Reached reach(const Node& node, const PlanningContext& context, const WorldRect& bounds,
+                const ActionPrimitive& primitive, const ActionOutcome& outcome) {
+    Reached out;
+    Way way = wayTo(node, context, bounds, outcome.action.X_WH_start);
+    if (way.waypoints) {
+      out.outcome = outcome;
+      out.waypoints = std::move(*way.waypoints);
+      return out;
+    }
+    out.blockers = std::move(way.blockers);
+    const auto backOff = outcome.action.candidate.backOff > 0.0
+                             ? std::nullopt
+                             : freeCorridorBehind(context, outcome.action.X_WH_start, bounds);
+    if (!backOff) return out;
+    ActionCandidate farther = outcome.action.candidate;
+    farther.backOff = *backOff;
+    ActionOutcome again = primitive.evaluate(context, farther, {stop_, false});
+    ++result_.evaluations;
+    result_.counts += again.counts;
+    if (!again.feasible) {
+      out.blockers.insert(out.blockers.end(), again.blockers.begin(), again.blockers.end());
+      std::sort(out.blockers.begin(), out.blockers.end());
+      out.blockers.erase(std::unique(out.blockers.begin(), out.blockers.end()), out.blockers.end());
+      return out;
+    }
+    again.action.primitive = primitive.name();
+    Way from = wayTo(node, context, bounds, again.action.X_WH_start);
+    if (!from.waypoints) return out;
+    out.outcome = std::move(again);
+    out.waypoints = std::move(*from.waypoints);
+    out.blockers.clear();
+    return out;
+  }
+
   PlanResult evaluate(const ActionPrimitive& primitive, const PlanningContext& context,
                       std::vector<ActionCandidate> order, int feasibleLimit) {
     PlanRequest plan;
@@ -290,8 +363,11 @@ class Search {
       std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
         return std::binary_search(node.tryFirst.begin(), node.tryFirst.end(), c.index);
       });
-      // In rounds of graspsPerState feasible ones, until one the hand reaches.
-      for (std::size_t from = 0; from < order.size() && !goal.grasp && !stop_();) {
+      // In rounds of graspsPerState feasible ones, until one the hand reaches (at most
+      // kGraspRounds: reaching is tried for a few only, as transits that fail are slow).
+      int rounds = 0;
+      for (std::size_t from = 0;
+           from < order.size() && !goal.grasp && !stop_() && rounds++ < kGraspRounds;) {
         std::vector<ActionCandidate> round(order.begin() + static_cast<long>(from), order.end());
         PlanResult r = evaluate(*primitive, context, std::move(round), request_.graspsPerState);
         from += r.evaluations.size();
@@ -320,8 +396,8 @@ class Search {
         }
         continue;
       }
-      Way way = wayTo(node, context, bounds, outcome.action.X_WH_start);
-      if (!way.waypoints) {
+      Reached way = reach(node, context, bounds, primitive, outcome);
+      if (!way.outcome) {
         ++goal.noTransit;
         if (!way.blockers.empty()) ++goal.blocked;
         for (std::size_t b : way.blockers) {
@@ -329,9 +405,9 @@ class Search {
         }
         continue;
       }
-      TaskStep step{outcome.action, std::move(*way.waypoints), 0.0};
+      TaskStep step{way.outcome->action, std::move(way.waypoints), 0.0};
       if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
-      auto exact = withNextState(primitive, context, outcome);
+      auto exact = withNextState(primitive, context, *way.outcome);
       if (!exact) continue;
       step.action = exact->action;
       goal.grasp = std::move(step);
@@ -346,8 +422,8 @@ class Search {
     std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
       return goal.blockedBy.at(a).size() > goal.blockedBy.at(b).size();
     });
-    if (static_cast<int>(out.size()) > request_.blockersPerState) {
-      out.resize(static_cast<std::size_t>(request_.blockersPerState));
+    if (static_cast<int>(out.size()) > kBlockersTriedPerMoved * request_.blockersPerState) {
+      out.resize(static_cast<std::size_t>(kBlockersTriedPerMoved * request_.blockersPerState));
     }
     return out;
   }
@@ -355,7 +431,10 @@ class Search {
   void addSuccessors(const std::shared_ptr<Node>& node, const PlanningContext& context,
                      const WorldRect& bounds, const GoalTest& goal) {
     const Vec2 target = context.samplesOf(context.targetIndex())[0].translation();
+    int movable = 0;  // blockers with a successor
     for (std::size_t blocker : rankedBlockers(goal)) {
+      if (movable == request_.blockersPerState) break;
+      const std::size_t before = open_.size();
       const Vec2 away = context.samplesOf(blocker)[0].translation() - target;
       for (const auto& primitive : movers_) {
         if (primitive->capabilities().actsOn != ActsOn::kOtherObject) continue;
@@ -395,12 +474,12 @@ class Search {
         for (const ActionOutcome* candidate : feasible) {
           if (kept == request_.actionsPerBlocker) break;
           const ActionOutcome& outcome = *candidate;
-          Way way = wayTo(*node, context, bounds, outcome.action.X_WH_start);
-          if (!way.waypoints) {
+          Reached way = reach(*node, context, bounds, *primitive, outcome);
+          if (!way.outcome) {
             ++tried.noTransit;
             continue;
           }
-          auto exact = withNextState(*primitive, context, outcome);
+          auto exact = withNextState(*primitive, context, *way.outcome);
           if (!exact) continue;
           auto child = std::make_shared<Node>();
           child->id = nextId_++;
@@ -409,7 +488,7 @@ class Search {
           if (targetStays) child->settled = goal.settled;
           child->state = std::move(*exact->next);
           child->steps = node->steps;
-          child->steps.push_back(TaskStep{exact->action, std::move(*way.waypoints), 0.0});
+          child->steps.push_back(TaskStep{exact->action, std::move(way.waypoints), 0.0});
           child->travel = node->travel + child->steps.back().travel();
           child->X_WH = exact->action.X_WH_end();
           child->backedOut = false;
@@ -419,6 +498,7 @@ class Search {
           ++kept;
         }
       }
+      if (open_.size() > before) ++movable;
     }
   }
 

@@ -21,6 +21,11 @@ struct ActionCandidate {
   double lateralOffset = 0.0;  // hand offset along its +y from the object's COM [m]
   std::size_t object = 0;      // the object acted on (scene index): the target, for grasps
   double distance = 0.0;       // hand travel, for actions that choose it (pushes) [m]
+  /// Start this much farther back along the approach than the first collision-free pose (then
+  /// at the first collision-free pose from there): the hand pushes through what lies between,
+  /// from where it can be reached. A push's `distance` is counted from the object's contact, so
+  /// the hand travels backOff more. 0 for the paper's start poses [m].
+  double backOff = 0.0;
 };
 
 /// Reason codes of rejected candidates (docs/primitives.md explains each).

@@ -38,4 +38,20 @@ struct SceneGeneratorOptions {
 /// A valid scene: no footprints overlap, exactly one target, the area's corner at the origin.
 CLUTTERPLAN_API Scene generateScene(const SceneGeneratorOptions& options);
 
+/// Dense shelves in the style of Papallas & Dogar (2020): N cylinders of one radius in a shelf
+/// walled on the left, right and back, the target among them at the back.
+struct DenseShelfOptions {
+  int cylinders = 10;        // the target included
+  double radius = 0.03;      // [m]
+  double width = 0.59;       // inner extent along x [m]
+  double depth = 0.60;       // inner extent along y, from the open front at y = 0 [m]
+  double targetBand = 0.15;  // the target's centre lies this close to the back wall, or closer [m]
+  std::uint64_t seed = 1;
+  int maxAttemptsPerObject = 10000;
+};
+
+/// A valid dense shelf: the target placed first, then the others uniformly, redrawn on overlap;
+/// approaches from the open front (30–150°).
+CLUTTERPLAN_API Scene generateDenseShelf(const DenseShelfOptions& options);
+
 }  // namespace clutterplan

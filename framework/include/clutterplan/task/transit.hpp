@@ -26,7 +26,7 @@ struct TransitRequest {
   std::uint64_t seed = 1;  // the sampler's; the same seed gives the same motion
   /// RRTConnect iterations before giving up (a node budget, so the outcome does not depend on
   /// the machine's speed); `stop` may cut it sooner.
-  int maxIterations = 3000;
+  int maxIterations = 1500;
   TerminationCondition stop;
 };
 

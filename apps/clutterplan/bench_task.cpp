@@ -1,0 +1,114 @@
+#include "bench_task.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "clutterplan/core/atomic_file.hpp"
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/experiments/task_study.hpp"
+#include "progress_bar.hpp"
+
+namespace clutterplan::app {
+
+void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options) {
+  command.add_flag("--task", options.enabled,
+                   "Instead of the benchmark: the task planner on dense shelves of cylinders, "
+                   "beside a single grasp primitive");
+  command
+      .add_option("--task-cylinders", options.cylinders,
+                  "Cylinders per shelf (the target included)")
+      ->delimiter(',')
+      ->capture_default_str();
+  command.add_option("--task-scenes", options.scenes, "Shelves per cylinder count")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  command
+      .add_option("--task-primitives", options.primitives, "Primitives the task planner sequences")
+      ->delimiter(',')
+      ->capture_default_str();
+  command
+      .add_option("--task-single", options.single, "The single grasp primitive it is compared with")
+      ->capture_default_str();
+  command.add_option("--max-actions", options.maxActions, "Most actions per task plan")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  command.add_option("--time-budget", options.timeBudgetS, "Wall-clock budget per task plan [s]")
+      ->check(CLI::Range(0.001, 3600.0))
+      ->capture_default_str();
+  command.add_option("--node-budget", options.nodeBudget, "Most states expanded per task plan")
+      ->check(CLI::Range(1L, 100000L))
+      ->capture_default_str();
+}
+
+int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std::string& out,
+                        bool noProgress, const PluginOptions& plugins,
+                        const PushModelOptions& models) {
+  const PluginRegistry registry = loadPluginRegistry(plugins);
+  TaskStudyOptions study;
+  study.single = createGraspPrimitiveReporting(registry, o.single);
+  if (!study.single) return toInt(ExitCode::kInvalidInput);
+  for (const auto& name : o.primitives) {
+    auto primitive = createPrimitiveReporting(registry, name);
+    if (!primitive) return toInt(ExitCode::kInvalidInput);
+    study.primitives.push_back(std::move(primitive));
+  }
+  study.cylinders = o.cylinders;
+  study.scenesPerCount = o.scenes;
+  study.seed = seed;
+  study.maxActions = o.maxActions;
+  study.timeBudgetS = o.timeBudgetS;
+  study.nodeBudget = o.nodeBudget;
+  auto stats = std::make_shared<PushModelStats>();
+  study.pushModel = makePushModelFactory(models, stats);
+  auto bar = std::make_shared<ProgressBar>(ProgressBar::wanted(noProgress));
+  bar->label("task");
+  study.progress = [bar](std::size_t done, std::size_t total) { bar->update(done, total); };
+  TaskStudyResult result;
+  try {
+    result = runTaskStudy(study);
+  } catch (const InvalidArgument& e) {
+    bar->clear();
+    spdlog::error("{}", e.what());
+    return toInt(ExitCode::kInvalidInput);
+  }
+  bar->clear();
+  const TaskBenchOptions defaults;
+  std::string command = fmt::format("clutterplan bench --task --task-cylinders {} --task-scenes {}",
+                                    fmt::join(o.cylinders, ","), o.scenes);
+  if (o.primitives != defaults.primitives) {
+    command += fmt::format(" --task-primitives {}", fmt::join(o.primitives, ","));
+  }
+  if (o.single != defaults.single) command += " --task-single " + o.single;
+  if (o.maxActions != defaults.maxActions)
+    command += fmt::format(" --max-actions {}", o.maxActions);
+  if (o.timeBudgetS != defaults.timeBudgetS)
+    command += fmt::format(" --time-budget {}", o.timeBudgetS);
+  if (o.nodeBudget != defaults.nodeBudget)
+    command += fmt::format(" --node-budget {}", o.nodeBudget);
+  if (seed != 1) command += fmt::format(" --seed {}", seed);
+  const std::filesystem::path dir(out);
+  std::filesystem::create_directories(dir);
+  for (const auto& [name, content] :
+       {std::pair<const char*, std::string>{"task.csv", taskStudyCsv(result)},
+        {"task.md", taskStudyMarkdown(result, command)}}) {
+    writeFileAtomically(dir / name, content);
+    spdlog::info("wrote {}", (dir / name).string());
+  }
+  std::cout << fmt::format("task: {} shelves in {:.1f} s ({})\n", result.runs.size(),
+                           result.seconds, stats->describe());
+  for (const auto& r : result.rows) {
+    std::cout << fmt::format(
+        "  {:>3} cylinders: {} alone {:>3}/{}, task planner {:>3}/{}, median {:.3f} s, 90th pct. "
+        "{:.3f} s, {:.2f} actions\n",
+        r.cylinders, result.single, r.singleSolved, r.scenes, r.taskSolved, r.scenes,
+        r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions);
+  }
+  return toInt(ExitCode::kSuccess);
+}
+
+}  // namespace clutterplan::app

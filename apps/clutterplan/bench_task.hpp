@@ -1,0 +1,31 @@
+#pragma once
+// `bench --task`: the task planner on dense shelves beside a single grasp primitive alone
+// (task.csv, task.md).
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include "plugin_options.hpp"
+#include "push_model_options.hpp"
+
+namespace clutterplan::app {
+
+struct TaskBenchOptions {
+  bool enabled = false;
+  std::vector<int> cylinders = {10, 15, 20, 25};
+  int scenes = 20;
+  std::vector<std::string> primitives = {"clutter_grasp", "push"};
+  std::string single = "clutter_grasp";
+  int maxActions = 3;
+  double timeBudgetS = 10.0;
+  long nodeBudget = 200;
+};
+
+void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options);
+
+int runTaskBenchCommand(const TaskBenchOptions& options, std::uint64_t seed, const std::string& out,
+                        bool noProgress, const PluginOptions& plugins,
+                        const PushModelOptions& models);
+
+}  // namespace clutterplan::app

@@ -1,0 +1,131 @@
+#include "clutterplan/experiments/task_study.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <chrono>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/experiments/bench_statistics.hpp"
+#include "clutterplan/planning/planner.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
+
+namespace clutterplan {
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t seed) {
+  DenseShelfOptions shelf;
+  shelf.cylinders = cylinders;
+  shelf.seed = seed;
+  const Scene scene = generateDenseShelf(shelf);
+  const auto model = o.pushModel ? o.pushModel(scene) : std::make_shared<const DirectPushModel>();
+  TaskStudyRun run;
+  run.cylinders = cylinders;
+  run.seed = seed;
+
+  auto t0 = std::chrono::steady_clock::now();
+  PlanRequest single;
+  single.threads = o.threads;
+  single.seed = scene.planner.seed;
+  const PlanResult alone = runPlanner(*o.single, PlanningContext(scene, model), single);
+  run.singleTimeS = secondsSince(t0);
+  run.singleSolved = alone.plan() != nullptr;
+
+  TaskRequest request;
+  request.maxActions = o.maxActions;
+  request.timeBudgetS = o.timeBudgetS;
+  request.nodeBudget = o.nodeBudget;
+  request.threads = o.threads;
+  request.seed = scene.planner.seed;
+  request.X_WH_rest = defaultRestPose(scene);
+  request.transitClearance = scene.planner.task.transitClearance;
+  t0 = std::chrono::steady_clock::now();
+  const TaskResult task = planTask(scene, o.primitives, model, request);
+  run.taskTimeS = secondsSince(t0);
+  run.taskSolved = task.plan.has_value();
+  run.actions = task.plan ? static_cast<int>(task.plan->steps.size()) : 0;
+  run.handTravel = task.plan ? task.plan->handTravel : 0.0;
+  run.nodesExpanded = task.nodesExpanded;
+  run.terminated = task.terminated;
+  run.fallbackShare = task.counts.predictions > 0 ? static_cast<double>(task.counts.fallbacks) /
+                                                        static_cast<double>(task.counts.predictions)
+                                                  : 0.0;
+  return run;
+}
+
+}  // namespace
+
+TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
+  if (o.cylinders.empty()) throw InvalidArgument("the task study needs cylinder counts");
+  for (int n : o.cylinders) {
+    if (n < 1) throw InvalidArgument(fmt::format("a shelf needs at least one cylinder, got {}", n));
+  }
+  if (o.scenesPerCount < 1) throw InvalidArgument("the task study needs at least one scene");
+  if (!o.single || o.primitives.empty()) {
+    throw InvalidArgument("the task study needs its primitives and a single-grasp baseline");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  TaskStudyResult result;
+  result.single = o.single->name();
+  for (const auto& p : o.primitives) result.primitives.push_back(p->name());
+  const std::size_t total = o.cylinders.size() * static_cast<std::size_t>(o.scenesPerCount);
+  for (int n : o.cylinders) {
+    TaskStudyRow row;
+    row.cylinders = n;
+    std::vector<double> times;
+    double actions = 0.0;
+    for (int k = 0; k < o.scenesPerCount; ++k) {
+      const TaskStudyRun run = runScene(o, n, o.seed + static_cast<std::uint64_t>(k));
+      ++row.scenes;
+      row.singleSolved += run.singleSolved;
+      row.taskSolved += run.taskSolved;
+      row.terminated += run.terminated;
+      times.push_back(run.taskTimeS);
+      actions += run.actions;
+      result.runs.push_back(run);
+      if (o.progress) o.progress(result.runs.size(), total);
+    }
+    row.medianTaskTimeS = median(times);
+    row.p90TaskTimeS = percentile(times, 90.0);
+    row.meanActions = row.taskSolved > 0 ? actions / row.taskSolved : 0.0;
+    result.rows.push_back(row);
+  }
+  result.seconds = secondsSince(t0);
+  return result;
+}
+
+std::string taskStudyCsv(const TaskStudyResult& result) {
+  std::string out =
+      "cylinders,seed,single_solved,single_time_s,task_solved,actions,task_time_s,"
+      "nodes_expanded,terminated,hand_travel_m,fallback_share\n";
+  for (const auto& r : result.runs) {
+    out += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{},{},{:.4f},{:.4f}\n", r.cylinders, r.seed,
+                       r.singleSolved ? 1 : 0, r.singleTimeS, r.taskSolved ? 1 : 0, r.actions,
+                       r.taskTimeS, r.nodesExpanded, r.terminated ? 1 : 0, r.handTravel,
+                       r.fallbackShare);
+  }
+  return out;
+}
+
+std::string taskStudyMarkdown(const TaskStudyResult& result, const std::string& command) {
+  std::string out = fmt::format(
+      "# The task planner on dense shelves\n\n`{}` ({:.0f} s). Task planner: {}; baseline: {} "
+      "alone.\n\n| cylinders | scenes | {} alone | task planner | median time [s] | 90th pct. "
+      "[s] | actions per plan | budget cut |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+      command, result.seconds, fmt::join(result.primitives, " + "), result.single, result.single);
+  auto share = [](int k, int n) {
+    return fmt::format("{} ({:.0f} %)", k, 100.0 * k / std::max(1, n));
+  };
+  for (const auto& r : result.rows) {
+    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {} |\n", r.cylinders,
+                       r.scenes, share(r.singleSolved, r.scenes), share(r.taskSolved, r.scenes),
+                       r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions, r.terminated);
+  }
+  return out;
+}
+
+}  // namespace clutterplan
