@@ -25,6 +25,8 @@ namespace og = ompl::geometric;
 namespace clutterplan {
 namespace {
 
+constexpr double kResolution = 0.004;  // motions are checked every 4 mm
+
 // OMPL's console goes to the project's logger (its informational lines at debug level).
 class SpdlogOutput final : public ompl::msg::OutputHandler {
  public:
@@ -178,9 +180,10 @@ Transit planTransit(const PlanningContext& context, const TransitRequest& reques
   setup.setStateValidityChecker([&](const ob::State* state) {
     return handIsClear(context, poseOf(state), request.clearance, request.bounds);
   });
-  // Checked every 2 mm of the hand's origin (and 2 mm of arc at its 10 cm reach).
+  // Checked every kResolution of the state space's distance: between two checks the hand's
+  // footprint moves at most about that far, so it keeps at least the clearance less half of it.
   const double extent = space->getMaximumExtent();
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(0.002 / extent);
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(kResolution / extent);
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   setState(start.get(), request.X_WH_from);
   setState(goal.get(), request.X_WH_to);

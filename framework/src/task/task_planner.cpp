@@ -223,6 +223,7 @@ class Search {
       transit.bounds = bounds;
       transit.seed =
           mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node.id)), transitCount_++);
+      transit.maxIterations = request_.transitIterations;
       transit.stop = stop_;
       Transit found = planTransit(context, transit);
       if (found.found) {

@@ -31,6 +31,9 @@ struct TaskRequest {
   std::uint64_t seed = 1;
   Pose2 X_WH_rest;                  // where the hand starts (defaultRestPose)
   double transitClearance = 0.005;  // transits keep this far from everything [m]
+  /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
+  /// take tens; one that fails costs all of them.
+  int transitIterations = 500;
   /// Per state: the objects that block the most grasps are moved, at most this many of them.
   int blockersPerState = 3;
   /// Per blocking object and primitive: feasible actions kept as successors, at most.
