@@ -250,7 +250,9 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
        {"--scenes", "--objects", "--area", "--shelf", "--primitives", "--complexity-primitive",
         "--most-complex", "--check", "--threads", "--uncertainty", "--samples", "--differential"}) {
     command->get_option("--scaling")->excludes(command->get_option(benchOnly));
-    command->get_option("--task")->excludes(command->get_option(benchOnly));
+    if (std::string(benchOnly) != "--check") {
+      command->get_option("--task")->excludes(command->get_option(benchOnly));
+    }
   }
   command->get_option("--task")->excludes(command->get_option("--scaling"));
   auto plugins = addPluginOptions(*command);
@@ -258,7 +260,9 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
   command->callback([&action, o, plugins, models] {
     action = [o, plugins, models] {
       if (o->task.enabled) {
-        return runTaskBenchCommand(o->task, o->seed, o->out, o->noProgress, *plugins, *models);
+        return runTaskBenchCommand(o->task, o->seed, o->out, o->noProgress, *plugins, *models,
+                                   o->check ? o->checker->checker : std::string(),
+                                   o->checker->tolerance);
       }
       if (o->scaling.enabled) {
         ScalingCommandOptions scaling = o->scaling;

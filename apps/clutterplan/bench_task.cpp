@@ -7,10 +7,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "checker_options.hpp"
 #include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/experiments/task_study.hpp"
+#include "clutterplan/task/task_check.hpp"
 #include "progress_bar.hpp"
 
 namespace clutterplan::app {
@@ -47,8 +49,14 @@ void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options) {
 
 int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std::string& out,
                         bool noProgress, const PluginOptions& plugins,
-                        const PushModelOptions& models) {
+                        const PushModelOptions& models, const std::string& checkerName,
+                        const CheckTolerance& tolerance) {
   const PluginRegistry registry = loadPluginRegistry(plugins);
+  std::shared_ptr<const PlanChecker> checker;
+  if (!checkerName.empty()) {
+    if (!checkerAvailableReporting(registry, checkerName)) return toInt(ExitCode::kUsageError);
+    checker = registry.createChecker(checkerName);
+  }
   TaskStudyOptions study;
   study.single = createGraspPrimitiveReporting(registry, o.single);
   if (!study.single) return toInt(ExitCode::kInvalidInput);
@@ -63,6 +71,12 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   study.maxActions = o.maxActions;
   study.timeBudgetS = o.timeBudgetS;
   study.nodeBudget = o.nodeBudget;
+  if (checker) {
+    const auto parameters = std::make_shared<ParameterSet>(checker->parameters());
+    study.check = [checker, parameters, tolerance](const Scene& scene, const TaskPlan& plan) {
+      return checkTaskPlan(*checker, *parameters, scene, plan, tolerance).agrees();
+    };
+  }
   auto stats = std::make_shared<PushModelStats>();
   study.pushModel = makePushModelFactory(models, stats);
   auto bar = std::make_shared<ProgressBar>(ProgressBar::wanted(noProgress));
@@ -91,6 +105,7 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   if (o.nodeBudget != defaults.nodeBudget)
     command += fmt::format(" --node-budget {}", o.nodeBudget);
   if (seed != 1) command += fmt::format(" --seed {}", seed);
+  if (checker) command += " --check";
   const std::filesystem::path dir(out);
   std::filesystem::create_directories(dir);
   for (const auto& [name, content] :
@@ -104,9 +119,10 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   for (const auto& r : result.rows) {
     std::cout << fmt::format(
         "  {:>3} cylinders: {} alone {:>3}/{}, task planner {:>3}/{}, median {:.3f} s, 90th pct. "
-        "{:.3f} s, {:.2f} actions\n",
+        "{:.3f} s, {:.2f} actions{}\n",
         r.cylinders, result.single, r.singleSolved, r.scenes, r.taskSolved, r.scenes,
-        r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions);
+        r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions,
+        checker ? fmt::format(", {}/{} agree in the replay", r.agreed, r.checked) : "");
   }
   return toInt(ExitCode::kSuccess);
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "clutterplan/planning/grasp_check.hpp"
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
 
@@ -24,8 +25,11 @@ struct TaskBenchOptions {
 
 void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options);
 
+/// With `checker` non-empty, every found plan is replayed by it (checkTaskPlan, default
+/// parameters, `tolerance`).
 int runTaskBenchCommand(const TaskBenchOptions& options, std::uint64_t seed, const std::string& out,
                         bool noProgress, const PluginOptions& plugins,
-                        const PushModelOptions& models);
+                        const PushModelOptions& models, const std::string& checker,
+                        const CheckTolerance& tolerance);
 
 }  // namespace clutterplan::app

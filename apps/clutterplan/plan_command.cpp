@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "clutterplan/task/plan_scene.hpp"
 #include "clutterplan/task/task_json.hpp"
 #include "clutterplan/viz/plan_svg.hpp"
+#include "clutterplan/viz/task_plan_svg.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
@@ -118,11 +120,25 @@ void printTaskSummary(const Scene& scene, const TaskResult& result) {
   }
 }
 
+void printTaskCheck(const TaskPlanCheck& check) {
+  int agreeing = 0;
+  for (const auto& r : check.replays) agreeing += r.agrees;
+  std::cout << fmt::format("check ({}): {} of {} replay{} of the whole plan agree{}\n",
+                           check.engine, agreeing, check.replays.size(),
+                           check.replays.size() == 1 ? "" : "s",
+                           check.agrees() ? "" : "; the plan does not come true");
+  for (const auto& r : check.replays) {
+    std::vector<std::string> pressures;
+    for (auto p : r.objectPressures) pressures.push_back(toString(p));
+    for (const auto& why : r.disagreements) {
+      std::cout << fmt::format("  [{}] {}\n", fmt::join(pressures, ","), why);
+    }
+  }
+}
+
 // What --task does not do yet, refused before any work.
 std::optional<std::string> unsupportedWithTask(const PlanOptions& o) {
   if (o.all) return "--all";
-  if (o.check) return "--check";
-  if (!o.svg.empty()) return "--svg";
   if (!o.out.empty()) return "--out";
   if (!o.primitive.empty()) return "--primitive (list them in planner.task.primitives)";
   return std::nullopt;
@@ -197,12 +213,20 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       if (planned.error == ScenePlanError::kUnknownChecker) return toInt(ExitCode::kUsageError);
       if (planned.error != ScenePlanError::kNone) return toInt(ExitCode::kInvalidInput);
       if (planned.task) {
+        const TaskPlanCheck* taskCheck = planned.taskCheck ? &*planned.taskCheck : nullptr;
         if (options->json) {
-          std::cout << taskResultToJson(*scene, *planned.task);
+          std::cout << taskResultToJson(*scene, *planned.task, taskCheck);
         } else {
           printTaskSummary(*scene, *planned.task);
+          if (taskCheck) printTaskCheck(*taskCheck);
         }
-        return toInt(planned.task->plan ? ExitCode::kSuccess : ExitCode::kNoFeasiblePlan);
+        if (!options->svg.empty()) {
+          writeOutput(options->svg, renderTaskPlanSvg(*scene, *planned.task));
+          if (options->svg != "-") spdlog::info("wrote {}", options->svg);
+        }
+        if (!planned.task->plan) return toInt(ExitCode::kNoFeasiblePlan);
+        return toInt(taskCheck && !taskCheck->agrees() ? ExitCode::kCheckDisagrees
+                                                       : ExitCode::kSuccess);
       }
       const PlanResult& result = *planned.result;
       const auto& check = planned.check;

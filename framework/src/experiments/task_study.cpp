@@ -51,6 +51,7 @@ TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t se
   run.handTravel = task.plan ? task.plan->handTravel : 0.0;
   run.nodesExpanded = task.nodesExpanded;
   run.terminated = task.terminated;
+  if (o.check && task.plan) run.agrees = o.check(scene, *task.plan);
   run.fallbackShare = task.counts.predictions > 0 ? static_cast<double>(task.counts.fallbacks) /
                                                         static_cast<double>(task.counts.predictions)
                                                   : 0.0;
@@ -71,6 +72,7 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   TaskStudyResult result;
   result.single = o.single->name();
+  result.checked = static_cast<bool>(o.check);
   for (const auto& p : o.primitives) result.primitives.push_back(p->name());
   const std::size_t total = o.cylinders.size() * static_cast<std::size_t>(o.scenesPerCount);
   for (int n : o.cylinders) {
@@ -84,6 +86,8 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
       row.singleSolved += run.singleSolved;
       row.taskSolved += run.taskSolved;
       row.terminated += run.terminated;
+      row.checked += run.agrees.has_value();
+      row.agreed += run.agrees.value_or(false);
       times.push_back(run.taskTimeS);
       actions += run.actions;
       result.runs.push_back(run);
@@ -101,12 +105,12 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
 std::string taskStudyCsv(const TaskStudyResult& result) {
   std::string out =
       "cylinders,seed,single_solved,single_time_s,task_solved,actions,task_time_s,"
-      "nodes_expanded,terminated,hand_travel_m,fallback_share\n";
+      "nodes_expanded,terminated,hand_travel_m,fallback_share,agrees\n";
   for (const auto& r : result.runs) {
-    out += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{},{},{:.4f},{:.4f}\n", r.cylinders, r.seed,
+    out += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{},{},{:.4f},{:.4f},{}\n", r.cylinders, r.seed,
                        r.singleSolved ? 1 : 0, r.singleTimeS, r.taskSolved ? 1 : 0, r.actions,
                        r.taskTimeS, r.nodesExpanded, r.terminated ? 1 : 0, r.handTravel,
-                       r.fallbackShare);
+                       r.fallbackShare, r.agrees ? (*r.agrees ? "1" : "0") : "");
   }
   return out;
 }
@@ -115,15 +119,17 @@ std::string taskStudyMarkdown(const TaskStudyResult& result, const std::string& 
   std::string out = fmt::format(
       "# The task planner on dense shelves\n\n`{}` ({:.0f} s). Task planner: {}; baseline: {} "
       "alone.\n\n| cylinders | scenes | {} alone | task planner | median time [s] | 90th pct. "
-      "[s] | actions per plan | budget cut |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n",
-      command, result.seconds, fmt::join(result.primitives, " + "), result.single, result.single);
+      "[s] | actions per plan | budget cut |{}\n|---:|---:|---:|---:|---:|---:|---:|---:|{}\n",
+      command, result.seconds, fmt::join(result.primitives, " + "), result.single, result.single,
+      result.checked ? " agree in the replay |" : "", result.checked ? "---:|" : "");
   auto share = [](int k, int n) {
     return fmt::format("{} ({:.0f} %)", k, 100.0 * k / std::max(1, n));
   };
   for (const auto& r : result.rows) {
-    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {} |\n", r.cylinders,
+    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {} |{}\n", r.cylinders,
                        r.scenes, share(r.singleSolved, r.scenes), share(r.taskSolved, r.scenes),
-                       r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions, r.terminated);
+                       r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions, r.terminated,
+                       result.checked ? " " + share(r.agreed, r.checked) + " |" : "");
   }
   return out;
 }

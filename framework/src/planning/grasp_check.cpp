@@ -32,7 +32,8 @@ const ObjectOutcome* predictionFor(const std::vector<ObjectOutcome>& predicted,
 
 PressureCheck comparePressure(const Scene& scene, const PlannedAction& grasp,
                               const std::vector<PressureDistribution>& pressures,
-                              const ReplayResult& replay, const CheckTolerance& tolerance) {
+                              const ReplayResult& replay, const CheckTolerance& tolerance,
+                              bool closes = true) {
   PressureCheck check;
   check.objectPressures = pressures;
   check.pressure = pressures.front();
@@ -42,7 +43,9 @@ PressureCheck comparePressure(const Scene& scene, const PlannedAction& grasp,
   check.targetGrasped = replay.targetGrasped.value_or(false);
   check.contacts = replay.contacts;
   check.steps = replay.steps;
-  if (!check.targetGrasped) check.disagreements.push_back("the target is not between the fingers");
+  if (closes && !check.targetGrasped) {
+    check.disagreements.push_back("the target is not between the fingers");
+  }
   for (const auto& c : replay.contacts) {
     check.disagreements.push_back(
         c.whileClosing ? fmt::format("'{}' touched '{}' while the fingers closed", c.a, c.b)
@@ -135,6 +138,22 @@ std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
   return out;
 }
 
+PressureCheck checkActionUnder(const PlanChecker& checker, const ParameterSet& parameters,
+                               const Scene& scene, const PlannedAction& action,
+                               const std::vector<PressureDistribution>& pressures, bool grasp,
+                               const CheckTolerance& tolerance) {
+  if (grasp && !scene.hand.isGripper())
+    throw InvalidArgument("checking a grasp needs a gripper hand");
+  ReplayRequest request;
+  request.X_WH0 = action.X_WH_start;
+  request.distance = action.pushDistance;
+  request.pressure = pressures.front();
+  request.objectPressures = pressures;
+  request.closeFingers = grasp;
+  const ReplayResult replay = checker.replay(scene, parameters, request);
+  return comparePressure(scene, action, pressures, replay, tolerance, grasp);
+}
+
 GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
                       const Scene& scene, const PlannedAction& grasp,
                       const CheckTolerance& tolerance) {
@@ -143,14 +162,8 @@ GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters
   out.engine = checker.name();
   out.tolerance = tolerance;
   for (auto& pressures : replayPressureCombinations(scene, grasp.predicted)) {
-    ReplayRequest request;
-    request.X_WH0 = grasp.X_WH_start;
-    request.distance = grasp.pushDistance;
-    request.pressure = pressures.front();
-    request.objectPressures = pressures;
-    request.closeFingers = true;
-    const ReplayResult replay = checker.replay(scene, parameters, request);
-    out.pressures.push_back(comparePressure(scene, grasp, pressures, replay, tolerance));
+    out.pressures.push_back(
+        checkActionUnder(checker, parameters, scene, grasp, pressures, true, tolerance));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/io/primitive_parameters.hpp"
+#include "clutterplan/task/task_check.hpp"
 
 namespace clutterplan {
 namespace {
@@ -65,10 +66,47 @@ std::shared_ptr<ActionPrimitive> setUpPrimitive(const Scene& scene, const std::s
   return primitive;
 }
 
+// Whether the checker the request names (if any) is loaded: a usage error when not, as it came
+// from the command line.
+bool checkerKnown(const PluginRegistry& registry, const std::string& name, ScenePlan& out) {
+  if (name.empty() || registry.find(kCheckerKind, name)) return true;
+  try {
+    registry.createChecker(name);  // the registry's message: what is available
+  } catch (const PluginError& e) {
+    addError(out, e.what());
+  }
+  out.error = ScenePlanError::kUnknownChecker;
+  return false;
+}
+
+struct CheckerSetUp {
+  std::shared_ptr<PlanChecker> checker;
+  ParameterSet parameters;
+};
+
+// The checker `name` (known) with the scene's planner.params values for it; nullopt after adding
+// the diagnostics that say why not.
+std::optional<CheckerSetUp> setUpChecker(const Scene& scene, const PluginRegistry& registry,
+                                         const std::string& name, ScenePlan& out) {
+  CheckerSetUp setUp;
+  try {
+    setUp.checker = registry.createChecker(name);
+  } catch (const PluginError& e) {
+    addError(out, e.what());
+    return std::nullopt;
+  }
+  auto parameters =
+      resolvePrimitiveParameters(scene, name, setUp.checker->parameters(), out.diagnostics);
+  if (!parameters) return std::nullopt;
+  setUp.parameters = std::move(*parameters);
+  return setUp;
+}
+
 // The task planner over the scene's planner.task.primitives.
 ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
                         const PluginRegistry& registry, const ScenePlanRequest& request) {
   ScenePlan out;
+  if (!checkerKnown(registry, request.checker, out)) return out;
   const TaskSettings& settings = scene.planner.task;
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
   bool grasps = false;
@@ -78,7 +116,9 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
     grasps = grasps || primitive->capabilities().graspsTarget;
     primitives.push_back(std::move(primitive));
   }
-  if (primitives.size() != settings.primitives.size()) {
+  std::optional<CheckerSetUp> checker;
+  if (!request.checker.empty()) checker = setUpChecker(scene, registry, request.checker, out);
+  if (primitives.size() != settings.primitives.size() || (!request.checker.empty() && !checker)) {
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
@@ -100,6 +140,10 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
   task.transitClearance = settings.transitClearance;
   task.stop = request.stop;
   out.task = planTask(scene, primitives, request.pushModel(scene), task);
+  if (checker && out.task->plan) {
+    out.taskCheck = checkTaskPlan(*checker->checker, checker->parameters, scene, *out.task->plan,
+                                  request.tolerance);
+  }
   return out;
 }
 
@@ -124,32 +168,11 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
-  std::shared_ptr<PlanChecker> checker;
-  std::optional<ParameterSet> checkerParameters;
-  if (!request.checker.empty()) {
-    if (!registry.find(kCheckerKind, request.checker)) {
-      try {
-        registry.createChecker(request.checker);  // the registry's message: what is available
-      } catch (const PluginError& e) {
-        addError(out, e.what());
-      }
-      out.error = ScenePlanError::kUnknownChecker;
-      return out;
-    }
-  }
+  if (!checkerKnown(registry, request.checker, out)) return out;
   const auto primitive = setUpPrimitive(scene, sceneFile, registry, name, out);
-  if (!request.checker.empty()) {
-    try {
-      checker = registry.createChecker(request.checker);
-    } catch (const PluginError& e) {
-      addError(out, e.what());
-      out.error = ScenePlanError::kInvalidInput;
-      return out;
-    }
-    checkerParameters =
-        resolvePrimitiveParameters(scene, request.checker, checker->parameters(), out.diagnostics);
-  }
-  if (!primitive || (checker && !checkerParameters)) {
+  std::optional<CheckerSetUp> checker;
+  if (!request.checker.empty()) checker = setUpChecker(scene, registry, request.checker, out);
+  if (!primitive || (!request.checker.empty() && !checker)) {
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }
@@ -163,8 +186,8 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
   plan.stop = request.stop;
   out.result = runPlanner(*primitive, context, plan);
   if (checker && out.result->plan()) {
-    out.check = checkGrasp(*checker, *checkerParameters, scene, out.result->plan()->action,
-                           request.tolerance);
+    out.check = checkGrasp(*checker->checker, checker->parameters, scene,
+                           out.result->plan()->action, request.tolerance);
   }
   return out;
 }

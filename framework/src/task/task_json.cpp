@@ -88,7 +88,25 @@ std::vector<FinalPose> finalPoses(const Scene& scene, const SceneState& state) {
   return out;
 }
 
-std::string taskResultToJson(const Scene& scene, const TaskResult& result, int indent) {
+static Json checkJson(const TaskPlanCheck& check) {
+  Json out = {{"engine", check.engine},
+              {"agrees", check.agrees()},
+              {"position_tolerance", check.tolerance.position},
+              {"yaw_tolerance_deg", check.tolerance.yawDeg}};
+  auto& replays = out["replays"] = Json::array();
+  for (const auto& r : check.replays) {
+    Json pressures = Json::array();
+    for (auto p : r.objectPressures) pressures.push_back(toString(p));
+    replays.push_back({{"object_pressures", std::move(pressures)},
+                       {"agrees", r.agrees},
+                       {"target_grasped", r.targetGrasped},
+                       {"disagreements", r.disagreements}});
+  }
+  return out;
+}
+
+std::string taskResultToJson(const Scene& scene, const TaskResult& result,
+                             const TaskPlanCheck* check, int indent) {
   Json out;
   out["schema_version"] = 1;
   out["status"] = result.plan ? "found" : "none";
@@ -121,6 +139,7 @@ std::string taskResultToJson(const Scene& scene, const TaskResult& result, int i
                              ? static_cast<double>(c.fallbacks) / static_cast<double>(c.predictions)
                              : 0.0}};
   out["explanation"] = result.plan ? Json(nullptr) : explanationJson(scene, result.explanation);
+  if (check != nullptr) out["check"] = checkJson(*check);
   return out.dump(indent) + "\n";
 }
 

@@ -128,6 +128,24 @@ TEST(BenchCli, UnknownCheckerIsRefusedBeforeAnythingRuns) {
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));
 }
 
+TEST(BenchCli, TaskComparesTheTaskPlannerWithASingleGraspOnDenseShelves) {
+  const auto dir = testing::scratchDir("cli_bench_task");
+  const auto r = bench("--task --task-cylinders 8 --task-scenes 2 --time-budget 5 --check --out " +
+                       dir.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const std::string csv = read(dir / "task.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header and two shelves
+  EXPECT_THAT(csv, HasSubstr("cylinders,seed,single_solved"));
+  const std::string md = read(dir / "task.md");
+  EXPECT_THAT(md, HasSubstr("`clutterplan bench --task --task-cylinders 8 --task-scenes 2 "
+                            "--time-budget 5 --check`"));
+  EXPECT_THAT(md, HasSubstr("agree in the replay"));
+  EXPECT_THAT(md, HasSubstr("| 8 | 2 |"));
+  EXPECT_THAT(r.output, HasSubstr("8 cylinders: clutter_grasp alone"));
+  EXPECT_EQ(bench("--task --scaling").exitCode, 2);
+  EXPECT_EQ(bench("--task --differential").exitCode, 2);
+}
+
 TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {
   const auto dir = testing::scratchDir("cli_bench_bad");
   EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 3);

@@ -71,6 +71,31 @@ TEST(CliTask, NoPlanExits4WithTheExplanation) {
   EXPECT_EQ(json["explanation"]["blockers"][0]["tried"]["push"]["feasible"], 0);
 }
 
+TEST(CliTask, SvgNumbersTheStepsWithTheirTransits) {
+  const auto dir = testing::scratchDir("task_cli_svg");
+  const std::string svg = (dir / "plan.svg").string();
+  const auto r =
+      run("plan --task --no-cache --svg " + svg + " " + scene("task_fig12a_touching.yaml"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto text = testing::runShell("cat " + svg).output;
+  EXPECT_THAT(text, HasSubstr("<g id=\"step_1\">"));
+  EXPECT_THAT(text, HasSubstr("<g id=\"step_2\">"));
+  EXPECT_THAT(text, HasSubstr("stroke-dasharray=\"6 3\""));  // the transits
+  EXPECT_THAT(text, HasSubstr("2 actions, hand travel"));
+}
+
+TEST(CliTask, CheckReplaysTheWholePlanInBox2d) {
+  const auto r = run("plan --task --check --no-cache " + scene("task_fig12a_touching.yaml"));
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("replays of the whole plan agree"));
+  const auto j = run("plan --task --check --json --no-cache " + scene("task_fig12a_touching.yaml"),
+                     " 2>/dev/null");
+  const auto json = nlohmann::json::parse(j.output);
+  EXPECT_EQ(json["check"]["engine"], "box2d");
+  EXPECT_EQ(json["check"]["agrees"], true);
+  EXPECT_GE(json["check"]["replays"].size(), 2u);
+}
+
 TEST(CliTask, MaxActionsOverridesTheScene) {
   const auto r =
       run("plan --task --max-actions 1 --no-cache " + scene("task_fig12a_touching.yaml"));
@@ -79,9 +104,9 @@ TEST(CliTask, MaxActionsOverridesTheScene) {
 }
 
 TEST(CliTask, OptionsThatDoNotFitAreUsageErrors) {
-  auto r = run("plan --task --svg /tmp/x.svg " + scene("shelf.yaml"));
+  auto r = run("plan --task --out /tmp/x.yaml " + scene("shelf.yaml"));
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("--svg does not work with --task yet"));
+  EXPECT_THAT(r.output, HasSubstr("--out does not work with --task yet"));
   r = run("plan --max-actions 2 " + scene("shelf.yaml"));
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("need --task"));

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,9 @@ struct TaskStudyOptions {
   long nodeBudget = 200;
   int threads = 1;                  // per plan (one scene at a time: timings are the point)
   BenchPushModelFactory pushModel;  // empty: the engine
+  /// Replays a found plan with a cross-checker (checkTaskPlan) and says whether it agrees;
+  /// empty: no check column.
+  std::function<bool(const Scene&, const TaskPlan&)> check;
   std::function<void(std::size_t done, std::size_t total)> progress;  // in scenes
 };
 
@@ -43,6 +47,7 @@ struct TaskStudyRun {
   bool terminated = false;
   double handTravel = 0.0;
   double fallbackShare = 0.0;
+  std::optional<bool> agrees;  // the cross-check of a found plan, with a check
 };
 
 struct TaskStudyRow {
@@ -54,6 +59,8 @@ struct TaskStudyRow {
   double p90TaskTimeS = 0.0;
   double meanActions = 0.0;  // over solved scenes
   int terminated = 0;        // scenes whose search a budget cut
+  int checked = 0;           // found plans replayed by the cross-checker
+  int agreed = 0;            // of them, agreeing
 };
 
 struct TaskStudyResult {
@@ -61,6 +68,7 @@ struct TaskStudyResult {
   std::vector<TaskStudyRow> rows;  // one per cylinder count
   std::string single;              // the baseline's name
   std::vector<std::string> primitives;
+  bool checked = false;  // a check ran
   double seconds = 0.0;
 };
 

@@ -74,6 +74,15 @@ inline constexpr std::size_t kMaxPressureCombinations = 16;
 CLUTTERPLAN_API std::vector<std::vector<PressureDistribution>> replayPressureCombinations(
     const Scene& scene, const std::vector<ObjectOutcome>& predicted);
 
+/// Replays `action` once, under `pressures` (one per object, scene order), and compares as
+/// checkGrasp does. A grasp closes the fingers and must hold the target; a push (grasp false)
+/// does neither. For task plans, which replay their actions one after the other.
+CLUTTERPLAN_API PressureCheck checkActionUnder(const PlanChecker& checker,
+                                               const ParameterSet& parameters, const Scene& scene,
+                                               const PlannedAction& action,
+                                               const std::vector<PressureDistribution>& pressures,
+                                               bool grasp, const CheckTolerance& tolerance = {});
+
 /// Replays `grasp` under each combination of replayPressureCombinations() and compares.
 CLUTTERPLAN_API GraspCheck checkGrasp(const PlanChecker& checker, const ParameterSet& parameters,
                                       const Scene& scene, const PlannedAction& grasp,

@@ -14,6 +14,7 @@
 #include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/planner.hpp"
 #include "clutterplan/planning/plugin.hpp"
+#include "clutterplan/task/task_check.hpp"
 #include "clutterplan/task/task_planner.hpp"
 
 namespace clutterplan {
@@ -56,6 +57,7 @@ struct CLUTTERPLAN_API ScenePlan {
   std::optional<PlanResult> result;  // a single action's, unless error
   std::optional<TaskResult> task;    // instead, when the request asked for a task plan
   std::optional<GraspCheck> check;   // with a checker, when a single action was found
+  std::optional<TaskPlanCheck> taskCheck;  // with a checker, when a task plan was found
 
   const ActionOutcome* plan() const { return result ? result->plan() : nullptr; }
 };

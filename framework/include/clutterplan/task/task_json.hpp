@@ -4,12 +4,15 @@
 #include <string>
 
 #include "clutterplan/core/export.hpp"
+#include "clutterplan/task/task_check.hpp"
 #include "clutterplan/task/task_planner.hpp"
 
 namespace clutterplan {
 
+/// With `check`, its replays under "check": {"engine", "agrees", "replays": [{"object_pressures",
+/// "agrees", "target_grasped", "disagreements"}]}.
 CLUTTERPLAN_API std::string taskResultToJson(const Scene& scene, const TaskResult& result,
-                                             int indent = -1);
+                                             const TaskPlanCheck* check = nullptr, int indent = -1);
 
 /// Each object's pose after the plan under each pressure distribution (its nominal sample), and
 /// whether the plan moved it: `predicted_final` in the JSON, the last lines of the text report.

@@ -1,0 +1,95 @@
+// A whole task plan replayed in Box2D, step after step: the plans of the Fig. 12 scenes come
+// true, and a transit through an object or a prediction that is off disagrees, naming its step.
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "box2d_checker.hpp"
+#include "clutterplan/io/scene_loader.hpp"
+#include "clutterplan/planning/grasp_primitive.hpp"
+#include "clutterplan/planning/push_evaluator.hpp"
+#include "clutterplan/task/task_check.hpp"
+#include "test_paths.hpp"
+
+namespace clutterplan {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr PrimitiveInfo kClutterGrasp{
+    "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
+constexpr PrimitiveInfo kPush{
+    "push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+
+struct Planned {
+  Scene scene;
+  TaskPlan plan;
+};
+
+Planned planBundled(const std::string& name) {
+  auto loaded = loadSceneFile(testing::sourceRoot() / "scenes" / name);
+  EXPECT_TRUE(loaded.scene.has_value()) << loaded.diagnostics.format();
+  const Scene& scene = *loaded.scene;
+  TaskRequest request;
+  request.maxActions = scene.planner.task.maxActions;
+  request.seed = scene.planner.seed;
+  request.X_WH_rest = defaultRestPose(scene);
+  request.timeBudgetS = 600.0;
+  const TaskResult result = planTask(scene,
+                                     {std::make_shared<PolicyGraspPrimitive>(kClutterGrasp),
+                                      std::make_shared<PushPrimitive>(kPush)},
+                                     std::make_shared<DirectPushModel>(), request);
+  EXPECT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  return {scene, result.plan.value_or(TaskPlan{})};
+}
+
+TaskPlanCheck check(const Planned& p) {
+  const box2d::Box2dChecker checker;
+  return checkTaskPlan(checker, ParameterSet(checker.parameters()), p.scene, p.plan);
+}
+
+TEST(TaskCheck, AMultiStepPlanComesTrueInBox2d) {
+  for (const char* name : {"task_fig12a_touching.yaml", "task_fig12b_no_room_behind.yaml"}) {
+    const Planned p = planBundled(name);
+    ASSERT_GE(p.plan.steps.size(), 2u) << name;
+    const TaskPlanCheck c = check(p);
+    ASSERT_FALSE(c.replays.empty());
+    for (const auto& r : c.replays) {
+      EXPECT_TRUE(r.agrees) << name << ": " << (r.disagreements.empty() ? "" : r.disagreements[0]);
+      EXPECT_TRUE(r.targetGrasped) << name;
+      EXPECT_EQ(r.steps.size(), p.plan.steps.size());
+    }
+    EXPECT_TRUE(c.agrees()) << name;
+  }
+}
+
+TEST(TaskCheck, ATransitThroughAnObjectDisagreesAtItsStep) {
+  Planned p = planBundled("task_fig12a_touching.yaml");
+  ASSERT_GE(p.plan.steps.size(), 2u);
+  // Send the grasp's transit straight through the can.
+  auto& transit = p.plan.steps.back().transit;
+  const Pose2 can = p.scene.findObject("can")->X_WO;
+  transit.insert(transit.end() - 1, Pose2(can.translation(), transit.back().yaw()));
+  const TaskPlanCheck c = check(p);
+  EXPECT_FALSE(c.agrees());
+  EXPECT_THAT(
+      c.replays[0].disagreements[0],
+      HasSubstr(fmt::format("step {}: the hand's transit touches 'can'", p.plan.steps.size())));
+}
+
+TEST(TaskCheck, APredictionThatIsOffDisagreesAtItsStep) {
+  Planned p = planBundled("task_fig12a_touching.yaml");
+  for (auto& o : p.plan.steps.front().action.predicted) {
+    if (o.moved) o.final = Pose2(o.final.translation() + Vec2(0.05, 0.0), o.final.yaw());
+  }
+  const TaskPlanCheck c = check(p);
+  EXPECT_FALSE(c.agrees());
+  bool named = false;
+  for (const auto& why : c.replays[0].disagreements) {
+    named = named || why.rfind("step 1: ", 0) == 0;
+  }
+  EXPECT_TRUE(named);
+}
+
+}  // namespace
+}  // namespace clutterplan
