@@ -48,13 +48,12 @@ TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t se
   run.taskTimeS = secondsSince(t0);
   run.taskSolved = task.plan.has_value();
   run.actions = task.plan ? static_cast<int>(task.plan->steps.size()) : 0;
+  run.taskFirstPlanS = task.timeToFirstPlanS;
   run.handTravel = task.plan ? task.plan->handTravel : 0.0;
   run.nodesExpanded = task.nodesExpanded;
   run.terminated = task.terminated;
   if (o.check && task.plan) run.agrees = o.check(scene, *task.plan);
-  run.fallbackShare = task.counts.predictions > 0 ? static_cast<double>(task.counts.fallbacks) /
-                                                        static_cast<double>(task.counts.predictions)
-                                                  : 0.0;
+  run.fallbackShare = task.counts.fallbackShare();
   return run;
 }
 
@@ -79,6 +78,7 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
     TaskStudyRow row;
     row.cylinders = n;
     std::vector<double> times;
+    std::vector<double> firstPlans;
     double actions = 0.0;
     for (int k = 0; k < o.scenesPerCount; ++k) {
       const TaskStudyRun run = runScene(o, n, o.seed + static_cast<std::uint64_t>(k));
@@ -89,12 +89,14 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
       row.checked += run.agrees.has_value();
       row.agreed += run.agrees.value_or(false);
       times.push_back(run.taskTimeS);
+      if (run.taskSolved) firstPlans.push_back(run.taskFirstPlanS);
       actions += run.actions;
       result.runs.push_back(run);
       if (o.progress) o.progress(result.runs.size(), total);
     }
     row.medianTaskTimeS = median(times);
     row.p90TaskTimeS = percentile(times, 90.0);
+    row.medianFirstPlanS = firstPlans.empty() ? 0.0 : median(firstPlans);
     row.meanActions = row.taskSolved > 0 ? actions / row.taskSolved : 0.0;
     result.rows.push_back(row);
   }
@@ -104,13 +106,14 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
 
 std::string taskStudyCsv(const TaskStudyResult& result) {
   std::string out =
-      "cylinders,seed,single_solved,single_time_s,task_solved,actions,task_time_s,"
+      "cylinders,seed,single_solved,single_time_s,task_solved,actions,task_time_s,first_plan_s,"
       "nodes_expanded,terminated,hand_travel_m,fallback_share,agrees\n";
   for (const auto& r : result.runs) {
-    out += fmt::format("{},{},{},{:.6f},{},{},{:.6f},{},{},{:.4f},{:.4f},{}\n", r.cylinders, r.seed,
-                       r.singleSolved ? 1 : 0, r.singleTimeS, r.taskSolved ? 1 : 0, r.actions,
-                       r.taskTimeS, r.nodesExpanded, r.terminated ? 1 : 0, r.handTravel,
-                       r.fallbackShare, r.agrees ? (*r.agrees ? "1" : "0") : "");
+    out +=
+        fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{}\n", r.cylinders,
+                    r.seed, r.singleSolved ? 1 : 0, r.singleTimeS, r.taskSolved ? 1 : 0, r.actions,
+                    r.taskTimeS, r.taskFirstPlanS, r.nodesExpanded, r.terminated ? 1 : 0,
+                    r.handTravel, r.fallbackShare, r.agrees ? (*r.agrees ? "1" : "0") : "");
   }
   return out;
 }
@@ -119,16 +122,18 @@ std::string taskStudyMarkdown(const TaskStudyResult& result, const std::string& 
   std::string out = fmt::format(
       "# The task planner on dense shelves\n\n`{}` ({:.0f} s). Task planner: {}; baseline: {} "
       "alone.\n\n| cylinders | scenes | {} alone | task planner | median time [s] | 90th pct. "
-      "[s] | actions per plan | budget cut |{}\n|---:|---:|---:|---:|---:|---:|---:|---:|{}\n",
+      "[s] | first plan, median of solved [s] | actions per plan | budget cut |{}\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|{}\n",
       command, result.seconds, fmt::join(result.primitives, " + "), result.single, result.single,
       result.checked ? " agree in the replay |" : "", result.checked ? "---:|" : "");
   auto share = [](int k, int n) {
     return fmt::format("{} ({:.0f} %)", k, 100.0 * k / std::max(1, n));
   };
   for (const auto& r : result.rows) {
-    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {} |{}\n", r.cylinders,
-                       r.scenes, share(r.singleSolved, r.scenes), share(r.taskSolved, r.scenes),
-                       r.medianTaskTimeS, r.p90TaskTimeS, r.meanActions, r.terminated,
+    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {} |{}\n",
+                       r.cylinders, r.scenes, share(r.singleSolved, r.scenes),
+                       share(r.taskSolved, r.scenes), r.medianTaskTimeS, r.p90TaskTimeS,
+                       r.medianFirstPlanS, r.meanActions, r.terminated,
                        result.checked ? " " + share(r.agreed, r.checked) + " |" : "");
   }
   return out;

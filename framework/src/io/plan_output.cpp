@@ -41,14 +41,11 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
   out["time_to_first_s"] = result.timeToFirstS;
   out["time_per_evaluation_s"] = result.timePerEvaluationS;
   const PredictionCounts& counts = result.counts;
-  out["predictions"] = {
-      {"count", counts.predictions},
-      {"engine_fallbacks", counts.fallbacks},
-      {"fallback_share", counts.predictions > 0 ? static_cast<double>(counts.fallbacks) /
-                                                      static_cast<double>(counts.predictions)
-                                                : 0.0},
-      {"bounded", counts.bounded},
-      {"refined", counts.refined}};
+  out["predictions"] = {{"count", counts.predictions},
+                        {"engine_fallbacks", counts.fallbacks},
+                        {"fallback_share", counts.fallbackShare()},
+                        {"bounded", counts.bounded},
+                        {"refined", counts.refined}};
   auto& reasons = out["predictions"]["fallback_reasons"] = Json::object();
   for (const auto& [why, n] : counts.fallbackReasons) reasons[why] = n;
   if (plan) {

@@ -128,16 +128,14 @@ std::string taskResultToJson(const Scene& scene, const TaskResult& result,
     out["predicted_final"] = Json::array();
   }
   out["planning_time_s"] = result.planningTimeS;
+  out["time_to_first_plan_s"] = result.timeToFirstPlanS;
   out["nodes_expanded"] = result.nodesExpanded;
   out["evaluations"] = result.evaluations;
   out["terminated"] = result.terminated;
   const PredictionCounts& c = result.counts;
-  out["predictions"] = {
-      {"count", c.predictions},
-      {"engine_fallbacks", c.fallbacks},
-      {"fallback_share", c.predictions > 0
-                             ? static_cast<double>(c.fallbacks) / static_cast<double>(c.predictions)
-                             : 0.0}};
+  out["predictions"] = {{"count", c.predictions},
+                        {"engine_fallbacks", c.fallbacks},
+                        {"fallback_share", c.fallbackShare()}};
   out["explanation"] = result.plan ? Json(nullptr) : explanationJson(scene, result.explanation);
   if (check != nullptr) out["check"] = checkJson(*check);
   return out.dump(indent) + "\n";

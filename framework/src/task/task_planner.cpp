@@ -130,7 +130,12 @@ class Search {
     root->state = SceneState::initial(scene_);
     root->X_WH = request_.X_WH_rest;
     open_.push(root);
+    auto seconds = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
     while (!open_.empty()) {
+      // Refining spends at most as many states again as the first plan took.
+      if (best_ && result_.nodesExpanded >= 2 * result_.nodesToFirstPlan) break;
       if (stop_() || result_.nodesExpanded >= request_.nodeBudget) {
         result_.terminated = true;
         break;
@@ -139,13 +144,17 @@ class Search {
       open_.pop();
       if (best_ && !mayImprove(*node)) break;
       ++result_.nodesExpanded;
+      const bool hadPlan = best_.has_value();
       expand(node);
+      if (best_ && !hadPlan) {
+        result_.timeToFirstPlanS = seconds();
+        result_.nodesToFirstPlan = result_.nodesExpanded;
+      }
       if (best_ && !request_.refineTravel) break;
     }
     result_.plan = std::move(best_);
     if (!result_.plan) explain();
-    result_.planningTimeS =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    result_.planningTimeS = seconds();
     return std::move(result_);
   }
 

@@ -9,6 +9,7 @@
 #include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/planning/push_evaluator.hpp"
 #include "clutterplan/task/task_check.hpp"
+#include "task_primitives.hpp"
 #include "test_paths.hpp"
 
 namespace clutterplan {
@@ -16,10 +17,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr PrimitiveInfo kClutterGrasp{
-    "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
-constexpr PrimitiveInfo kPush{
-    "push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+using testing::graspAndPush;
 
 struct Planned {
   Scene scene;
@@ -35,10 +33,8 @@ Planned planBundled(const std::string& name) {
   request.seed = scene.planner.seed;
   request.X_WH_rest = defaultRestPose(scene);
   request.timeBudgetS = 600.0;
-  const TaskResult result = planTask(scene,
-                                     {std::make_shared<PolicyGraspPrimitive>(kClutterGrasp),
-                                      std::make_shared<PushPrimitive>(kPush)},
-                                     std::make_shared<DirectPushModel>(), request);
+  const TaskResult result =
+      planTask(scene, graspAndPush(), std::make_shared<DirectPushModel>(), request);
   EXPECT_TRUE(result.plan.has_value()) << result.explanation.summary;
   return {scene, result.plan.value_or(TaskPlan{})};
 }

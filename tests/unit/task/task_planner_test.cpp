@@ -12,6 +12,7 @@
 #include "clutterplan/task/task_json.hpp"
 #include "clutterplan/task/task_planner.hpp"
 #include "clutterplan/task/transit.hpp"
+#include "task_primitives.hpp"
 #include "test_paths.hpp"
 
 namespace clutterplan {
@@ -19,20 +20,13 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr PrimitiveInfo kClutterGrasp{
-    "clutter_grasp", "test", {.movesTarget = true, .movesOthers = true, .graspsTarget = true}};
-constexpr PrimitiveInfo kPush{
-    "push", "test", {.movesOthers = true, .actsOn = ActsOn::kOtherObject}};
+using testing::graspAndPush;
+using testing::kPushInfo;
 
 Scene bundled(const std::string& name) {
   auto loaded = loadSceneFile(testing::sourceRoot() / "scenes" / name);
   EXPECT_TRUE(loaded.scene.has_value()) << loaded.diagnostics.format();
   return *loaded.scene;
-}
-
-std::vector<std::shared_ptr<const ActionPrimitive>> graspAndPush() {
-  return {std::make_shared<PolicyGraspPrimitive>(kClutterGrasp),
-          std::make_shared<PushPrimitive>(kPush)};
 }
 
 TaskRequest requestFor(const Scene& scene) {
@@ -162,9 +156,11 @@ TEST(TaskPlanner, NoPlanIsExplainedByWhatBlocksAndWhatWasTried) {
 // Everything but the timing, as the JSON has it.
 std::string withoutTimes(const Scene& scene, const TaskResult& result) {
   std::string json = taskResultToJson(scene, result);
-  const auto at = json.find("\"planning_time_s\":");
-  const auto end = json.find(',', at);
-  return json.erase(at, end - at);
+  for (const char* key : {"\"planning_time_s\":", "\"time_to_first_plan_s\":"}) {
+    const auto at = json.find(key);
+    json.erase(at, json.find(',', at) - at);
+  }
+  return json;
 }
 
 TEST(TaskPlanner, PlansDependOnTheSeedNotOnTheThreadCount) {
@@ -198,7 +194,7 @@ TEST(TaskPlanner, ABudgetCutsTheSearchAndSaysSo) {
 
 TEST(TaskPlanner, NeedsAPrimitiveThatGraspsTheTarget) {
   const Scene scene = bundled("shelf.yaml");
-  EXPECT_THROW(planTask(scene, {std::make_shared<PushPrimitive>(kPush)},
+  EXPECT_THROW(planTask(scene, {std::make_shared<PushPrimitive>(kPushInfo)},
                         std::make_shared<DirectPushModel>(), requestFor(scene)),
                InvalidArgument);
 }

@@ -43,6 +43,7 @@ struct TaskStudyRun {
   bool taskSolved = false;
   int actions = 0;  // of the task plan, 0 without
   double taskTimeS = 0.0;
+  double taskFirstPlanS = 0.0;  // until its first plan (TaskResult::timeToFirstPlanS)
   long nodesExpanded = 0;
   bool terminated = false;
   double handTravel = 0.0;
@@ -57,6 +58,7 @@ struct TaskStudyRow {
   int taskSolved = 0;
   double medianTaskTimeS = 0.0;  // over every scene, solved or not
   double p90TaskTimeS = 0.0;
+  double medianFirstPlanS = 0.0;  // over solved scenes: until the first plan
   double meanActions = 0.0;  // over solved scenes
   int terminated = 0;        // scenes whose search a budget cut
   int checked = 0;           // found plans replayed by the cross-checker

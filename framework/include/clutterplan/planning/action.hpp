@@ -82,6 +82,11 @@ struct CLUTTERPLAN_API PredictionCounts {
   long refined = 0;
 
   PredictionCounts& operator+=(const PredictionCounts& other);
+  /// fallbacks / predictions; 0 without predictions.
+  double fallbackShare() const {
+    return predictions > 0 ? static_cast<double>(fallbacks) / static_cast<double>(predictions)
+                           : 0.0;
+  }
 };
 
 /// A primitive's verdict on one candidate.

@@ -41,7 +41,7 @@ struct TaskRequest {
   /// Per state: feasible grasps tried (for a transit, then the least travel), at most.
   int graspsPerState = 3;
   /// After the first plan, the other states of its depth are tried for less hand travel (within
-  /// the budgets).
+  /// the budgets, and expanding at most as many states again as the first plan took).
   bool refineTravel = true;
   TerminationCondition stop;
 };
@@ -98,6 +98,8 @@ struct CLUTTERPLAN_API TaskResult {
   long nodesExpanded = 0;
   long evaluations = 0;  // candidate evaluations over every primitive
   double planningTimeS = 0.0;
+  double timeToFirstPlanS = 0.0;  // until the first plan was found (0 without one)
+  long nodesToFirstPlan = 0;      // states expanded until then
   bool terminated = false;  // a budget (time, nodes, the stop condition) cut the search
   PredictionCounts counts;
 };
