@@ -59,10 +59,10 @@ struct TaskStudyRow {
   double medianTaskTimeS = 0.0;  // over every scene, solved or not
   double p90TaskTimeS = 0.0;
   double medianFirstPlanS = 0.0;  // over solved scenes: until the first plan
-  double meanActions = 0.0;  // over solved scenes
-  int terminated = 0;        // scenes whose search a budget cut
-  int checked = 0;           // found plans replayed by the cross-checker
-  int agreed = 0;            // of them, agreeing
+  double meanActions = 0.0;       // over solved scenes
+  int terminated = 0;             // scenes whose search a budget cut
+  int checked = 0;                // found plans replayed by the cross-checker
+  int agreed = 0;                 // of them, agreeing
 };
 
 struct TaskStudyResult {

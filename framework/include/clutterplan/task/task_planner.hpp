@@ -100,7 +100,7 @@ struct CLUTTERPLAN_API TaskResult {
   double planningTimeS = 0.0;
   double timeToFirstPlanS = 0.0;  // until the first plan was found (0 without one)
   long nodesToFirstPlan = 0;      // states expanded until then
-  bool terminated = false;  // a budget (time, nodes, the stop condition) cut the search
+  bool terminated = false;        // a budget (time, nodes, the stop condition) cut the search
   PredictionCounts counts;
 };
 
