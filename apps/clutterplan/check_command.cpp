@@ -12,6 +12,8 @@
 #include "clutterplan/io/check_json.hpp"
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/planning/perturbation_check.hpp"
+#include "clutterplan/task/task_json.hpp"
+#include "clutterplan/task/task_plan_file.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "scene_input.hpp"
@@ -37,6 +39,33 @@ void printPerturbationSummary(const PerturbationCheck& perturbed) {
   }
 }
 
+// A task-plan file (`plan --task --out`): every step replayed in order (checkTaskPlan).
+int checkTaskPlanFile(const CheckCommandOptions& options, const CheckerOptions& checkerOptions,
+                      const PluginOptions& plugins) {
+  if (options.perturb > 0) {
+    std::cerr << "error: --perturb replays single grasps only, not task plans\n";
+    return toInt(ExitCode::kUsageError);
+  }
+  auto loaded = loadTaskPlanFile(options.plan);
+  std::cerr << loaded.diagnostics.format();
+  if (!loaded.file) return toInt(ExitCode::kInvalidInput);
+  const TaskPlanFile& file = *loaded.file;
+  const PluginRegistry registry = loadPluginRegistry(plugins);
+  if (!checkerAvailableReporting(registry, checkerOptions.checker)) {
+    return toInt(ExitCode::kUsageError);
+  }
+  auto ready = prepareCheckerReporting(registry, checkerOptions.checker, file.scene);
+  if (!ready) return toInt(ExitCode::kInvalidInput);
+  const TaskPlanCheck check = checkTaskPlan(*ready->checker, ready->parameters, file.scene,
+                                            file.plan, checkerOptions.tolerance);
+  if (options.json) {
+    std::cout << taskPlanCheckToJson(check);
+  } else {
+    printTaskCheck(check);
+  }
+  return toInt(check.agrees() ? ExitCode::kSuccess : ExitCode::kCheckDisagrees);
+}
+
 }  // namespace
 
 void registerCheckCommand(CLI::App& app, CommandAction& action) {
@@ -59,11 +88,14 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
   auto plugins = addPluginOptions(*command);
   command->callback([&action, options, checkerOptions, plugins] {
     action = [options, checkerOptions, plugins] {
+      if (isTaskPlanFile(options->plan))
+        return checkTaskPlanFile(*options, *checkerOptions, *plugins);
       const auto loaded = loadPlanFileReporting(options->plan);
       if (!loaded) return toInt(ExitCode::kInvalidInput);
       const PlanFile& plan = *loaded;
       const PluginRegistry registry = loadPluginRegistry(*plugins);
-      if (!checkerAvailableReporting(registry, checkerOptions->checker)) return toInt(ExitCode::kUsageError);
+      if (!checkerAvailableReporting(registry, checkerOptions->checker))
+        return toInt(ExitCode::kUsageError);
       auto ready = prepareCheckerReporting(registry, checkerOptions->checker, plan.scene);
       if (!ready) return toInt(ExitCode::kInvalidInput);
       if (!plan.scene.hand.isGripper()) {

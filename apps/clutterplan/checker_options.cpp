@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <fmt/ranges.h>
+
 #include <iostream>
 
 #include "clutterplan/io/primitive_parameters.hpp"
@@ -83,6 +85,22 @@ void printCheckSummary(const GraspCheck& check) {
           o.positionError * 1e3, o.yawErrorDeg, o.yawChecked ? "" : " (disc: yaw not checked)");
     }
     for (const auto& why : p.disagreements) std::cout << "  disagrees: " << why << "\n";
+  }
+}
+
+void printTaskCheck(const TaskPlanCheck& check) {
+  int agreeing = 0;
+  for (const auto& r : check.replays) agreeing += r.agrees;
+  std::cout << fmt::format("check ({}): {} of {} replay{} of the whole plan agree{}\n",
+                           check.engine, agreeing, check.replays.size(),
+                           check.replays.size() == 1 ? "" : "s",
+                           check.agrees() ? "" : "; the plan does not come true");
+  for (const auto& r : check.replays) {
+    std::vector<std::string> pressures;
+    for (auto p : r.objectPressures) pressures.push_back(toString(p));
+    for (const auto& why : r.disagreements) {
+      std::cout << fmt::format("  [{}] {}\n", fmt::join(pressures, ","), why);
+    }
   }
 }
 

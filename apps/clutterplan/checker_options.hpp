@@ -10,6 +10,7 @@
 
 #include "clutterplan/planning/grasp_check.hpp"
 #include "clutterplan/planning/plugin.hpp"
+#include "clutterplan/task/task_check.hpp"
 
 namespace clutterplan::app {
 
@@ -40,5 +41,8 @@ std::optional<ReadyChecker> prepareCheckerReporting(const PluginRegistry& regist
 /// The report `check` prints: the verdict, then per pressure distribution the contacts and every
 /// object's predicted and simulated final pose.
 void printCheckSummary(const GraspCheck& check);
+
+/// The report of a whole task plan's replays: how many agree, and every disagreement.
+void printTaskCheck(const TaskPlanCheck& check);
 
 }  // namespace clutterplan::app

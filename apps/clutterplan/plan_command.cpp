@@ -9,6 +9,7 @@
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/task/plan_scene.hpp"
 #include "clutterplan/task/task_json.hpp"
+#include "clutterplan/task/task_plan_file.hpp"
 #include "clutterplan/viz/plan_svg.hpp"
 #include "clutterplan/viz/task_plan_svg.hpp"
 #include "command.hpp"
@@ -74,6 +75,11 @@ void printStep(const Scene& scene, std::size_t i, const TaskStep& step) {
       i + 1, a.primitive, scene.objects[a.candidate.object].name, step.transit.size(),
       step.transit.size() == 1 ? "" : "s", poseText(a.X_WH_start), a.candidate.approachDeg,
       a.pushDistance, step.backOut > 0 ? fmt::format(", back out {:.3f} m", step.backOut) : "");
+  if (a.X_WH_place) {
+    std::cout << fmt::format(
+        "   lifted, carried above the scene and set down with the hand at {}\n",
+        poseText(*a.X_WH_place));
+  }
 }
 
 void printTaskSummary(const Scene& scene, const TaskResult& result) {
@@ -120,26 +126,9 @@ void printTaskSummary(const Scene& scene, const TaskResult& result) {
   }
 }
 
-void printTaskCheck(const TaskPlanCheck& check) {
-  int agreeing = 0;
-  for (const auto& r : check.replays) agreeing += r.agrees;
-  std::cout << fmt::format("check ({}): {} of {} replay{} of the whole plan agree{}\n",
-                           check.engine, agreeing, check.replays.size(),
-                           check.replays.size() == 1 ? "" : "s",
-                           check.agrees() ? "" : "; the plan does not come true");
-  for (const auto& r : check.replays) {
-    std::vector<std::string> pressures;
-    for (auto p : r.objectPressures) pressures.push_back(toString(p));
-    for (const auto& why : r.disagreements) {
-      std::cout << fmt::format("  [{}] {}\n", fmt::join(pressures, ","), why);
-    }
-  }
-}
-
 // What --task does not do yet, refused before any work.
 std::optional<std::string> unsupportedWithTask(const PlanOptions& o) {
   if (o.all) return "--all";
-  if (!o.out.empty()) return "--out";
   if (!o.primitive.empty()) return "--primitive (list them in planner.task.primitives)";
   return std::nullopt;
 }
@@ -223,6 +212,14 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
         if (!options->svg.empty()) {
           writeOutput(options->svg, renderTaskPlanSvg(*scene, *planned.task));
           if (options->svg != "-") spdlog::info("wrote {}", options->svg);
+        }
+        if (!options->out.empty()) {
+          if (planned.task->plan) {
+            writeOutput(options->out, taskPlanFileToYaml(*scene, *planned.task->plan));
+            if (options->out != "-") spdlog::info("wrote {}", options->out);
+          } else {
+            spdlog::warn("no plan to write to {}", options->out);
+          }
         }
         if (!planned.task->plan) return toInt(ExitCode::kNoFeasiblePlan);
         return toInt(taskCheck && !taskCheck->agrees() ? ExitCode::kCheckDisagrees

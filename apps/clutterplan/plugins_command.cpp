@@ -31,8 +31,9 @@ std::string capabilitiesText(const PrimitiveCapabilities& c) {
   const char* moves = c.movesTarget
                           ? (c.movesOthers ? "the target and other objects" : "the target")
                           : (c.movesOthers ? "other objects" : "nothing");
-  return fmt::format("acts on {}; may move {}{}",
+  return fmt::format("acts on {}; may move {}{}{}",
                      c.actsOn == ActsOn::kTarget ? "the target" : "another object", moves,
+                     c.placesObject ? "; lifts it and sets it down elsewhere" : "",
                      c.graspsTarget ? "; ends with the target grasped" : "");
 }
 
@@ -62,7 +63,8 @@ nlohmann::json toJson(const PluginRegistry& registry,
       plugins.back()["capabilities"] = {{"acts_on", toString(c.actsOn)},
                                         {"moves_target", c.movesTarget},
                                         {"moves_others", c.movesOthers},
-                                        {"grasps_target", c.graspsTarget}};
+                                        {"grasps_target", c.graspsTarget},
+                                        {"places_object", c.placesObject}};
     }
   }
   nlohmann::json problems = nlohmann::json::array();

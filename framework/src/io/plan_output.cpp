@@ -9,6 +9,7 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/io/scene_writer.hpp"
 #include "io/check_json_value.hpp"
+#include "io/plan_yaml.hpp"
 #include "io/scene_reader.hpp"
 
 namespace clutterplan {
@@ -21,10 +22,9 @@ double cleanDegrees(double degrees) { return std::round(degrees * 1e9) / 1e9; }
 
 Json poseJson(const Pose2& X) { return {X.x(), X.y(), cleanDegrees(X.yawDegrees())}; }
 
-std::string number(double v) { return fmt::format("{}", v); }
-std::string pose(const Pose2& X) {
-  return fmt::format("[{}, {}, {}]", number(X.x()), number(X.y()), number(X.yawDegrees()));
-}
+using detail::yamlNumber;
+using detail::yamlPose;
+using detail::yamlPredicted;
 
 }  // namespace
 
@@ -89,15 +89,12 @@ std::string planFileToYaml(const Scene& scene, const PlannedAction& grasp) {
   out += sceneToYaml(scene);
   out += "plan:\n";
   out += fmt::format("  primitive: {}\n", grasp.primitive);
-  out += fmt::format("  approach_deg: {}\n", number(grasp.candidate.approachDeg));
-  out += fmt::format("  lateral_offset: {}\n", number(grasp.candidate.lateralOffset));
-  out += fmt::format("  start_pose: {}\n", pose(grasp.X_WH_start));
-  out += fmt::format("  push_distance: {}\n", number(grasp.pushDistance));
+  out += fmt::format("  approach_deg: {}\n", yamlNumber(grasp.candidate.approachDeg));
+  out += fmt::format("  lateral_offset: {}\n", yamlNumber(grasp.candidate.lateralOffset));
+  out += fmt::format("  start_pose: {}\n", yamlPose(grasp.X_WH_start));
+  out += fmt::format("  push_distance: {}\n", yamlNumber(grasp.pushDistance));
   out += "  predicted:\n";
-  for (const auto& o : grasp.predicted) {
-    out += fmt::format("    - {{name: {}, pressure: {}, final_pose: {}, moved: {}}}\n", o.name,
-                       toString(o.pressure), pose(o.final), o.moved ? "true" : "false");
-  }
+  out += yamlPredicted(grasp.predicted, "    ");
   return out;
 }
 
@@ -138,51 +135,9 @@ PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string
               if (value) grasp.X_WH_start = *value;
             }
             if (auto v = plan.optional("predicted")) {
-              ok =
-                  detail::readSequence(
-                      context, *v, "plan.predicted",
-                      [&](const YAML::Node& item, const std::string& path) {
-                        detail::MappingReader entry(context, item, path);
-                        if (!entry.isMapping()) {
-                          ok = false;
-                          return;
-                        }
-                        ObjectOutcome o;
-                        if (auto n = entry.required("name", "object name"))
-                          o.name =
-                              detail::readString(context, *n, entry.childPath("name")).value_or("");
-                        if (auto p = entry.required("pressure", "pressure distribution")) {
-                          auto text = detail::readString(context, *p, entry.childPath("pressure"));
-                          auto parsed = text ? pressureFromString(*text) : std::nullopt;
-                          if (!parsed) {
-                            context.error(*p, entry.childPath("pressure"),
-                                          "expected uniform, periphery or center");
-                            ok = false;
-                          } else {
-                            o.pressure = *parsed;
-                          }
-                        }
-                        if (auto f = entry.required("final_pose", "[x, y, yaw_deg]")) {
-                          auto value = detail::readPose(context, *f, entry.childPath("final_pose"));
-                          ok = ok && value.has_value();
-                          if (value) o.final = *value;
-                        }
-                        if (auto m = entry.optional("moved"))
-                          o.moved = detail::readBool(context, *m, entry.childPath("moved"))
-                                        .value_or(false);
-                        entry.finish();
-                        if (scene) {
-                          if (const auto* source = scene->findObject(o.name)) {
-                            o.initial = source->X_WO;
-                          } else {
-                            context.error(item, path,
-                                          fmt::format("no object '{}' in the scene", o.name));
-                            ok = false;
-                          }
-                        }
-                        grasp.predicted.push_back(std::move(o));
-                      }) &&
-                  ok;
+              ok = detail::readPredictedOutcomes(context, *v, "plan.predicted",
+                                                 scene ? &*scene : nullptr, grasp.predicted) &&
+                   ok;
             }
             plan.finish();
           } else {

@@ -275,6 +275,21 @@ bool readPrimitiveParams(YamlContext& context, const YAML::Node& node, const std
   return ok;
 }
 
+// [x_min, y_min, x_max, y_max] in the world frame, with x_max > x_min and y_max > y_min.
+std::optional<WorldRect> readRect(YamlContext& context, const YAML::Node& node,
+                                  const std::string& path) {
+  auto values = readNumbers(
+      context, node, path, 4,
+      NumberRule::between(-limits::kMaxCoordinate, limits::kMaxCoordinate, kMetresHint));
+  if (!values) return std::nullopt;
+  if (!((*values)[2] > (*values)[0] && (*values)[3] > (*values)[1])) {
+    context.error(node, path,
+                  "expected [x_min, y_min, x_max, y_max] with x_max > x_min and y_max > y_min");
+    return std::nullopt;
+  }
+  return WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
+}
+
 // planner.task: the task planner's settings (docs/task-planner.md).
 std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& node,
                                      const std::string& path) {
@@ -300,6 +315,10 @@ std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& nod
                    NumberRule::between(0.0, limits::kMaxTransitClearance, kMetresHint));
     ok = ok && clearance.has_value();
     if (clearance) task.transitClearance = *clearance;
+  }
+  if (auto value = reader.optional("place_region")) {
+    task.placeRegion = readRect(context, *value, reader.childPath("place_region"));
+    ok = ok && task.placeRegion.has_value();
   }
   if (auto value = reader.optional("rest_pose")) {
     auto pose = readPose(context, *value, reader.childPath("rest_pose"));
@@ -409,21 +428,8 @@ std::optional<SupportPlane> readSupport(YamlContext& context, const YAML::Node& 
     if (value) support.friction = *value;
   }
   if (auto extent = reader.optional("extent")) {
-    // [x_min, y_min, x_max, y_max] in the world frame.
-    const std::string at = reader.childPath("extent");
-    auto values = readNumbers(
-        context, *extent, at, 4,
-        NumberRule::between(-limits::kMaxCoordinate, limits::kMaxCoordinate, kMetresHint));
-    if (!values) {
-      ok = false;
-    } else if (!((*values)[2] > (*values)[0] && (*values)[3] > (*values)[1])) {
-      context.error(*extent, at,
-                    "expected [x_min, y_min, x_max, y_max] with x_max > x_min and y_max > y_min");
-      ok = false;
-    } else {
-      support.extent =
-          WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
-    }
+    support.extent = readRect(context, *extent, reader.childPath("extent"));
+    ok = ok && support.extent.has_value();
   }
   reader.finish();
   if (!ok) return std::nullopt;

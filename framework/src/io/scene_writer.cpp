@@ -61,6 +61,12 @@ void emitRange(YAML::Emitter& out, const SampleRange& range) {
   out << YAML::EndMap;
 }
 
+// [x_min, y_min, x_max, y_max], as the loader reads rectangles.
+void emitRect(YAML::Emitter& out, const WorldRect& r) {
+  out << YAML::Flow << YAML::BeginSeq << number(r.min.x()) << number(r.min.y()) << number(r.max.x())
+      << number(r.max.y()) << YAML::EndSeq;
+}
+
 // planner.task, only where it differs from the defaults (scenes that never set it stay as they
 // were written).
 void emitTask(YAML::Emitter& out, const TaskSettings& task) {
@@ -68,7 +74,7 @@ void emitTask(YAML::Emitter& out, const TaskSettings& task) {
   const bool isDefault = task.maxActions == defaults.maxActions &&
                          task.timeBudgetS == defaults.timeBudgetS &&
                          task.primitives == defaults.primitives && !task.restPose &&
-                         task.transitClearance == defaults.transitClearance;
+                         task.transitClearance == defaults.transitClearance && !task.placeRegion;
   if (isDefault) return;
   out << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "max_actions" << YAML::Value << task.maxActions;
@@ -79,6 +85,10 @@ void emitTask(YAML::Emitter& out, const TaskSettings& task) {
     emitPose(out, *task.restPose);
   }
   out << YAML::Key << "transit_clearance" << YAML::Value << number(task.transitClearance);
+  if (const auto& r = task.placeRegion) {
+    out << YAML::Key << "place_region" << YAML::Value;
+    emitRect(out, *r);
+  }
   out << YAML::EndMap;
 }
 
@@ -91,9 +101,8 @@ std::string sceneToYaml(const Scene& scene) {
   out << YAML::Key << "support" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "friction" << YAML::Value << number(scene.support.friction);
   if (const auto& e = scene.support.extent) {
-    out << YAML::Key << "extent" << YAML::Value << YAML::Flow << YAML::BeginSeq
-        << number(e->min.x()) << number(e->min.y()) << number(e->max.x()) << number(e->max.y())
-        << YAML::EndSeq;
+    out << YAML::Key << "extent" << YAML::Value;
+    emitRect(out, *e);
   }
   out << YAML::EndMap;
   out << YAML::Key << "hand" << YAML::Value;

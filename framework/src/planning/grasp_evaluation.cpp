@@ -77,13 +77,15 @@ double widthAcrossFingers(const ShapeOutline& outline, const Pose2& X_HO) {
 
 GraspEvaluation::GraspEvaluation(ActionKind kind, const PlanningContext& context,
                                  const GraspPolicy& policy, const GraspRegion& graspRegion,
-                                 const PassLookups& lookups, bool predictNextState)
+                                 const PassLookups& lookups, bool predictNextState,
+                                 std::optional<std::size_t> held)
     : kind_(kind),
       context_(context),
       scene_(context.scene()),
       pressures_(context.scene().physics.pressure),
-      targetIndex_(context.targetIndex()),
-      target_(context.scene().objects[context.targetIndex()]),
+      targetIndex_(held.value_or(context.targetIndex())),
+      target_(context.scene().objects[held.value_or(context.targetIndex())]),
+      sceneTarget_(context.targetIndex()),
       policy_(policy),
       graspRegion_(graspRegion),
       lookups_(lookups),
@@ -96,7 +98,7 @@ ActionOutcome GraspEvaluation::run(ActionOutcome e) {
   e_ = std::move(e);
   X_WH0_ = e_.action.X_WH_start;
   X_H0W_ = X_WH0_.inverse();
-  const bool grasp = kind_ == ActionKind::kGrasp;
+  const bool grasp = kind_ != ActionKind::kPush;
   // Step 2 (a push travels as far as its candidate says).
   if (!grasp) {
     d_ = e_.action.candidate.distance + e_.action.candidate.backOff;
@@ -132,7 +134,7 @@ bool GraspEvaluation::reject(const char* code, std::string sentence) {
 bool GraspEvaluation::reject(const char* code, std::string sentence,
                              std::initializer_list<std::size_t> blockers) {
   for (std::size_t object : blockers) {
-    if (object != targetIndex_) e_.blockers.push_back(object);
+    if (object != targetIndex_ && object != sceneTarget_) e_.blockers.push_back(object);
   }
   std::sort(e_.blockers.begin(), e_.blockers.end());
   e_.blockers.erase(std::unique(e_.blockers.begin(), e_.blockers.end()), e_.blockers.end());

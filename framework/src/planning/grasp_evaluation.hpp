@@ -84,9 +84,10 @@ struct PassLookups {
 };
 
 /// What one pass evaluates: a grasp (d where the target becomes graspable, then the fingers
-/// close), or a push of candidate.object over candidate.distance (steps 3, 4a–4c and 5 of a
-/// grasp; the hand may not touch the target, and must move the object).
-enum class ActionKind { kGrasp, kPush };
+/// close), a push of candidate.object over candidate.distance (steps 3, 4a–4c and 5 of a
+/// grasp; the hand may not touch the target, and must move the object), or a pick-up: a grasp
+/// of candidate.object (the held object) in which the hand may not touch the scene's target.
+enum class ActionKind { kGrasp, kPush, kPickUp };
 
 /// Steps 2 to 5 from the start pose (step 1). With lookups.bounded, lookups in doubt about a
 /// pose answer with a bound; where a check fails on a bounded prediction, that prediction is made
@@ -95,9 +96,10 @@ enum class ActionKind { kGrasp, kPush };
 /// evaluates again with lookups.exactTravels (so the verdict is the one the engine's d gives).
 class GraspEvaluation {
  public:
+  /// `held`: the object the fingers close on (a pick-up's), default the scene's target.
   GraspEvaluation(ActionKind kind, const PlanningContext& context, const GraspPolicy& policy,
-                  const GraspRegion& graspRegion, const PassLookups& lookups,
-                  bool predictNextState);
+                  const GraspRegion& graspRegion, const PassLookups& lookups, bool predictNextState,
+                  std::optional<std::size_t> held = std::nullopt);
 
   /// The verdict for the candidate and start pose `e` holds.
   ActionOutcome run(ActionOutcome e);
@@ -153,8 +155,11 @@ class GraspEvaluation {
   const PlanningContext& context_;
   const Scene& scene_;
   const std::vector<PressureDistribution>& pressures_;
+  // The object the fingers close on ("the target" of the steps): the scene's target, or the
+  // object a pick-up lifts. sceneTarget_ is the scene's target either way.
   const std::size_t targetIndex_;
   const SceneObject& target_;
+  const std::size_t sceneTarget_;
   const GraspPolicy& policy_;
   const GraspRegion graspRegion_;
   const PassLookups& lookups_;
@@ -172,5 +177,11 @@ class GraspEvaluation {
   std::vector<MovingSample> moving_;  // the target's samples first, when it may move
   std::vector<int> ids_;              // broad-phase answers (reused)
 };
+
+/// Steps 1 to 5 (evaluateGrasp) with the fingers closing on `held`: the scene's target for a
+/// grasp (kind kGrasp), another object for a pick-up (kPickUp).
+ActionOutcome evaluateGraspOf(const PlanningContext& context, const ActionCandidate& candidate,
+                              const GraspPolicy& policy, const EvaluationRequest& request,
+                              ActionKind kind, std::size_t held);
 
 }  // namespace clutterplan::detail

@@ -172,41 +172,53 @@ double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses, int c
                                      poses[0].yaw() + hi + kBoundYawMargin);
 }
 
-ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidate& candidate,
-                            const GraspPolicy& requested, const EvaluationRequest& request) {
+namespace detail {
+
+ActionOutcome evaluateGraspOf(const PlanningContext& context, const ActionCandidate& candidate,
+                              const GraspPolicy& requested, const EvaluationRequest& request,
+                              ActionKind kind, std::size_t held) {
   const TerminationCondition& stop = request.stop;
   // A state is built on: its poses must be predictions the model stands by alone.
   GraspPolicy policy = requested;
   if (request.predictNextState) policy.boundedLookups = false;
   ActionOutcome e;
   e.action.candidate = candidate;
-  if (stop()) return detail::budgetExhausted(std::move(e));
+  if (stop()) return budgetExhausted(std::move(e));
   // Step 1: the start pose.
-  const auto start = graspStartPose(context, candidate, policy.maxPushDistance);
+  const auto start = startPoseOn(context, held, candidate, policy.maxPushDistance);
   if (!start) {
-    return detail::rejected(
-        std::move(e), reason::kNoStartPose,
-        fmt::format("no collision-free start pose within {:.2f} m of the target",
-                    policy.maxPushDistance));
+    return rejected(std::move(e), reason::kNoStartPose,
+                    held == context.targetIndex()
+                        ? fmt::format("no collision-free start pose within {:.2f} m of the target",
+                                      policy.maxPushDistance)
+                        : fmt::format("no collision-free start pose within {:.2f} m of '{}'",
+                                      policy.maxPushDistance, context.scene().objects[held].name));
   }
   e.action.X_WH_start = *start;
   const auto region = graspRegionOf(context.scene().hand);
-  if (!region) {
-    return detail::rejected(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
-  }
+  if (!region)
+    return rejected(std::move(e), reason::kTargetNotGraspable, "the hand is not a gripper");
   std::vector<std::optional<LazyPushResult>> travels;  // no allocation unless the engine answers
-  detail::PassLookups lookups{policy.boundedLookups, false, &travels};
-  detail::GraspEvaluation firstPass(detail::ActionKind::kGrasp, context, policy, *region, lookups,
-                                    request.predictNextState);
+  PassLookups lookups{policy.boundedLookups, false, &travels};
+  GraspEvaluation firstPass(kind, context, policy, *region, lookups, request.predictNextState,
+                            held);
   ActionOutcome first = firstPass.run(e);
   if (!firstPass.redo()) return first;
-  if (stop()) return detail::budgetExhausted(std::move(e));
+  if (stop()) return budgetExhausted(std::move(e));
   lookups.exactTravels = true;
-  ActionOutcome exact = detail::GraspEvaluation(detail::ActionKind::kGrasp, context, policy,
-                                                *region, lookups, request.predictNextState)
-                            .run(std::move(e));
+  ActionOutcome exact =
+      GraspEvaluation(kind, context, policy, *region, lookups, request.predictNextState, held)
+          .run(std::move(e));
   exact.counts += first.counts;
   return exact;
+}
+
+}  // namespace detail
+
+ActionOutcome evaluateGrasp(const PlanningContext& context, const ActionCandidate& candidate,
+                            const GraspPolicy& policy, const EvaluationRequest& request) {
+  return detail::evaluateGraspOf(context, candidate, policy, request, detail::ActionKind::kGrasp,
+                                 context.targetIndex());
 }
 
 }  // namespace clutterplan

@@ -259,12 +259,13 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
       const auto ref = context_.sampleOfId(id);
       const auto& other = context_.objectRegion(ref.object, ref.sample);
       if (!overlapsDeeperThan(swept, other, kContactTolerance)) continue;
-      if (ref.object == targetIndex_) {
-        if (!policy_.targetMayMove) {
+      if (ref.object == targetIndex_ || ref.object == sceneTarget_) {
+        if (!policy_.targetMayMove || ref.object != targetIndex_) {
           const double at = firstTouch(part, direction, d_, other, kContactTolerance);
-          return reject(reason::kTargetMoves,
-                        fmt::format("hand touches the target '{}' after {:.3f} m{}", target_.name,
-                                    at, sampleSuffix(ref.sample)));
+          return reject(
+              reason::kTargetMoves,
+              fmt::format("hand touches the target '{}' after {:.3f} m{}",
+                          scene_.objects[sceneTarget_].name, at, sampleSuffix(ref.sample)));
         }
         continue;
       }

@@ -24,12 +24,12 @@ struct TargetAtClose {
 // A bounded prediction is between the fingers if every pose of its bound is (the grasp region
 // is convex), is as wide as the widest its outline gets over the bound's yaws, and is held if it
 // is held at every pose of its bound.
-TargetAtClose targetAtClose(const PlanningContext& context, PressureDistribution pressure,
-                            const LazyPushResult& result, const GraspRegion& graspRegion,
-                            double fitWidth) {
+TargetAtClose targetAtClose(const PlanningContext& context, std::size_t held,
+                            PressureDistribution pressure, const LazyPushResult& result,
+                            const GraspRegion& graspRegion, double fitWidth) {
   const Scene& scene = context.scene();
-  const SceneObject& target = scene.objects[context.targetIndex()];
-  const ShapeOutline& outline = context.objectOutline(context.targetIndex());
+  const SceneObject& target = scene.objects[held];
+  const ShapeOutline& outline = context.objectOutline(held);
   const Vec2 closeTravel(result.finalTravel(), 0.0);
   std::array<Pose2, kMaxBoundPoses + 1> X_HO;  // in the hand frame where they close
   X_HO[0] = result.pose(result.size() - 1);
@@ -80,13 +80,14 @@ bool boundGraspableAt(const LazyPushResult& result, const GraspRegion& region, d
 
 bool GraspEvaluation::closeOn(LazyPushResult& result, std::size_t k, std::size_t p, bool refined) {
   auto fails = [&](const TargetAtClose& a) { return !a.held || a.width > fitWidth_ || !a.closes; };
-  TargetAtClose at = targetAtClose(context_, pressures_[p], result, graspRegion_, fitWidth_);
+  TargetAtClose at =
+      targetAtClose(context_, targetIndex_, pressures_[p], result, graspRegion_, fitWidth_);
   if (result.bounded && fails(at)) {
     result = predictPush(context_, e_.counts, targetIndex_, pressures_[p],
                          X_H0W_ * sampleOf(targetIndex_, k), exactly(toD_));
     ++e_.counts.refined;
     refined = true;
-    at = targetAtClose(context_, pressures_[p], result, graspRegion_, fitWidth_);
+    at = targetAtClose(context_, targetIndex_, pressures_[p], result, graspRegion_, fitWidth_);
   }
   if (refined && fails(at) && dFromBounds_) {
     redo_ = true;

@@ -24,24 +24,35 @@ Footprint footprintOf(const PlanningContext& context, int id) {
 
 }  // namespace
 
-HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH, double upTo) {
+HandClearance footprintClearance(const PlanningContext& context, const RoundedConvex& region,
+                                 double upTo, std::optional<std::size_t> ignored) {
   HandClearance out;
   out.distance = upTo;
+  Aabb box = region.bounds();
+  box.min -= Vec2::Constant(upTo);
+  box.max += Vec2::Constant(upTo);
   std::vector<int> ids;
+  context.staticGrid().query(box, ids);
+  for (int id : ids) {
+    const Footprint other = footprintOf(context, id);
+    if (ignored && other.object == ignored) continue;
+    const double distance = separation(region, other.region);
+    if (distance >= out.distance) continue;
+    out.distance = distance;
+    out.nearest = other.name;
+    out.nearestObject = other.object;
+  }
+  return out;
+}
+
+HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH, double upTo,
+                            std::optional<std::size_t> ignored) {
+  HandClearance out;
+  out.distance = upTo;
   for (const auto& part : context.handOutlines()) {
-    const RoundedConvex region = part.outline.placed(X_WH * part.X_HS);
-    Aabb box = region.bounds();
-    box.min -= Vec2::Constant(upTo);
-    box.max += Vec2::Constant(upTo);
-    context.staticGrid().query(box, ids);
-    for (int id : ids) {
-      const Footprint other = footprintOf(context, id);
-      const double distance = separation(region, other.region);
-      if (distance >= out.distance) continue;
-      out.distance = distance;
-      out.nearest = other.name;
-      out.nearestObject = other.object;
-    }
+    HandClearance c =
+        footprintClearance(context, part.outline.placed(X_WH * part.X_HS), out.distance, ignored);
+    if (c.distance < out.distance) out = std::move(c);
   }
   return out;
 }

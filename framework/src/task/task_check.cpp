@@ -42,6 +42,19 @@ Scene replayedScene(const Scene& scene, const std::vector<Pose2>& poses) {
   return out;
 }
 
+// What the object a pick lifted, set down where the replay's hold puts it, or the open hand
+// around it, touches; empty if nothing.
+std::string setDownOnto(const Scene& scene, const std::shared_ptr<const ObjectPushModel>& model,
+                        const PlannedAction& action) {
+  const std::size_t held = action.candidate.object;
+  const PlanningContext context(scene, model);
+  const RoundedConvex placed = context.objectOutline(held).placed(scene.objects[held].X_WO);
+  const HandClearance object = footprintClearance(context, placed, kMotionStep, held);
+  if (object.distance <= 0.0) return object.nearest;
+  const HandClearance hand = handClearance(context, *action.X_WH_place, kMotionStep, held);
+  return hand.distance <= 0.0 ? hand.nearest : std::string();
+}
+
 TaskReplay replayPlan(const PlanChecker& checker, const ParameterSet& parameters,
                       const Scene& scene, const TaskPlan& plan,
                       const std::vector<PressureDistribution>& pressures,
@@ -68,12 +81,28 @@ TaskReplay replayPlan(const PlanChecker& checker, const ParameterSet& parameters
         }
       }
     }
-    PressureCheck replay =
-        checkActionUnder(checker, parameters, now, step.action, pressures, grasp, tolerance);
+    // A pick is replayed as a grasp of the object it lifts.
+    const bool picks = step.action.X_WH_place.has_value();
+    const std::size_t held = step.action.candidate.object;
+    Scene replayed = now;
+    if (picks) {
+      for (std::size_t i = 0; i < replayed.objects.size(); ++i)
+        replayed.objects[i].target = i == held;
+    }
+    PressureCheck replay = checkActionUnder(checker, parameters, replayed, step.action, pressures,
+                                            grasp || picks, tolerance);
     for (const auto& why : replay.disagreements) {
       out.disagreements.push_back(fmt::format("step {}: {}", s + 1, why));
     }
     for (std::size_t i = 0; i < poses.size(); ++i) poses[i] = replay.objects[i].simulatedFinal;
+    if (picks) {
+      poses[held] = step.action.placedPose(poses[held]);
+      if (const std::string onto = setDownOnto(replayedScene(scene, poses), model, step.action);
+          !onto.empty()) {
+        out.disagreements.push_back(fmt::format("step {}: '{}' is set down on '{}'", s + 1,
+                                                scene.objects[held].name, onto));
+      }
+    }
     if (grasp) out.targetGrasped = replay.targetGrasped;
     out.steps.push_back(std::move(replay));
     if (step.backOut > 0.0) {

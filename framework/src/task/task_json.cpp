@@ -1,4 +1,5 @@
 #include "clutterplan/task/task_json.hpp"
+#include "clutterplan/task/task_plan_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +24,16 @@ Json stepJson(const Scene& scene, const TaskStep& step) {
   out["start_pose"] = poseJson(a.X_WH_start);
   out["push_distance"] = a.pushDistance;
   out["back_out"] = step.backOut;
+  if (a.X_WH_place) {  // the object lifted, where it is set down (nominal), and the hand's way
+    for (const auto& o : a.predicted) {
+      if (o.name != scene.objects[a.candidate.object].name) continue;
+      out["place_pose"] = poseJson(a.placedPose(o.final));
+      break;
+    }
+    out["place_hand_pose"] = poseJson(*a.X_WH_place);
+    auto& carry = out["carry"] = Json::array();
+    for (const Pose2& X : step.carry) carry.push_back(poseJson(X));
+  }
   auto& moved = out["moves"] = Json::array();
   for (const auto& o : a.predicted) {
     if (!o.moved) continue;
@@ -88,7 +99,9 @@ std::vector<FinalPose> finalPoses(const Scene& scene, const SceneState& state) {
   return out;
 }
 
-static Json checkJson(const TaskPlanCheck& check) {
+namespace {
+
+Json checkJson(const TaskPlanCheck& check) {
   Json out = {{"engine", check.engine},
               {"agrees", check.agrees()},
               {"position_tolerance", check.tolerance.position},
@@ -105,6 +118,17 @@ static Json checkJson(const TaskPlanCheck& check) {
   return out;
 }
 
+}  // namespace
+
+std::string taskPlanCheckToJson(const TaskPlanCheck& check, int indent) {
+  Json out;
+  out["schema_version"] = 1;
+  out["mode"] = "task";
+  const Json fields = checkJson(check);
+  for (const auto& [key, value] : fields.items()) out[key] = value;
+  return out.dump(indent) + "\n";
+}
+
 std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                              const TaskPlanCheck* check, int indent) {
   Json out;
@@ -116,6 +140,11 @@ std::string taskResultToJson(const Scene& scene, const TaskResult& result,
     out["steps"] = stepsJson(scene, result.plan->steps);
     out["actions"] = result.plan->steps.size();
     out["hand_travel"] = result.plan->handTravel;
+    auto& trajectory = out["trajectory"] = Json::array();
+    for (const HandCommand& c : handTrajectory(*result.plan)) {
+      trajectory.push_back(c.X_WH ? Json{{"command", toString(c.kind)}, {"pose", poseJson(*c.X_WH)}}
+                                  : Json{{"command", toString(c.kind)}});
+    }
     auto& final = out["predicted_final"] = Json::array();
     for (const auto& f : finalPoses(scene, result.plan->predicted)) {
       final.push_back({{"name", f.name},

@@ -415,7 +415,7 @@ class Search {
         }
         continue;
       }
-      TaskStep step{way.outcome->action, std::move(way.waypoints), 0.0};
+      TaskStep step{way.outcome->action, std::move(way.waypoints), 0.0, {}};
       if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
       auto exact = withNextState(primitive, context, *way.outcome);
       if (!exact) continue;
@@ -473,8 +473,9 @@ class Search {
         auto clearing = [&](const ActionOutcome* o) {
           double least = std::numeric_limits<double>::infinity();
           for (const auto& p : o->action.predicted) {
-            if (p.name == moved.name)
-              least = std::min(least, (p.final.translation() - target).norm());
+            if (p.name != moved.name) continue;
+            const Pose2 rests = o->action.X_WH_place ? o->action.placedPose(p.final) : p.final;
+            least = std::min(least, (rests.translation() - target).norm());
           }
           return least;
         };
@@ -498,10 +499,12 @@ class Search {
           if (targetStays) child->settled = goal.settled;
           child->state = std::move(*exact->next);
           child->steps = node->steps;
-          child->steps.push_back(TaskStep{exact->action, std::move(way.waypoints), 0.0});
+          TaskStep step{exact->action, std::move(way.waypoints), 0.0, {}};
+          if (step.action.X_WH_place) step.carry = {*step.action.X_WH_place, request_.X_WH_rest};
+          child->steps.push_back(std::move(step));
           child->travel = node->travel + child->steps.back().travel();
-          child->X_WH = exact->action.X_WH_end();
-          child->backedOut = false;
+          child->X_WH = child->steps.back().X_WH_after();
+          child->backedOut = !child->steps.back().carry.empty();  // a pick needs no back-out
           child->tryFirst = goal.blockedBy.at(blocker);
           std::sort(child->tryFirst.begin(), child->tryFirst.end());
           open_.push(std::move(child));
@@ -587,39 +590,22 @@ class Search {
 
 }  // namespace
 
-Pose2 TaskStep::X_WH_after() const { return advanced(action.X_WH_end(), -backOut); }
-
-double TaskStep::travel() const {
-  double total = action.pushDistance + backOut;
-  for (std::size_t i = 1; i < transit.size(); ++i) {
-    total += (transit[i].translation() - transit[i - 1].translation()).norm();
-  }
-  return total;
+Pose2 TaskStep::X_WH_after() const {
+  return carry.empty() ? advanced(action.X_WH_end(), -backOut) : carry.back();
 }
 
-Pose2 defaultRestPose(const Scene& scene) {
-  // The mean approach direction, if the approaches do not cover the circle.
-  Vec2 mean = Vec2::Zero();
-  const auto approaches = scene.planner.approachDeg.values();
-  for (double deg : approaches) {
-    mean += Vec2(std::cos(deg * M_PI / 180.0), std::sin(deg * M_PI / 180.0));
-  }
-  const bool directed = !approaches.empty() && mean.norm() > 0.1 * approaches.size();
-  const Vec2 u = directed ? Vec2(mean.normalized()) : Vec2(1.0, 0.0);
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 hi = -lo;
-  auto extend = [&](const Shape& shape, const Pose2& X_WO) {
-    const Vec2 r = Vec2::Constant(shape.boundingRadius());
-    lo = lo.cwiseMin(X_WO.translation() - r);
-    hi = hi.cwiseMax(X_WO.translation() + r);
+double TaskStep::travel() const {
+  auto length = [](const Pose2& a, const Pose2& b) {
+    return (b.translation() - a.translation()).norm();
   };
-  for (const auto& o : scene.objects) extend(o.shape, o.X_WO);
-  for (const auto& o : scene.obstacles) extend(o.shape, o.X_WO);
-  const Vec2 centre = 0.5 * (lo + hi);
-  const Vec2 half = 0.5 * (hi - lo);
-  // Back from the centre against the approach, past the scene's box and 0.25 m more.
-  const double behind = std::abs(u.x()) * half.x() + std::abs(u.y()) * half.y() + 0.25;
-  return Pose2(centre - behind * u, std::atan2(u.y(), u.x()));
+  double total = action.pushDistance + backOut;
+  for (std::size_t i = 1; i < transit.size(); ++i) total += length(transit[i - 1], transit[i]);
+  Pose2 at = action.X_WH_end();
+  for (const Pose2& next : carry) {
+    total += length(at, next);
+    at = next;
+  }
+  return total;
 }
 
 TaskResult planTask(const Scene& scene,

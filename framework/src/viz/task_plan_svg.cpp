@@ -21,9 +21,11 @@ std::string renderTaskPlanSvg(const Scene& scene, const TaskResult& result) {
       result.plan ? result.plan->steps : result.explanation.bestPartial;
   auto [lo, hi] = sceneBounds(scene, 0.12);
   for (const auto& step : steps) {
-    for (const Pose2& X : step.transit) {
-      lo = lo.cwiseMin(X.translation() - Vec2::Constant(0.1));
-      hi = hi.cwiseMax(X.translation() + Vec2::Constant(0.1));
+    for (const auto* poses : {&step.transit, &step.carry}) {
+      for (const Pose2& X : *poses) {
+        lo = lo.cwiseMin(X.translation() - Vec2::Constant(0.1));
+        hi = hi.cwiseMax(X.translation() + Vec2::Constant(0.1));
+      }
     }
   }
   SvgCanvas canvas(lo, hi, 1500.0, 56.0);
@@ -37,12 +39,21 @@ std::string renderTaskPlanSvg(const Scene& scene, const TaskResult& result) {
     canvas.polyline(path, SvgStyle{"none", colour, 1.5, 0.9, "6 3"});
     drawHandPush(canvas, scene.hand, step.action.X_WH_start, step.action.pushDistance);
     std::vector<bool> drawn(scene.objects.size(), false);
+    const bool places = step.action.X_WH_place.has_value();
     for (const auto& o : step.action.predicted) {
       const SceneObject* object = scene.findObject(o.name);
       const auto index = static_cast<std::size_t>(object - scene.objects.data());
-      if (!o.moved || drawn[index]) continue;
+      const bool lifted = places && index == step.action.candidate.object;
+      if ((!o.moved && !lifted) || drawn[index]) continue;
       drawn[index] = true;
-      canvas.shape(object->shape, o.final, SvgStyle{"none", colour, 2.0, 1.0, ""});
+      canvas.shape(object->shape, lifted ? step.action.placedPose(o.final) : o.final,
+                   SvgStyle{"none", colour, 2.0, 1.0, ""});
+    }
+    if (places) {  // carried above the scene: a dotted line to where it is set down
+      canvas.polyline({step.action.X_WH_end().translation(), step.action.X_WH_place->translation()},
+                      SvgStyle{"none", colour, 1.2, 0.9, "1 3"});
+      canvas.text(step.action.X_WH_place->translation(), fmt::format("{} set down", i + 1), 11.0,
+                  "middle", colour);
     }
     canvas.text(step.action.X_WH_start.translation() - 0.03 * step.action.X_WH_start.xAxis(),
                 fmt::format("{}", i + 1), 16.0, "middle", colour);
@@ -62,8 +73,8 @@ std::string renderTaskPlanSvg(const Scene& scene, const TaskResult& result) {
     x += 6.5 * static_cast<double>(label.size()) + 14.0;
   }
   canvas.textPx(10.0, 54.0,
-                "dashed path: transit; dashed hand: push start; solid hand: push end; coloured "
-                "outlines: where the step leaves what it moves",
+                "dashed path: transit; dashed hand: push start; solid hand: push end; dotted: "
+                "carried above the scene; coloured outlines: where the step leaves what it moves",
                 9.0, "start", "#424242");
   canvas.scaleBar(0.1);
   return canvas.str("clutterplan task plan in " + scene.name);

@@ -24,7 +24,9 @@ struct Planned {
   TaskPlan plan;
 };
 
-Planned planBundled(const std::string& name) {
+Planned planBundled(
+    const std::string& name,
+    const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives = graspAndPush()) {
   auto loaded = loadSceneFile(testing::sourceRoot() / "scenes" / name);
   EXPECT_TRUE(loaded.scene.has_value()) << loaded.diagnostics.format();
   const Scene& scene = *loaded.scene;
@@ -34,7 +36,7 @@ Planned planBundled(const std::string& name) {
   request.X_WH_rest = defaultRestPose(scene);
   request.timeBudgetS = 600.0;
   const TaskResult result =
-      planTask(scene, graspAndPush(), std::make_shared<DirectPushModel>(), request);
+      planTask(scene, primitives, std::make_shared<DirectPushModel>(), request);
   EXPECT_TRUE(result.plan.has_value()) << result.explanation.summary;
   return {scene, result.plan.value_or(TaskPlan{})};
 }
@@ -42,6 +44,26 @@ Planned planBundled(const std::string& name) {
 TaskPlanCheck check(const Planned& p) {
   const box2d::Box2dChecker checker;
   return checkTaskPlan(checker, ParameterSet(checker.parameters()), p.scene, p.plan);
+}
+
+TEST(TaskCheck, APickIsReplayedAsAGraspOfWhatItLiftsAndItsPlaceChecked) {
+  const Planned p = planBundled("task_pick_place.yaml", testing::graspPushAndPickPlace());
+  ASSERT_EQ(p.plan.steps.size(), 2u);
+  const TaskPlanCheck c = check(p);
+  EXPECT_TRUE(c.agrees());
+  for (const auto& r : c.replays) {
+    ASSERT_EQ(r.steps.size(), 2u);
+    EXPECT_TRUE(r.steps[0].targetGrasped);  // the can, held by the pick
+    EXPECT_TRUE(r.targetGrasped);           // the juice, at the end
+  }
+  // Set down onto an obstacle, the plan disagrees at its first step.
+  Planned onto = p;
+  const Pose2 X_WO = *p.plan.steps[0].action.X_WH_place;
+  onto.scene.obstacles.push_back({"crate", Box(Vec2(0.20, 0.20)), X_WO, {}});
+  const TaskPlanCheck bad = check(onto);
+  EXPECT_FALSE(bad.agrees());
+  ASSERT_FALSE(bad.replays[0].disagreements.empty());
+  EXPECT_THAT(bad.replays[0].disagreements[0], HasSubstr("step 1: 'can' is set down on 'crate'"));
 }
 
 TEST(TaskCheck, AMultiStepPlanComesTrueInBox2d) {

@@ -104,12 +104,58 @@ TEST(CliTask, MaxActionsOverridesTheScene) {
 }
 
 TEST(CliTask, OptionsThatDoNotFitAreUsageErrors) {
-  auto r = run("plan --task --out /tmp/x.yaml " + scene("shelf.yaml"));
+  auto r = run("plan --task --all " + scene("shelf.yaml"));
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("--out does not work with --task yet"));
+  EXPECT_THAT(r.output, HasSubstr("--all does not work with --task yet"));
   r = run("plan --max-actions 2 " + scene("shelf.yaml"));
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_THAT(r.output, HasSubstr("need --task"));
+}
+
+TEST(CliTask, OutWritesATaskPlanFileThatCheckReplays) {
+  const auto dir = testing::scratchDir("task_cli_out");
+  const std::string file = (dir / "plan.yaml").string();
+  const auto r = run("plan --task --no-cache --out " + file + " " + scene("task_pick_place.yaml"));
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("1. pick_place 'can'"));
+  EXPECT_THAT(r.output, HasSubstr("set down with the hand at"));
+  const auto text = testing::runShell("cat " + file).output;
+  EXPECT_THAT(text, HasSubstr("task_plan:\n  version: 1\n"));
+  EXPECT_THAT(text, HasSubstr("{command: move_above, pose: ["));
+  const auto c = run("check " + file);
+  EXPECT_EQ(c.exitCode, 0) << c.output;
+  EXPECT_THAT(c.output, HasSubstr("replays of the whole plan agree"));
+  const auto j = run("check --json " + file, " 2>/dev/null");
+  ASSERT_EQ(j.exitCode, 0) << j.output;
+  const auto json = nlohmann::json::parse(j.output);
+  EXPECT_EQ(json["mode"], "task");
+  EXPECT_EQ(json["agrees"], true);
+  // Perturbed replays are for single grasps.
+  EXPECT_EQ(run("check --perturb 3 " + file).exitCode, 2);
+  // A broken file: located errors, exit 3.
+  testing::runShell("sed 's/version: 1/version: 7/; s/command: lift/command: hop/' " + file +
+                    " > " + (dir / "broken.yaml").string());
+  const auto b = run("check " + (dir / "broken.yaml").string());
+  EXPECT_EQ(b.exitCode, 3) << b.output;
+  EXPECT_THAT(b.output,
+              HasSubstr("task_plan.version: version 7 is not one this clutterplan reads"));
+  EXPECT_THAT(b.output, HasSubstr("unknown command 'hop'"));
+}
+
+TEST(CliTask, JsonGivesAPickItsPlaceAndTheHandsTrajectory) {
+  const auto r =
+      run("plan --task --json --no-cache " + scene("task_pick_place.yaml"), " 2>/dev/null");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  const auto& pick = json["steps"][0];
+  EXPECT_EQ(pick["primitive"], "pick_place");
+  EXPECT_EQ(pick["place_pose"].size(), 3u);
+  EXPECT_EQ(pick["carry"].size(), 2u);
+  std::vector<std::string> commands;
+  for (const auto& c : json["trajectory"]) commands.push_back(c["command"]);
+  EXPECT_THAT(commands, ::testing::IsSupersetOf({"move", "push", "close", "lift", "move_above",
+                                                 "place", "open", "lower"}));
+  EXPECT_EQ(commands.back(), "lift");  // the target held
 }
 
 TEST(CliTask, APrimitiveListWithoutAGraspIsTheScenesError) {

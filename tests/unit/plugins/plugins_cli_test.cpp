@@ -72,7 +72,8 @@ TEST(PluginsCli, JsonListsPluginsProblemsAndTheSearchPath) {
     EXPECT_EQ(plugin["capabilities"], nlohmann::json({{"acts_on", "target"},
                                                       {"moves_target", false},
                                                       {"moves_others", false},
-                                                      {"grasps_target", true}}));
+                                                      {"grasps_target", true},
+                                                      {"places_object", false}}));
   }
   EXPECT_TRUE(found) << r.output;
   ASSERT_EQ(json["problems"].size(), 1u) << r.output;

@@ -163,6 +163,34 @@ std::string withoutTimes(const Scene& scene, const TaskResult& result) {
   return json;
 }
 
+TEST(TaskPlanner, APickClearsWhatNoPushCan) {
+  const Scene scene = bundled("task_pick_place.yaml");
+  // With pushes alone there is no plan (task_no_plan.yaml is the same corridor).
+  EXPECT_FALSE(plan(scene, requestFor(scene)).plan.has_value());
+  const TaskRequest request = requestFor(scene);
+  const TaskResult result = planTask(scene, testing::graspPushAndPickPlace(),
+                                     std::make_shared<DirectPushModel>(), request);
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  ASSERT_EQ(result.plan->steps.size(), 2u);
+  const TaskStep& pick = result.plan->steps[0];
+  EXPECT_EQ(pick.action.primitive, "pick_place");
+  EXPECT_EQ(scene.objects[pick.action.candidate.object].name, "can");
+  ASSERT_TRUE(pick.action.X_WH_place);
+  // Carried over the place pose, then back over the rest pose, where the next transit starts.
+  ASSERT_EQ(pick.carry.size(), 2u);
+  EXPECT_EQ(pick.carry.back().translation(), request.X_WH_rest.translation());
+  EXPECT_EQ(result.plan->steps[1].transit.front().translation(), request.X_WH_rest.translation());
+  // The carry counts as hand travel.
+  EXPECT_GT(pick.travel(),
+            (pick.action.X_WH_place->translation() - pick.action.X_WH_end().translation()).norm());
+  // Every sample of the can rests in the place region after the plan.
+  const WorldRect region = placeRegionOf(scene);
+  for (const auto& sample : result.plan->predicted.objects[pick.action.candidate.object]) {
+    EXPECT_TRUE(region.contains(sample.X_WO.translation()));
+  }
+  EXPECT_EQ(result.plan->steps[1].action.primitive, "clutter_grasp");
+}
+
 TEST(TaskPlanner, PlansDependOnTheSeedNotOnTheThreadCount) {
   const Scene scene = bundled("task_fig12a_touching.yaml");
   TaskRequest one = requestFor(scene);

@@ -5,6 +5,7 @@
 // stores and a checker replays; an outcome says whether the action is feasible and, if not, why.
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,7 @@ inline constexpr const char* kTouchesOtherObject = "touches_other_object";
 inline constexpr const char* kTargetMoves = "target_moves";
 inline constexpr const char* kNoStartPose = "no_start_pose";
 inline constexpr const char* kObjectNotMoved = "object_not_moved";
+inline constexpr const char* kNoPlacePose = "no_place_pose";
 /// The termination condition (TerminationCondition) stopped the evaluation before a verdict.
 inline constexpr const char* kBudgetExhausted = "budget_exhausted";
 }  // namespace reason
@@ -63,10 +65,18 @@ struct CLUTTERPLAN_API PlannedAction {
   Pose2 X_WH_start;                      // hand pose where the push starts
   double pushDistance = 0.0;             // hand travel until the push ends [m]
   std::vector<ObjectOutcome> predicted;  // every object × pressure distribution, scene order
+  /// For actions that lift the object they grasp (candidate.object) out of the plane: where the
+  /// hand sets it down and opens, having carried it above the scene from X_WH_end() without
+  /// turning it in the hand. `predicted` still ends where the fingers close.
+  std::optional<Pose2> X_WH_place;
 
   /// The hand pose where the push ends (for grasps, where the fingers close).
   Pose2 X_WH_end() const {
     return Pose2(X_WH_start.translation() + pushDistance * X_WH_start.xAxis(), X_WH_start.yaw());
+  }
+  /// Where an object held at X_WO when the fingers close is set down (X_WH_place given).
+  Pose2 placedPose(const Pose2& X_WO_closed) const {
+    return *X_WH_place * (X_WH_end().inverse() * X_WO_closed);
   }
 };
 

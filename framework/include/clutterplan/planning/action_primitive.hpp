@@ -40,6 +40,9 @@ struct PrimitiveCapabilities {
   bool movesTarget = false;   // the hand may push the target
   bool movesOthers = false;   // the hand may push objects other than the target
   bool graspsTarget = false;  // a feasible action ends with the target held (a plan's last step)
+  /// A feasible action lifts the object it acts on and sets it down elsewhere
+  /// (PlannedAction::X_WH_place); the hand then returns to its rest pose above the scene.
+  bool placesObject = false;
   ActsOn actsOn = ActsOn::kTarget;
 };
 

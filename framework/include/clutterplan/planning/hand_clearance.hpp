@@ -20,9 +20,16 @@ struct HandClearance {
   std::optional<std::size_t> nearestObject;  // its scene index, when it is an object
 };
 
-/// The hand at X_WH against the context's obstacles and object samples within `upTo` [m].
+/// The hand at X_WH against the context's obstacles and object samples within `upTo` [m],
+/// leaving out the samples of `ignored` (an object the hand holds) if given.
 CLUTTERPLAN_API HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH,
-                                            double upTo);
+                                            double upTo,
+                                            std::optional<std::size_t> ignored = std::nullopt);
+
+/// The same for any footprint in the world frame (an object about to be set down).
+CLUTTERPLAN_API HandClearance footprintClearance(const PlanningContext& context,
+                                                 const RoundedConvex& region, double upTo,
+                                                 std::optional<std::size_t> ignored = std::nullopt);
 
 /// Whether a hand part at X_WH overlaps an obstacle or an object sample by more than
 /// `tolerance` [m] (touching is not overlapping).

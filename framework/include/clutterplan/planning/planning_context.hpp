@@ -28,6 +28,7 @@ class CLUTTERPLAN_API PlanningContext {
 
   const Scene& scene() const { return scene_; }
   const ObjectPushModel& pushModel() const { return *model_; }
+  const std::shared_ptr<const ObjectPushModel>& sharedPushModel() const { return model_; }
 
   const SceneState& state() const { return state_; }
   /// Pose samples of object i, state().objects[i]'s poses (in the initial state, [0] is the

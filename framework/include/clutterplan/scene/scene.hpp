@@ -109,6 +109,9 @@ struct CLUTTERPLAN_API TaskSettings {
   /// Where the hand waits before the first action (X_WH); default: defaultRestPose(scene).
   std::optional<Pose2> restPose;
   double transitClearance = 0.005;  // distance transits keep from everything [m]
+  /// Where a primitive that lifts an object may set it down (`pick_place`); default:
+  /// defaultPlaceRegion(scene) (task_defaults.hpp).
+  std::optional<WorldRect> placeRegion;
 };
 
 struct CLUTTERPLAN_API PlannerParams {

@@ -14,6 +14,10 @@ namespace clutterplan {
 CLUTTERPLAN_API std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                                              const TaskPlanCheck* check = nullptr, int indent = -1);
 
+/// A task plan's check alone (`check --json` on a task-plan file): schema_version 1, "mode":
+/// "task", then the fields of taskResultToJson's "check".
+CLUTTERPLAN_API std::string taskPlanCheckToJson(const TaskPlanCheck& check, int indent = -1);
+
 /// Each object's pose after the plan under each pressure distribution (its nominal sample), and
 /// whether the plan moved it: `predicted_final` in the JSON, the last lines of the text report.
 struct FinalPose {

@@ -18,6 +18,7 @@
 #include "clutterplan/planning/scene_state.hpp"
 #include "clutterplan/planning/termination.hpp"
 #include "clutterplan/scene/scene.hpp"
+#include "clutterplan/scene/task_defaults.hpp"
 
 namespace clutterplan {
 
@@ -47,16 +48,22 @@ struct TaskRequest {
 };
 
 /// One step of a task plan: move the hand along `transit`, perform the action, and (after a
-/// push) back out along the approach by `backOut`.
+/// push) back out along the approach by `backOut`, or (after a pick) carry the object above the
+/// scene along `carry`.
 struct CLUTTERPLAN_API TaskStep {
   PlannedAction action;  // primitive, candidate (object acted on), start pose, push, predictions
   /// X_WH waypoints from where the hand was (the rest pose, or where the previous step left it)
   /// to action.X_WH_start; the last equals it.
   std::vector<Pose2> transit;
   double backOut = 0.0;  // [m] along the hand's −x after the push; 0 for the final grasp
+  /// For an action that places the object it picked (action.X_WH_place): the hand's way above
+  /// the scene after lifting it at action.X_WH_end(): over the place pose (where it lowers, sets
+  /// the object down, opens and lifts), then over the rest pose, where it lowers again. Empty
+  /// otherwise.
+  std::vector<Pose2> carry;
   /// Where the hand is when the step ends.
   Pose2 X_WH_after() const;
-  /// Transit, push and back-out [m].
+  /// Transit, push, back-out and carry [m].
   double travel() const;
 };
 
@@ -103,11 +110,6 @@ struct CLUTTERPLAN_API TaskResult {
   bool terminated = false;        // a budget (time, nodes, the stop condition) cut the search
   PredictionCounts counts;
 };
-
-/// The default rest pose: facing the scene's mean approach direction (0° where its approach
-/// directions cover the circle), 0.25 m beyond everything in the scene on the side the hand
-/// comes from, centred on the scene.
-CLUTTERPLAN_API Pose2 defaultRestPose(const Scene& scene);
 
 /// Plans with `primitives` (set up; at least one grasps the target).
 CLUTTERPLAN_API TaskResult

@@ -1,0 +1,70 @@
+#pragma once
+// The task-plan file `plan --task --out` writes and `check` reads: the scene, then a versioned
+// `task_plan:` section with every step (what check replays) and the hand's executable trajectory
+// in the world frame (what a robot runs). docs/task-planner.md, "Task-plan files".
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clutterplan/core/export.hpp"
+#include "clutterplan/io/diagnostics.hpp"
+#include "clutterplan/task/task_planner.hpp"
+
+namespace clutterplan {
+
+inline constexpr int kTaskPlanFileVersion = 1;
+
+/// One command of the hand's trajectory. Poses are X_WH (the hand frame: mid palm front face, +x
+/// the approach); the hand starts open, in the plane, at the first move's pose.
+struct HandCommand {
+  enum class Kind {
+    kMove,       // move the open hand in the plane, straight, to `X_WH` (translation, shorter turn)
+    kPush,       // move in the plane straight along the hand's +x to `X_WH`, pushing what it meets
+    kClose,      // close the fingers on what is between them
+    kLift,       // raise the hand, and what it holds, above the scene
+    kMoveAbove,  // move above the scene to over `X_WH`
+    kPlace,      // lower the hand to the plane, setting what it holds down
+    kOpen,       // open the fingers
+    kLower,      // lower the open hand to the plane
+  };
+  Kind kind = Kind::kMove;
+  std::optional<Pose2> X_WH;  // for kMove, kPush and kMoveAbove
+};
+
+/// "move", "push", "close", "lift", "move_above", "place", "open", "lower".
+CLUTTERPLAN_API const char* toString(HandCommand::Kind kind);
+CLUTTERPLAN_API std::optional<HandCommand::Kind> handCommandFromString(const std::string& text);
+
+/// The plan as hand commands: per step, its transit (moves), its push, then: after a push the
+/// back-out (a move); after a pick, close, lift, carry over the place pose, place, open, lift,
+/// back over the rest pose and lower; after the final grasp, close and lift.
+CLUTTERPLAN_API std::vector<HandCommand> handTrajectory(const TaskPlan& plan);
+
+struct TaskPlanFile {
+  int version = kTaskPlanFileVersion;
+  Scene scene;
+  /// The steps (predicted outcomes: final poses only, no paths) and hand travel; `predicted`
+  /// (the state after the plan) is not stored.
+  TaskPlan plan;
+  std::vector<HandCommand> trajectory;  // as written
+};
+
+/// The file's text: the scene (sceneToYaml), then `task_plan:` (version, hand_travel, steps,
+/// trajectory).
+CLUTTERPLAN_API std::string taskPlanFileToYaml(const Scene& scene, const TaskPlan& plan);
+
+struct TaskPlanFileLoadResult {
+  std::optional<TaskPlanFile> file;
+  Diagnostics diagnostics;
+};
+
+CLUTTERPLAN_API TaskPlanFileLoadResult loadTaskPlanFile(const std::filesystem::path& file);
+CLUTTERPLAN_API TaskPlanFileLoadResult loadTaskPlanFileString(const std::string& yaml,
+                                                              const std::string& displayName);
+
+/// Whether `file` holds a task plan (a `task_plan:` key at its top level, found without loading
+/// the scene); false for any other file, and for one that cannot be read or parsed.
+CLUTTERPLAN_API bool isTaskPlanFile(const std::filesystem::path& file);
+
+}  // namespace clutterplan

@@ -1,0 +1,1 @@
+clutterplan_add_plugin(clutterplan_pick_place NAME pick_place SOURCES pick_place.cpp)
