@@ -37,7 +37,7 @@ Tutorial parseTutorial(const fs::path& file) {
     ++number;
     if (block == Block::kNone && line.rfind("```", 0) == 0) {
       const std::string info = line.substr(3);
-      if (info == "yaml") {
+      if (info == "yaml" || info == "cpp" || info == "cmake") {  // a file when it names one
         block = Block::kYaml;
         yaml.clear();
       } else if (info.rfind("console", 0) == 0) {
@@ -54,11 +54,11 @@ Tutorial parseTutorial(const fs::path& file) {
         std::istringstream lines(yaml);
         std::string first;
         while (std::getline(lines, first)) {
-          if (first.rfind("# file: ", 0) == 0) {
-            tutorial.files.emplace_back(first.substr(8), yaml);
+          if (first.rfind("# file: ", 0) == 0 || first.rfind("// file: ", 0) == 0) {
+            tutorial.files.emplace_back(first.substr(first.find(": ") + 2), yaml);
             break;
           }
-          if (first.rfind("#", 0) != 0) break;
+          if (first.rfind("#", 0) != 0 && first.rfind("//", 0) != 0) break;
         }
       }
       block = Block::kNone;
@@ -81,7 +81,9 @@ std::pair<int, std::string> runIn(const fs::path& dir, const std::string& comman
   const std::string app = (testing::binaryDir() / "bin" / "clutterplan").string();
   std::string shell = command;
   if (shell.rfind("clutterplan ", 0) == 0) shell = app + shell.substr(11);
-  const std::string full = "cd '" + dir.string() + "' && " + shell + " 2>&1";
+  // $CLUTTERPLAN_BUILD is the reader's clutterplan build folder (tutorial 6 installs it).
+  const std::string full = "cd '" + dir.string() + "' && export CLUTTERPLAN_BUILD='" +
+                           testing::binaryDir().string() + "' && " + shell + " 2>&1";
   const auto result = testing::runShell(full);
   return {result.exitCode, result.output};
 }
