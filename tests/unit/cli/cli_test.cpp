@@ -166,3 +166,31 @@ TEST(CliGenerate, UncertaintyComesWithSamples) {
 
 }  // namespace
 }  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+// Not on a terminal (here, a pipe), long work prints plain progress lines at a low rate: with
+// the interval at 0 s, one per update; --no-progress prints none.
+TEST(Cli, ProgressIsALineAtALowRateWhenStderrIsNotATerminal) {
+  const auto dir = testing::scratchDir("cli_progress_lines");
+  const std::string app = (testing::binaryDir() / "bin" / "clutterplan").string();
+  const auto lines =
+      testing::runShell("CLUTTERPLAN_PROGRESS_INTERVAL=0 " + app + " precompute " +
+                        scene("shelf.yaml") + " --cache " + (dir / "a").string() + " 2>&1");
+  EXPECT_EQ(lines.exitCode, 0) << lines.output;
+  EXPECT_THAT(lines.output, HasSubstr("progress: "));
+  EXPECT_EQ(lines.output.find('\r'), std::string::npos) << "no bar redrawn in place";
+  const auto quiet = testing::runShell("CLUTTERPLAN_PROGRESS_INTERVAL=0 " + app + " precompute " +
+                                       scene("shelf.yaml") + " --cache " + (dir / "b").string() +
+                                       " --no-progress 2>&1");
+  EXPECT_EQ(quiet.exitCode, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("progress: "), std::string::npos) << quiet.output;
+  // At the default interval (10 s) a run this short prints none.
+  const auto short_run = testing::runShell(app + " precompute " + scene("shelf.yaml") +
+                                           " --cache " + (dir / "a").string() + " 2>&1");
+  EXPECT_EQ(short_run.output.find("progress: "), std::string::npos) << short_run.output;
+}
+
+}  // namespace
+}  // namespace clutterplan

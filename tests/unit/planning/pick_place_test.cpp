@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "box_and_can.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/planning/hand_clearance.hpp"
 #include "clutterplan/planning/pick_place_evaluator.hpp"
@@ -16,11 +17,7 @@ using ::testing::HasSubstr;
 
 // A box target at the bottom, a can above it, a place region to the right.
 Scene table() {
-  Scene scene;
-  scene.name = "table";
-  scene.physics.pressure = {PressureDistribution::kCenter, PressureDistribution::kPeriphery};
-  scene.objects.push_back({"box", Box(Vec2(0.06, 0.06)), Pose2(0.30, 0.10, 0.0), true, {}, {}});
-  scene.objects.push_back({"can", Circle(0.03), Pose2(0.30, 0.40, 0.0), false, {}, {}});
+  Scene scene = testing::boxAndCan();
   scene.planner.task.placeRegion = WorldRect{Vec2(0.70, 0.10), Vec2(0.90, 0.40)};
   return scene;
 }

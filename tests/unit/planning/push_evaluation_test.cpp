@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "box_and_can.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/planning/push_evaluator.hpp"
 
@@ -12,14 +13,7 @@ namespace {
 using ::testing::HasSubstr;
 
 // A box target at the bottom, a can above it; the hand may come from anywhere.
-Scene table() {
-  Scene scene;
-  scene.name = "table";
-  scene.physics.pressure = {PressureDistribution::kCenter, PressureDistribution::kPeriphery};
-  scene.objects.push_back({"box", Box(Vec2(0.06, 0.06)), Pose2(0.30, 0.10, 0.0), true, {}, {}});
-  scene.objects.push_back({"can", Circle(0.03), Pose2(0.30, 0.40, 0.0), false, {}, {}});
-  return scene;
-}
+Scene table() { return testing::boxAndCan(); }
 
 ActionOutcome push(const Scene& scene, double approachDeg, double offset, double distance,
                    const EvaluationRequest& request = {}) {
