@@ -16,6 +16,23 @@ endif()
 option(CLUTTERPLAN_BUILD_TESTS "Build the test suite" ON)
 option(CLUTTERPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 
+# Sanitizers for the whole build (docs/hardening.md): "address,undefined" or "thread".
+set(CLUTTERPLAN_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined or thread")
+if(CLUTTERPLAN_SANITIZE)
+  add_compile_options(-fsanitize=${CLUTTERPLAN_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CLUTTERPLAN_SANITIZE})
+endif()
+# libFuzzer targets (fuzz/): clang only; the library is instrumented for coverage too.
+option(CLUTTERPLAN_FUZZ "Build the libFuzzer targets in fuzz/ (clang)" OFF)
+if(CLUTTERPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CLUTTERPLAN_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++-14, or use the preset 'fuzz'")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
@@ -36,4 +53,7 @@ add_subdirectory(apps)
 if(CLUTTERPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CLUTTERPLAN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -2,12 +2,16 @@
 # Sets up a Debian 12 machine for clutterplan and builds it, then runs the demo or the tests.
 #   bash apps/bootstrap.sh demo   install what is missing, build, plan a grasp on the shelf scene
 #                                 and replay it in Box2D
-#   bash apps/bootstrap.sh test   install what is missing, build, run the whole test suite
-# Environment: CLUTTERPLAN_BUILD_DIR (default: build/ in the checkout), JOBS (default: nproc).
+#   bash apps/bootstrap.sh test   install what is missing, build, run the whole test suite, then
+#                                 build the fuzz targets with clang (ASan + UBSan) and run each
+#                                 on a fixed number of inputs (docs/hardening.md)
+# Environment: CLUTTERPLAN_BUILD_DIR (default: build/ in the checkout), JOBS (default: nproc),
+# CLUTTERPLAN_FUZZ_BUILD_DIR (default: the build folder with -fuzz appended).
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${CLUTTERPLAN_BUILD_DIR:-$root/build}
+fuzz_dir=${CLUTTERPLAN_FUZZ_BUILD_DIR:-$build_dir-fuzz}
 jobs=${JOBS:-$(nproc)}
 mode=${1:-demo}
 
@@ -18,6 +22,8 @@ packages=(
   libompl-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libxxhash-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin
 )
+# The test mode also fuzzes: clang and its libFuzzer runtime.
+[ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -58,6 +64,18 @@ case "$mode" in
     ;;
   test)
     ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs"
+    # The readers of untrusted input under libFuzzer with ASan + UBSan: only the library and
+    # the fuzz targets are built with clang, then `ctest -L fuzz` runs each (fuzz/CMakeLists.txt).
+    generator=()
+    command -v ninja >/dev/null && generator=(-G Ninja)
+    if [ ! -f "$fuzz_dir/CMakeCache.txt" ]; then
+      cmake -S "$root" -B "$fuzz_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_COMPILER=clang++-14 -DCLUTTERPLAN_SANITIZE=address,undefined \
+        -DCLUTTERPLAN_FUZZ=ON -DCLUTTERPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+    fi
+    cmake --build "$fuzz_dir" --parallel "$jobs" --target fuzz_scene_loader \
+      fuzz_push_file_loader fuzz_plan_file_loaders fuzz_push_table_reader
+    ctest --test-dir "$fuzz_dir" --output-on-failure --parallel "$jobs" -L fuzz
     ;;
   *)
     echo "usage: bash apps/bootstrap.sh demo|test" >&2

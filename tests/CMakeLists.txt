@@ -44,6 +44,11 @@ if(CLUTTERPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# The fuzz targets' code, replayed on the kept inputs in the normal build.
+if(TARGET clutterplan_tests_fuzz)
+  target_include_directories(clutterplan_tests_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+endif()
+
 # The checker tests drive the Box2D engine directly and load its plugin.
 if(TARGET clutterplan_tests_checker)
   target_link_libraries(clutterplan_tests_checker PRIVATE clutterplan_box2d_engine)

@@ -40,7 +40,9 @@ std::optional<ParameterSet> resolvePrimitiveParameters(const Scene& scene, const
   const auto it = scene.planner.params.find(primitive);
   if (it == scene.planner.params.end()) return set;
   bool ok = true;
-  for (const auto& [name, raw] : it->second) {
+  for (const auto& entry : it->second) {
+    const std::string& name = entry.first;  // named, not bound: lambdas capture them (clang 14)
+    const RawParameter& raw = entry.second;
     auto report = [&](const std::string& message) {
       diagnostics.add({Severity::kError, raw.file, raw.line, raw.column,
                        fmt::format("planner.params.{}.{}", primitive, name), message});
