@@ -78,9 +78,16 @@ inline void pushTableReader(const std::uint8_t* data, std::size_t size) {
     const auto bytes = table->bytes();
     return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   }();
-  static const std::filesystem::path file =
-      std::filesystem::temp_directory_path() /
-      ("clutterplan_fuzz_table_" + std::to_string(::getpid()) + ".cpdb");
+  // One scratch file per process, removed when it exits.
+  static const struct Scratch {
+    std::filesystem::path path = std::filesystem::temp_directory_path() /
+                                 ("clutterplan_fuzz_table_" + std::to_string(::getpid()) + ".cpdb");
+    ~Scratch() {
+      std::error_code ignored;
+      std::filesystem::remove(path, ignored);
+    }
+  } scratch;
+  const std::filesystem::path& file = scratch.path;
   std::string content;
   if (size > 0 && (data[0] & 1u) != 0) {
     content = text(data + 1, size - 1);
