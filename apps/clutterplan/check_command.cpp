@@ -46,10 +46,9 @@ int checkTaskPlanFile(const CheckCommandOptions& options, const CheckerOptions& 
     std::cerr << "error: --perturb replays single grasps only, not task plans\n";
     return toInt(ExitCode::kUsageError);
   }
-  auto loaded = loadTaskPlanFile(options.plan);
-  std::cerr << loaded.diagnostics.format();
-  if (!loaded.file) return toInt(ExitCode::kInvalidInput);
-  const TaskPlanFile& file = *loaded.file;
+  const auto loaded = loadTaskPlanFileReporting(options.plan);
+  if (!loaded) return toInt(ExitCode::kInvalidInput);
+  const TaskPlanFile& file = *loaded;
   const PluginRegistry registry = loadPluginRegistry(plugins);
   if (!checkerAvailableReporting(registry, checkerOptions.checker)) {
     return toInt(ExitCode::kUsageError);

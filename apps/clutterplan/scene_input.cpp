@@ -38,6 +38,12 @@ std::optional<PlanFile> loadPlanFileReporting(const std::filesystem::path& file)
   return std::move(result.file);
 }
 
+std::optional<TaskPlanFile> loadTaskPlanFileReporting(const std::filesystem::path& file) {
+  auto result = loadTaskPlanFile(file);
+  report(file, result.diagnostics);
+  return std::move(result.file);
+}
+
 void writeOutput(const std::string& path, const std::string& content) {
   if (path == "-") {
     std::cout << content << std::flush;

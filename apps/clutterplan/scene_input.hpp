@@ -5,6 +5,7 @@
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/io/push_file.hpp"
 #include "clutterplan/scene/scene.hpp"
+#include "clutterplan/task/task_plan_file.hpp"
 
 namespace clutterplan::app {
 
@@ -13,6 +14,7 @@ std::optional<Scene> loadSceneReporting(const std::filesystem::path& file);
 /// The same for a push file (scene + `push:`) and a plan file (scene + `plan:`).
 std::optional<PushFile> loadPushFileReporting(const std::filesystem::path& file);
 std::optional<PlanFile> loadPlanFileReporting(const std::filesystem::path& file);
+std::optional<TaskPlanFile> loadTaskPlanFileReporting(const std::filesystem::path& file);
 
 /// Writes text to `path` atomically, or to stdout when path is "-".
 void writeOutput(const std::string& path, const std::string& content);

@@ -22,16 +22,12 @@ Footprint footprintOf(const PlanningContext& context, int id) {
           ref.object};
 }
 
-}  // namespace
-
-HandClearance footprintClearance(const PlanningContext& context, const RoundedConvex& region,
-                                 double upTo, std::optional<std::size_t> ignored) {
-  HandClearance out;
-  out.distance = upTo;
+// The nearest footprint to `region` within out.distance, `ids` a reusable broad-phase buffer.
+void nearestTo(const PlanningContext& context, const RoundedConvex& region,
+               std::optional<std::size_t> ignored, std::vector<int>& ids, HandClearance& out) {
   Aabb box = region.bounds();
-  box.min -= Vec2::Constant(upTo);
-  box.max += Vec2::Constant(upTo);
-  std::vector<int> ids;
+  box.min -= Vec2::Constant(out.distance);
+  box.max += Vec2::Constant(out.distance);
   context.staticGrid().query(box, ids);
   for (int id : ids) {
     const Footprint other = footprintOf(context, id);
@@ -42,6 +38,16 @@ HandClearance footprintClearance(const PlanningContext& context, const RoundedCo
     out.nearest = other.name;
     out.nearestObject = other.object;
   }
+}
+
+}  // namespace
+
+HandClearance footprintClearance(const PlanningContext& context, const RoundedConvex& region,
+                                 double upTo, std::optional<std::size_t> ignored) {
+  HandClearance out;
+  out.distance = upTo;
+  std::vector<int> ids;
+  nearestTo(context, region, ignored, ids, out);
   return out;
 }
 
@@ -49,10 +55,9 @@ HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH, d
                             std::optional<std::size_t> ignored) {
   HandClearance out;
   out.distance = upTo;
+  std::vector<int> ids;  // one buffer for every part: transits call this for every state
   for (const auto& part : context.handOutlines()) {
-    HandClearance c =
-        footprintClearance(context, part.outline.placed(X_WH * part.X_HS), out.distance, ignored);
-    if (c.distance < out.distance) out = std::move(c);
+    nearestTo(context, part.outline.placed(X_WH * part.X_HS), ignored, ids, out);
   }
   return out;
 }

@@ -125,7 +125,6 @@ bool readStep(YamlContext& context, const YAML::Node& node, const std::string& p
     context.error(node, path, "a step with `carry` sets an object down: give `place_hand_pose`");
     ok = false;
   }
-  a.candidate.distance = a.pushDistance - a.candidate.backOff;
   return ok;
 }
 

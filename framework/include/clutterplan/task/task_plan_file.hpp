@@ -44,8 +44,10 @@ CLUTTERPLAN_API std::vector<HandCommand> handTrajectory(const TaskPlan& plan);
 struct TaskPlanFile {
   int version = kTaskPlanFileVersion;
   Scene scene;
-  /// The steps (predicted outcomes: final poses only, no paths) and hand travel; `predicted`
-  /// (the state after the plan) is not stored.
+  /// The steps and hand travel, as a replay needs them: each candidate's object, approach,
+  /// offset and back-off (not its index or distance: the push is the step's push_distance), the
+  /// predicted outcomes' final poses (no paths); `predicted` (the state after the plan) is not
+  /// stored.
   TaskPlan plan;
   std::vector<HandCommand> trajectory;  // as written
 };
