@@ -15,6 +15,7 @@ endif()
 
 option(CLUTTERPLAN_BUILD_TESTS "Build the test suite" ON)
 option(CLUTTERPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CLUTTERPLAN_BUILD_PYTHON "Build the Python module (pybind11; docs/python.md)" ON)
 
 # Sanitizers for the whole build (docs/hardening.md): "address,undefined" or "thread".
 set(CLUTTERPLAN_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. address,undefined or thread")
@@ -49,6 +50,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(apps)
+if(CLUTTERPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CLUTTERPLAN_BUILD_TESTS)
   enable_testing()

@@ -21,6 +21,7 @@ packages=(
   libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libompl-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libxxhash-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin
+  python3-dev pybind11-dev python3-numpy
 )
 # The test mode also fuzzes: clang and its libFuzzer runtime.
 [ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev)
@@ -41,28 +42,40 @@ install_missing() {
 }
 
 configure_and_build() {
+  local targets=("$@")  # none: everything
   local generator=()
   command -v ninja >/dev/null && generator=(-G Ninja)
   # CI keeps the library's build warning-free: there its warnings are errors.
   local werror=()
   [ "${CI:-}" = "true" ] && werror=(-DCLUTTERPLAN_WERROR=ON)
+  # The Python package is built for Debian's interpreter, where python3-numpy is installed
+  # (another python3 earlier on PATH, such as pyenv's, would not have it).
+  local python=()
+  [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
     cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      "${werror[@]}" >/dev/null
+      "${werror[@]}" "${python[@]}" >/dev/null
   fi
-  cmake --build "$build_dir" --parallel "$jobs"
+  if [ ${#targets[@]} -gt 0 ]; then
+    cmake --build "$build_dir" --parallel "$jobs" --target "${targets[@]}"
+  else
+    cmake --build "$build_dir" --parallel "$jobs"
+  fi
 }
 
 install_missing
-configure_and_build
 app="$build_dir/bin/clutterplan"
 
 case "$mode" in
   demo)
+    # Only what the demo runs: the app and the bundled plugins (the tests, benchmarks and the
+    # Python package are built by the test mode, or by a plain `cmake --build build`).
+    configure_and_build clutterplan_app clutterplan_bundled_plugins
     "$app" validate "$root/scenes/shelf.yaml"
     "$app" plan "$root/scenes/shelf.yaml" --svg "$build_dir/shelf_plan.svg" --check
     ;;
   test)
+    configure_and_build
     ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs"
     # The readers of untrusted input under libFuzzer with ASan + UBSan: only the library and
     # the fuzz targets are built with clang, then `ctest -L fuzz` runs each (fuzz/CMakeLists.txt).
@@ -71,7 +84,7 @@ case "$mode" in
     if [ ! -f "$fuzz_dir/CMakeCache.txt" ]; then
       cmake -S "$root" -B "$fuzz_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_COMPILER=clang++-14 -DCLUTTERPLAN_SANITIZE=address,undefined \
-        -DCLUTTERPLAN_FUZZ=ON -DCLUTTERPLAN_BUILD_BENCHMARKS=OFF >/dev/null
+        -DCLUTTERPLAN_FUZZ=ON -DCLUTTERPLAN_BUILD_BENCHMARKS=OFF -DCLUTTERPLAN_BUILD_PYTHON=OFF >/dev/null
     fi
     cmake --build "$fuzz_dir" --parallel "$jobs" --target fuzz_scene_loader \
       fuzz_push_file_loader fuzz_plan_file_loaders fuzz_push_table_reader

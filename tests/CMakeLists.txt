@@ -55,9 +55,49 @@ if(TARGET clutterplan_tests_checker)
   add_dependencies(clutterplan_tests_checker clutterplan_box2d_checker)
 endif()
 
+# The tutorials run the app, and tutorial 7 the Python package with its interpreter.
+if(TARGET clutterplan_tests_docs)
+  set(tutorial_python "")
+  if(TARGET clutterplan_python)
+    set(tutorial_python "${CLUTTERPLAN_PYTHON_EXECUTABLE}")
+    add_dependencies(clutterplan_tests_docs clutterplan_python)
+  endif()
+  target_compile_definitions(clutterplan_tests_docs PRIVATE
+                             CLUTTERPLAN_TUTORIAL_PYTHON="${tutorial_python}")
+  add_dependencies(clutterplan_tests_docs clutterplan_app)
+endif()
+
 # The CLI tests run the app.
 if(TARGET clutterplan_tests_cli)
   add_dependencies(clutterplan_tests_cli clutterplan_app)
+endif()
+
+# The Python package (python/): its tests, and the tutorial scripts in docs/ run as a reader runs
+# them, from the repository root without arguments. Tests compare with the app's JSON.
+if(TARGET clutterplan_python)
+  set(python_environment
+    "PYTHONPATH=${CLUTTERPLAN_PYTHON_PACKAGE_PARENT}"
+    "CLUTTERPLAN_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache"
+    "CLUTTERPLAN_SOURCE_ROOT=${PROJECT_SOURCE_DIR}"
+    "CLUTTERPLAN_APP=$<TARGET_FILE:clutterplan_app>")
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test_file IN LISTS python_tests)
+    get_filename_component(test_name "${test_file}" NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${CLUTTERPLAN_PYTHON_EXECUTABLE} -m unittest -v ${test_name}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT "${python_environment}"
+                                                        TIMEOUT 300)
+  endforeach()
+  file(GLOB python_scripts CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/docs/tutorials/python/*.py")
+  foreach(script IN LISTS python_scripts)
+    get_filename_component(script_name "${script}" NAME_WE)
+    add_test(NAME docs.python.${script_name}
+             COMMAND ${CLUTTERPLAN_PYTHON_EXECUTABLE} "${script}"
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(docs.python.${script_name} PROPERTIES ENVIRONMENT "${python_environment}"
+                                                               TIMEOUT 300)
+  endforeach()
 endif()
 
 # The layering check must be able to fail: with the layer order reversed it reports violations.

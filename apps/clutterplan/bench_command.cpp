@@ -100,12 +100,12 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   BenchOptions bench;
   for (const auto& name : o.primitives) {
     auto primitive = createGraspPrimitiveReporting(registry, name);
-    if (!primitive) return toInt(ExitCode::kInvalidInput);
+    if (!primitive) return toInt(ExitCode::kUsageError);
     bench.primitives.push_back(std::move(primitive));
   }
   if (!o.complexityPrimitive.empty()) {
     bench.complexityPrimitive = createGraspPrimitiveReporting(registry, o.complexityPrimitive);
-    if (!bench.complexityPrimitive) return toInt(ExitCode::kInvalidInput);
+    if (!bench.complexityPrimitive) return toInt(ExitCode::kUsageError);
   }
   if (o.check) {
     if (!checkerAvailableReporting(registry, o.checker->checker)) return toInt(ExitCode::kUsageError);

@@ -36,7 +36,7 @@ int runScalingCommand(const ScalingCommandOptions& o, const std::string& out, bo
   const PluginRegistry registry = loadPluginRegistry(plugins);
   ScalingOptions study;
   study.primitive = createGraspPrimitiveReporting(registry, o.primitive);
-  if (!study.primitive) return toInt(ExitCode::kInvalidInput);
+  if (!study.primitive) return toInt(ExitCode::kUsageError);
   study.objects = o.objects;
   study.samples = o.samples;
   study.scenesPerCell = o.scenes;

@@ -59,10 +59,10 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   }
   TaskStudyOptions study;
   study.single = createGraspPrimitiveReporting(registry, o.single);
-  if (!study.single) return toInt(ExitCode::kInvalidInput);
+  if (!study.single) return toInt(ExitCode::kUsageError);
   for (const auto& name : o.primitives) {
     auto primitive = createPrimitiveReporting(registry, name);
-    if (!primitive) return toInt(ExitCode::kInvalidInput);
+    if (!primitive) return toInt(ExitCode::kUsageError);
     study.primitives.push_back(std::move(primitive));
   }
   study.cylinders = o.cylinders;

@@ -39,11 +39,13 @@ struct PlanOptions {
 void printSummary(const Scene& scene, const PlanResult& result) {
   const ActionOutcome* outcome = result.plan();
   const PlannedAction* plan = outcome ? &outcome->action : nullptr;
-  std::cout << fmt::format("{} in '{}': {} of {} candidates evaluated, {} feasible, {:.3f} ms to "
-                           "the first, {:.1f} us per evaluation\n",
-                           result.primitive, scene.name, result.evaluations.size(),
-                           result.candidates, result.feasibleCount, result.timeToFirstS * 1e3,
-                           result.timePerEvaluationS * 1e6);
+  std::cout << fmt::format(
+      "{} in '{}': {} of {} candidates evaluated, {} feasible{}, {:.1f} us "
+      "per evaluation\n",
+      result.primitive, scene.name, result.evaluations.size(), result.candidates,
+      result.feasibleCount,
+      plan ? fmt::format(", {:.3f} ms to the first", result.timeToFirstS * 1e3) : std::string(),
+      result.timePerEvaluationS * 1e6);
   if (plan) {
     const Pose2& X = plan->X_WH_start;
     std::cout << fmt::format("grasp: approach {:g} deg, lateral offset {:.3f} m, start [{:.4f}, "
@@ -199,7 +201,10 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
       }
       const ScenePlan planned = planScene(*scene, options->scene, registry, request);
       std::cerr << planned.diagnostics.format();
-      if (planned.error == ScenePlanError::kUnknownChecker) return toInt(ExitCode::kUsageError);
+      if (planned.error == ScenePlanError::kUnknownChecker ||
+          planned.error == ScenePlanError::kUnknownPrimitive) {
+        return toInt(ExitCode::kUsageError);
+      }
       if (planned.error != ScenePlanError::kNone) return toInt(ExitCode::kInvalidInput);
       if (planned.task) {
         const TaskPlanCheck* taskCheck = planned.taskCheck ? &*planned.taskCheck : nullptr;

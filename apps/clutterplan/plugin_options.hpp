@@ -26,7 +26,8 @@ std::vector<PluginSearchEntry> pluginSearchPathFor(const PluginOptions& options)
 PluginRegistry loadPluginRegistry(const PluginOptions& options, bool logProblems = true);
 
 /// The primitive `name`, or nullptr after logging an error that lists the available primitives and
-/// every load problem of a library that would have provided it (callers exit with kInvalidInput).
+/// every load problem of a library that would have provided it (callers exit with kUsageError:
+/// primitives are named on the command line).
 std::shared_ptr<ActionPrimitive> createPrimitiveReporting(const PluginRegistry& registry,
                                                           const std::string& name);
 /// The same for a primitive that must end with the target grasped (what `bench` compares): logs

@@ -4,9 +4,9 @@
 #include <fmt/ranges.h>
 
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/io/plugins_json.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 
@@ -22,10 +22,6 @@ std::string rangeText(const ParameterDecl& p) {
   return "any";
 }
 
-nlohmann::json toJson(const ParameterValue& value) {
-  return std::visit([](const auto& v) { return nlohmann::json(v); }, value);
-}
-
 // "acts on the target; may move the target and other objects; ends with the target grasped".
 std::string capabilitiesText(const PrimitiveCapabilities& c) {
   const char* moves = c.movesTarget
@@ -35,49 +31,6 @@ std::string capabilitiesText(const PrimitiveCapabilities& c) {
                      c.actsOn == ActsOn::kTarget ? "the target" : "another object", moves,
                      c.placesObject ? "; lifts it and sets it down elsewhere" : "",
                      c.graspsTarget ? "; ends with the target grasped" : "");
-}
-
-nlohmann::json toJson(const PluginRegistry& registry,
-                      const std::vector<PluginSearchEntry>& searchPath) {
-  nlohmann::json plugins = nlohmann::json::array();
-  for (const auto& plugin : registry.plugins()) {
-    nlohmann::json parameters = nlohmann::json::array();
-    for (const auto& p : plugin.parameters) {
-      parameters.push_back({{"name", p.name},
-                            {"type", toString(p.type)},
-                            {"default", toJson(p.defaultValue)},
-                            {"min", p.min ? nlohmann::json(*p.min) : nlohmann::json()},
-                            {"max", p.max ? nlohmann::json(*p.max) : nlohmann::json()},
-                            {"description", p.description}});
-    }
-    plugins.push_back(
-        {{"kind", plugin.kind},
-         {"name", plugin.name},
-         {"description", plugin.description},
-         {"file", plugin.builtIn() ? nlohmann::json() : nlohmann::json(plugin.file.string())},
-         {"built_in", plugin.builtIn()},
-         {"framework_version", plugin.frameworkVersion},
-         {"parameters", parameters}});
-    if (plugin.kind == kPrimitiveKind) {
-      const auto& c = plugin.capabilities;
-      plugins.back()["capabilities"] = {{"acts_on", toString(c.actsOn)},
-                                        {"moves_target", c.movesTarget},
-                                        {"moves_others", c.movesOthers},
-                                        {"grasps_target", c.graspsTarget},
-                                        {"places_object", c.placesObject}};
-    }
-  }
-  nlohmann::json problems = nlohmann::json::array();
-  for (const auto& problem : registry.problems()) {
-    problems.push_back({{"file", problem.file.string()},
-                        {"plugin", problem.pluginName},
-                        {"message", problem.message}});
-  }
-  nlohmann::json path = nlohmann::json::array();
-  for (const auto& entry : searchPath) {
-    path.push_back({{"path", entry.path.string()}, {"source", entry.source}});
-  }
-  return {{"plugins", plugins}, {"problems", problems}, {"search_path", path}};
 }
 
 std::string toText(const PluginRegistry& registry,
@@ -130,7 +83,7 @@ void registerPluginsCommand(CLI::App& app, CommandAction& action) {
       // Load problems are warnings here: listing is how users find out what is broken.
       const auto registry = loadPluginRegistry(*pluginOptions);
       if (*json) {
-        std::cout << toJson(registry, searchPath).dump() << "\n";
+        std::cout << pluginsToJson(registry, searchPath);
       } else {
         std::cout << toText(registry, searchPath);
       }

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/core/text.hpp"
 #include "clutterplan/pushdb/push_database.hpp"
 #include "command.hpp"
 #include "progress_bar.hpp"
@@ -89,9 +90,9 @@ void registerPrecomputeCommand(CLI::App& app, CommandAction& action) {
       }
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::cout << fmt::format(
-          "precompute: {} tables ({} built, {} reused), {:.1f} MB, {:.2f} s, {} threads\n",
-          built + reused, built, reused, bytes / 1e6, seconds, options->threads);
+      std::cout << fmt::format("precompute: {} ({} built, {} reused), {:.1f} MB, {:.2f} s, {}\n",
+                               counted(built + reused, "table"), built, reused, bytes / 1e6,
+                               seconds, counted(options->threads, "thread"));
       return toInt(ExitCode::kSuccess);
     };
   });

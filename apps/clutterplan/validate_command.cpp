@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "clutterplan/core/exit_codes.hpp"
+#include "clutterplan/core/text.hpp"
 #include "command.hpp"
 #include "scene_input.hpp"
 
@@ -29,11 +30,14 @@ void registerValidateCommand(CLI::App& app, CommandAction& action) {
       const auto approaches = scene->planner.approachDeg.values().size();
       const auto offsets = scene->planner.lateralOffset.values().size();
       std::cout << fmt::format(
-          "{}: valid scene '{}': {} objects (target '{}'), {} obstacles, hand {}, pressure {}, "
-          "{} approach directions x {} lateral offsets = {} candidate grasps\n",
-          *file, scene->name, scene->objects.size(), scene->target().name,
-          scene->obstacles.size(), scene->hand.presetName(), pressureList(*scene), approaches,
-          offsets, approaches * offsets);
+          "{}: valid scene '{}': {} (target '{}'), {}, hand {}, pressure {}, {} x {} = {}\n", *file,
+          scene->name, counted(static_cast<long long>(scene->objects.size()), "object"),
+          scene->target().name,
+          counted(static_cast<long long>(scene->obstacles.size()), "obstacle"),
+          scene->hand.presetName(), pressureList(*scene),
+          counted(static_cast<long long>(approaches), "approach direction"),
+          counted(static_cast<long long>(offsets), "lateral offset"),
+          counted(static_cast<long long>(approaches * offsets), "candidate grasp"));
       return toInt(ExitCode::kSuccess);
     };
   });

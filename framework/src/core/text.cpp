@@ -83,4 +83,11 @@ std::string printable(std::string_view text) {
   return out;
 }
 
+std::string counted(long long count, std::string_view noun, std::string_view plural) {
+  std::string out = std::to_string(count) + " ";
+  if (count == 1) return out.append(noun);
+  if (!plural.empty()) return out.append(plural);
+  return out.append(noun).append("s");
+}
+
 }  // namespace clutterplan

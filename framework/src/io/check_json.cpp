@@ -63,7 +63,10 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
     block["contacts"] = contactPairs(p.contacts);
     Json firstTouch = Json::array();
     for (const auto& c : p.contacts) {
-      firstTouch.push_back({{"a", c.a}, {"b", c.b}, {"at", c.travel}, {"while_closing", c.whileClosing}});
+      firstTouch.push_back({{"object", c.a},
+                            {"other", c.b},
+                            {"hand_travel", c.travel},
+                            {"while_closing", c.whileClosing}});
     }
     block["first_touch"] = std::move(firstTouch);
     Json blockObjects = Json::array();
@@ -84,14 +87,26 @@ nlohmann::ordered_json checkJsonValue(const GraspCheck& check) {
 
 }  // namespace detail
 
+namespace {
+
+// A standalone report: its schema version first, then the check.
+nlohmann::ordered_json checkDocument(const GraspCheck& check) {
+  nlohmann::ordered_json out;
+  out["schema_version"] = kCheckJsonSchemaVersion;
+  out.update(detail::checkJsonValue(check));
+  return out;
+}
+
+}  // namespace
+
 std::string graspCheckToJson(const GraspCheck& check, int indent) {
-  return detail::checkJsonValue(check).dump(indent) + "\n";
+  return checkDocument(check).dump(indent) + "\n";
 }
 
 std::string graspCheckToJson(const GraspCheck& check, const PerturbationCheck& perturbed,
                              int indent) {
   using Json = nlohmann::ordered_json;
-  Json out = detail::checkJsonValue(check);
+  Json out = checkDocument(check);
   Json block;
   block["draws"] = perturbed.options.draws;
   block["seed"] = perturbed.options.seed;

@@ -22,6 +22,26 @@ double cleanDegrees(double degrees) { return std::round(degrees * 1e9) / 1e9; }
 
 Json poseJson(const Pose2& X) { return {X.x(), X.y(), cleanDegrees(X.yawDegrees())}; }
 
+Json graspJson(const PlannedAction& grasp) {
+  return {{"approach_deg", grasp.candidate.approachDeg},
+          {"lateral_offset", grasp.candidate.lateralOffset},
+          {"start_pose", poseJson(grasp.X_WH_start)},
+          {"close_pose", poseJson(grasp.X_WH_end())},
+          {"push_distance", grasp.pushDistance}};
+}
+
+Json predictedJson(const PlannedAction& grasp) {
+  Json predicted = Json::array();
+  for (const auto& o : grasp.predicted) {
+    predicted.push_back({{"name", o.name},
+                         {"pressure", toString(o.pressure)},
+                         {"initial_pose", poseJson(o.initial)},
+                         {"final_pose", poseJson(o.final)},
+                         {"moved", o.moved}});
+  }
+  return predicted;
+}
+
 using detail::yamlNumber;
 using detail::yamlPose;
 using detail::yamlPredicted;
@@ -32,13 +52,15 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
                              const JsonOptions& options) {
   Json out;
   const ActionOutcome* plan = result.plan();
+  out["schema_version"] = kPlanJsonSchemaVersion;
   out["status"] = plan ? "found" : "none";
   out["primitive"] = result.primitive;
   out["scene"] = scene.name;
+  out["uncertainty_samples"] = scene.planner.uncertaintySamples;
   out["grasps_evaluated"] = result.evaluations.size();
   out["grasps_feasible"] = result.feasibleCount;
   out["candidates"] = result.candidates;
-  out["time_to_first_s"] = result.timeToFirstS;
+  out["time_to_first_s"] = plan ? Json(result.timeToFirstS) : Json(nullptr);
   out["time_per_evaluation_s"] = result.timePerEvaluationS;
   const PredictionCounts& counts = result.counts;
   out["predictions"] = {{"count", counts.predictions},
@@ -48,35 +70,23 @@ std::string planResultToJson(const Scene& scene, const PlanResult& result,
                         {"refined", counts.refined}};
   auto& reasons = out["predictions"]["fallback_reasons"] = Json::object();
   for (const auto& [why, n] : counts.fallbackReasons) reasons[why] = n;
-  if (plan) {
-    const PlannedAction& grasp = plan->action;
-    out["grasp"] = {{"approach_deg", grasp.candidate.approachDeg},
-                    {"lateral_offset", grasp.candidate.lateralOffset},
-                    {"start_pose", poseJson(grasp.X_WH_start)},
-                    {"close_pose", poseJson(grasp.X_WH_end())},
-                    {"push_distance", grasp.pushDistance}};
-    auto& predicted = out["predicted"] = Json::array();
-    for (const auto& o : grasp.predicted) {
-      predicted.push_back({{"name", o.name},
-                           {"pressure", toString(o.pressure)},
-                           {"initial_pose", poseJson(o.initial)},
-                           {"final_pose", poseJson(o.final)},
-                           {"moved", o.moved}});
-    }
-  } else {
-    out["grasp"] = nullptr;
-    out["predicted"] = Json::array();
-  }
+  out["grasp"] = plan ? graspJson(plan->action) : Json(nullptr);
+  out["predicted"] = plan ? predictedJson(plan->action) : Json::array();
   auto& rejections = out["rejections"] = Json::object();
   for (const auto& [code, count] : result.rejections) rejections[code] = count;
   if (options.listCandidates) {
+    // Every evaluated candidate; a feasible one carries its whole grasp and predictions, so a
+    // program can execute any of them, not only the first.
     auto& list = out["evaluations"] = Json::array();
     for (const auto& e : result.evaluations) {
-      list.push_back({{"approach_deg", e.action.candidate.approachDeg},
-                      {"lateral_offset", e.action.candidate.lateralOffset},
-                      {"feasible", e.feasible},
-                      {"reason_code", e.reasonCode},
-                      {"reason", e.reason}});
+      Json entry = {{"approach_deg", e.action.candidate.approachDeg},
+                    {"lateral_offset", e.action.candidate.lateralOffset},
+                    {"feasible", e.feasible},
+                    {"reason_code", e.reasonCode},
+                    {"reason", e.reason}};
+      entry["grasp"] = e.feasible ? graspJson(e.action) : Json(nullptr);
+      entry["predicted"] = e.feasible ? predictedJson(e.action) : Json::array();
+      list.push_back(std::move(entry));
     }
   }
   if (options.check != nullptr) out["check"] = detail::checkJsonValue(*options.check);
@@ -88,6 +98,7 @@ std::string planFileToYaml(const Scene& scene, const PlannedAction& grasp) {
       "# A plan written by `clutterplan plan --out`: the scene, then the chosen grasp.\n";
   out += sceneToYaml(scene);
   out += "plan:\n";
+  out += fmt::format("  version: {}\n", kPlanFileVersion);
   out += fmt::format("  primitive: {}\n", grasp.primitive);
   out += fmt::format("  approach_deg: {}\n", yamlNumber(grasp.candidate.approachDeg));
   out += fmt::format("  lateral_offset: {}\n", yamlNumber(grasp.candidate.lateralOffset));
@@ -112,6 +123,9 @@ PlanFileLoadResult loadPlanFileString(const std::string& yaml, const std::string
                 reader.required("plan", "the planned grasp written by `clutterplan plan --out`")) {
           detail::MappingReader plan(context, *node, "plan");
           if (plan.isMapping()) {
+            if (auto v = plan.optional("version")) {  // absent in files older than versions
+              ok = detail::readFileVersion(context, *v, "plan.version", kPlanFileVersion) && ok;
+            }
             if (auto v = plan.required("primitive", "primitive name")) {
               auto text = detail::readString(context, *v, "plan.primitive");
               ok = ok && text.has_value();

@@ -69,4 +69,16 @@ bool readPredictedOutcomes(YamlContext& context, const YAML::Node& node, const s
   return ok;
 }
 
+bool readFileVersion(YamlContext& context, const YAML::Node& node, const std::string& path,
+                     int expected) {
+  const auto version = readInteger(context, node, path, 1, 1000000);
+  if (!version) return false;
+  if (*version == expected) return true;
+  context.error(node, path,
+                fmt::format("version {} is not one this clutterplan reads (it reads {}); plan the "
+                            "scene again with this version",
+                            *version, expected));
+  return false;
+}
+
 }  // namespace clutterplan::detail

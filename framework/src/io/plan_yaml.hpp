@@ -23,4 +23,9 @@ std::string yamlPredicted(const std::vector<ObjectOutcome>& outcomes, const std:
 bool readPredictedOutcomes(YamlContext& context, const YAML::Node& node, const std::string& path,
                            const Scene* scene, std::vector<ObjectOutcome>& out);
 
+/// Reads the `version:` of a plan or task-plan file: it must be `expected`, else an error says
+/// to plan again. False on an error, reported to the context.
+bool readFileVersion(YamlContext& context, const YAML::Node& node, const std::string& path,
+                     int expected);
+
 }  // namespace clutterplan::detail

@@ -18,6 +18,7 @@ std::string pushPredictionToJson(const Scene& scene, const ScenePushPrediction& 
                                  const std::string& engine, const std::string& source,
                                  int indent) {
   nlohmann::ordered_json out;
+  out["schema_version"] = kPushJsonSchemaVersion;
   out["engine"] = engine;
   out["source"] = source;
   out["hand_travel"] = prediction.distance;
@@ -43,7 +44,10 @@ std::string pushPredictionToJson(const Scene& scene, const ScenePushPrediction& 
                                                      : nlohmann::ordered_json(nullptr);
   auto& collisions = out["collisions"] = nlohmann::ordered_json::array();
   for (const auto& c : prediction.collisions) {
-    collisions.push_back({{"a", c.a}, {"b", c.b}, {"pressure", toString(c.pressure)}, {"at", c.travel}});
+    collisions.push_back({{"object", c.a},
+                          {"other", c.b},
+                          {"pressure", toString(c.pressure)},
+                          {"hand_travel", c.travel}});
   }
   return out.dump(indent) + "\n";
 }

@@ -42,7 +42,11 @@ std::vector<double> SampleRange::values() const {
   std::vector<double> out;
   const auto count = static_cast<long>(std::floor((to - from) / step * (1.0 + 1e-12) + 1e-9));
   out.reserve(static_cast<std::size_t>(count + 1));
-  for (long i = 0; i <= count; ++i) out.push_back(from + static_cast<double>(i) * step);
+  // Snapped to 1e-12 so a value reads as the decimal the range spells (0.01, not the
+  // 0.010000000000000009 that -0.07 + 8 * 0.01 computes to).
+  for (long i = 0; i <= count; ++i) {
+    out.push_back(std::round((from + static_cast<double>(i) * step) * 1e12) / 1e12);
+  }
   return out;
 }
 

@@ -158,7 +158,9 @@ ScenePlan planScene(const Scene& scene, const std::string& sceneFile,
   const PluginDescriptor* found = registry.find(kPrimitiveKind, name);
   if (!found) {
     setUpPrimitive(scene, sceneFile, registry, name, out);  // the registry's message
-    out.error = ScenePlanError::kInvalidInput;
+    // Named by the request, it is a usage error; named by the scene, the scene is wrong.
+    out.error = request.primitive.empty() ? ScenePlanError::kInvalidInput
+                                          : ScenePlanError::kUnknownPrimitive;
     return out;
   }
   if (!found->capabilities.graspsTarget) {

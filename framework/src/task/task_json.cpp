@@ -122,7 +122,7 @@ Json checkJson(const TaskPlanCheck& check) {
 
 std::string taskPlanCheckToJson(const TaskPlanCheck& check, int indent) {
   Json out;
-  out["schema_version"] = 1;
+  out["schema_version"] = kTaskCheckJsonSchemaVersion;
   out["mode"] = "task";
   const Json fields = checkJson(check);
   for (const auto& [key, value] : fields.items()) out[key] = value;
@@ -132,10 +132,11 @@ std::string taskPlanCheckToJson(const TaskPlanCheck& check, int indent) {
 std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                              const TaskPlanCheck* check, int indent) {
   Json out;
-  out["schema_version"] = 1;
+  out["schema_version"] = kTaskJsonSchemaVersion;
   out["status"] = result.plan ? "found" : "none";
   out["mode"] = "task";
   out["scene"] = scene.name;
+  out["uncertainty_samples"] = scene.planner.uncertaintySamples;
   if (result.plan) {
     out["steps"] = stepsJson(scene, result.plan->steps);
     out["actions"] = result.plan->steps.size();
@@ -152,12 +153,15 @@ std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                        {"final_pose", poseJson(f.X_WO)},
                        {"moved", f.moved}});
     }
-  } else {
+  } else {  // the same keys, empty
     out["steps"] = Json::array();
+    out["actions"] = 0;
+    out["hand_travel"] = nullptr;
+    out["trajectory"] = Json::array();
     out["predicted_final"] = Json::array();
   }
   out["planning_time_s"] = result.planningTimeS;
-  out["time_to_first_plan_s"] = result.timeToFirstPlanS;
+  out["time_to_first_plan_s"] = result.plan ? Json(result.timeToFirstPlanS) : Json(nullptr);
   out["nodes_expanded"] = result.nodesExpanded;
   out["evaluations"] = result.evaluations;
   out["terminated"] = result.terminated;

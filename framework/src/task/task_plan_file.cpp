@@ -270,15 +270,8 @@ TaskPlanFileLoadResult loadTaskPlanFileString(const std::string& yaml,
           return;
         }
         if (auto v = plan.required("version", fmt::format("{}", kTaskPlanFileVersion))) {
-          auto version = detail::readInteger(context, *v, "task_plan.version", 1, 1000000);
-          if (version && *version != kTaskPlanFileVersion) {
-            context.error(*v, "task_plan.version",
-                          fmt::format("version {} is not one this clutterplan reads (it reads {}); "
-                                      "plan the scene again with this version",
-                                      *version, kTaskPlanFileVersion));
-            version.reset();
-          }
-          ok = ok && version.has_value();
+          ok =
+              detail::readFileVersion(context, *v, "task_plan.version", kTaskPlanFileVersion) && ok;
         } else {
           ok = false;
         }

@@ -148,9 +148,10 @@ TEST(BenchCli, TaskComparesTheTaskPlannerWithASingleGraspOnDenseShelves) {
 
 TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {
   const auto dir = testing::scratchDir("cli_bench_bad");
-  EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 3);
+  // Primitives named on the command line: usage errors (exit 2), as for `plan --primitive`.
+  EXPECT_EQ(bench("--scenes 1 --primitives clutter_grasp,nope --out " + dir.string()).exitCode, 2);
   const auto push = bench("--scenes 1 --primitives push --out " + dir.string());
-  EXPECT_EQ(push.exitCode, 3);
+  EXPECT_EQ(push.exitCode, 2);
   EXPECT_THAT(push.output,
               ::testing::HasSubstr("primitive 'push' does not end with the target grasped"));
   EXPECT_EQ(bench("--scenes 0").exitCode, 2);

@@ -106,7 +106,10 @@ TEST(CliSimulate, JsonHasTheDocumentedFields) {
   // -q: only the JSON (a cold push database logs what it builds on stderr).
   const auto r = run("-q simulate " + scene("pushes/box_off_centre.yaml") + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_THAT(r.output, ::testing::StartsWith(R"({"engine":"quasistatic","source":"pushdb","hand_travel":0.2,"objects":[)"));
+  EXPECT_THAT(
+      r.output,
+      ::testing::StartsWith(
+          R"({"schema_version":1,"engine":"quasistatic","source":"pushdb","hand_travel":0.2,"objects":[)"));
   for (const char* key : {R"("initial_pose":[0.1,0.015,20.0])", R"("final_pose":)", R"("moved":true)",
                           R"("trajectory":[[0.0,0.1,0.015,20.0],[0.001,)", R"("graspable_at":)",
                           R"("collisions":[])", R"("pressure":"periphery")"}) {

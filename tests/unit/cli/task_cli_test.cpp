@@ -35,8 +35,9 @@ TEST(CliTask, JsonHasTheDocumentedFields) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line";
   const auto json = nlohmann::json::parse(r.output);
-  EXPECT_EQ(json["schema_version"], 1);
+  EXPECT_EQ(json["schema_version"], 2);
   EXPECT_EQ(json["status"], "found");
+  EXPECT_EQ(json["uncertainty_samples"], 10);  // the scene's planner.uncertainty_samples
   EXPECT_EQ(json["mode"], "task");
   ASSERT_EQ(json["steps"].size(), 2u);
   const auto& push = json["steps"][0];

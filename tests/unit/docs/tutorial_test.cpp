@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -37,7 +38,8 @@ Tutorial parseTutorial(const fs::path& file) {
     ++number;
     if (block == Block::kNone && line.rfind("```", 0) == 0) {
       const std::string info = line.substr(3);
-      if (info == "yaml" || info == "cpp" || info == "cmake") {  // a file when it names one
+      if (info == "yaml" || info == "cpp" || info == "cmake" ||
+          info == "python") {  // a file when it names one
         block = Block::kYaml;
         yaml.clear();
       } else if (info.rfind("console", 0) == 0) {
@@ -81,9 +83,14 @@ std::pair<int, std::string> runIn(const fs::path& dir, const std::string& comman
   const std::string app = (testing::binaryDir() / "bin" / "clutterplan").string();
   std::string shell = command;
   if (shell.rfind("clutterplan ", 0) == 0) shell = app + shell.substr(11);
-  // $CLUTTERPLAN_BUILD is the reader's clutterplan build folder (tutorial 6 installs it).
+  // `python3` is the interpreter the Python module was built for (tutorial 7).
+  if (shell.rfind("python3 ", 0) == 0)
+    shell = std::string(CLUTTERPLAN_TUTORIAL_PYTHON) + shell.substr(7);
+  // $CLUTTERPLAN_BUILD is the reader's clutterplan build folder (tutorial 6 installs it); the
+  // Python package is in its python/ folder, as the README's line sets it.
   const std::string full = "cd '" + dir.string() + "' && export CLUTTERPLAN_BUILD='" +
-                           testing::binaryDir().string() + "' && " + shell + " 2>&1";
+                           testing::binaryDir().string() + "' && export PYTHONPATH='" +
+                           (testing::binaryDir() / "python").string() + "' && " + shell + " 2>&1";
   const auto result = testing::runShell(full);
   return {result.exitCode, result.output};
 }
@@ -94,8 +101,16 @@ TEST_P(Tutorials, EveryCommandRunsAsShown) {
   const fs::path file = testing::sourceRoot() / "docs" / "tutorials" / GetParam();
   const Tutorial tutorial = parseTutorial(file);
   ASSERT_FALSE(tutorial.commands.empty()) << file << " has no console commands";
+  const bool python =
+      std::any_of(tutorial.commands.begin(), tutorial.commands.end(),
+                  [](const ConsoleCommand& c) { return c.command.rfind("python3 ", 0) == 0; });
+  if (python && std::string(CLUTTERPLAN_TUTORIAL_PYTHON).empty()) {
+    GTEST_SKIP() << "the Python module is not built (no pybind11)";
+  }
   const fs::path dir = testing::scratchDir("tutorial_" + fs::path(GetParam()).stem().string());
+  // The reader runs the commands from the repository root: its scenes and docs are there.
   fs::create_directory_symlink(testing::sourceRoot() / "scenes", dir / "scenes");
+  fs::create_directory_symlink(testing::sourceRoot() / "docs", dir / "docs");
   for (const auto& [name, content] : tutorial.files) std::ofstream(dir / name) << content;
   for (const auto& command : tutorial.commands) {
     const auto [code, output] = runIn(dir, command.command);

@@ -1,5 +1,8 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "clutterplan/io/plan_output.hpp"
 #include "clutterplan/io/scene_loader.hpp"
@@ -65,10 +68,37 @@ TEST(PlanFile, ErrorsAreLocated) {
 TEST(PlanJson, HasTheDocumentedFields) {
   const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
   const std::string json = planResultToJson(scene, fakeResult(scene), {true, -1});
-  EXPECT_THAT(json, ::testing::StartsWith(R"({"status":"found","primitive":"clutter_grasp","scene":"shelf","grasps_evaluated":1,"grasps_feasible":1)"));
+  EXPECT_THAT(
+      json,
+      ::testing::StartsWith(
+          R"({"schema_version":2,"status":"found","primitive":"clutter_grasp","scene":"shelf","uncertainty_samples":0,"grasps_evaluated":1,"grasps_feasible":1)"));
   EXPECT_THAT(json, ::testing::HasSubstr(R"("grasp":{"approach_deg":80.0,"lateral_offset":-0.02,"start_pose":[0.21,0.03,80.0])"));
   EXPECT_THAT(json, ::testing::HasSubstr(R"("push_distance":0.036})"));
   EXPECT_THAT(json, ::testing::HasSubstr(R"("evaluations":[{"approach_deg":80.0,"lateral_offset":-0.02,"feasible":true)"));
+  // A feasible candidate carries its whole grasp and predictions.
+  EXPECT_THAT(
+      json,
+      ::testing::HasSubstr(
+          R"("reason":"","grasp":{"approach_deg":80.0,"lateral_offset":-0.02,"start_pose":[0.21,0.03,80.0])"));
+}
+
+TEST(PlanFile, CarriesItsVersionAndRefusesAnother) {
+  const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
+  std::string yaml = planFileToYaml(scene, fakeResult(scene).plan()->action);
+  const auto at = yaml.find("plan:\n  version: 1\n");
+  ASSERT_NE(at, std::string::npos) << yaml;
+  EXPECT_TRUE(loadPlanFileString(yaml, "plan.yaml").file.has_value());
+  std::string older = yaml;  // written before plan files had versions
+  older.erase(at + 6, 13);
+  EXPECT_TRUE(loadPlanFileString(older, "plan.yaml").file.has_value());
+  yaml.replace(at, 19, "plan:\n  version: 7\n");
+  const auto loaded = loadPlanFileString(yaml, "plan.yaml");
+  EXPECT_FALSE(loaded.file.has_value());
+  const auto line = std::count(yaml.begin(), yaml.begin() + static_cast<long>(at), '\n') + 2;
+  EXPECT_THAT(loaded.diagnostics.format(),
+              ::testing::HasSubstr(fmt::format("plan.yaml:{}:12: error: plan.version: version 7 "
+                                               "is not one this clutterplan reads (it reads 1)",
+                                               line)));
 }
 
 }  // namespace

@@ -101,7 +101,7 @@ TEST(PlanScene, AnUnknownPrimitiveIsInvalidInputListingTheAvailableOnes) {
     return std::make_shared<DirectPushModel>();
   };
   const ScenePlan plan = planScene(load(sceneYaml("")), "small.yaml", registry, request);
-  EXPECT_EQ(plan.error, ScenePlanError::kInvalidInput);
+  EXPECT_EQ(plan.error, ScenePlanError::kUnknownPrimitive);
   EXPECT_FALSE(plan.result);
   EXPECT_FALSE(modelMade);  // nothing expensive before the request is known to be good
   EXPECT_THAT(plan.diagnostics.format(),

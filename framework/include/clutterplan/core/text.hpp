@@ -17,4 +17,9 @@ CLUTTERPLAN_API std::optional<std::string> textProblem(std::string_view text);
 /// \xNN); valid UTF-8 is kept as it is.
 CLUTTERPLAN_API std::string printable(std::string_view text);
 
+/// "1 obstacle", "2 obstacles", "0 threads": a count and its noun, plural unless it is one.
+/// `plural` for nouns that do not take an "s".
+CLUTTERPLAN_API std::string counted(long long count, std::string_view noun,
+                                    std::string_view plural = {});
+
 }  // namespace clutterplan

@@ -9,6 +9,9 @@
 
 namespace clutterplan {
 
+/// `schema_version` of a standalone check report; 1 added it and renamed first_touch's keys.
+inline constexpr int kCheckJsonSchemaVersion = 1;
+
 /// One object: the verdict over every pressure distribution, the contacts of any of them, every
 /// object × pressure comparison, and a block per pressure distribution. `indent` < 0: one line.
 CLUTTERPLAN_API std::string graspCheckToJson(const GraspCheck& check, int indent = -1);

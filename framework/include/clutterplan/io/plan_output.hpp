@@ -12,6 +12,12 @@
 
 namespace clutterplan {
 
+/// `schema_version` of the plan report; 2 added it, `uncertainty_samples` and whole grasps for
+/// every feasible candidate (docs/cli.md, "plan").
+inline constexpr int kPlanJsonSchemaVersion = 2;
+/// `plan.version` of plan files; files without one (written before it existed) read as 1.
+inline constexpr int kPlanFileVersion = 1;
+
 struct JsonOptions {
   bool listCandidates = false;      // add every evaluated candidate with its verdict
   int indent = -1;                  // < 0: one line

@@ -7,9 +7,13 @@
 
 namespace clutterplan {
 
-/// {"engine", "source" (where predictions came from: "pushdb" or "quasistatic"), "hand_travel", "objects": [{name, pressure, initial_pose, final_pose, moved,
-/// graspable_at, trajectory: [[s, x, y, yaw_deg], ...]}], "graspable_at", "collisions": [{a, b,
-/// pressure, at}]}. Poses [x, y, yaw_deg] in the world frame. indent < 0: one line.
+/// `schema_version` of the push report; 1 added it and renamed the collisions' keys.
+inline constexpr int kPushJsonSchemaVersion = 1;
+
+/// {"schema_version", "engine", "source" (where predictions came from: "pushdb" or "quasistatic"),
+/// "hand_travel", "objects": [{name, pressure, initial_pose, final_pose, moved, graspable_at,
+/// trajectory: [[s, x, y, yaw_deg], ...]}], "graspable_at", "collisions": [{object, other,
+/// pressure, hand_travel}]}. Poses [x, y, yaw_deg] in the world frame. indent < 0: one line.
 CLUTTERPLAN_API std::string pushPredictionToJson(const Scene& scene,
                                                  const ScenePushPrediction& prediction,
                                                  const std::string& engine,

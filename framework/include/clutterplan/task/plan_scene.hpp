@@ -44,8 +44,9 @@ struct ScenePlanRequest {
 /// Why planScene did not plan.
 enum class ScenePlanError {
   kNone,
-  kInvalidInput,    // unknown primitive, or a parameter value the scene got wrong
-  kUnknownChecker,  // the checker asked for is not loaded (a usage error: it came from options)
+  kInvalidInput,      // unknown primitive, or a parameter value the scene got wrong
+  kUnknownChecker,    // the checker asked for is not loaded (a usage error: it came from options)
+  kUnknownPrimitive,  // ScenePlanRequest::primitive is not loaded (a usage error, like the checker)
 };
 
 struct CLUTTERPLAN_API ScenePlan {

@@ -1,6 +1,5 @@
 #pragma once
-// What `clutterplan plan --task --json` prints (docs/cli.md, "plan --task"): one line, schema
-// version 1.
+// What `clutterplan plan --task --json` prints (docs/cli.md, "plan --task"): one line.
 #include <string>
 
 #include "clutterplan/core/export.hpp"
@@ -9,12 +8,18 @@
 
 namespace clutterplan {
 
+/// `schema_version` of the task report; 2 added `uncertainty_samples` and gives a report without
+/// a plan the same keys (`actions` 0, `hand_travel` and `time_to_first_plan_s` null).
+inline constexpr int kTaskJsonSchemaVersion = 2;
+/// `schema_version` of a task plan's check alone (`check --json` on a task-plan file).
+inline constexpr int kTaskCheckJsonSchemaVersion = 1;
+
 /// With `check`, its replays under "check": {"engine", "agrees", "replays": [{"object_pressures",
 /// "agrees", "target_grasped", "disagreements"}]}.
 CLUTTERPLAN_API std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                                              const TaskPlanCheck* check = nullptr, int indent = -1);
 
-/// A task plan's check alone (`check --json` on a task-plan file): schema_version 1, "mode":
+/// A task plan's check alone (`check --json` on a task-plan file): schema_version, "mode":
 /// "task", then the fields of taskResultToJson's "check".
 CLUTTERPLAN_API std::string taskPlanCheckToJson(const TaskPlanCheck& check, int indent = -1);
 
