@@ -21,10 +21,11 @@ packages=(
   libboost-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libompl-dev libcli11-dev libspdlog-dev libfmt-dev libtbb-dev libxxhash-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin
-  python3-dev pybind11-dev python3-numpy
+  python3-dev pybind11-dev python3-numpy python3-jsonschema
 )
-# The test mode also fuzzes: clang and its libFuzzer runtime.
-[ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev)
+# The test mode also fuzzes (clang and its libFuzzer runtime) and loads the viewer's pages in a
+# real headless browser (chromium).
+[ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev chromium)
 
 install_missing() {
   local missing=()

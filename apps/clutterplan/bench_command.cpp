@@ -30,6 +30,7 @@
 #include "plugin_options.hpp"
 #include "progress_bar.hpp"
 #include "push_model_options.hpp"
+#include "threads_option.hpp"
 #include "uncertainty_option.hpp"
 
 namespace clutterplan::app {
@@ -239,9 +240,11 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
                     "the verdicts that differ (runs.csv columns and a summary section; slow)");
   command->add_option("--out", o->out, "Output directory")->capture_default_str();
   command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
-  command->add_option("--threads", o->threads, "Scenes evaluated at once (each primitive on one thread)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  // Default 1, unlike plan's: bench measures time per evaluation, and scenes run side by side
+  // would share the cores it measures on.
+  addThreadsOption(*command, o->threads,
+                   "Scenes evaluated at once, each primitive on one thread (default 1: timings "
+                   "without contention)");
   addScalingOptions(*command, o->scaling);
   addTaskBenchOptions(*command, o->task);
   // The scaling study draws its own scenes and plans with one primitive, unchecked: the

@@ -14,6 +14,7 @@
 #include "clutterplan/planning/perturbation_check.hpp"
 #include "clutterplan/task/task_json.hpp"
 #include "clutterplan/task/task_plan_file.hpp"
+#include "clutterplan/viz/check_svg.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
 #include "scene_input.hpp"
@@ -24,6 +25,7 @@ namespace {
 struct CheckCommandOptions {
   std::string plan;
   bool json = false;
+  std::string svg;
   int perturb = 0;
   std::uint64_t perturbSeed = 1;
 };
@@ -44,6 +46,11 @@ int checkTaskPlanFile(const CheckCommandOptions& options, const CheckerOptions& 
                       const PluginOptions& plugins) {
   if (options.perturb > 0) {
     std::cerr << "error: --perturb replays single grasps only, not task plans\n";
+    return toInt(ExitCode::kUsageError);
+  }
+  if (!options.svg.empty()) {
+    std::cerr << "error: --svg draws single grasps only, not task plans (plan --task --svg draws "
+                 "the plan)\n";
     return toInt(ExitCode::kUsageError);
   }
   const auto loaded = loadTaskPlanFileReporting(options.plan);
@@ -74,6 +81,9 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<CheckCommandOptions>();
   command->add_option("PLAN", options->plan, "Plan file written by `clutterplan plan --out`")->required();
   command->add_flag("--json", options->json, "Print the report as one JSON object");
+  command->add_option("--svg", options->svg,
+                      "Draw the replay: predicted (dashed) and simulated (solid) final poses "
+                      "(single grasps; '-' for stdout)");
   command
       ->add_option("--perturb", options->perturb,
                    "Also replay the plan on K draws of the true poses from the scene's stated "
@@ -130,6 +140,10 @@ void registerCheckCommand(CLI::App& app, CommandAction& action) {
       } else {
         printCheckSummary(check);
         if (perturbed) printPerturbationSummary(*perturbed);
+      }
+      if (!options->svg.empty()) {
+        writeOutput(options->svg, renderCheckSvg(plan.scene, grasp, check));
+        if (options->svg != "-") spdlog::info("wrote {}", options->svg);
       }
       return toInt(check.agrees() ? ExitCode::kSuccess : ExitCode::kCheckDisagrees);
     };

@@ -26,6 +26,8 @@ void registerGenerateCommand(CLI::App& app, CommandAction& action);
 void registerPluginsCommand(CLI::App& app, CommandAction& action);
 void registerBenchCommand(CLI::App& app, CommandAction& action);
 void registerCheckCommand(CLI::App& app, CommandAction& action);
+void registerCacheCommand(CLI::App& app, CommandAction& action);
+void registerViewCommand(CLI::App& app, CommandAction& action);
 
 /// Adds the --version flag to a (sub)command.
 void addVersionFlag(CLI::App& command);

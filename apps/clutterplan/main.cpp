@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
   clutterplan::app::registerPluginsCommand(app, action);
   clutterplan::app::registerBenchCommand(app, action);
   clutterplan::app::registerCheckCommand(app, action);
+  clutterplan::app::registerCacheCommand(app, action);
+  clutterplan::app::registerViewCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
 #include "scene_input.hpp"
+#include "threads_option.hpp"
 
 namespace clutterplan::app {
 namespace {
@@ -28,7 +29,7 @@ struct PlanOptions {
   std::string svg;
   std::string out;
   std::optional<std::uint64_t> seed;
-  int threads = 1;
+  int threads = allHardwareThreads();
   bool check = false;
   bool task = false;
   std::optional<int> maxActions;
@@ -149,7 +150,9 @@ void registerPlanCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--svg", options->svg, "Draw the plan (and with --all every rejection) into this SVG file");
   command->add_option("--out", options->out, "Write the plan (scene + chosen grasp) as YAML for `check`");
   command->add_option("--seed", options->seed, "Seed of the evaluation order (default: the scene's planner.seed)");
-  command->add_option("--threads", options->threads, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
+  addThreadsOption(
+      *command, options->threads,
+      "Worker threads (default: every hardware thread; the plan does not depend on it)");
   command->add_flag("--task", options->task,
                     "Plan a sequence of actions that ends with the target grasped "
                     "(planner.task; docs/task-planner.md)");

@@ -7,7 +7,6 @@
 #include <iostream>
 #include <memory>
 #include <string>
-#include <thread>
 
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/core/text.hpp"
@@ -15,6 +14,7 @@
 #include "command.hpp"
 #include "progress_bar.hpp"
 #include "scene_input.hpp"
+#include "threads_option.hpp"
 
 namespace clutterplan::app {
 namespace {
@@ -38,7 +38,7 @@ void registerPrecomputeCommand(CLI::App& app, CommandAction& action) {
   struct Options {
     std::string scene;
     std::string cache;
-    int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    int threads = allHardwareThreads();
     bool noProgress = false;
   };
   auto options = std::make_shared<Options>();
@@ -46,9 +46,8 @@ void registerPrecomputeCommand(CLI::App& app, CommandAction& action) {
   command->add_option("--cache", options->cache,
                       "Cache directory (default: $CLUTTERPLAN_CACHE_DIR, else "
                       "$XDG_CACHE_HOME/clutterplan, else ~/.cache/clutterplan)");
-  command->add_option("--threads", options->threads, "Worker threads for the simulation")
-      ->check(CLI::Range(1, 1024))
-      ->capture_default_str();
+  addThreadsOption(*command, options->threads,
+                   "Worker threads for the simulation (default: every hardware thread)");
   command->add_flag("--no-progress", options->noProgress, "No progress bar on stderr");
   command->callback([&action, options] {
     action = [options] {

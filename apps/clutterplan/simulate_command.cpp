@@ -35,18 +35,24 @@ double tidyDegrees(double degrees) {
 
 void printSummary(const Scene& scene, const ScenePushPrediction& prediction, bool isolated) {
   std::cout << fmt::format("push of {:.3f} m in '{}'\n", prediction.distance, scene.name);
-  std::cout << fmt::format("{:<16} {:<10} {:>28} {:>28} {:>6} {:>12}\n", "object", "pressure",
-                           "initial [x y yaw_deg]", "final [x y yaw_deg]", "moved", "graspable_at");
+  // Every number in a column of its own, right-aligned under its header.
+  constexpr const char* kRow = "{:<16} {:<10} {:>8} {:>8} {:>8}  {:>8} {:>8} {:>8}  {:>5} {:>12}\n";
+  std::string groups = fmt::format(kRow, "", "", "", "initial", "", "", "final", "", "", "");
+  groups.erase(groups.find_last_not_of(" \n") + 1);
+  std::cout << groups << "\n";
+  std::cout << fmt::format(kRow, "object", "pressure", "x", "y", "yaw_deg", "x", "y", "yaw_deg",
+                           "moved", "graspable_at");
   for (const auto& object : prediction.objects) {
     const auto& source = scene.objects[object.objectIndex];
     const Pose2& a = source.X_WO;
     const Pose2& b = object.trajectory_W.back().X_H0O;
     std::cout << fmt::format(
-        "{:<16} {:<10} {:>28} {:>28} {:>6} {:>12}\n", source.name, toString(object.pressure),
-        fmt::format("{:.4f} {:.4f} {:.1f}", a.x(), a.y(), tidyDegrees(a.yawDegrees())),
-        fmt::format("{:.4f} {:.4f} {:.1f}", b.x(), b.y(), tidyDegrees(b.yawDegrees())),
-        object.result.moved ? "yes" : "no",
-        object.result.graspableTravel ? fmt::format("{:.3f}", *object.result.graspableTravel) : "-");
+        kRow, source.name, toString(object.pressure), fmt::format("{:.4f}", a.x()),
+        fmt::format("{:.4f}", a.y()), fmt::format("{:.1f}", tidyDegrees(a.yawDegrees())),
+        fmt::format("{:.4f}", b.x()), fmt::format("{:.4f}", b.y()),
+        fmt::format("{:.1f}", tidyDegrees(b.yawDegrees())), object.result.moved ? "yes" : "no",
+        object.result.graspableTravel ? fmt::format("{:.3f}", *object.result.graspableTravel)
+                                      : "-");
   }
   if (prediction.targetGraspableAt) {
     std::cout << fmt::format("target graspable at {:.3f} m under every pressure distribution\n",

@@ -4,6 +4,7 @@
 
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/core/text.hpp"
+#include "clutterplan/io/scene_loader.hpp"
 #include "command.hpp"
 #include "scene_input.hpp"
 
@@ -19,19 +20,35 @@ std::string pressureList(const Scene& scene) {
 }  // namespace
 
 void registerValidateCommand(CLI::App& app, CommandAction& action) {
-  auto* command = app.add_subcommand("validate", "Load a scene file and report every problem");
+  auto* command = app.add_subcommand(
+      "validate", "Load a scene file (or a push, plan or task-plan file) and report every problem");
   addVersionFlag(*command);
   auto file = std::make_shared<std::string>();
   command->add_option("SCENE", *file, "Scene file (YAML)")->required();
   command->callback([&action, file] {
     action = [file] {
-      auto scene = loadSceneReporting(*file);
+      // A push, plan or task-plan file is validated whole, with its own loader.
+      const std::string section = loadSceneFile(*file).section;
+      std::optional<Scene> scene;
+      std::string kind = "scene";
+      if (section == "push") {
+        if (auto loaded = loadPushFileReporting(*file)) scene = std::move(loaded->scene);
+        kind = "push file, scene";
+      } else if (section == "plan") {
+        if (auto loaded = loadPlanFileReporting(*file)) scene = std::move(loaded->scene);
+        kind = "plan file, scene";
+      } else if (section == "task_plan") {
+        if (auto loaded = loadTaskPlanFileReporting(*file)) scene = std::move(loaded->scene);
+        kind = "task-plan file, scene";
+      } else {
+        scene = loadSceneReporting(*file);
+      }
       if (!scene) return toInt(ExitCode::kInvalidInput);
       const auto approaches = scene->planner.approachDeg.values().size();
       const auto offsets = scene->planner.lateralOffset.values().size();
       std::cout << fmt::format(
-          "{}: valid scene '{}': {} (target '{}'), {}, hand {}, pressure {}, {} x {} = {}\n", *file,
-          scene->name, counted(static_cast<long long>(scene->objects.size()), "object"),
+          "{}: valid {} '{}': {} (target '{}'), {}, hand {}, pressure {}, {} x {} = {}\n", *file,
+          kind, scene->name, counted(static_cast<long long>(scene->objects.size()), "object"),
           scene->target().name,
           counted(static_cast<long long>(scene->obstacles.size()), "obstacle"),
           scene->hand.presetName(), pressureList(*scene),

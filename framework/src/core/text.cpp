@@ -1,5 +1,7 @@
 #include "clutterplan/core/text.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace clutterplan {
@@ -88,6 +90,45 @@ std::string counted(long long count, std::string_view noun, std::string_view plu
   if (count == 1) return out.append(noun);
   if (!plural.empty()) return out.append(plural);
   return out.append(noun).append("s");
+}
+
+namespace {
+
+// Optimal string alignment distance: Levenshtein with swaps of neighbouring characters.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
+std::optional<std::string> closestMatch(std::string_view text,
+                                        const std::vector<std::string>& candidates) {
+  constexpr std::size_t kLongest = 64;  // names longer than this are not typos worth guessing
+  if (text.empty() || text.size() > kLongest) return std::nullopt;
+  const std::size_t allowed = std::max<std::size_t>(1, text.size() / 3);
+  std::optional<std::string> best;
+  std::size_t bestDistance = allowed + 1;
+  for (const auto& candidate : candidates) {
+    if (candidate.size() > kLongest || candidate == text) continue;
+    const std::size_t distance = editDistance(text, candidate);
+    if (distance < bestDistance) {
+      best = candidate;
+      bestDistance = distance;
+    }
+  }
+  return best;
 }
 
 }  // namespace clutterplan

@@ -11,8 +11,9 @@
 namespace clutterplan {
 namespace {
 
-// Relative tolerance for collinearity and repeated vertices, scaled by the polygon's size.
-constexpr double kRelativeDegeneracy = 1e-9;
+// Relative tolerance for collinearity and repeated vertices, scaled by the polygon's size: the
+// one convexHull uses, so its hulls are valid polygons.
+constexpr double kRelativeDegeneracy = kPolygonDegeneracy;
 
 // ∫ sqrt(d² + t²) dt, an antiderivative (d ≥ 0).
 double segmentDistancePrimitive(double d, double t) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "clutterplan/collision/planar_convex.hpp"
+#include "clutterplan/core/text.hpp"
 #include "clutterplan/geometry/enclosing_polygon.hpp"
 #include "clutterplan/io/scene_limits.hpp"
 #include "io/scene_reader.hpp"
@@ -528,6 +529,50 @@ std::optional<Obstacle> readObstacle(YamlContext& context, const YAML::Node& nod
 
 }  // namespace
 
+namespace {
+
+// "unknown shape type 'cylinder' (expected box, circle or polygon; a cylinder standing on the
+// support is a circle: {type: circle, radius: R})".
+std::string unknownShapeTypeMessage(const std::string& type) {
+  std::string hint;
+  for (const char* round : {"cylinder", "cyl", "disc", "disk", "sphere", "ball", "can", "round"}) {
+    if (type == round) hint = "; a footprint that is round is a circle: {type: circle, radius: R}";
+  }
+  for (const char* square : {"rectangle", "rect", "square", "cuboid", "cube", "block"}) {
+    if (type == square) hint = "; a rectangular footprint is a box: {type: box, size: [x, y]}";
+  }
+  if (hint.empty()) {
+    if (auto guess = closestMatch(type, {"box", "circle", "polygon"})) {
+      hint = fmt::format("; did you mean '{}'?", *guess);
+    }
+  }
+  return fmt::format("unknown shape type '{}' (expected box, circle or polygon{})", type, hint);
+}
+
+// The first tab in a line's indentation, which YAML forbids, as a mark; null if there is none.
+YAML::Mark indentationTab(const std::string& text) {
+  YAML::Mark mark;
+  bool inIndentation = true;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++mark.line;
+      mark.column = 0;
+      inIndentation = true;
+      continue;
+    }
+    if (inIndentation && c == '\t') {
+      mark.pos = static_cast<int>(i);
+      return mark;
+    }
+    if (c != ' ') inIndentation = false;
+    ++mark.column;
+  }
+  return YAML::Mark::null_mark();
+}
+
+}  // namespace
+
 std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node,
                                const std::string& path, double maxExtent) {
   MappingReader reader(context, node, path);
@@ -542,14 +587,36 @@ std::optional<Shape> readShape(YamlContext& context, const YAML::Node& node,
     } else if (typeName == "polygon") {
       shape = readPolygon(context, reader, maxExtent);
     } else if (typeName) {
-      context.error(*type, reader.childPath("type"),
-                    fmt::format("unknown shape type '{}' (expected box, circle or polygon)",
-                                *typeName));
+      context.error(*type, reader.childPath("type"), unknownShapeTypeMessage(*typeName));
+      reader.acceptAll();  // its other keys belong to a type we do not know: no more errors
     }
   }
   reader.finish();
   return shape;
 }
+
+namespace {
+
+// `uncertainty:` does nothing while planner.uncertainty_samples is 0: say so where it is written
+// (a warning: the scene plans, on the nominal poses only).
+void warnIfUncertaintyIsIgnored(YamlContext& context, const Scene& scene) {
+  if (scene.planner.uncertaintySamples > 0) return;
+  int uncertain = 0;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (!scene.objects[i].uncertainty) continue;
+    if (uncertain++ == 0) first = i;
+  }
+  if (uncertain == 0) return;
+  const std::string path = fmt::format("objects[{}].uncertainty", first);
+  context.warning(context.markOf(path), path,
+                  fmt::format("ignored: planner.uncertainty_samples is 0 (the default), so the "
+                              "plan uses the nominal poses only; set it (e.g. 10) to plan for "
+                              "{} uncertain object{}",
+                              uncertain, uncertain == 1 ? "" : "s"));
+}
+
+}  // namespace
 
 std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
                                    const std::string& defaultName) {
@@ -621,6 +688,7 @@ std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
     valid = false;
   }
   if (!valid) return std::nullopt;
+  warnIfUncertaintyIsIgnored(context, scene);
   return scene;
 }
 
@@ -635,7 +703,15 @@ std::optional<YAML::Node> parseYaml(YamlContext& context, const std::string& tex
     }
     return root;
   } catch (const YAML::ParserException& e) {
-    context.error(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
+    const YAML::Mark tab = indentationTab(text);
+    if (!tab.is_null() && tab.line <= e.mark.line) {  // the likely cause, where it is
+      context.error(tab, "",
+                    fmt::format("a tab in the indentation: YAML indents with spaces only "
+                                "(the parser then stopped at line {}: {})",
+                                e.mark.line + 1, e.msg));
+    } else {
+      context.error(e.mark, "", fmt::format("YAML syntax error: {}", e.msg));
+    }
   } catch (const YAML::Exception& e) {
     context.error(e.mark, "", fmt::format("cannot read YAML: {}", e.msg));
   }
@@ -687,9 +763,14 @@ std::optional<Hand> handPreset(const std::string& name) {
 SceneLoadResult loadSceneString(const std::string& yaml, const std::string& displayName) {
   SceneLoadResult result;
   std::optional<Scene> scene;
-  detail::readSceneDocument(yaml, displayName, "scene", result.diagnostics,
-                            [&](detail::YamlContext&, detail::MappingReader&,
-                                std::optional<Scene>& read) { scene = std::move(read); });
+  detail::readSceneDocument(
+      yaml, displayName, "scene", result.diagnostics,
+      [&](detail::YamlContext&, detail::MappingReader& reader, std::optional<Scene>& read) {
+        scene = std::move(read);
+        for (const char* section : {"push", "plan", "task_plan"}) {
+          if (reader.tolerated(section)) result.section = section;
+        }
+      });
   if (!result.diagnostics.hasErrors()) result.scene = std::move(scene);
   return result;
 }

@@ -124,6 +124,14 @@ std::optional<YAML::Node> MappingReader::optional(const std::string& key) {
   return std::nullopt;
 }
 
+std::optional<YAML::Node> MappingReader::tolerated(const std::string& key) {
+  tolerated_.insert(key);
+  for (const auto& [name, value] : entries_) {
+    if (name == key) return value;
+  }
+  return std::nullopt;
+}
+
 std::optional<YAML::Node> MappingReader::required(const std::string& key,
                                                   const std::string& expected) {
   auto value = optional(key);
@@ -138,15 +146,22 @@ void MappingReader::finish() {
   if (!isMapping_) return;
   std::string allowed;
   for (const auto& key : known_) allowed += (allowed.empty() ? "" : ", ") + key;
+  const std::vector<std::string> knownKeys(known_.begin(), known_.end());
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const YAML::Node key = it->first;
     if (!key.IsScalar()) continue;
     const std::string name = key.Scalar();
-    if (known_.count(name) == 0) {
+    if (known_.count(name) == 0 && tolerated_.count(name) == 0) {
+      const auto guess = closestMatch(name, knownKeys);
       context_.error(key, childPath(name),
-                     fmt::format("unknown key '{}' (allowed here: {})", name, allowed));
+                     fmt::format("unknown key '{}' ({}allowed here: {})", name,
+                                 guess ? fmt::format("did you mean '{}'? ", *guess) : "", allowed));
     }
   }
+}
+
+void MappingReader::acceptAll() {
+  for (const auto& entry : entries_) known_.insert(entry.first);
 }
 
 // "012" reads as octal in YAML 1.1: ambiguous, so rejected with a hint.

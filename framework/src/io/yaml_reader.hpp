@@ -57,8 +57,15 @@ class MappingReader {
   std::optional<YAML::Node> optional(const std::string& key);
   /// The value of `key`; if absent, reports "missing required key" at the mapping.
   std::optional<YAML::Node> required(const std::string& key, const std::string& expected);
-  /// Reports every key that was never asked for, with the list of allowed keys.
+  /// The value of `key`, or nullopt: a key this mapping accepts without listing it among the keys
+  /// allowed here (a section another loader reads, such as a push file's `push`).
+  std::optional<YAML::Node> tolerated(const std::string& key);
+  /// Reports every key that was never asked for, with the list of allowed keys and the allowed
+  /// key it is likely a typo of.
   void finish();
+  /// Takes every key as known: for a mapping whose other keys mean nothing once one is wrong
+  /// (a shape of an unknown type), so that finish() adds no misleading errors.
+  void acceptAll();
 
  private:
   YamlContext& context_;
@@ -67,6 +74,7 @@ class MappingReader {
   bool isMapping_ = false;
   std::vector<std::pair<std::string, YAML::Node>> entries_;  // first occurrence of each key
   std::set<std::string> known_;
+  std::set<std::string> tolerated_;
 };
 
 struct NumberRule {

@@ -13,7 +13,19 @@ PolicyGraspPrimitive::PolicyGraspPrimitive(const PrimitiveInfo& info) : ActionPr
 
 PolicyGraspPrimitive::~PolicyGraspPrimitive() = default;
 
-std::vector<ParameterDecl> PolicyGraspPrimitive::parameters() const { return graspParameters(); }
+std::vector<ParameterDecl> PolicyGraspPrimitive::parameters() const {
+  auto declared = graspParameters();
+  if (!capabilities().movesTarget) {  // nothing pushes the target: the value bounds the approach
+    for (auto& p : declared) {
+      if (p.name == "max_push_distance") {
+        p.description =
+            "longest back-up to a start pose: the hand starts at most this far behind where it "
+            "closes (the target does not move) [m]";
+      }
+    }
+  }
+  return declared;
+}
 
 void PolicyGraspPrimitive::configure(const ParameterSet& values) {
   policy_ = graspPolicyFrom(values, capabilities().movesTarget, capabilities().movesOthers);

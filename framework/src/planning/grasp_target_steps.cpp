@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
 
 #include "clutterplan/mechanics/finger_closing.hpp"
 #include "clutterplan/mechanics/limit_surface.hpp"
@@ -74,6 +76,20 @@ bool boundGraspableAt(const LazyPushResult& result, const GraspRegion& region, d
   return std::all_of(bound.begin(), bound.begin() + n, [&](const Pose2& X_H0O) {
     return inGraspRegion(region, Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw()));
   });
+}
+
+// Why a pushed target never became graspable, where its last pose says: its centre of mass
+// ends between the fingers but ahead of their tips (the target is too long along the approach to
+// be held, however far it is pushed). Empty otherwise.
+std::string notGraspableDetail(const LazyPushResult& result, const GraspRegion& region) {
+  if (!result.moved || result.size() == 0) return "";
+  const Pose2 X_H0O = result.pose(result.size() - 1);
+  const double ahead = X_H0O.x() - result.finalTravel();  // of the palm's front face
+  if (std::abs(X_H0O.y()) >= region.halfOpening || ahead <= region.fingertipX) return "";
+  return fmt::format(
+      "; its centre of mass stays {:.3f} m ahead of the palm, beyond the {:.3f} m "
+      "the fingers reach: too long to hold along this approach",
+      ahead, region.fingertipX);
 }
 
 }  // namespace
@@ -154,9 +170,9 @@ bool GraspEvaluation::pushDistanceToGrasp() {
       if (!graspable) {
         return reject(reason::kTargetNotGraspable,
                       fmt::format("target '{}' does not become graspable within {:.2f} m "
-                                  "(pressure {}{})",
+                                  "(pressure {}{}){}",
                                   target_.name, policy_.maxPushDistance, toString(pressure),
-                                  sampleSuffix(k)));
+                                  sampleSuffix(k), notGraspableDetail(result, graspRegion_)));
       }
       // A bound's travel is where the last of its rows becomes graspable, so the engine's is
       // no later: d is the engine's unless a bound alone sets it.

@@ -13,6 +13,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "clutterplan/core/text.hpp"
 #include "clutterplan/core/version_config.hpp"
 #include "clutterplan/planning/plugin.hpp"
 #include "clutterplan/planning/plugin_abi.hpp"
@@ -85,14 +86,19 @@ struct PluginRegistry::Impl {
     auto it = entries.find(Key(kind, name));
     if (it != entries.end()) return it->second;
     std::string available;
+    std::vector<std::string> names;
     for (const auto& [key, entry] : entries) {
-      if (key.first == kind) available += (available.empty() ? "" : ", ") + key.second;
+      if (key.first != kind) continue;
+      available += (available.empty() ? "" : ", ") + key.second;
+      names.push_back(key.second);
     }
     std::string why;
     for (const auto& problem : problems) {
       if (problem.pluginName == name) why += "\n  " + problem.message;
     }
-    throw PluginError(fmt::format("no {} plugin named '{}' (available: {}){}", kind, name,
+    const auto guess = closestMatch(name, names);
+    throw PluginError(fmt::format("no {} plugin named '{}' ({}available: {}){}", kind, name,
+                                  guess ? fmt::format("did you mean '{}'? ", *guess) : "",
                                   available.empty() ? "none" : available, why));
   }
 

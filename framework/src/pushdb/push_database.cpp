@@ -9,6 +9,7 @@
 
 #include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
+#include "clutterplan/pushdb/push_cache_files.hpp"
 
 namespace clutterplan {
 namespace {
@@ -88,6 +89,7 @@ PushCacheEntry PushDatabase::entry(const PushTableInputs& inputs) {
     if (loaded.table) {
       out.table = std::move(loaded.table);
       out.outcome = PushCacheOutcome::kLoaded;
+      markPushTableUsed(out.file);  // its age, for `clutterplan cache clean --older-than`
     } else if (loaded.problem != PushTable::LoadProblem::kMissing) {
       rebuild = true;
       out.diagnostic = loaded.message + "; rebuilding it";

@@ -13,6 +13,40 @@ namespace {
 // Length of the arrow drawn for an evaluated candidate [m].
 constexpr double kCandidateArrow = 0.06;
 
+// What every mark means: the hand, its sweep and the predictions (line 1), the candidates'
+// arrows by verdict with their counts (line 2).
+void drawPlanLegend(SvgCanvas& canvas, const Scene& scene, const PlanResult& result,
+                    const std::map<std::string, int>& shown) {
+  double x = 10.0;
+  if (result.plan() != nullptr) {
+    x += canvas.legendEntry(x, 40.0, "hand where the push starts (dashed)",
+                            SvgStyle{"none", "#5d4037", 1.2, 1.0, "4 3"});
+    x += canvas.legendEntry(x, 40.0, "hand where the fingers close",
+                            SvgStyle{"#bcaaa4", "#3e2723", 1.0, 0.9, ""});
+    x += canvas.legendEntry(x, 40.0, "area the hand sweeps",
+                            SvgStyle{"#ffd54f", "none", 0.0, 0.5, ""});
+    for (auto pressure : scene.physics.pressure) {
+      x += canvas.legendEntry(x, 40.0,
+                              fmt::format("path and final pose, {} pressure", toString(pressure)),
+                              SvgStyle{"none", pressureColour(pressure), 2.0, 1.0, ""});
+    }
+  }
+  x = 10.0;
+  const double y = result.plan() != nullptr ? 54.0 : 40.0;
+  x += canvas.legendEntry(x, y,
+                          "arrows: candidates by verdict:", SvgStyle{"none", "none", 0.0, 0.0, ""});
+  for (const auto& [code, count] : shown) {
+    const bool feasible = code == "feasible";
+    const std::string label =
+        feasible && result.plan() != nullptr
+            ? fmt::format("feasible ({}, the chosen one drawn as the hand)", count)
+            : fmt::format("{} ({})", code, count);
+    x += canvas.legendEntry(x, y, label,
+                            SvgStyle{"none", reasonColour(feasible ? "" : code), 2.0, 1.0, ""},
+                            reasonColour(feasible ? "" : code));
+  }
+}
+
 }  // namespace
 
 const char* reasonColour(const std::string& code) {
@@ -34,24 +68,31 @@ const char* reasonColour(const std::string& code) {
 
 std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
   auto [lo, hi] = sceneBounds(scene, 0.12);
-  SvgCanvas canvas(lo, hi, 1500.0, 56.0);
+  SvgCanvas canvas(lo, hi, 1500.0, 70.0);  // room for two legend lines
   const Pose2& X_WT = scene.target().X_WO;
 
+  // Rejected candidates first, feasible ones over them: with --all the many rejections would
+  // hide the few that work.
   canvas.beginGroup("candidates");
   std::map<std::string, int> shown;
-  for (const auto& e : result.evaluations) {
-    if (result.plan() == &e) continue;
-    const double yaw = degToRad(e.action.candidate.approachDeg);
-    const Vec2 u(std::cos(yaw), std::sin(yaw));
-    const Vec2 tip = X_WT.translation() + e.action.candidate.lateralOffset * perp(u) -
-                     0.5 * scene.target().shape.boundingRadius() * u;
-    const Vec2 tail =
-        e.reasonCode == reason::kNoStartPose || e.action.X_WH_start.translation().isZero()
-            ? tip - kCandidateArrow * u
-            : e.action.X_WH_start.translation();
-    const std::string colour = reasonColour(e.reasonCode);
-    canvas.arrow(tail, tip, SvgStyle{"none", colour, 1.0, 0.35, ""}, 5.0);
-    ++shown[e.feasible ? "feasible" : e.reasonCode];
+  for (const bool feasibleLayer : {false, true}) {
+    for (const auto& e : result.evaluations) {
+      if (e.feasible != feasibleLayer) continue;
+      ++shown[e.feasible ? "feasible" : e.reasonCode];
+      if (result.plan() == &e) continue;  // the chosen grasp is drawn as the hand below
+      const double yaw = degToRad(e.action.candidate.approachDeg);
+      const Vec2 u(std::cos(yaw), std::sin(yaw));
+      const Vec2 tip = X_WT.translation() + e.action.candidate.lateralOffset * perp(u) -
+                       0.5 * scene.target().shape.boundingRadius() * u;
+      const Vec2 tail =
+          e.reasonCode == reason::kNoStartPose || e.action.X_WH_start.translation().isZero()
+              ? tip - kCandidateArrow * u
+              : e.action.X_WH_start.translation();
+      canvas.arrow(tail, tip,
+                   SvgStyle{"none", reasonColour(e.reasonCode), e.feasible ? 1.8 : 1.0,
+                            e.feasible ? 0.9 : 0.35, ""},
+                   e.feasible ? 6.0 : 5.0);
+    }
   }
   canvas.endGroup();
 
@@ -83,12 +124,7 @@ std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
                               scene.name, result.evaluations.size()),
                   13.0, "start", "#b71c1c");
   }
-  double x = 10.0;
-  for (const auto& [code, count] : shown) {
-    const std::string label = fmt::format("{} ({})", code, count);
-    canvas.textPx(x, 40.0, label, 10.0, "start", reasonColour(code == "feasible" ? "" : code));
-    x += 7.0 * static_cast<double>(label.size()) + 12.0;
-  }
+  drawPlanLegend(canvas, scene, result, shown);
   canvas.scaleBar(0.1);
   return canvas.str("clutterplan plan in " + scene.name);
 }

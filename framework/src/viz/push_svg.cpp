@@ -2,7 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "clutterplan/geometry/convex_hull.hpp"
 #include "clutterplan/viz/scene_svg.hpp"
@@ -23,12 +27,14 @@ std::vector<Vec2> placedOutline(const Shape& shape, const Pose2& X_WS) {
 
 const char* pressureColour(PressureDistribution pressure) {
   switch (pressure) {
+    // Far from every rejection reason's colour (reasonColour), so that a plan's predictions
+    // and its candidates' arrows cannot be mistaken for each other (a test checks the distance).
     case PressureDistribution::kCenter:
-      return "#e65100";
+      return "#d500f9";
     case PressureDistribution::kPeriphery:
-      return "#6a1b9a";
+      return "#64dd17";
     case PressureDistribution::kUniform:
-      return "#00838f";
+      return "#00b0ff";
   }
   return "#000000";
 }
@@ -73,7 +79,15 @@ void drawPrediction(SvgCanvas& canvas, const Scene& scene, const ScenePushPredic
     canvas.shape(shape, object.trajectory_W.back().X_H0O, SvgStyle{"none", colour, 2.0, 1.0, ""});
   }
   canvas.endGroup();
+  // One label per pair that meets (the pressure distributions it happens under listed in it),
+  // each below the previous one near it, so that labels never overlap.
   canvas.beginGroup("collisions");
+  struct Label {
+    Vec2 at;
+    double travel;
+    std::string pressures;
+  };
+  std::map<std::pair<std::string, std::string>, Label> labels;
   for (const auto& c : prediction.collisions) {
     Vec2 at = Vec2::Zero();
     if (const auto* mover = scene.findObject(c.a)) {
@@ -89,10 +103,24 @@ void drawPrediction(SvgCanvas& canvas, const Scene& scene, const ScenePushPredic
     const double r = 0.006;
     canvas.line(at - Vec2(r, r), at + Vec2(r, r), red);
     canvas.line(at - Vec2(r, -r), at + Vec2(r, -r), red);
-    canvas.text(at + Vec2(0.0, 0.012),
-                fmt::format("{} {} {} at {:.1f} cm ({})", c.a, isolated ? "hits" : "touches", c.b,
-                            c.travel * 100, toString(c.pressure)),
-                10.0, "middle", "#d50000");
+    auto [it, fresh] = labels.try_emplace({c.a, c.b}, Label{at, c.travel, toString(c.pressure)});
+    if (!fresh) {
+      it->second.travel = std::min(it->second.travel, c.travel);
+      it->second.pressures += std::string(", ") + toString(c.pressure);
+    }
+  }
+  std::vector<Vec2> placed;
+  for (const auto& [pair, label] : labels) {
+    Vec2 at = label.at + Vec2(0.0, 0.012);
+    for (const Vec2& other : placed) {
+      if ((other - at).norm() < 0.012) at = other - Vec2(0.0, 0.012);
+    }
+    placed.push_back(at);
+    canvas.text(
+        at,
+        fmt::format("{} {} {} from {:.1f} cm ({})", pair.first, isolated ? "hits" : "touches",
+                    pair.second, label.travel * 100, label.pressures),
+        10.0, "middle", "#d50000");
   }
   canvas.endGroup();
 }
@@ -127,12 +155,17 @@ std::string renderPushSvg(const Scene& scene, const ScenePushRequest& request,
                             isolated ? "predicted collision(s)" : "contact(s)"),
                 14.0);
   double x = 10.0;
-  canvas.textPx(x, 40.0, "predictions by pressure distribution:", 11.0);
-  x += 210.0;
+  x += canvas.legendEntry(x, 40.0, "hand at the start (dashed)",
+                          SvgStyle{"none", "#5d4037", 1.2, 1.0, "4 3"});
+  x += canvas.legendEntry(x, 40.0, "hand at the end", SvgStyle{"#bcaaa4", "#3e2723", 1.0, 0.9, ""});
+  x += canvas.legendEntry(x, 40.0, "area it sweeps", SvgStyle{"#ffd54f", "none", 0.0, 0.5, ""});
   for (auto pressure : scene.physics.pressure) {
-    canvas.textPx(x, 40.0, toString(pressure), 11.0, "start", pressureColour(pressure));
-    x += 70.0;
+    x += canvas.legendEntry(
+        x, 40.0, fmt::format("{} pressure: poses every cm, path, final pose", toString(pressure)),
+        SvgStyle{"none", pressureColour(pressure), 2.0, 1.0, ""});
   }
+  x += canvas.legendEntry(x, 40.0, isolated ? "predicted collision" : "contact",
+                          SvgStyle{"none", "#d50000", 2.5, 1.0, ""});
   canvas.scaleBar(0.1);
   return canvas.str("clutterplan push in " + scene.name);
 }

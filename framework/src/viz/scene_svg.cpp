@@ -77,9 +77,15 @@ std::string renderSceneSvg(const Scene& scene) {
   canvas.textPx(10.0, 22.0, fmt::format("scene '{}': {} objects, {} obstacles", scene.name,
                                         scene.objects.size(), scene.obstacles.size()),
                 14.0);
-  canvas.textPx(10.0, 40.0, "obstacle", 11.0, "start", "#424242");
-  canvas.textPx(70.0, 40.0, "movable", 11.0, "start", "#1565c0");
-  canvas.textPx(130.0, 40.0, "target", 11.0, "start", "#1b5e20");
+  double x = 10.0;
+  x += canvas.legendEntry(x, 40.0, "obstacle", kObstacleStyle);
+  x += canvas.legendEntry(x, 40.0, "movable object", kObjectStyle);
+  x += canvas.legendEntry(x, 40.0, "target", kTargetStyle);
+  x += canvas.legendEntry(x, 40.0, "object frame x", SvgStyle{"none", "#c62828", 1.2, 1.0, ""});
+  x += canvas.legendEntry(x, 40.0, "object frame y", SvgStyle{"none", "#2e7d32", 1.2, 1.0, ""});
+  if (scene.support.extent) {
+    canvas.legendEntry(x, 40.0, "support's edge", SvgStyle{"none", "#8d6e63", 1.5, 1.0, "8 4"});
+  }
   canvas.scaleBar(0.1);
   return canvas.str("clutterplan scene " + scene.name);
 }

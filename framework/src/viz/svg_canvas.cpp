@@ -130,6 +130,32 @@ void SvgCanvas::scaleBar(double length) {
       R"(<path d="M {:.2f} {:.2f} v -6 M {:.2f} {:.2f} H {:.2f} v -6" fill="none" stroke="#000000" stroke-width="1.5"/>)",
       x0, y0, x0, y0, x1));
   textPx(0.5 * (x0 + x1), y0 - 9.0, fmt::format("{:g} cm", length * 100.0), 11.0, "middle");
+  // The world frame's axes, right of the bar (screen y grows downwards, world y upwards).
+  const double ax = x1 + 30.0;
+  const double ay = y0 - 2.0;
+  constexpr double kAxisPx = 26.0;
+  elements_.push_back(fmt::format(
+      R"(<g id="world_axes"><path d="M {0:.2f} {1:.2f} H {2:.2f} M {2:.2f} {1:.2f} l -6 -3 v 6 z" fill="#c62828" stroke="#c62828" stroke-width="1.5"/>)"
+      R"(<path d="M {0:.2f} {1:.2f} V {3:.2f} M {0:.2f} {3:.2f} l -3 6 h 6 z" fill="#2e7d32" stroke="#2e7d32" stroke-width="1.5"/></g>)",
+      ax, ay, ax + kAxisPx, ay - kAxisPx));
+  textPx(ax + kAxisPx + 4.0, ay + 4.0, "x", 11.0, "start", "#c62828");
+  textPx(ax, ay - kAxisPx - 4.0, "y", 11.0, "middle", "#2e7d32");
+  textPx(ax + kAxisPx + 14.0, ay + 4.0, "world frame", 10.0, "start", "#424242");
+}
+
+double SvgCanvas::legendEntry(double xPx, double yPx, const std::string& label,
+                              const SvgStyle& swatch, const std::string& labelColour) {
+  constexpr double kSwatchPx = 18.0;
+  if (swatch.fill != "none" && !swatch.fill.empty()) {
+    elements_.push_back(fmt::format(R"(<rect x="{:.2f}" y="{:.2f}" width="{:.1f}" height="9" {}/>)",
+                                    xPx, yPx - 8.0, kSwatchPx, styleAttributes(swatch)));
+  } else {
+    elements_.push_back(fmt::format(R"(<path d="M {:.2f} {:.2f} h {:.1f}" {}/>)", xPx, yPx - 3.5,
+                                    kSwatchPx, styleAttributes(swatch)));
+  }
+  textPx(xPx + kSwatchPx + 4.0, yPx, label, 10.0, "start", labelColour);
+  // Roughly 5.6 px per character at 10 px sans-serif, and a gap.
+  return kSwatchPx + 4.0 + 5.6 * static_cast<double>(label.size()) + 14.0;
 }
 
 void SvgCanvas::beginGroup(const std::string& id) {

@@ -197,3 +197,41 @@ TEST(Cli, ProgressIsALineAtALowRateWhenStderrIsNotATerminal) {
 
 }  // namespace
 }  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+TEST(CliPlan, ATargetTooLongToHoldSaysSo) {
+  // 0.16 m along y: pushed along its length its centre of mass stays 0.08 m ahead of the palm,
+  // beyond the PR2's 0.05 m fingers, however far it goes.
+  const auto dir = testing::scratchDir("cli_long_target");
+  std::ofstream(dir / "long.yaml") << R"(name: long
+objects:
+  - {name: board, shape: {type: box, size: [0.06, 0.16]}, pose: [0.3, 0.3, 0], target: true}
+planner:
+  approach_deg: {from: 90, to: 90, step: 10}
+  lateral_offset: {from: 0, to: 0, step: 0.01}
+)";
+  const auto r = run("plan " + (dir / "long.yaml").string() + " --all --json --no-cache");
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("its centre of mass stays 0.080 m ahead of the palm, beyond "
+                                  "the 0.050 m the fingers reach: too long to hold along this "
+                                  "approach"));
+}
+
+TEST(CliPlan, AnUnknownPrimitiveOnTheCommandLineIsAUsageError) {
+  const auto r = run("plan " + scene("shelf.yaml") + " --primitive cluter_grasp");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("no primitive plugin named 'cluter_grasp' (did you mean "
+                                  "'clutter_grasp'? available: "));
+}
+
+TEST(CliPlan, NothingFoundPrintsNoTimeToTheFirst) {
+  const auto r = run("plan " + scene("task_fig12b_no_room_behind.yaml"));
+  EXPECT_EQ(r.exitCode, 4) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("0 feasible, "));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("to the first")));
+}
+
+}  // namespace
+}  // namespace clutterplan

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
+
+#include "clutterplan/geometry/convex_hull.hpp"
 
 namespace clutterplan {
 namespace {
@@ -83,6 +87,45 @@ TEST(SweptOverlaps, DetectsObstacleInTheMiddleOfTheMotion) {
 TEST(SweptOverlaps, GrazingAlongAFaceIsNotOverlap) {
   // The box slides exactly along the other's face: touching all the way, never penetrating.
   EXPECT_FALSE(sweptOverlaps(kUnitBox, Pose2(0, 0, 0), Vec2(3.0, 0), kUnitBox, Pose2(1.5, 1.0, 0)));
+}
+
+}  // namespace
+}  // namespace clutterplan
+
+namespace clutterplan {
+namespace {
+
+// A palm turned to 90° swept along its own side: its hull's corners are collinear up to the
+// rounding of cos(π/2), which once made the swept polygon invalid (`view` and `simulate` of such
+// a push stopped with an internal error). Values from that push.
+TEST(SweptOverlaps, ABoxSweptAlongItsOwnSideIsARectangle) {
+  const Box palm(Vec2(0.03, 0.12));
+  const Pose2 X_WA(0.18999999999999997, -0.08, 1.5707963267948966);
+  const Vec2 displacement(1.9288187086570813e-17, 0.315);
+  std::vector<Vec2> points;
+  for (const auto& p : Shape(palm).vertices()) {
+    points.push_back(X_WA * p);
+    points.push_back(X_WA * p + displacement);
+  }
+  const auto hull = convexHull(points);
+  EXPECT_EQ(hull.size(), 4u);
+  EXPECT_FALSE(ConvexPolygon::validate(hull).has_value()) << *ConvexPolygon::validate(hull);
+  const Box wall(Vec2(0.02, 0.5));
+  EXPECT_NO_THROW(sweptOverlaps(palm, X_WA, displacement, wall, Pose2(0.5, 0.0, 0.0), 1e-6));
+  EXPECT_TRUE(sweptOverlaps(palm, X_WA, displacement, wall, Pose2(0.19, 0.1, 0.0), 1e-6));
+}
+
+// The same for every quarter turn and many positions: no sweep along a side throws.
+TEST(SweptOverlaps, NoSweepAlongASideIsDegenerate) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
+  const Box box(Vec2(0.03, 0.12));
+  for (int i = 0; i < 2000; ++i) {
+    const Pose2 X_WA(coordinate(random), coordinate(random), (i % 8) * M_PI / 4);
+    const Vec2 displacement =
+        (0.5 * coordinate(random)) * ((i / 8) % 2 ? X_WA.xAxis() : X_WA.yAxis());
+    EXPECT_NO_THROW(sweptOverlaps(box, X_WA, displacement, box, Pose2(2.0, 2.0, 0.0), 1e-6)) << i;
+  }
 }
 
 }  // namespace

@@ -61,7 +61,7 @@ obstacles:
 planner:
   approach_deg: {from: 0, to: 350, step: 10}
   lateral_offset: {from: -0.06, to: 0.06, step: 0.01}
-  uncertainty_samples: 0
+  uncertainty_samples: 10
   seed: 1
 )",
                                       "shelf.yaml");
@@ -99,8 +99,49 @@ objects:
 
 TEST(SceneLoader, UnknownTopLevelKey) {
   EXPECT_THAT(messages(std::string(kValid) + "planer: {}\n"),
-              ElementsAre("s.yaml:10:1: error: planer: unknown key 'planer' (allowed here: hand, "
-                          "name, objects, obstacles, physics, planner, support)"));
+              ElementsAre("s.yaml:10:1: error: planer: unknown key 'planer' (did you mean "
+                          "'planner'? allowed here: hand, name, objects, obstacles, physics, "
+                          "planner, support)"));
+}
+
+TEST(SceneLoader, AnUnknownShapeTypeIsOneErrorWithAHint) {
+  std::string yaml = kValid;
+  yaml.replace(yaml.find("{type: circle, radius: 0.033}"), 29, "{type: cylinder, radius: 0.033}");
+  EXPECT_THAT(messages(yaml),
+              ElementsAre("s.yaml:8:19: error: objects[1].shape.type: unknown shape type "
+                          "'cylinder' (expected box, circle or polygon; a footprint that is round "
+                          "is a circle: {type: circle, radius: R})"));
+  yaml.replace(yaml.find("cylinder"), 8, "cirle");
+  EXPECT_THAT(messages(yaml), ElementsAre(::testing::HasSubstr("did you mean 'circle'?")));
+}
+
+TEST(SceneLoader, ATabInTheIndentationIsNamedWhereItIs) {
+  std::string yaml = kValid;
+  yaml.replace(yaml.find("    pose: [0.10"), 4, "\t");
+  EXPECT_THAT(messages(yaml),
+              ElementsAre(::testing::StartsWith("s.yaml:9:1: error: a tab in the indentation: "
+                                                "YAML indents with spaces only")));
+}
+
+TEST(SceneLoader, UncertaintyWithoutSamplesIsAWarningWhereItIsWritten) {
+  std::string yaml = kValid;
+  yaml += "    uncertainty: [0.01, 0.01, 5]\n";
+  const auto result = loadSceneString(yaml, "s.yaml");
+  ASSERT_TRUE(result.scene.has_value());
+  EXPECT_THAT(messages(yaml), ElementsAre(::testing::StartsWith(
+                                  "s.yaml:10:18: warning: objects[1].uncertainty: ignored: "
+                                  "planner.uncertainty_samples is 0 (the default)")));
+  EXPECT_THAT(messages(yaml + "planner: {uncertainty_samples: 4}\n"), ::testing::IsEmpty());
+}
+
+TEST(SceneLoader, TheScenePartOfAFileThatExtendsOneLoadsAndNamesItsSection) {
+  for (const char* section : {"push", "plan", "task_plan"}) {
+    const auto result =
+        loadSceneString(std::string(kValid) + section + ": {anything: [1, 2]}\n", "s.yaml");
+    EXPECT_TRUE(result.scene.has_value()) << section << "\n" << result.diagnostics.format();
+    EXPECT_EQ(result.section, section);
+  }
+  EXPECT_EQ(loadSceneString(kValid, "s.yaml").section, "");
 }
 
 TEST(SceneLoader, DuplicateKey) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "clutterplan/core/export.hpp"
 
@@ -21,5 +22,11 @@ CLUTTERPLAN_API std::string printable(std::string_view text);
 /// `plural` for nouns that do not take an "s".
 CLUTTERPLAN_API std::string counted(long long count, std::string_view noun,
                                     std::string_view plural = {});
+
+/// The candidate closest to `text` by edit distance (insertions, deletions, substitutions and
+/// swaps of neighbours), if it is close enough to be a typo of it: at most a third of its
+/// length, and at least one edit. For "did you mean" hints.
+CLUTTERPLAN_API std::optional<std::string> closestMatch(std::string_view text,
+                                                        const std::vector<std::string>& candidates);
 
 }  // namespace clutterplan

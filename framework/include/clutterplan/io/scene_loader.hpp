@@ -21,9 +21,14 @@ inline constexpr std::size_t kMaxScenePolygonVertices = 1024;
 struct SceneLoadResult {
   std::optional<Scene> scene;  // set only when there is no error
   Diagnostics diagnostics;     // errors and warnings, in file order
+  /// A push, plan or task-plan file is a scene plus one section ("push", "plan", "task_plan"):
+  /// the scene loaders read the scene and name the section here, unread (its own loader reads
+  /// it: push_file.hpp, plan_output.hpp, task/task_plan_file.hpp). Empty for a plain scene.
+  std::string section;
 };
 
-/// Loads a scene from a file. Never throws for bad content; I/O failures are diagnostics too.
+/// Loads a scene from a file (or the scene part of a push, plan or task-plan file). Never throws
+/// for bad content; I/O failures are diagnostics too.
 CLUTTERPLAN_API SceneLoadResult loadSceneFile(const std::filesystem::path& file);
 /// Loads a scene from YAML text; `displayName` names it in diagnostics.
 CLUTTERPLAN_API SceneLoadResult loadSceneString(const std::string& yaml,

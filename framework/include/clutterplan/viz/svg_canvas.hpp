@@ -37,8 +37,13 @@ class CLUTTERPLAN_API SvgCanvas {
   /// Text at a pixel position (for titles and legends).
   void textPx(double xPx, double yPx, const std::string& content, double sizePx = 12.0,
               const std::string& anchor = "start", const std::string& colour = "#000000");
-  /// A scale bar of `length` metres at the bottom left.
+  /// A scale bar of `length` metres at the bottom left, and the world frame's axes beside it
+  /// (x red, y green: which way the world's axes point; scene poses are in that frame).
   void scaleBar(double length);
+  /// One legend entry at a pixel position: a swatch drawn in `swatch` (a short line, or a small
+  /// filled box when its fill is set) and `label` after it. Returns the entry's width [px].
+  double legendEntry(double xPx, double yPx, const std::string& label, const SvgStyle& swatch,
+                     const std::string& labelColour = "#000000");
   void beginGroup(const std::string& id);
   void endGroup();
 
