@@ -53,9 +53,11 @@ configure_and_build() {
   # (another python3 earlier on PATH, such as pyenv's, would not have it).
   local python=()
   [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+  # RelWithDebInfo's -O2 without its debug information, which doubles the compile time of a
+  # cold build; a build of your own (cmake -S . -B build) keeps RelWithDebInfo for gdb and perf.
   if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-    cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      "${werror[@]}" "${python[@]}" >/dev/null
+    cmake -S "$root" -B "$build_dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" "${werror[@]}" "${python[@]}" >/dev/null
   fi
   if [ ${#targets[@]} -gt 0 ]; then
     cmake --build "$build_dir" --parallel "$jobs" --target "${targets[@]}"

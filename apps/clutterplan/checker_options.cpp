@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "clutterplan/io/primitive_parameters.hpp"
+#include "clutterplan/viz/check_svg.hpp"
 
 namespace clutterplan::app {
 
@@ -51,28 +52,13 @@ std::optional<ReadyChecker> prepareCheckerReporting(const PluginRegistry& regist
   return ReadyChecker{std::move(checker), std::move(*parameters)};
 }
 
-namespace {
-
-// "center", or for a mixed replay "center for 'a', periphery for 'b'" over the objects that moved.
-std::string pressureLabel(const PressureCheck& p) {
-  if (!p.mixed()) return toString(p.pressure);
-  std::string out;
-  for (const auto& o : p.objects) {
-    if (!o.predictedMoved && !o.simulatedMoved) continue;
-    out += fmt::format("{}{} for '{}'", out.empty() ? "" : ", ", toString(o.pressure), o.name);
-  }
-  return out.empty() ? std::string("mixed") : out;
-}
-
-}  // namespace
-
 void printCheckSummary(const GraspCheck& check) {
   std::cout << fmt::format("{} replay: target {}, {} the plan (tolerance {:g} mm, {:g} deg)\n",
                            check.engine, check.targetGrasped() ? "grasped" : "NOT grasped",
                            check.agrees() ? "agrees with" : "DISAGREES with",
                            check.tolerance.position * 1e3, check.tolerance.yawDeg);
   for (const auto& p : check.pressures) {
-    std::cout << fmt::format("{}: target {}, {} contact(s), {} steps\n", pressureLabel(p),
+    std::cout << fmt::format("{}: target {}, {} contact(s), {} steps\n", replayLabel(p),
                              p.targetGrasped ? "grasped" : "not grasped", p.contacts.size(),
                              p.steps);
     for (const auto& o : p.objects) {

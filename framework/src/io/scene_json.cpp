@@ -4,15 +4,14 @@
 
 #include <cmath>
 
+#include "io/check_json_value.hpp"
+
 namespace clutterplan {
 namespace {
 
 using Json = nlohmann::ordered_json;
 
-// Degrees rounded to 1e-9 so that a yaw written as 30 reads back as 30.
-double cleanDegrees(double degrees) { return std::round(degrees * 1e9) / 1e9; }
-
-Json poseJson(const Pose2& X) { return {X.x(), X.y(), cleanDegrees(X.yawDegrees())}; }
+Json poseJson(const Pose2& X) { return detail::poseJsonValue(X); }
 
 Json shapeJson(const Shape& shape) {
   if (const Box* box = shape.asBox()) {
@@ -30,7 +29,7 @@ Json uncertaintyJson(const std::optional<PoseUncertainty>& u) {
   if (!u) return nullptr;
   return {{"sigma_x", u->sigmaX},
           {"sigma_y", u->sigmaY},
-          {"sigma_yaw_deg", cleanDegrees(u->sigmaYaw * 180.0 / M_PI)}};
+          {"sigma_yaw_deg", std::round(u->sigmaYaw * 180.0 / M_PI * 1e9) / 1e9}};
 }
 
 }  // namespace

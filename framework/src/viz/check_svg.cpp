@@ -14,8 +14,9 @@ namespace {
 constexpr const char* kDisagreement = "#d50000";
 constexpr std::size_t kListedLines = 3;  // contacts and disagreements listed under the legend
 
-// The replay's name: its pressure distribution, or each moved object's where they differ.
-std::string replayName(const PressureCheck& p) {
+}  // namespace
+
+std::string replayLabel(const PressureCheck& p) {
   if (!p.mixed()) return toString(p.pressure);
   std::string out;
   for (const auto& o : p.objects) {
@@ -24,8 +25,6 @@ std::string replayName(const PressureCheck& p) {
   }
   return out.empty() ? std::string("mixed") : out;
 }
-
-}  // namespace
 
 std::string renderCheckSvg(const Scene& scene, const PlannedAction& grasp,
                            const GraspCheck& check) {
@@ -91,11 +90,11 @@ std::string renderCheckSvg(const Scene& scene, const PlannedAction& grasp,
   std::vector<std::string> lines;
   for (const auto& p : check.pressures) {
     for (const auto& c : p.contacts) {
-      lines.push_back(fmt::format("{}: '{}' touches '{}' at {:.1f} cm{}", replayName(p), c.a, c.b,
+      lines.push_back(fmt::format("{}: '{}' touches '{}' at {:.1f} cm{}", replayLabel(p), c.a, c.b,
                                   c.travel * 100, c.whileClosing ? " (while closing)" : ""));
     }
     for (const auto& why : p.disagreements)
-      lines.push_back(fmt::format("{}: {}", replayName(p), why));
+      lines.push_back(fmt::format("{}: {}", replayLabel(p), why));
   }
   for (std::size_t i = 0; i < lines.size() && i < kListedLines; ++i) {
     const bool more = i + 1 == kListedLines && lines.size() > kListedLines;

@@ -25,5 +25,25 @@ TEST(Text, PrintableEscapesWhatWouldBreakALine) {
   EXPECT_EQ(printable("\x01\x7f\xff"), "\\x01\\x7F\\xFF");
 }
 
+TEST(Text, CountedNounsArePluralUnlessOne) {
+  EXPECT_EQ(counted(1, "obstacle"), "1 obstacle");
+  EXPECT_EQ(counted(0, "thread"), "0 threads");
+  EXPECT_EQ(counted(3, "table"), "3 tables");
+  EXPECT_EQ(counted(2, "temporary file"), "2 temporary files");
+  EXPECT_EQ(counted(2, "box", "boxes"), "2 boxes");
+}
+
+TEST(Text, ClosestMatchGuessesTyposOnly) {
+  const std::vector<std::string> keys = {"name", "objects", "obstacles", "planner", "support"};
+  EXPECT_EQ(closestMatch("planer", keys), "planner");   // a letter left out
+  EXPECT_EQ(closestMatch("obejcts", keys), "objects");  // two swapped
+  EXPECT_EQ(closestMatch("nmae", keys), "name");
+  EXPECT_EQ(closestMatch("colour", keys), std::nullopt);  // not a typo of any
+  EXPECT_EQ(closestMatch("name", keys), std::nullopt);    // itself is no guess
+  EXPECT_EQ(closestMatch("", keys), std::nullopt);
+  EXPECT_EQ(closestMatch("cluter_grasp", {"clutter_grasp", "push_grasp", "static_grasp"}),
+            "clutter_grasp");
+}
+
 }  // namespace
 }  // namespace clutterplan

@@ -115,5 +115,22 @@ TEST(CheckSvg, DrawsPredictedAndSimulatedPosesAndMarksWhatDisagrees) {
   EXPECT_THAT(svg, HasSubstr("stroke=\"#d50000\""));  // the line between the two poses
 }
 
+TEST(PushSvg, OnePairThatMeetsGetsOneLabelNamingEveryDistribution) {
+  const Scene scene = loadSceneFileOrThrow(testing::sourceRoot() / "scenes" / "shelf.yaml");
+  ScenePushRequest request;
+  request.X_WH0 = Pose2(0.2, 0.0, degToRad(90));
+  request.distance = 0.1;
+  ScenePushPrediction prediction;
+  prediction.distance = 0.1;
+  for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
+    prediction.collisions.push_back({"bottle", "left_wall", pressure, 0.05});
+  }
+  const std::string svg = renderPushSvg(scene, request, prediction, "quasistatic");
+  EXPECT_THAT(svg, HasSubstr(">bottle hits left_wall from 5.0 cm (center, periphery)</text>"));
+  EXPECT_EQ(svg.find("hits left_wall"), svg.rfind("hits left_wall"));  // one label
+  EXPECT_THAT(svg, HasSubstr(">hand at the start (dashed)</text>"));
+  EXPECT_THAT(svg, HasSubstr(">predicted collision</text>"));
+}
+
 }  // namespace
 }  // namespace clutterplan
