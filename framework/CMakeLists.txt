@@ -19,6 +19,15 @@ set_target_properties(clutterplan PROPERTIES
   OUTPUT_NAME clutterplan
   VERSION ${PROJECT_VERSION}
   SOVERSION ${PROJECT_VERSION_MAJOR})
+# A cold build compiles the sources in batches of a few files of a layer (CMake's unity build):
+# Eigen, fmt and the standard library are parsed once per batch, not once per file.
+option(CLUTTERPLAN_UNITY_BUILD "Compile the library in batches of sources (faster cold builds)" ON)
+if(CLUTTERPLAN_UNITY_BUILD)
+  set_target_properties(clutterplan PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  # Its class holds a type of its anonymous namespace, which GCC (-Wsubobject-linkage) only
+  # accepts in a file compiled on its own.
+  set_source_files_properties(src/planning/plugin_loader.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_compile_features(clutterplan PUBLIC cxx_std_20)
 target_compile_definitions(clutterplan PRIVATE CLUTTERPLAN_BUILDING_FRAMEWORK)
 target_compile_options(clutterplan PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -11,8 +11,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json poseJson(const Pose2& X) { return detail::poseJsonValue(X); }
-
 Json shapeJson(const Shape& shape) {
   if (const Box* box = shape.asBox()) {
     return {{"type", "box"}, {"size", {box->size().x(), box->size().y()}}};
@@ -44,7 +42,7 @@ std::string sceneToJson(const Scene& scene, int indent) {
   for (const SceneObject& o : scene.objects) {
     objects.push_back({{"name", o.name},
                        {"shape", shapeJson(o.replayShape())},
-                       {"pose", poseJson(o.X_WO)},
+                       {"pose", detail::poseJsonValue(o.X_WO)},
                        {"target", o.target},
                        {"uncertainty", uncertaintyJson(o.uncertainty)},
                        {"friction", o.friction ? Json(*o.friction) : Json(nullptr)}});
@@ -52,7 +50,7 @@ std::string sceneToJson(const Scene& scene, int indent) {
   auto& obstacles = out["obstacles"] = Json::array();
   for (const Obstacle& o : scene.obstacles) {
     obstacles.push_back(
-        {{"name", o.name}, {"shape", shapeJson(o.replayShape())}, {"pose", poseJson(o.X_WO)}});
+        {{"name", o.name}, {"shape", shapeJson(o.replayShape())}, {"pose", detail::poseJsonValue(o.X_WO)}});
   }
   out["planner"] = {{"primitive", scene.planner.primitive},
                     {"uncertainty_samples", scene.planner.uncertaintySamples},
