@@ -313,9 +313,11 @@ def _plan(scene, primitive, task, max_actions, time_budget_s, node_budget, evalu
           threads, seed, check, checker, position_tolerance, yaw_tolerance_deg, cache, no_cache,
           plugin_path):
     scene = _scene(scene)
+    if threads is not None and not 1 <= threads <= 256:
+        raise ValueError(f"threads must be 1 to 256 (or None: every hardware thread), got {threads}")
     text, handle, refusal = _core.plan(
         scene._handle, primitive or "", task, max_actions, time_budget_s, node_budget,
-        evaluate_all, threads, seed, checker if check else "", position_tolerance,
+        evaluate_all, threads or 0, seed, checker if check else "", position_tolerance,
         yaw_tolerance_deg, os.fspath(cache) if cache else "", no_cache,
         [os.fspath(p) for p in plugin_path])
     warnings = _raise_refusal(refusal)
@@ -324,13 +326,14 @@ def _plan(scene, primitive, task, max_actions, time_budget_s, node_budget, evalu
 
 
 def plan(scene: Union[Scene, PathLike], primitive: Optional[str] = None, *,
-         evaluate_all: bool = False, threads: int = 1, seed: Optional[int] = None,
+         evaluate_all: bool = False, threads: Optional[int] = None, seed: Optional[int] = None,
          check: bool = False, checker: str = "box2d", position_tolerance: float = 0.01,
          yaw_tolerance_deg: float = 10.0, cache: Optional[PathLike] = None,
          no_cache: bool = False, plugin_path: Sequence[PathLike] = ()) -> PlanResult:
     """Plans one grasp (`clutterplan plan`) with `primitive` (default: the scene's
     planner.primitive). `evaluate_all` evaluates every candidate (`evaluations`, each feasible
-    one with its grasp); `check` replays the plan in Box2D (`check` field). Predictions come
+    one with its grasp); `threads` defaults to every hardware thread (the plan does not depend
+    on it); `check` replays the plan in Box2D (`check` field). Predictions come
     from the push database in `cache` (default: the user's cache), or the engine with
     `no_cache`. Raises SceneError for a bad planner.params value, UsageError for an unknown
     primitive or checker. Ctrl-C stops it (KeyboardInterrupt)."""
@@ -339,7 +342,8 @@ def plan(scene: Union[Scene, PathLike], primitive: Optional[str] = None, *,
 
 
 def plan_task(scene: Union[Scene, PathLike], *, max_actions: Optional[int] = None,
-              time_budget_s: Optional[float] = None, node_budget: int = 200, threads: int = 1,
+              time_budget_s: Optional[float] = None, node_budget: int = 200,
+              threads: Optional[int] = None,
               seed: Optional[int] = None, check: bool = False, checker: str = "box2d",
               position_tolerance: float = 0.01, yaw_tolerance_deg: float = 10.0,
               cache: Optional[PathLike] = None, no_cache: bool = False,

@@ -172,6 +172,14 @@ class Planning(unittest.TestCase):
         with self.assertRaises(clutterplan.UsageError):
             clutterplan.plan(SHELF, check=True, checker="bullet")
 
+    def test_threads_default_to_the_machine_and_are_checked(self):
+        one = clutterplan.plan(SHELF, threads=1)
+        every = clutterplan.plan(SHELF)
+        self.assertEqual(one.grasp, every.grasp)
+        for bad in (0, 257):
+            with self.assertRaises(ValueError):
+                clutterplan.plan(SHELF, threads=bad)
+
     def test_a_bad_parameter_in_the_scene_is_located(self):
         text = SHELF.read_text()
         scene = clutterplan.load_scene_string(
