@@ -44,6 +44,28 @@ std::optional<TaskPlanFile> loadTaskPlanFileReporting(const std::filesystem::pat
   return std::move(result.file);
 }
 
+std::optional<AnySceneFile> loadAnySceneFileReporting(const std::filesystem::path& file) {
+  const std::string section = loadSceneFile(file).section;
+  if (section == "push") {
+    auto loaded = loadPushFileReporting(file);
+    if (!loaded) return std::nullopt;
+    return AnySceneFile{std::move(loaded->scene), "push file", loaded->push, {}, {}};
+  }
+  if (section == "plan") {
+    auto loaded = loadPlanFileReporting(file);
+    if (!loaded) return std::nullopt;
+    return AnySceneFile{std::move(loaded->scene), "plan file", {}, std::move(loaded->grasp), {}};
+  }
+  if (section == "task_plan") {
+    auto loaded = loadTaskPlanFileReporting(file);
+    if (!loaded) return std::nullopt;
+    return AnySceneFile{std::move(loaded->scene), "task-plan file", {}, {}, std::move(loaded->plan)};
+  }
+  auto scene = loadSceneReporting(file);
+  if (!scene) return std::nullopt;
+  return AnySceneFile{std::move(*scene), "scene", {}, {}, {}};
+}
+
 void writeOutput(const std::string& path, const std::string& content) {
   if (path == "-") {
     std::cout << content << std::flush;

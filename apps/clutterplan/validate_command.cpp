@@ -4,7 +4,6 @@
 
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/core/text.hpp"
-#include "clutterplan/io/scene_loader.hpp"
 #include "command.hpp"
 #include "scene_input.hpp"
 
@@ -28,22 +27,10 @@ void registerValidateCommand(CLI::App& app, CommandAction& action) {
   command->callback([&action, file] {
     action = [file] {
       // A push, plan or task-plan file is validated whole, with its own loader.
-      const std::string section = loadSceneFile(*file).section;
-      std::optional<Scene> scene;
-      std::string kind = "scene";
-      if (section == "push") {
-        if (auto loaded = loadPushFileReporting(*file)) scene = std::move(loaded->scene);
-        kind = "push file, scene";
-      } else if (section == "plan") {
-        if (auto loaded = loadPlanFileReporting(*file)) scene = std::move(loaded->scene);
-        kind = "plan file, scene";
-      } else if (section == "task_plan") {
-        if (auto loaded = loadTaskPlanFileReporting(*file)) scene = std::move(loaded->scene);
-        kind = "task-plan file, scene";
-      } else {
-        scene = loadSceneReporting(*file);
-      }
-      if (!scene) return toInt(ExitCode::kInvalidInput);
+      const auto loaded = loadAnySceneFileReporting(*file);
+      if (!loaded) return toInt(ExitCode::kInvalidInput);
+      const Scene* scene = &loaded->scene;
+      const std::string kind = loaded->kind == "scene" ? "scene" : loaded->kind + ", scene";
       const auto approaches = scene->planner.approachDeg.values().size();
       const auto offsets = scene->planner.lateralOffset.values().size();
       std::cout << fmt::format(

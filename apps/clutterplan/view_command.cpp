@@ -8,9 +8,7 @@
 
 #include "checker_options.hpp"
 #include "clutterplan/core/exit_codes.hpp"
-#include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/task/plan_scene.hpp"
-#include "clutterplan/task/task_plan_file.hpp"
 #include "clutterplan/viz/plan_view.hpp"
 #include "command.hpp"
 #include "plugin_options.hpp"
@@ -46,37 +44,25 @@ std::optional<PlanResult> planAll(const Scene& scene, const std::string& file,
 
 int view(const ViewOptions& options, const CheckerOptions& checkerOptions,
          const PluginOptions& plugins, const PushModelOptions& models) {
-  std::optional<Scene> scene;
+  auto loaded = loadAnySceneFileReporting(options.file);
+  if (!loaded) return toInt(ExitCode::kInvalidInput);
+  const Scene* scene = &loaded->scene;
   ViewContent content;
+  content.grasp = loaded->grasp;
+  content.task = loaded->task;
+  if (loaded->push) {
+    ScenePushRequest push;
+    push.X_WH0 = loaded->push->X_WH0;
+    push.distance = loaded->push->distance;
+    content.push = push;
+  }
   const PluginRegistry registry = loadPluginRegistry(plugins);
   int exitCode = toInt(ExitCode::kSuccess);
-  const std::string section = loadSceneFile(options.file).section;
-  if (isTaskPlanFile(options.file)) {
-    auto loaded = loadTaskPlanFileReporting(options.file);
-    if (!loaded) return toInt(ExitCode::kInvalidInput);
-    scene = std::move(loaded->scene);
-    content.task = std::move(loaded->plan);
-  } else if (section == "push") {
-    auto loaded = loadPushFileReporting(options.file);
-    if (!loaded) return toInt(ExitCode::kInvalidInput);
-    scene = std::move(loaded->scene);
-    ScenePushRequest push;
-    push.X_WH0 = loaded->push.X_WH0;
-    push.distance = loaded->push.distance;
-    content.push = push;
-  } else if (section == "plan") {
-    auto loaded = loadPlanFileReporting(options.file);
-    if (!loaded) return toInt(ExitCode::kInvalidInput);
-    scene = std::move(loaded->scene);
-    content.grasp = std::move(loaded->grasp);
+  if (loaded->kind == "scene" || loaded->kind == "plan file") {  // planned for the rejection map
     content.candidates = planAll(*scene, options.file, registry, models, exitCode);
     if (!content.candidates) return exitCode;
-  } else {
-    scene = loadSceneReporting(options.file);
-    if (!scene) return toInt(ExitCode::kInvalidInput);
-    content.candidates = planAll(*scene, options.file, registry, models, exitCode);
-    if (!content.candidates) return exitCode;
-    if (const ActionOutcome* plan = content.candidates->plan()) content.grasp = plan->action;
+    const ActionOutcome* plan = content.candidates->plan();
+    if (!content.grasp && plan) content.grasp = plan->action;
   }
   std::optional<ReadyChecker> checker;
   if (options.check) {

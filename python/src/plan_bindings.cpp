@@ -54,8 +54,8 @@ py::tuple plan(const SceneHandle& handle, const std::string& primitive, bool tas
   if (task) request.task = TaskOverrides{maxActions, timeBudgetS, nodeBudget};
   request.evaluateAll = evaluateAll;
   // 0: every hardware thread, the app's default (the plan does not depend on it).
-  request.threads = threads > 0 ? threads
-                                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  request.threads =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   request.seed = seed;
   request.pushModel = [cache, noCache](const Scene& s) { return pushModelFor(s, cache, noCache); };
   request.checker = checker;

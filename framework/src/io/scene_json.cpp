@@ -49,8 +49,9 @@ std::string sceneToJson(const Scene& scene, int indent) {
   }
   auto& obstacles = out["obstacles"] = Json::array();
   for (const Obstacle& o : scene.obstacles) {
-    obstacles.push_back(
-        {{"name", o.name}, {"shape", shapeJson(o.replayShape())}, {"pose", detail::poseJsonValue(o.X_WO)}});
+    obstacles.push_back({{"name", o.name},
+                         {"shape", shapeJson(o.replayShape())},
+                         {"pose", detail::poseJsonValue(o.X_WO)}});
   }
   out["planner"] = {{"primitive", scene.planner.primitive},
                     {"uncertainty_samples", scene.planner.uncertaintySamples},

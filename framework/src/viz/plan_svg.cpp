@@ -66,10 +66,19 @@ const char* reasonColour(const std::string& code) {
   return it == colours.end() ? "#424242" : it->second;
 }
 
+CandidateArrow candidateArrow(const Scene& scene, const ActionOutcome& e) {
+  const double yaw = degToRad(e.action.candidate.approachDeg);
+  const Vec2 u(std::cos(yaw), std::sin(yaw));
+  const Vec2 tip = scene.target().X_WO.translation() + e.action.candidate.lateralOffset * perp(u) -
+                   0.5 * scene.target().shape.boundingRadius() * u;
+  const bool noStart =
+      e.reasonCode == reason::kNoStartPose || e.action.X_WH_start.translation().isZero();
+  return {noStart ? tip - kCandidateArrow * u : e.action.X_WH_start.translation(), tip};
+}
+
 std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
   auto [lo, hi] = sceneBounds(scene, 0.12);
   SvgCanvas canvas(lo, hi, 1500.0, 70.0);  // room for two legend lines
-  const Pose2& X_WT = scene.target().X_WO;
 
   // Rejected candidates first, feasible ones over them: with --all the many rejections would
   // hide the few that work.
@@ -80,14 +89,7 @@ std::string renderPlanSvg(const Scene& scene, const PlanResult& result) {
       if (e.feasible != feasibleLayer) continue;
       ++shown[e.feasible ? "feasible" : e.reasonCode];
       if (result.plan() == &e) continue;  // the chosen grasp is drawn as the hand below
-      const double yaw = degToRad(e.action.candidate.approachDeg);
-      const Vec2 u(std::cos(yaw), std::sin(yaw));
-      const Vec2 tip = X_WT.translation() + e.action.candidate.lateralOffset * perp(u) -
-                       0.5 * scene.target().shape.boundingRadius() * u;
-      const Vec2 tail =
-          e.reasonCode == reason::kNoStartPose || e.action.X_WH_start.translation().isZero()
-              ? tip - kCandidateArrow * u
-              : e.action.X_WH_start.translation();
+      const auto [tail, tip] = candidateArrow(scene, e);
       canvas.arrow(tail, tip,
                    SvgStyle{"none", reasonColour(e.reasonCode), e.feasible ? 1.8 : 1.0,
                             e.feasible ? 0.9 : 0.35, ""},

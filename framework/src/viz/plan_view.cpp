@@ -231,15 +231,8 @@ Json handJson(const Hand& hand) {
 
 Json candidatesJson(const Scene& scene, const PlanResult& result) {
   Json out = Json::array();
-  const Pose2& X_WT = scene.target().X_WO;
   for (const auto& e : result.evaluations) {
-    const double yaw = degToRad(e.action.candidate.approachDeg);
-    const Vec2 u(std::cos(yaw), std::sin(yaw));
-    const Vec2 tip = X_WT.translation() + e.action.candidate.lateralOffset * perp(u) -
-                     0.5 * scene.target().shape.boundingRadius() * u;
-    const Vec2 tail = e.action.X_WH_start.translation().isZero()
-                          ? tip - 0.06 * u
-                          : e.action.X_WH_start.translation();
+    const auto [tail, tip] = candidateArrow(scene, e);
     out.push_back(
         {{"tail", {round4(tail.x()), round4(tail.y())}},
          {"tip", {round4(tip.x()), round4(tip.y())}},

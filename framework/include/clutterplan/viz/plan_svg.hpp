@@ -9,6 +9,15 @@ namespace clutterplan {
 /// Colour of a rejection reason code in plan pictures.
 CLUTTERPLAN_API const char* reasonColour(const std::string& reasonCode);
 
+/// The arrow that stands for an evaluated candidate in plan pictures and the viewer's rejection
+/// map: from the hand's start (or 6 cm back along the approach where there is none) to the
+/// target's near side at the candidate's lateral offset [m, world frame].
+struct CandidateArrow {
+  Vec2 tail;
+  Vec2 tip;
+};
+CLUTTERPLAN_API CandidateArrow candidateArrow(const Scene& scene, const ActionOutcome& evaluation);
+
 /// The scene, the chosen grasp (hand at the start, dashed, and where it closes, solid; the swept
 /// path), the predicted paths and final poses of moved objects, and every other evaluated
 /// candidate as a faint arrow along its approach, coloured by its rejection reason — so the
