@@ -322,7 +322,7 @@ std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& nod
     ok = ok && task.placeRegion.has_value();
   }
   if (auto value = reader.optional("rest_pose")) {
-    auto pose = readPose(context, *value, reader.childPath("rest_pose"));
+    auto pose = readScenePose(context, *value, reader.childPath("rest_pose"));
     ok = ok && pose.has_value();
     if (pose) task.restPose = *pose;
   }
@@ -476,7 +476,7 @@ ObjectFields readCommonFields(YamlContext& context, MappingReader& reader, doubl
     if (fields.shape) planFootprint(context, *shape, reader.childPath("shape"), fields);
   }
   if (auto pose = reader.required("pose", "[x, y, yaw_deg] in the world frame")) {
-    fields.pose = readPose(context, *pose, reader.childPath("pose"));
+    fields.pose = readScenePose(context, *pose, reader.childPath("pose"));
   }
   fields.ok = fields.name && fields.shape && fields.pose;
   return fields;

@@ -1,10 +1,12 @@
 #include "io/yaml_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <numeric>
 
 #include "clutterplan/core/text.hpp"
 #include "clutterplan/io/scene_limits.hpp"
@@ -200,6 +202,33 @@ std::optional<std::string> parseIntegerText(const std::string& text, std::int64_
   return std::nullopt;
 }
 
+namespace {
+
+bool withinRule(const NumberRule& rule, double value) {
+  return !(rule.min && value < *rule.min) && !(rule.exclusiveMin && !(value > *rule.exclusiveMin)) &&
+         !(rule.max && value > *rule.max);
+}
+
+// The rule's hint in parentheses. A length ten or more times too large that would be in range
+// read as millimetres or centimetres names that likely mistake ("60 mm is 0.06").
+std::string outOfRangeHint(const NumberRule& rule, const std::string& text, double value) {
+  if (!rule.hint) return {};
+  std::vector<std::string> guesses;
+  if (rule.hint == kMetresHint && rule.max && *rule.max > 0.0 &&
+      std::abs(value) >= 10.0 * *rule.max) {
+    for (const auto& [unit, perMetre] : {std::pair{"mm", 1000.0}, std::pair{"cm", 100.0}}) {
+      const double metres = value / perMetre;  // divided, so that 60 mm prints as 0.06
+      if (withinRule(rule, metres)) {
+        guesses.push_back(fmt::format("{} {} is {}", text, unit, formatNumber(metres)));
+      }
+    }
+  }
+  if (guesses.empty()) return fmt::format(" ({})", rule.hint);
+  return fmt::format(" ({}: {})", rule.hint, fmt::join(guesses, ", "));
+}
+
+}  // namespace
+
 std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
                                  const std::string& path, NumberRule rule) {
   if (!node.IsScalar() || isQuoted(node)) {
@@ -212,7 +241,7 @@ std::optional<double> readNumber(YamlContext& context, const YAML::Node& node,
     context.error(node, path, *problem);
     return std::nullopt;
   }
-  const std::string hint = rule.hint ? fmt::format(" ({})", rule.hint) : std::string();
+  const std::string hint = outOfRangeHint(rule, text, value);
   const bool below =
       (rule.exclusiveMin && !(value > *rule.exclusiveMin)) || (rule.min && value < *rule.min);
   if (rule.max && (below || value > *rule.max)) {  // a range: say both ends
@@ -328,6 +357,49 @@ std::optional<Pose2> readPose(YamlContext& context, const YAML::Node& node, cons
   auto values = readNumbers(context, node, path, {position, position, yaw});
   if (!values) return std::nullopt;
   return Pose2::fromDegrees((*values)[0], (*values)[1], (*values)[2]);
+}
+
+namespace {
+
+// The multiple of π/12 (15°) a yaw written in radians is likely meant as: a nonzero value within
+// a turn, written with at most five decimals (generated scenes carry full precision) and within
+// 0.005 of k·π/12; 0 when it does not look like radians. An integer is taken as degrees.
+int radiansLookalike(const std::string& text, double yaw) {
+  const auto point = text.find('.');
+  if (point == std::string::npos || text.find_first_of("eE") != std::string::npos) return 0;
+  if (text.size() - point - 1 > 5 || std::abs(yaw) > 2.0 * kPi + 0.005) return 0;
+  const int k = static_cast<int>(std::lround(yaw / (kPi / 12.0)));
+  if (k == 0 || std::abs(yaw - k * kPi / 12.0) > 0.005) return 0;
+  return k;
+}
+
+// k·π/12 as a reduced fraction of π: "π/2", "-3π/4", "2π".
+std::string radiansName(int k) {
+  const int g = std::gcd(std::abs(k), 12);
+  const int numerator = k / g;
+  const int denominator = 12 / g;
+  const std::string sign = numerator < 0 ? "-" : "";
+  const std::string times = std::abs(numerator) == 1 ? "" : std::to_string(std::abs(numerator));
+  const std::string over = denominator == 1 ? "" : fmt::format("/{}", denominator);
+  return fmt::format("{}{}π{}", sign, times, over);
+}
+
+}  // namespace
+
+std::optional<Pose2> readScenePose(YamlContext& context, const YAML::Node& node,
+                                   const std::string& path) {
+  auto pose = readPose(context, node, path);
+  if (!pose) return pose;
+  const YAML::Node yaw = node[2];
+  double yawValue = 0.0;
+  if (parseNumberText(yaw.Scalar(), yawValue)) return pose;  // cannot fail: readPose took it
+  if (const int k = radiansLookalike(yaw.Scalar(), yawValue)) {
+    context.warning(yaw.Mark(), path + "[2]",
+                    fmt::format("yaw {} looks like radians ({}); poses take the yaw in degrees: "
+                                "write {} for that angle",
+                                yaw.Scalar(), radiansName(k), k * 15));
+  }
+  return pose;
 }
 
 bool readSequence(YamlContext& context, const YAML::Node& node, const std::string& path,

@@ -121,6 +121,10 @@ std::optional<std::vector<double>> readNumbers(YamlContext& context, const YAML:
                                                const std::vector<NumberRule>& rules);
 /// A pose [x, y, yaw_deg].
 std::optional<Pose2> readPose(YamlContext& context, const YAML::Node& node, const std::string& path);
+/// readPose for a pose a person wrote (objects, obstacles, the rest pose): also warns where the
+/// yaw looks like radians (1.57, 3.14, 0.785), naming the angle in degrees.
+std::optional<Pose2> readScenePose(YamlContext& context, const YAML::Node& node,
+                                   const std::string& path);
 
 /// Reads a sequence, calling `item(node, path)` for each element.
 bool readSequence(YamlContext& context, const YAML::Node& node, const std::string& path,

@@ -495,7 +495,7 @@ hand: {type: pusher, shape: {type: circle, radius: 100}}
                   "s.yaml:3:49: error: objects[1].shape.size[1]: must be from 0.001 to 1, "
                   "got 5e-324 (scene lengths are in metres)",
                   "s.yaml:4:56: error: objects[2].shape.points[1][0]: must be from -1 to 1, "
-                  "got 360 (scene lengths are in metres)",
+                  "got 360 (scene lengths are in metres: 360 mm is 0.36)",
                   "s.yaml:5:59: error: objects[3].pose[0]: must be from -10 to 10, got 1e9 "
                   "(scene lengths are in metres)",
                   "s.yaml:5:67: error: objects[3].pose[2]: must be from -3600 to 3600, got "
@@ -503,7 +503,7 @@ hand: {type: pusher, shape: {type: circle, radius: 100}}
                   "s.yaml:7:44: error: obstacles[0].shape.size[0]: must be from 0.001 to "
                   "5, got 1e9 (scene lengths are in metres)",
                   "s.yaml:8:52: error: hand.shape.radius: must be from 0.0005 to 0.5, got "
-                  "100 (scene lengths are in metres)"));
+                  "100 (scene lengths are in metres: 100 mm is 0.1)"));
 }
 
 TEST(SceneLimits, ASceneWrittenInMillimetresIsToldItsUnits) {
@@ -513,10 +513,41 @@ TEST(SceneLimits, ASceneWrittenInMillimetresIsToldItsUnits) {
   ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(out[0],
             "s.yaml:2:41: error: objects[0].shape.size[0]: must be from 0.001 to 1, got 60 "
-            "(scene lengths are in metres)");
+            "(scene lengths are in metres: 60 mm is 0.06, 60 cm is 0.6)");
   EXPECT_EQ(out[2],
             "s.yaml:2:58: error: objects[0].pose[0]: must be from -10 to 10, got 300 "
-            "(scene lengths are in metres)");
+            "(scene lengths are in metres: 300 mm is 0.3, 300 cm is 3)");
+  // Only a length far out of range is guessed at: 0.1 m of uncertainty is too much, not a unit.
+  EXPECT_THAT(messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.03}, pose: [0, 0, 0], target: true, uncertainty: [0.1, 0, 0]}
+)"),
+              ElementsAre(::testing::EndsWith("got 0.1 (scene lengths are in metres)")));
+}
+
+TEST(SceneLimits, AYawThatLooksLikeRadiansIsWarnedAboutWithItsAngleInDegrees) {
+  const auto out = messages(R"(objects:
+  - {name: a, shape: {type: circle, radius: 0.03}, pose: [0, 0, 1.57], target: true}
+  - {name: b, shape: {type: circle, radius: 0.03}, pose: [0.1, 0, -0.785]}
+  - {name: c, shape: {type: circle, radius: 0.03}, pose: [0.2, 0, 3.14159]}
+  - {name: d, shape: {type: circle, radius: 0.03}, pose: [0.3, 0, 1.5]}
+  - {name: e, shape: {type: circle, radius: 0.03}, pose: [0.4, 0, 3]}
+  - {name: f, shape: {type: circle, radius: 0.03}, pose: [0.5, 0, 1.5707963267948966]}
+obstacles:
+  - {name: wall, shape: {type: box, size: [0.5, 0.02]}, pose: [0, 0.3, 6.28]}
+)");
+  // 1.5, 3 (degrees as written) and a full-precision value (a generated scene) are not warned.
+  EXPECT_THAT(out, ElementsAre("s.yaml:2:65: warning: objects[0].pose[2]: yaw 1.57 looks like "
+                               "radians (π/2); poses take the yaw in degrees: write 90 for that "
+                               "angle",
+                               "s.yaml:3:67: warning: objects[1].pose[2]: yaw -0.785 looks like "
+                               "radians (-π/4); poses take the yaw in degrees: write -45 for that "
+                               "angle",
+                               "s.yaml:4:67: warning: objects[2].pose[2]: yaw 3.14159 looks like "
+                               "radians (π); poses take the yaw in degrees: write 180 for that "
+                               "angle",
+                               "s.yaml:9:72: warning: obstacles[0].pose[2]: yaw 6.28 looks like "
+                               "radians (2π); poses take the yaw in degrees: write 360 for that "
+                               "angle"));
 }
 
 TEST(SceneLimits, CountsSamplesAndTheCandidateGridAreBounded) {
