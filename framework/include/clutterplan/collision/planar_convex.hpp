@@ -97,8 +97,8 @@ class CLUTTERPLAN_API ShapeOutline {
 
  private:
   std::array<Vec2, RoundedConvex::kMaxOutlineVertices> vertices_{};
-  int count_ = 0;        // 0 for a disc
-  double radius_ = 0.0;  // the disc's, 0 for a polygon
+  int count_ = 0;        ///< 0 for a disc
+  double radius_ = 0.0;  ///< the disc's, 0 for a polygon
 };
 
 /// Distance between the two regions, ≥ 0; 0 when they touch or overlap.

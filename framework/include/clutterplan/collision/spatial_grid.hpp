@@ -23,7 +23,7 @@ class CLUTTERPLAN_API SpatialGrid {
 
  private:
   std::int64_t key(std::int64_t ix, std::int64_t iy) const { return (ix << 32) ^ (iy & 0xffffffff); }
-  // Clamped, so that a coordinate far out (or not a number) never overflows the cast.
+  /// Clamped, so that a coordinate far out (or not a number) never overflows the cast.
   std::int64_t cell(double v) const {
     const double c = std::floor(v / cellSize_);
     if (!(c > -1e15)) return c != c ? 0 : -1'000'000'000'000'000;

@@ -5,12 +5,12 @@ namespace clutterplan {
 
 enum class ExitCode : int {
   kSuccess = 0,
-  kInternalError = 1,   // a bug or an unexpected system failure
-  kUsageError = 2,      // bad command line
-  kInvalidInput = 3,    // a scene, push or plan file is invalid
-  kNoFeasiblePlan = 4,  // the planner evaluated every candidate and none is feasible
-  kCheckDisagrees = 5,  // the cross-checker's replay does not confirm the plan
-  kInterrupted = 130,   // SIGINT
+  kInternalError = 1,   ///< a bug or an unexpected system failure
+  kUsageError = 2,      ///< bad command line
+  kInvalidInput = 3,    ///< a scene, push or plan file is invalid
+  kNoFeasiblePlan = 4,  ///< the planner evaluated every candidate and none is feasible
+  kCheckDisagrees = 5,  ///< the cross-checker's replay does not confirm the plan
+  kInterrupted = 130,   ///< SIGINT
 };
 
 constexpr int toInt(ExitCode code) { return static_cast<int>(code); }

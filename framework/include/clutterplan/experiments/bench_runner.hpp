@@ -25,27 +25,27 @@ struct BenchObjectError {
   std::string object;
   PressureDistribution pressure = PressureDistribution::kUniform;
   bool target = false;
-  double positionError = 0.0;  // [m]
-  double yawErrorDeg = 0.0;    // [deg]
-  bool yawChecked = true;      // false for discs, whose yaw does not change the footprint
+  double positionError = 0.0;  ///< [m]
+  double yawErrorDeg = 0.0;    ///< [deg]
+  bool yawChecked = true;      ///< false for discs, whose yaw does not change the footprint
 };
 
 /// A cross-checker's verdict on one planned grasp (the Box2D replay, `bench --check`).
 struct BenchCheckVerdict {
-  bool targetGrasped = false;  // the replay ends with the target between the closed fingers
-  bool agrees = false;         // the replay agrees with the planner's prediction
-  int contacts = 0;            // object–object and object–obstacle contacts in the replay
-  int perturbedDraws = 0;      // replays on drawn true poses (bench --perturb K), 0 without
-  int perturbedSucceeded = 0;  // of them, those that succeeded (PerturbationCheck)
+  bool targetGrasped = false;  ///< the replay ends with the target between the closed fingers
+  bool agrees = false;         ///< the replay agrees with the planner's prediction
+  int contacts = 0;            ///< object–object and object–obstacle contacts in the replay
+  int perturbedDraws = 0;      ///< replays on drawn true poses (bench --perturb K), 0 without
+  int perturbedSucceeded = 0;  ///< of them, those that succeeded (PerturbationCheck)
   std::vector<BenchObjectError> movedObjects;
 };
 
 /// The differential check of one run (`bench --differential`): every candidate evaluated again
 /// with the quasi-static engine predicting every push (DirectPushModel), verdict against verdict.
 struct BenchDifferential {
-  int engineFeasible = 0;   // candidates the engine's predictions make feasible
-  int acceptedWrongly = 0;  // feasible with the run's predictions, not with the engine's
-  int missed = 0;           // feasible with the engine's, not with the run's
+  int engineFeasible = 0;   ///< candidates the engine's predictions make feasible
+  int acceptedWrongly = 0;  ///< feasible with the run's predictions, not with the engine's
+  int missed = 0;           ///< feasible with the engine's, not with the run's
 };
 
 /// Replays the plan of a run (PlanResult::plan() is never null when called). Called from the
@@ -65,13 +65,13 @@ struct BenchOptions {
   /// When not empty: these scenes instead of generated ones (`scenes` and `generator` unused);
   /// each one's planner.seed orders its candidates.
   std::vector<Scene> givenScenes;
-  std::vector<std::shared_ptr<const ActionPrimitive>> primitives;  // one row per scene each
+  std::vector<std::shared_ptr<const ActionPrimitive>> primitives;  ///< one row per scene each
   /// Defines complexity (the paper: static_grasp). Reused when it is also in `primitives`,
   /// otherwise evaluated on every candidate for the complexity alone. Null: complexity is NaN.
   std::shared_ptr<const ActionPrimitive> complexityPrimitive;
-  int threads = 1;                  // scenes evaluated at once (≥ 1)
-  BenchPushModelFactory pushModel;  // empty: the quasi-static engine (DirectPushModel)
-  BenchCheck check;                 // empty: no check columns
+  int threads = 1;                  ///< scenes evaluated at once (≥ 1)
+  BenchPushModelFactory pushModel;  ///< empty: the quasi-static engine (DirectPushModel)
+  BenchCheck check;                 ///< empty: no check columns
   /// Also evaluate every candidate with the engine and compare verdicts (BenchRun::differential;
   /// slow: the engine predicts every push).
   bool differential = false;
@@ -81,20 +81,20 @@ struct BenchOptions {
 
 /// One primitive on one scene.
 struct BenchRun {
-  int scene = 0;  // index, 0-based
+  int scene = 0;  ///< index, 0-based
   std::string primitive;
-  int candidates = 0;  // size of the search space (the same for every primitive)
-  // All candidates evaluated (the planner's --all):
+  int candidates = 0;  ///< size of the search space (the same for every primitive)
+  /// All candidates evaluated (the planner's --all):
   int graspsEvaluated = 0;
   int graspsFeasible = 0;
-  double timePerEvaluationS = 0.0;        // mean of individually timed evaluations
-  std::map<std::string, int> rejections;  // reason code → count
-  long predictions = 0;                   // object pushes predicted over all candidates
-  long fallbacks = 0;                     // of them, answered by the engine (PlanResult::fallbacks)
-  // The paper's way: shuffled order, stop at the first feasible one:
-  int evaluatedToFirst = 0;  // evaluations up to and including the first feasible (or all)
+  double timePerEvaluationS = 0.0;        ///< mean of individually timed evaluations
+  std::map<std::string, int> rejections;  ///< reason code → count
+  long predictions = 0;                   ///< object pushes predicted over all candidates
+  long fallbacks = 0;                     ///< of them, answered by the engine (PlanResult::fallbacks)
+  /// The paper's way: shuffled order, stop at the first feasible one:
+  int evaluatedToFirst = 0;  ///< evaluations up to and including the first feasible (or all)
   bool found = false;
-  double timeToFirstS = 0.0;  // PlanResult::timeToFirstS of that run, one thread
+  double timeToFirstS = 0.0;  ///< PlanResult::timeToFirstS of that run, one thread
   std::optional<BenchCheckVerdict> check;
   std::optional<BenchDifferential> differential;
 };
@@ -104,21 +104,21 @@ struct BenchScene {
   std::uint64_t seed = 0;
   std::string name;
   int objects = 0;
-  int staticGrasps = -1;    // grasps the complexity primitive found; −1 without one
-  double complexity = 0.0;  // sceneComplexity(staticGrasps), NaN without one
+  int staticGrasps = -1;    ///< grasps the complexity primitive found; −1 without one
+  double complexity = 0.0;  ///< sceneComplexity(staticGrasps), NaN without one
 };
 
 struct BenchResult {
   std::vector<BenchScene> scenes;
-  std::vector<std::string> primitives;  // in the order asked for
-  std::vector<BenchRun> runs;           // scene-major, primitives in that order
-  bool checked = false;                 // a check callback was given (check columns exist)
-  bool differential = false;            // BenchOptions::differential (differential columns exist)
-  SceneGeneratorOptions generator;      // the first scene's seed in generator.seed
+  std::vector<std::string> primitives;  ///< in the order asked for
+  std::vector<BenchRun> runs;           ///< scene-major, primitives in that order
+  bool checked = false;                 ///< a check callback was given (check columns exist)
+  bool differential = false;            ///< BenchOptions::differential (differential columns exist)
+  SceneGeneratorOptions generator;      ///< the first scene's seed in generator.seed
   int threads = 1;
-  std::string pushModel;            // ObjectPushModel::name() of the predictions
-  double preparationSeconds = 0.0;  // generating scenes, loading or building push tables
-  double runSeconds = 0.0;          // evaluating, wall time
+  std::string pushModel;            ///< ObjectPushModel::name() of the predictions
+  double preparationSeconds = 0.0;  ///< generating scenes, loading or building push tables
+  double runSeconds = 0.0;          ///< evaluating, wall time
 
   const BenchRun& run(std::size_t scene, std::size_t primitive) const {
     return runs[scene * primitives.size() + primitive];

@@ -20,13 +20,13 @@ CLUTTERPLAN_API double mean(const std::vector<double>& values);
 struct PrimitiveStats {
   std::string primitive;
   int scenes = 0;
-  int solved = 0;                      // scenes with at least one feasible grasp
+  int solved = 0;                      ///< scenes with at least one feasible grasp
   double meanGraspsFeasible = 0.0;
   double medianGraspsFeasible = 0.0;
   double medianTimePerEvaluationS = 0.0;
   double meanTimePerEvaluationS = 0.0;
-  // Over every scene: a scene without a feasible grasp counts the time to evaluate them all
-  // (as the paper's Fig. 8 does).
+  /// Over every scene: a scene without a feasible grasp counts the time to evaluate them all
+  /// (as the paper's Fig. 8 does).
   double medianTimeToFirstS = 0.0;
   double meanTimeToFirstS = 0.0;
   double medianEvaluatedToFirst = 0.0;

@@ -8,10 +8,10 @@
 namespace clutterplan {
 
 struct CLUTTERPLAN_API MachineInfo {
-  std::string host;        // gethostname
-  std::string cpu;         // /proc/cpuinfo "model name", else "unknown CPU"
+  std::string host;        ///< gethostname
+  std::string cpu;         ///< /proc/cpuinfo "model name", else "unknown CPU"
   unsigned logicalCpus = 0;
-  std::uint64_t memoryBytes = 0;  // /proc/meminfo MemTotal; 0 if unknown
+  std::uint64_t memoryBytes = 0;  ///< /proc/meminfo MemTotal; 0 if unknown
   /// "2 × AMD EPYC …, 23.4 GiB".
   std::string describe() const;
 };

@@ -22,24 +22,24 @@ struct OmplLogProperty {
 
 struct OmplLogPlanner {
   std::string name;
-  std::vector<std::pair<std::string, std::string>> common;  // "name TYPE" and value
+  std::vector<std::pair<std::string, std::string>> common;  ///< "name TYPE" and value
   /// One row per run, one value per run property ("" for none; OMPL reads it as NULL).
   std::vector<std::vector<std::string>> runs;
 };
 
 struct OmplLogExperiment {
-  std::string library = "clutterplan";  // first line: "<library> version <version>"
+  std::string library = "clutterplan";  ///< first line: "<library> version <version>"
   std::string version;
-  std::string name;                     // one word
+  std::string name;                     ///< one word
   struct Property {
     OmplLogProperty property;
     std::string value;
   };
-  std::vector<Property> properties;     // experiment properties
-  std::string host;                     // one word
-  std::string startTime;                // ISO 8601
-  std::string setup;                    // free text (the <<<| |>>> block)
-  std::string cpuInfo;                  // free text, optional block
+  std::vector<Property> properties;     ///< experiment properties
+  std::string host;                     ///< one word
+  std::string startTime;                ///< ISO 8601
+  std::string setup;                    ///< free text (the <<<| |>>> block)
+  std::string cpuInfo;                  ///< free text, optional block
   std::uint64_t seed = 0;
   double timeLimitS = 0.0;
   double memoryLimitMB = 0.0;
@@ -47,7 +47,7 @@ struct OmplLogExperiment {
   double totalSeconds = 0.0;
   /// Enumerations: name, then the description of value 0, 1, …
   std::vector<std::pair<std::string, std::vector<std::string>>> enums;
-  std::vector<OmplLogProperty> runProperties;  // the same for every planner
+  std::vector<OmplLogProperty> runProperties;  ///< the same for every planner
   std::vector<OmplLogPlanner> planners;
 };
 
@@ -61,8 +61,8 @@ struct BenchLogContext {
   std::string host;
   std::string startTime;
   std::string cpuInfo;
-  std::string setup;           // e.g. the command line
-  double totalSeconds = 0.0;   // wall time of the whole benchmark
+  std::string setup;           ///< e.g. the command line
+  double totalSeconds = 0.0;   ///< wall time of the whole benchmark
 };
 
 /// The benchmark as an OMPL experiment. Run properties: `time` (time to the first feasible

@@ -15,13 +15,13 @@ namespace clutterplan {
 
 struct ScalingOptions {
   std::vector<int> objects = {6, 12, 24, 48};
-  std::vector<int> samples = {0, 5, 10, 20};  // uncertainty samples per object
-  int scenesPerCell = 3;                      // scene k of a row: seed + k (same for every N)
+  std::vector<int> samples = {0, 5, 10, 20};  ///< uncertainty samples per object
+  int scenesPerCell = 3;                      ///< scene k of a row: seed + k (same for every N)
   std::uint64_t seed = 1;
-  PoseUncertainty uncertainty{0.002, 0.002, 0.0349};  // σ of every object's pose (2 mm, 2°)
-  std::shared_ptr<const ActionPrimitive> primitive;   // the paper: clutter_grasp
-  BenchPushModelFactory pushModel;                    // empty: the engine
-  std::function<void(std::size_t done, std::size_t total)> progress;  // in scenes
+  PoseUncertainty uncertainty{0.002, 0.002, 0.0349};  ///< σ of every object's pose (2 mm, 2°)
+  std::shared_ptr<const ActionPrimitive> primitive;   ///< the paper: clutter_grasp
+  BenchPushModelFactory pushModel;                    ///< empty: the engine
+  std::function<void(std::size_t done, std::size_t total)> progress;  ///< in scenes
 };
 
 /// The placement area for `objects` at the paper's density: 0.4 m × 0.5 m scaled by
@@ -34,16 +34,16 @@ struct ScalingCell {
   double areaX = 0.0;
   double areaY = 0.0;
   int scenes = 0;
-  int evaluations = 0;               // over the cell's scenes
+  int evaluations = 0;               ///< over the cell's scenes
   int feasible = 0;
-  double medianTimePerEvaluationS = 0.0;  // median over the scenes of each scene's mean
-  double meanTimePerEvaluationS = 0.0;    // over every evaluation of the cell
-  std::string commonestRejection;         // reason code rejecting the most candidates
+  double medianTimePerEvaluationS = 0.0;  ///< median over the scenes of each scene's mean
+  double meanTimePerEvaluationS = 0.0;    ///< over every evaluation of the cell
+  std::string commonestRejection;         ///< reason code rejecting the most candidates
   double commonestRejectionShare = 0.0;
 };
 
 struct ScalingResult {
-  std::vector<ScalingCell> cells;  // objects-major
+  std::vector<ScalingCell> cells;  ///< objects-major
   std::string primitive;
   PoseUncertainty uncertainty;
   double seconds = 0.0;

@@ -16,8 +16,8 @@
 namespace clutterplan {
 
 struct TaskStudyOptions {
-  std::vector<int> cylinders = {10, 15, 20, 25};  // the target included
-  int scenesPerCount = 20;                        // scene k of a count: seed + k
+  std::vector<int> cylinders = {10, 15, 20, 25};  ///< the target included
+  int scenesPerCount = 20;                        ///< scene k of a count: seed + k
   std::uint64_t seed = 1;
   /// What the task planner sequences (set up; at least one grasps the target).
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
@@ -26,12 +26,12 @@ struct TaskStudyOptions {
   int maxActions = 3;
   double timeBudgetS = 10.0;
   long nodeBudget = 200;
-  int threads = 1;                  // per plan (one scene at a time: timings are the point)
-  BenchPushModelFactory pushModel;  // empty: the engine
+  int threads = 1;                  ///< per plan (one scene at a time: timings are the point)
+  BenchPushModelFactory pushModel;  ///< empty: the engine
   /// Replays a found plan with a cross-checker (checkTaskPlan) and says whether it agrees;
   /// empty: no check column.
   std::function<bool(const Scene&, const TaskPlan&)> check;
-  std::function<void(std::size_t done, std::size_t total)> progress;  // in scenes
+  std::function<void(std::size_t done, std::size_t total)> progress;  ///< in scenes
 };
 
 /// One scene's outcome.
@@ -41,14 +41,14 @@ struct TaskStudyRun {
   bool singleSolved = false;
   double singleTimeS = 0.0;
   bool taskSolved = false;
-  int actions = 0;  // of the task plan, 0 without
+  int actions = 0;  ///< of the task plan, 0 without
   double taskTimeS = 0.0;
-  double taskFirstPlanS = 0.0;  // until its first plan (TaskResult::timeToFirstPlanS)
+  double taskFirstPlanS = 0.0;  ///< until its first plan (TaskResult::timeToFirstPlanS)
   long nodesExpanded = 0;
   bool terminated = false;
   double handTravel = 0.0;
   double fallbackShare = 0.0;
-  std::optional<bool> agrees;  // the cross-check of a found plan, with a check
+  std::optional<bool> agrees;  ///< the cross-check of a found plan, with a check
 };
 
 struct TaskStudyRow {
@@ -56,21 +56,21 @@ struct TaskStudyRow {
   int scenes = 0;
   int singleSolved = 0;
   int taskSolved = 0;
-  double medianTaskTimeS = 0.0;  // over every scene, solved or not
+  double medianTaskTimeS = 0.0;  ///< over every scene, solved or not
   double p90TaskTimeS = 0.0;
-  double medianFirstPlanS = 0.0;  // over solved scenes: until the first plan
-  double meanActions = 0.0;       // over solved scenes
-  int terminated = 0;             // scenes whose search a budget cut
-  int checked = 0;                // found plans replayed by the cross-checker
-  int agreed = 0;                 // of them, agreeing
+  double medianFirstPlanS = 0.0;  ///< over solved scenes: until the first plan
+  double meanActions = 0.0;       ///< over solved scenes
+  int terminated = 0;             ///< scenes whose search a budget cut
+  int checked = 0;                ///< found plans replayed by the cross-checker
+  int agreed = 0;                 ///< of them, agreeing
 };
 
 struct TaskStudyResult {
   std::vector<TaskStudyRun> runs;
-  std::vector<TaskStudyRow> rows;  // one per cylinder count
-  std::string single;              // the baseline's name
+  std::vector<TaskStudyRow> rows;  ///< one per cylinder count
+  std::string single;              ///< the baseline's name
   std::vector<std::string> primitives;
-  bool checked = false;  // a check ran
+  bool checked = false;  ///< a check ran
   double seconds = 0.0;
 };
 

@@ -15,7 +15,7 @@ namespace clutterplan {
 inline constexpr double kFootprintEnclosureTolerance = 1e-4;
 
 struct EnclosingPolygon {
-  std::vector<Vec2> vertices;  // counter-clockwise, convex, containing the input
+  std::vector<Vec2> vertices;  ///< counter-clockwise, convex, containing the input
   /// Hausdorff distance from the input: the farthest any point of `vertices` lies outside it [m].
   double error = 0.0;
 };

@@ -104,7 +104,7 @@ class CLUTTERPLAN_API Shape {
 /// A shape placed in a parent frame.
 struct PlacedShape {
   Shape shape;
-  Pose2 X_PS;  // pose of the shape's frame in the parent frame
+  Pose2 X_PS;  ///< pose of the shape's frame in the parent frame
 };
 
 }  // namespace clutterplan

@@ -13,9 +13,9 @@ enum class Severity { kError, kWarning };
 struct CLUTTERPLAN_API Diagnostic {
   Severity severity = Severity::kError;
   std::string file;
-  int line = 0;    // 1-based; 0 when unknown
-  int column = 0;  // 1-based; 0 when unknown
-  std::string path;  // key path, e.g. "objects[2].pose"; empty for the whole file
+  int line = 0;    ///< 1-based; 0 when unknown
+  int column = 0;  ///< 1-based; 0 when unknown
+  std::string path;  ///< key path, e.g. "objects[2].pose"; empty for the whole file
   std::string message;
 
   std::string format() const;

@@ -19,9 +19,9 @@ inline constexpr int kPlanJsonSchemaVersion = 2;
 inline constexpr int kPlanFileVersion = 1;
 
 struct JsonOptions {
-  bool listCandidates = false;      // add every evaluated candidate with its verdict
-  int indent = -1;                  // < 0: one line
-  const GraspCheck* check = nullptr;  // add the cross-check of the plan under "check"
+  bool listCandidates = false;      ///< add every evaluated candidate with its verdict
+  int indent = -1;                  ///< < 0: one line
+  const GraspCheck* check = nullptr;  ///< add the cross-check of the plan under "check"
 };
 
 CLUTTERPLAN_API std::string planResultToJson(const Scene& scene, const PlanResult& result,
@@ -29,7 +29,7 @@ CLUTTERPLAN_API std::string planResultToJson(const Scene& scene, const PlanResul
 
 struct PlanFile {
   Scene scene;
-  PlannedAction grasp;  // predicted final poses only (paths are not stored)
+  PlannedAction grasp;  ///< predicted final poses only (paths are not stored)
 };
 
 /// The plan file text: the scene (sceneToYaml) followed by the `plan:` section.

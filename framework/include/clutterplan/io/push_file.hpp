@@ -11,9 +11,9 @@
 namespace clutterplan {
 
 struct PushSpec {
-  Pose2 X_WH0;             // hand start pose in the world
-  double distance = 0.0;   // hand travel along the hand's +x [m]
-  bool stopWhenGraspable = false;  // end the push once the target is graspable (grippers)
+  Pose2 X_WH0;             ///< hand start pose in the world
+  double distance = 0.0;   ///< hand travel along the hand's +x [m]
+  bool stopWhenGraspable = false;  ///< end the push once the target is graspable (grippers)
 };
 
 struct PushFile {
@@ -22,7 +22,7 @@ struct PushFile {
 };
 
 struct PushFileLoadResult {
-  std::optional<PushFile> file;  // set only when there is no error
+  std::optional<PushFile> file;  ///< set only when there is no error
   Diagnostics diagnostics;
 };
 

@@ -19,8 +19,8 @@ namespace clutterplan {
 inline constexpr std::size_t kMaxScenePolygonVertices = 1024;
 
 struct SceneLoadResult {
-  std::optional<Scene> scene;  // set only when there is no error
-  Diagnostics diagnostics;     // errors and warnings, in file order
+  std::optional<Scene> scene;  ///< set only when there is no error
+  Diagnostics diagnostics;     ///< errors and warnings, in file order
   /// A push, plan or task-plan file is a scene plus one section ("push", "plan", "task_plan"):
   /// the scene loaders read the scene and name the section here, unread (its own loader reads
   /// it: push_file.hpp, plan_output.hpp, task/task_plan_file.hpp). Empty for a plain scene.

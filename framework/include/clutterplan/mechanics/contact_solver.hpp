@@ -22,25 +22,25 @@ CLUTTERPLAN_API const char* toString(ContactMode mode);
 
 /// One pusher contact, all vectors in the object frame.
 struct ContactInput {
-  Vec2 point = Vec2::Zero();           // r: contact point relative to the COM
-  Vec2 normal = Vec2::UnitX();         // n: unit, from the pusher into the object
-  Vec2 pusherVelocity = Vec2::Zero();  // vp: velocity of the pusher's material point at the contact
-  double friction = 0.6;               // μ ≥ 0 between pusher and object
+  Vec2 point = Vec2::Zero();           ///< r: contact point relative to the COM
+  Vec2 normal = Vec2::UnitX();         ///< n: unit, from the pusher into the object
+  Vec2 pusherVelocity = Vec2::Zero();  ///< vp: velocity of the pusher's material point at the contact
+  double friction = 0.6;               ///< μ ≥ 0 between pusher and object
 };
 
 inline constexpr int kMaxSolverContacts = 6;
 
 enum class SolveStatus : std::uint8_t {
-  kSolved,       // every complementarity condition holds (to a relative 1e-9)
-  kApproximate,  // no mode satisfied all conditions; the least-violating candidate is returned
+  kSolved,       ///< every complementarity condition holds (to a relative 1e-9)
+  kApproximate,  ///< no mode satisfied all conditions; the least-violating candidate is returned
 };
 
 struct ContactSolution {
   SolveStatus status = SolveStatus::kSolved;
-  Twist twist = Twist::Zero();  // object twist, object frame
+  Twist twist = Twist::Zero();  ///< object twist, object frame
   int count = 0;
-  std::array<double, kMaxSolverContacts> normalForce{};      // f_n ≥ 0, along n
-  std::array<double, kMaxSolverContacts> tangentialForce{};  // f_t, along t = perp(n)
+  std::array<double, kMaxSolverContacts> normalForce{};      ///< f_n ≥ 0, along n
+  std::array<double, kMaxSolverContacts> tangentialForce{};  ///< f_t, along t = perp(n)
   std::array<ContactMode, kMaxSolverContacts> mode{};
   /// Largest violated complementarity condition of the returned candidate, relative to the
   /// problem's velocity and force scale; 0 when kSolved.

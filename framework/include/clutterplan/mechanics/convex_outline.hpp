@@ -36,9 +36,9 @@ class CLUTTERPLAN_API ConvexOutline {
 
 /// One contact point between outlines a and b, in their common parent frame.
 struct OutlineContact {
-  Vec2 point = Vec2::Zero();    // on b's boundary
-  Vec2 normal = Vec2::UnitX();  // unit, from a into b
-  double gap = 0.0;             // separation along the normal; negative when the outlines overlap
+  Vec2 point = Vec2::Zero();    ///< on b's boundary
+  Vec2 normal = Vec2::UnitX();  ///< unit, from a into b
+  double gap = 0.0;             ///< separation along the normal; negative when the outlines overlap
 };
 
 struct OutlineContacts {

@@ -22,9 +22,9 @@ inline constexpr double kHeldComBeyondFingertips = 0.01;
 
 struct FingerClosing {
   bool held = false;
-  Pose2 X_HO;           // the object where both fingers touch it, in the hand frame
-  double pushed = 0.0;  // how far the first finger pushed it before the other touched [m]
-  std::string why;      // when not held: one sentence
+  Pose2 X_HO;           ///< the object where both fingers touch it, in the hand frame
+  double pushed = 0.0;  ///< how far the first finger pushed it before the other touched [m]
+  std::string why;      ///< when not held: one sentence
 };
 
 /// Closes `hand`'s fingers on `object` at X_HO (its pose in the hand frame, where the fingers

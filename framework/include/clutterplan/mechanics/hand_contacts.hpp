@@ -10,10 +10,10 @@
 namespace clutterplan {
 
 struct HandContact {
-  Vec2 point_H = Vec2::Zero();    // on the object's boundary
-  Vec2 normal_H = Vec2::UnitX();  // unit, from the hand part into the object
-  double gap = 0.0;               // signed separation along normal_H; negative: interpenetration
-  int part = 0;                   // index into the parts the finder was built from
+  Vec2 point_H = Vec2::Zero();    ///< on the object's boundary
+  Vec2 normal_H = Vec2::UnitX();  ///< unit, from the hand part into the object
+  double gap = 0.0;               ///< signed separation along normal_H; negative: interpenetration
+  int part = 0;                   ///< index into the parts the finder was built from
 };
 
 inline constexpr int kMaxHandParts = 4;

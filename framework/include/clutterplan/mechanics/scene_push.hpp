@@ -69,12 +69,12 @@ class CLUTTERPLAN_API LazyPushResult {
   int boundsAt(double travel, BoundPoses& out) const;
 
  private:
-  std::vector<PushSample> eager_;  // the whole trajectory, when not looked up lazily
+  std::vector<PushSample> eager_;  ///< the whole trajectory, when not looked up lazily
   std::shared_ptr<const PushPoseSource> source_;
   double distance_ = 0.0;
   double spacing_ = 0.0;
   std::size_t count_ = 0;
-  bool hasEnd_ = false;  // a last sample at `distance_`, off the spacing
+  bool hasEnd_ = false;  ///< a last sample at `distance_`, off the spacing
 };
 
 /// Predicts one object's motion under a push of the hand along its +x. Implementations: the
@@ -109,32 +109,32 @@ class CLUTTERPLAN_API DirectPushModel final : public ObjectPushModel {
 struct ObjectPushPrediction {
   std::size_t objectIndex = 0;
   PressureDistribution pressure = PressureDistribution::kUniform;
-  PushResult result;                     // in the hand's start frame H0
-  std::vector<PushSample> trajectory_W;  // the same samples, poses in the world (X_WO)
+  PushResult result;                     ///< in the hand's start frame H0
+  std::vector<PushSample> trajectory_W;  ///< the same samples, poses in the world (X_WO)
 };
 
 /// Where a prediction stops being trustworthy.
 struct PredictedCollision {
-  std::string a;  // the moving object, or "hand"
-  std::string b;  // the object or obstacle it meets
+  std::string a;  ///< the moving object, or "hand"
+  std::string b;  ///< the object or obstacle it meets
   PressureDistribution pressure = PressureDistribution::kUniform;
-  double travel = 0.0;  // hand travel at the first overlap [m]
+  double travel = 0.0;  ///< hand travel at the first overlap [m]
 };
 
 struct ScenePushPrediction {
-  double distance = 0.0;  // hand travel simulated [m] (shorter when stopped at graspable)
-  std::vector<ObjectPushPrediction> objects;  // object-major, then pressure, scene order
+  double distance = 0.0;  ///< hand travel simulated [m] (shorter when stopped at graspable)
+  std::vector<ObjectPushPrediction> objects;  ///< object-major, then pressure, scene order
   /// Hand travel at which the target is graspable under every pressure distribution; nullopt if
   /// it is not under one of them, or the hand is not a gripper.
   std::optional<double> targetGraspableAt;
-  std::vector<PredictedCollision> collisions;  // ordered by pressure, then travel
+  std::vector<PredictedCollision> collisions;  ///< ordered by pressure, then travel
 };
 
 struct ScenePushRequest {
-  Pose2 X_WH0;                     // hand start pose in the world
-  double distance = 0.0;           // hand travel [m]
-  bool stopWhenGraspable = false;  // end every pressure's push where the target becomes graspable
-  double step = 1e-3;              // integration step and trajectory resolution [m]
+  Pose2 X_WH0;                     ///< hand start pose in the world
+  double distance = 0.0;           ///< hand travel [m]
+  bool stopWhenGraspable = false;  ///< end every pressure's push where the target becomes graspable
+  double step = 1e-3;              ///< integration step and trajectory resolution [m]
 };
 
 CLUTTERPLAN_API ScenePushPrediction predictScenePush(const Scene& scene,

@@ -16,7 +16,7 @@ CLUTTERPLAN_API Twist stickingTwist(double c, const Vec2& r, const Vec2& vp);
 /// friction-cone edges, left = n + μt and right = n − μt (t = perp(n)). Requires c > 0.
 struct MotionCone {
   Twist twistLeft, twistRight;
-  Vec2 velocityLeft, velocityRight;  // v_L = v_{V_L}(r), v_R = v_{V_R}(r)
+  Vec2 velocityLeft, velocityRight;  ///< v_L = v_{V_L}(r), v_R = v_{V_R}(r)
 };
 CLUTTERPLAN_API MotionCone motionCone(double c, const Vec2& r, const Vec2& n, double mu);
 

@@ -17,11 +17,11 @@
 namespace clutterplan {
 
 struct ActionCandidate {
-  int index = 0;               // position in the primitive's candidate list
-  double approachDeg = 0.0;    // approach direction in the world frame [deg]
-  double lateralOffset = 0.0;  // hand offset along its +y from the object's COM [m]
-  std::size_t object = 0;      // the object acted on (scene index): the target, for grasps
-  double distance = 0.0;       // hand travel, for actions that choose it (pushes) [m]
+  int index = 0;               ///< position in the primitive's candidate list
+  double approachDeg = 0.0;    ///< approach direction in the world frame [deg]
+  double lateralOffset = 0.0;  ///< hand offset along its +y from the object's COM [m]
+  std::size_t object = 0;      ///< the object acted on (scene index): the target, for grasps
+  double distance = 0.0;       ///< hand travel, for actions that choose it (pushes) [m]
   /// Start this much farther back along the approach than the first collision-free pose (then
   /// at the first collision-free pose from there): the hand pushes through what lies between,
   /// from where it can be reached. A push's `distance` is counted from the object's contact, so
@@ -51,20 +51,20 @@ inline constexpr const char* kBudgetExhausted = "budget_exhausted";
 struct ObjectOutcome {
   std::string name;
   PressureDistribution pressure = PressureDistribution::kUniform;
-  Pose2 initial;  // X_WO before the action
-  Pose2 final;    // X_WO where the action ends (for grasps, where the fingers close)
+  Pose2 initial;  ///< X_WO before the action
+  Pose2 final;    ///< X_WO where the action ends (for grasps, where the fingers close)
   bool moved = false;
-  std::vector<Pose2> path;  // X_WO along the push, every trajectory sample (empty if not moved)
+  std::vector<Pose2> path;  ///< X_WO along the push, every trajectory sample (empty if not moved)
 };
 
 /// What the hand does and what the planner predicts: a push of the open hand from X_WH_start
 /// along its +x over pushDistance, then (for grasps) closing the fingers.
 struct CLUTTERPLAN_API PlannedAction {
-  std::string primitive;  // the primitive that planned it (set by the planner)
+  std::string primitive;  ///< the primitive that planned it (set by the planner)
   ActionCandidate candidate;
-  Pose2 X_WH_start;                      // hand pose where the push starts
-  double pushDistance = 0.0;             // hand travel until the push ends [m]
-  std::vector<ObjectOutcome> predicted;  // every object × pressure distribution, scene order
+  Pose2 X_WH_start;                      ///< hand pose where the push starts
+  double pushDistance = 0.0;             ///< hand travel until the push ends [m]
+  std::vector<ObjectOutcome> predicted;  ///< every object × pressure distribution, scene order
   /// For actions that lift the object they grasp (candidate.object) out of the plane: where the
   /// hand sets it down and opens, having carried it above the scene from X_WH_end() without
   /// turning it in the hand. `predicted` still ends where the fingers close.
@@ -82,9 +82,9 @@ struct CLUTTERPLAN_API PlannedAction {
 
 /// How the push model answered the predictions of one evaluation (or of many, summed).
 struct CLUTTERPLAN_API PredictionCounts {
-  long predictions = 0;  // object pushes predicted by the model
-  long fallbacks = 0;    // of them, answered by the engine instead of a lookup (push database)
-  std::map<std::string, long> fallbackReasons;  // why (LazyPushResult::fallbackReason) → count
+  long predictions = 0;  ///< object pushes predicted by the model
+  long fallbacks = 0;    ///< of them, answered by the engine instead of a lookup (push database)
+  std::map<std::string, long> fallbackReasons;  ///< why (LazyPushResult::fallbackReason) → count
   /// Of them, answered with a bound over the table's rows (LazyPushResult::bounded).
   long bounded = 0;
   /// Bounded predictions that could not decide a check, so were made again without a bound (the
@@ -103,8 +103,8 @@ struct CLUTTERPLAN_API PredictionCounts {
 struct CLUTTERPLAN_API ActionOutcome {
   PlannedAction action;
   bool feasible = false;
-  std::string reasonCode;  // empty when feasible
-  std::string reason;      // a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
+  std::string reasonCode;  ///< empty when feasible
+  std::string reason;      ///< a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
   /// Movable objects (scene indices, ascending, never the target) the rejection names as in the
   /// way: moved first, they might let the action through. Task planners move these. Empty when
   /// feasible or when nothing movable is to blame (an obstacle, the target itself).

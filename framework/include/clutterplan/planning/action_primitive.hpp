@@ -29,17 +29,17 @@ struct EvaluationRequest {
 
 /// Which object a primitive's actions are aimed at.
 enum class ActsOn {
-  kTarget,       // the scene's target (grasps)
-  kOtherObject,  // one object other than the target, named by each candidate (pushes, pick-ups)
+  kTarget,       ///< the scene's target (grasps)
+  kOtherObject,  ///< one object other than the target, named by each candidate (pushes, pick-ups)
 };
 
 CLUTTERPLAN_API const char* toString(ActsOn actsOn);
 
 /// What a primitive's actions may do, declared once; task planners choose by it, never by name.
 struct PrimitiveCapabilities {
-  bool movesTarget = false;   // the hand may push the target
-  bool movesOthers = false;   // the hand may push objects other than the target
-  bool graspsTarget = false;  // a feasible action ends with the target held (a plan's last step)
+  bool movesTarget = false;   ///< the hand may push the target
+  bool movesOthers = false;   ///< the hand may push objects other than the target
+  bool graspsTarget = false;  ///< a feasible action ends with the target held (a plan's last step)
   /// A feasible action lifts the object it acts on and sets it down elsewhere
   /// (PlannedAction::X_WH_place); the hand then returns to its rest pose above the scene.
   bool placesObject = false;
@@ -50,8 +50,8 @@ struct PrimitiveCapabilities {
 /// the class: the constructor passes it to ActionPrimitive and CLUTTERPLAN_PRIMITIVE_PLUGIN
 /// reads it.
 struct PrimitiveInfo {
-  const char* name;         // unique, used in scene files and on the command line
-  const char* description;  // one sentence for `clutterplan plugins`
+  const char* name;         ///< unique, used in scene files and on the command line
+  const char* description;  ///< one sentence for `clutterplan plugins`
   PrimitiveCapabilities capabilities;
 };
 

@@ -16,35 +16,35 @@ namespace clutterplan {
 
 /// How close a simulated final pose must be to the predicted one for the plan to agree.
 struct CheckTolerance {
-  double position = 0.01;  // [m]
-  double yawDeg = 10.0;    // [deg]
+  double position = 0.01;  ///< [m]
+  double yawDeg = 10.0;    ///< [deg]
 };
 
 struct ObjectCheck {
   std::string name;
-  PressureDistribution pressure = PressureDistribution::kUniform;  // the one it was replayed with
-  Pose2 predictedFinal;  // X_WO the planner predicted where the fingers close
-  Pose2 simulatedFinal;  // X_WO the checker simulated at the end of the push
-  double positionError = 0.0;  // [m]
-  double yawErrorDeg = 0.0;    // |wrapped yaw difference| [deg]
+  PressureDistribution pressure = PressureDistribution::kUniform;  ///< the one it was replayed with
+  Pose2 predictedFinal;  ///< X_WO the planner predicted where the fingers close
+  Pose2 simulatedFinal;  ///< X_WO the checker simulated at the end of the push
+  double positionError = 0.0;  ///< [m]
+  double yawErrorDeg = 0.0;    ///< |wrapped yaw difference| [deg]
   bool predictedMoved = false;
   bool simulatedMoved = false;
-  bool yawChecked = true;  // false for discs: a disc's yaw does not change its footprint
+  bool yawChecked = true;  ///< false for discs: a disc's yaw does not change its footprint
 };
 
 /// One replay under one combination of the objects' pressure distributions.
 struct CLUTTERPLAN_API PressureCheck {
   /// The distribution every object rests with; where they differ (mixed()), the target's.
   PressureDistribution pressure = PressureDistribution::kUniform;
-  std::vector<PressureDistribution> objectPressures;  // per object, scene order
+  std::vector<PressureDistribution> objectPressures;  ///< per object, scene order
   bool mixed() const;
   bool targetGrasped = false;
   /// Grasped, no object–object or object–obstacle contact, every object within tolerance (a
   /// disc's yaw excepted).
   bool agrees = false;
   std::vector<ReplayContact> contacts;
-  std::vector<ObjectCheck> objects;   // scene order
-  std::vector<std::string> disagreements;  // why `agrees` is false, one sentence each
+  std::vector<ObjectCheck> objects;   ///< scene order
+  std::vector<std::string> disagreements;  ///< why `agrees` is false, one sentence each
   int steps = 0;
 };
 
@@ -55,8 +55,8 @@ struct CLUTTERPLAN_API GraspCheck {
   /// shared by every object first (physics.pressure order), then the mixed ones.
   std::vector<PressureCheck> pressures;
 
-  bool targetGrasped() const;  // in every replay
-  bool agrees() const;         // in every replay
+  bool targetGrasped() const;  ///< in every replay
+  bool agrees() const;         ///< in every replay
 };
 
 /// Objects whose simulated pose changed by more than this count as moved [m, rad].

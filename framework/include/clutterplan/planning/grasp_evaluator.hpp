@@ -13,9 +13,9 @@
 namespace clutterplan {
 
 struct GraspPolicy {
-  bool targetMayMove = true;     // false: the target must be graspable where it stands
-  bool othersMayMove = true;     // false: the hand may not touch any other object
-  double maxPushDistance = 0.5;  // longest push, and longest back-up for the start pose [m]
+  bool targetMayMove = true;     ///< false: the target must be graspable where it stands
+  bool othersMayMove = true;     ///< false: the hand may not touch any other object
+  double maxPushDistance = 0.5;  ///< longest push, and longest back-up for the start pose [m]
   /// Stretch of hand travel checked at once with the region its footprints sweep (checks are
   /// continuous; this only sets how coarse the first pass is, and the spacing of reported paths)
   /// [m].

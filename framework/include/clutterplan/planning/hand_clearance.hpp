@@ -17,7 +17,7 @@ struct HandClearance {
   double distance = 0.0;
   /// What is that near (an obstacle's or object's name), empty when nothing is within `upTo`.
   std::string nearest;
-  std::optional<std::size_t> nearestObject;  // its scene index, when it is an object
+  std::optional<std::size_t> nearestObject;  ///< its scene index, when it is an object
 };
 
 /// The hand at X_WH against the context's obstacles and object samples within `upTo` [m],

@@ -27,9 +27,9 @@ struct CLUTTERPLAN_API ParameterDecl {
   std::string name;
   ParameterType type = ParameterType::kDouble;
   ParameterValue defaultValue = 0.0;
-  std::optional<double> min;  // inclusive, numbers only
-  std::optional<double> max;  // inclusive, numbers only
-  std::string description;    // one sentence, with the unit
+  std::optional<double> min;  ///< inclusive, numbers only
+  std::optional<double> max;  ///< inclusive, numbers only
+  std::string description;    ///< one sentence, with the unit
   /// Non-empty for a parameter kept only so that old scenes still load: why, and what to do
   /// instead. Setting it gives a located warning.
   std::string deprecated;

@@ -13,17 +13,17 @@
 namespace clutterplan {
 
 struct PerturbationOptions {
-  int draws = 10;          // replays, each on its own draw of the true poses
-  std::uint64_t seed = 1;  // independent of the planner's seed (planner.seed)
-  int maxRedraws = 100;    // draws whose objects overlap are redrawn, at most this often each
+  int draws = 10;          ///< replays, each on its own draw of the true poses
+  std::uint64_t seed = 1;  ///< independent of the planner's seed (planner.seed)
+  int maxRedraws = 100;    ///< draws whose objects overlap are redrawn, at most this often each
 };
 
 struct PerturbedReplay {
-  std::vector<Pose2> X_WO;                      // the true poses drawn, scene order
-  std::vector<PressureDistribution> pressures;  // each object's distribution, scene order
-  int redraws = 0;                              // draws thrown away because objects overlapped
+  std::vector<Pose2> X_WO;                      ///< the true poses drawn, scene order
+  std::vector<PressureDistribution> pressures;  ///< each object's distribution, scene order
+  int redraws = 0;                              ///< draws thrown away because objects overlapped
   bool success = false;
-  std::string failure;  // why not, one sentence (empty on success)
+  std::string failure;  ///< why not, one sentence (empty on success)
 };
 
 struct CLUTTERPLAN_API PerturbationCheck {

@@ -14,9 +14,9 @@
 namespace clutterplan {
 
 struct PickPlacePolicy {
-  GraspPolicy grasp;              // the pick: clutter_grasp's rules, aimed at the object
-  double placeStep = 0.02;        // place positions are tried on this grid over the region [m]
-  double placeClearance = 0.005;  // set-down footprints and the open hand keep this free [m]
+  GraspPolicy grasp;              ///< the pick: clutter_grasp's rules, aimed at the object
+  double placeStep = 0.02;        ///< place positions are tried on this grid over the region [m]
+  double placeClearance = 0.005;  ///< set-down footprints and the open hand keep this free [m]
 };
 
 /// max_push_distance and bounded_lookups (as clutter_grasp's), place_step, place_clearance.

@@ -16,15 +16,15 @@
 namespace clutterplan {
 
 struct ReplayRequest {
-  Pose2 X_WH0;                     // hand start pose in the world
-  double distance = 0.0;           // hand travel along the hand's +x [m], ≥ 0
-  PressureDistribution pressure = PressureDistribution::kUniform;  // support friction model
+  Pose2 X_WH0;                     ///< hand start pose in the world
+  double distance = 0.0;           ///< hand travel along the hand's +x [m], ≥ 0
+  PressureDistribution pressure = PressureDistribution::kUniform;  ///< support friction model
   /// Each object's own distribution (scene order), where they differ: each object's is its own
   /// unknown (docs/validation.md, "Pressure combinations"). Empty: `pressure` for every object.
   std::vector<PressureDistribution> objectPressures;
-  bool stopWhenGraspable = false;  // end the push once the target is graspable (grippers)
-  bool closeFingers = false;       // grippers: close the fingers after the push
-  double sampleSpacing = 1e-3;     // trajectory resolution in hand travel [m]
+  bool stopWhenGraspable = false;  ///< end the push once the target is graspable (grippers)
+  bool closeFingers = false;       ///< grippers: close the fingers after the push
+  double sampleSpacing = 1e-3;     ///< trajectory resolution in hand travel [m]
 
   /// The distribution scene.objects[object] rests with.
   PressureDistribution pressureOf(std::size_t object) const {
@@ -35,23 +35,23 @@ struct ReplayRequest {
 /// Two bodies that touched: object–object or object–obstacle (the hand touching objects is the
 /// point of a push and is counted separately).
 struct ReplayContact {
-  std::string a;        // an object (of two objects, the one first in the scene)
-  std::string b;        // the object or obstacle it touched
-  double travel = 0.0;  // hand travel when they first touched [m]
-  bool whileClosing = false;  // during the closing of the fingers (after the push)
+  std::string a;        ///< an object (of two objects, the one first in the scene)
+  std::string b;        ///< the object or obstacle it touched
+  double travel = 0.0;  ///< hand travel when they first touched [m]
+  bool whileClosing = false;  ///< during the closing of the fingers (after the push)
 };
 
 struct ReplayResult {
   /// Per scene object (scene order): X_WO at hand travel 0, every sample spacing and the end of
   /// the push (before the fingers close).
   std::vector<std::vector<PushSample>> trajectories_W;
-  std::vector<Pose2> closed_W;  // per object, X_WO after the fingers closed (closeFingers only)
-  double travel = 0.0;          // hand travel simulated [m]
-  std::optional<double> targetGraspableAt;  // first travel with the target's COM in the grasp region
-  std::optional<bool> targetGrasped;        // closeFingers: both fingers rest on the target, COM between them
-  std::vector<ReplayContact> contacts;      // first touch of each pair, ordered by travel
-  std::vector<std::string> handTouched;     // objects the hand touched, in order of first touch
-  int steps = 0;                            // simulation steps taken
+  std::vector<Pose2> closed_W;  ///< per object, X_WO after the fingers closed (closeFingers only)
+  double travel = 0.0;          ///< hand travel simulated [m]
+  std::optional<double> targetGraspableAt;  ///< first travel with the target's COM in the grasp region
+  std::optional<bool> targetGrasped;        ///< closeFingers: both fingers rest on the target, COM between them
+  std::vector<ReplayContact> contacts;      ///< first touch of each pair, ordered by travel
+  std::vector<std::string> handTouched;     ///< objects the hand touched, in order of first touch
+  int steps = 0;                            ///< simulation steps taken
 };
 
 class CLUTTERPLAN_API PlanChecker {

@@ -15,11 +15,11 @@
 namespace clutterplan {
 
 struct PlanRequest {
-  bool evaluateAll = false;  // false: stop at the first feasible candidates (in random order)
+  bool evaluateAll = false;  ///< false: stop at the first feasible candidates (in random order)
   /// Without evaluateAll, how many feasible candidates to find before stopping (≥ 1).
   int feasibleLimit = 1;
-  int threads = 1;           // worker threads (≥ 1)
-  std::uint64_t seed = 1;    // order of evaluation
+  int threads = 1;           ///< worker threads (≥ 1)
+  std::uint64_t seed = 1;    ///< order of evaluation
   /// Checked before each batch of candidates and by the evaluations themselves; once true, the
   /// result holds the candidates finished before it (PlanResult::terminated).
   TerminationCondition stop;
@@ -30,17 +30,17 @@ struct PlanRequest {
 struct CLUTTERPLAN_API PlanResult {
   std::string primitive;
   /// Evaluations in evaluation order: up to and including the first feasible one, or all.
-  std::vector<ActionOutcome> evaluations;    // each action's `primitive` is this one's
-  std::optional<std::size_t> firstFeasible;  // index into evaluations
-  int candidates = 0;                         // size of the search space
+  std::vector<ActionOutcome> evaluations;    ///< each action's `primitive` is this one's
+  std::optional<std::size_t> firstFeasible;  ///< index into evaluations
+  int candidates = 0;                         ///< size of the search space
   int feasibleCount = 0;
   /// Wall time from the start until the first feasible candidate and every one before it in the
   /// order had been evaluated (candidates evaluated after it in the same parallel batch do not
   /// count); without a feasible one, until every candidate had been. With --all and 1 thread this
   /// is the serial time to the first, as if the planner had stopped there.
   double timeToFirstS = 0.0;
-  double timePerEvaluationS = 0.0;   // mean time of one evaluation (each timed on its thread)
-  std::map<std::string, int> rejections;  // reason code → count, over `evaluations`
+  double timePerEvaluationS = 0.0;   ///< mean time of one evaluation (each timed on its thread)
+  std::map<std::string, int> rejections;  ///< reason code → count, over `evaluations`
   /// How the push model answered the predictions of `evaluations`, summed.
   PredictionCounts counts;
   /// The request's termination condition stopped the search before it was done.

@@ -38,13 +38,13 @@ class CLUTTERPLAN_API PluginError : public std::runtime_error {
 
 /// What the registry knows about one available plugin.
 struct CLUTTERPLAN_API PluginDescriptor {
-  std::string kind;  // "primitive", "checker", …
+  std::string kind;  ///< "primitive", "checker", …
   std::string name;
   std::string description;
-  std::string frameworkVersion;           // the version it was built against
-  std::vector<ParameterDecl> parameters;  // primitives and checkers: from parameters()
-  PrimitiveCapabilities capabilities;     // primitives: from capabilities()
-  std::filesystem::path file;             // the library; empty when built into the binary
+  std::string frameworkVersion;           ///< the version it was built against
+  std::vector<ParameterDecl> parameters;  ///< primitives and checkers: from parameters()
+  PrimitiveCapabilities capabilities;     ///< primitives: from capabilities()
+  std::filesystem::path file;             ///< the library; empty when built into the binary
 
   bool builtIn() const { return file.empty(); }
   /// The file, or "built-in".
@@ -53,16 +53,16 @@ struct CLUTTERPLAN_API PluginDescriptor {
 
 /// A library that could not be loaded or was ignored. Plugins with problems are not available.
 struct CLUTTERPLAN_API PluginProblem {
-  std::filesystem::path file;  // the library or search-path entry concerned
-  std::string pluginName;      // from the plugin's entry, else from the file name; may be empty
-  std::string message;         // a full sentence that starts with the file
+  std::filesystem::path file;  ///< the library or search-path entry concerned
+  std::string pluginName;      ///< from the plugin's entry, else from the file name; may be empty
+  std::string message;         ///< a full sentence that starts with the file
 };
 
 /// One place to look for plugins: a directory (every `*.so` in it, in name order) or a file.
 struct CLUTTERPLAN_API PluginSearchEntry {
   std::filesystem::path path;
-  std::string source;     // where the entry came from, for messages: "command line", the env var…
-  bool mustExist = true;  // a missing entry is a problem (but not the default folder)
+  std::string source;     ///< where the entry came from, for messages: "command line", the env var…
+  bool mustExist = true;  ///< a missing entry is a problem (but not the default folder)
 };
 
 /// The search path, highest priority first: `commandLine` entries, then each entry of

@@ -20,13 +20,13 @@
 extern "C" {
 
 struct ClutterplanPluginInfo {
-  std::uint32_t abiVersion;      // CLUTTERPLAN_PLUGIN_ABI_VERSION the plugin was built with
-  const char* kind;              // "primitive" (an ActionPrimitive) or "checker" (a PlanChecker)
-  const char* name;              // unique name, e.g. "clutter_grasp"
-  const char* description;       // one sentence
-  const char* frameworkVersion;  // framework version the plugin was built against
-  void* (*create)();             // a new instance, owned by the host; may throw
-  void (*destroy)(void*);        // destroys an instance made by create
+  std::uint32_t abiVersion;      ///< CLUTTERPLAN_PLUGIN_ABI_VERSION the plugin was built with
+  const char* kind;              ///< "primitive" (an ActionPrimitive) or "checker" (a PlanChecker)
+  const char* name;              ///< unique name, e.g. "clutter_grasp"
+  const char* description;       ///< one sentence
+  const char* frameworkVersion;  ///< framework version the plugin was built against
+  void* (*create)();             ///< a new instance, owned by the host; may throw
+  void (*destroy)(void*);        ///< destroys an instance made by create
 };
 
 typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();

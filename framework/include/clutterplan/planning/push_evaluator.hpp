@@ -14,9 +14,9 @@
 namespace clutterplan {
 
 struct PushPolicy {
-  double maxBackup = 0.5;        // longest back-up to a start pose [m]
-  double trajectoryStep = 5e-3;  // as GraspPolicy::trajectoryStep [m]
-  bool boundedLookups = true;    // as GraspPolicy::boundedLookups
+  double maxBackup = 0.5;        ///< longest back-up to a start pose [m]
+  double trajectoryStep = 5e-3;  ///< as GraspPolicy::trajectoryStep [m]
+  bool boundedLookups = true;    ///< as GraspPolicy::boundedLookups
 };
 
 /// The parameters the push primitive declares: the distances its candidates push

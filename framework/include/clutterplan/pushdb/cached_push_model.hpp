@@ -48,7 +48,7 @@ class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
     double distance = 0.0;
     std::optional<double> graspableTravel;
     const char* fallbackReason = nullptr;
-    const char* boundReason = nullptr;  // set for a bounded answer (PushOptions::allowBounded)
+    const char* boundReason = nullptr;  ///< set for a bounded answer (PushOptions::allowBounded)
   };
   Decision decide(const PushPredictor& predictor, const Pose2& X_H0O,
                   const PushOptions& options) const;

@@ -14,20 +14,20 @@ namespace clutterplan {
 struct PushCacheInfo {
   std::filesystem::path dir;
   bool exists = false;
-  int tables = 0;            // *.cpdb files
-  std::uintmax_t bytes = 0;  // their total size
-  int temporaries = 0;       // unfinished writes (".NAME.tmp.PID.N"), of live writers or not
-  std::optional<std::chrono::system_clock::time_point> oldestUse;  // of the tables
+  int tables = 0;            ///< *.cpdb files
+  std::uintmax_t bytes = 0;  ///< their total size
+  int temporaries = 0;       ///< unfinished writes (".NAME.tmp.PID.N"), of live writers or not
+  std::optional<std::chrono::system_clock::time_point> oldestUse;  ///< of the tables
   std::optional<std::chrono::system_clock::time_point> newestUse;
 };
 
 CLUTTERPLAN_API PushCacheInfo inspectPushCache(const std::filesystem::path& dir);
 
 struct PushCacheCleaning {
-  int removed = 0;           // tables removed
-  std::uintmax_t bytes = 0;  // their size
-  int kept = 0;              // tables used within the age limit
-  int temporaries = 0;       // stale temporaries removed (their writer is gone)
+  int removed = 0;           ///< tables removed
+  std::uintmax_t bytes = 0;  ///< their size
+  int kept = 0;              ///< tables used within the age limit
+  int temporaries = 0;       ///< stale temporaries removed (their writer is gone)
 };
 
 /// Removes every table last used more than `olderThan` ago (every table for zero), and the

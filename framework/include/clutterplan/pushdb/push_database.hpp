@@ -41,21 +41,21 @@ class CLUTTERPLAN_API PushPredictor {
 
 /// How an entry was obtained.
 enum class PushCacheOutcome {
-  kMemory,   // already held by this database
-  kLoaded,   // read from a valid file
-  kBuilt,    // no file: simulated, then written
-  kRebuilt,  // the file was unusable (see diagnostic): simulated, then written
-  kStopped,  // the build's shouldStop fired: no table (nothing is written or held)
+  kMemory,   ///< already held by this database
+  kLoaded,   ///< read from a valid file
+  kBuilt,    ///< no file: simulated, then written
+  kRebuilt,  ///< the file was unusable (see diagnostic): simulated, then written
+  kStopped,  ///< the build's shouldStop fired: no table (nothing is written or held)
 };
 
 CLUTTERPLAN_API const char* toString(PushCacheOutcome outcome);
 
 struct PushCacheEntry {
-  std::shared_ptr<const PushTable> table;  // null only when outcome is kStopped
+  std::shared_ptr<const PushTable> table;  ///< null only when outcome is kStopped
   PushCacheOutcome outcome = PushCacheOutcome::kMemory;
-  std::filesystem::path file;  // empty when the database has no directory
-  std::string diagnostic;      // why the file was rebuilt or could not be written; else empty
-  double seconds = 0.0;        // wall time of the load or build
+  std::filesystem::path file;  ///< empty when the database has no directory
+  std::string diagnostic;      ///< why the file was rebuilt or could not be written; else empty
+  double seconds = 0.0;        ///< wall time of the load or build
 };
 
 class CLUTTERPLAN_API PushDatabase {

@@ -40,11 +40,11 @@ inline constexpr std::uint32_t kPushTableFormatVersion = 2;
 /// The discretisation of the contact region and of the trajectories: the knob that trades
 /// pre-computation time and file size against lookup error (docs/pushdb.md has the table).
 struct CLUTTERPLAN_API PushGridSpec {
-  double yStep = 0.005;          // grid step of the object's y in the hand frame [m] (paper: 5 mm)
-  double yawStep = kPi / 18.0;   // grid step of yaw [rad] (paper: 10°); rounded so it divides 2π
-  double distance = 0.5;         // length of the stored push [m] (paper: 0.5 m)
-  double sampleSpacing = 1e-3;   // trajectory resolution in hand travel [m]; divides distance
-  double simulationStep = 1e-3;  // integration step handed to the engine [m]
+  double yStep = 0.005;          ///< grid step of the object's y in the hand frame [m] (paper: 5 mm)
+  double yawStep = kPi / 18.0;   ///< grid step of yaw [rad] (paper: 10°); rounded so it divides 2π
+  double distance = 0.5;         ///< length of the stored push [m] (paper: 0.5 m)
+  double sampleSpacing = 1e-3;   ///< trajectory resolution in hand travel [m]; divides distance
+  double simulationStep = 1e-3;  ///< integration step handed to the engine [m]
 
   /// Throws InvalidArgument (naming the value) unless every field is positive and finite, yawStep
   /// ≤ π, simulationStep ≤ sampleSpacing and distance is a whole multiple of sampleSpacing.
@@ -60,7 +60,7 @@ struct CLUTTERPLAN_API PushTableInputs {
   Hand hand = Hand::pr2();
   Shape object = Circle(0.03);
   PressureDistribution pressure = PressureDistribution::kCenter;
-  double friction = 0.6;  // hand–object μ
+  double friction = 0.6;  ///< hand–object μ
   PushGridSpec grid;
 };
 
@@ -73,7 +73,7 @@ struct CLUTTERPLAN_API PushTableInputs {
 struct CLUTTERPLAN_API PushTableKey {
   std::uint64_t low = 0;
   std::uint64_t high = 0;
-  std::string hex() const;  // 32 lower-case hex digits, high word first
+  std::string hex() const;  ///< 32 lower-case hex digits, high word first
   bool operator==(const PushTableKey&) const = default;
 };
 
@@ -95,10 +95,10 @@ enum class PushLookupMethod {
 };
 
 enum class PushOutcome {
-  kPushed,       // the hand reaches the object within the push (it may still not move much)
-  kUntouched,    // the push ends before the hand reaches the object, or it never would
-  kOverlapping,  // the query pose interpenetrates the hand (or hides in a gap of the hand)
-  kBeyondTable,  // the push is longer than the stored one
+  kPushed,       ///< the hand reaches the object within the push (it may still not move much)
+  kUntouched,    ///< the push ends before the hand reaches the object, or it never would
+  kOverlapping,  ///< the query pose interpenetrates the hand (or hides in a gap of the hand)
+  kBeyondTable,  ///< the push is longer than the stored one
 };
 
 CLUTTERPLAN_API const char* toString(PushOutcome outcome);
@@ -107,12 +107,12 @@ CLUTTERPLAN_API const char* toString(PushOutcome outcome);
 /// (docs/pushdb.md, "When the table is not trusted"). kNone: the answer holds.
 enum class PushLookupDoubt {
   kNone,
-  kGraze,         // a grid row around the query never touches the object: a swept edge is near
-  kContactPart,   // the rows around it first touch the object with different hand parts
-  kOffset,        // the query's contact pose is more than a grid step from a row's
-  kGraspability,  // the rows disagree on whether (or where) the object becomes graspable
-  kSpread,        // the rows' predictions differ by more than a grid step (yaw modulo symmetry)
-  kPenetration,   // the blended pose lies more than kLookupPenetrationLimit inside the hand
+  kGraze,         ///< a grid row around the query never touches the object: a swept edge is near
+  kContactPart,   ///< the rows around it first touch the object with different hand parts
+  kOffset,        ///< the query's contact pose is more than a grid step from a row's
+  kGraspability,  ///< the rows disagree on whether (or where) the object becomes graspable
+  kSpread,        ///< the rows' predictions differ by more than a grid step (yaw modulo symmetry)
+  kPenetration,   ///< the blended pose lies more than kLookupPenetrationLimit inside the hand
 };
 CLUTTERPLAN_API const char* toString(PushLookupDoubt doubt);
 
@@ -121,12 +121,12 @@ inline constexpr double kLookupPenetrationLimit = 5e-4;
 
 struct PushPrediction {
   PushOutcome outcome = PushOutcome::kUntouched;
-  Pose2 X_H0O;                 // predicted object pose in the hand's start frame after the push
-  double contactTravel = 0.0;  // hand travel before first contact [m] (∞ if never)
+  Pose2 X_H0O;                 ///< predicted object pose in the hand's start frame after the push
+  double contactTravel = 0.0;  ///< hand travel before first contact [m] (∞ if never)
   /// First travel at which the predicted pose (the same blend as X_H0O) is graspable.
   std::optional<double> graspableTravel;
-  int row = -1;                                    // nearest grid row, −1 if none
-  PushLookupDoubt doubt = PushLookupDoubt::kNone;  // kNone unless outcome is kPushed
+  int row = -1;                                    ///< nearest grid row, −1 if none
+  PushLookupDoubt doubt = PushLookupDoubt::kNone;  ///< kNone unless outcome is kPushed
 };
 
 class PushTable;
@@ -175,8 +175,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   friend class PushTable;
   struct Corner {
     const pushdb_detail::RowRecord* row = nullptr;
-    double yawK = 0.0;  // the row's yaw
-    double dx = 0.0;    // query contact pose minus the row's, in the hand frame
+    double yawK = 0.0;  ///< the row's yaw
+    double dx = 0.0;    ///< query contact pose minus the row's, in the hand frame
     double dy = 0.0;
     double weight = 1.0;
   };
@@ -190,13 +190,13 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   Pose2 X_HO_;
   PushLookupMethod method_ = PushLookupMethod::kBilinearBodyOffset;
   bool overlapping_ = false;
-  bool rowless_ = false;  // touched, but no row around it is: the pose stays put (and is doubted)
+  bool rowless_ = false;  ///< touched, but no row around it is: the pose stays put (and is doubted)
   double freeTravel_ = 0.0;
   double pushedFrom_ = std::numeric_limits<double>::infinity();
   std::optional<double> freeGraspable_;
   std::array<Corner, 4> corners_{};
-  int cornerCount_ = 0;       // bilinear corners with contact and weight > 0
-  bool stillCorner_ = false;  // a bilinear corner with weight > 0 has no contact
+  int cornerCount_ = 0;       ///< bilinear corners with contact and weight > 0
+  bool stillCorner_ = false;  ///< a bilinear corner with weight > 0 has no contact
   Corner nearest_;
   int row_ = -1;
   PushLookupDoubt startDoubt_ = PushLookupDoubt::kNone;
@@ -206,8 +206,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
 using PushBuildProgress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct PushBuildOptions {
-  int threads = 1;             // ≥ 1; the result does not depend on it
-  PushBuildProgress progress;  // optional
+  int threads = 1;             ///< ≥ 1; the result does not depend on it
+  PushBuildProgress progress;  ///< optional
   /// Optional termination condition, polled before each row (from worker threads); once it
   /// returns true the build stops promptly and returns no table.
   std::function<bool()> shouldStop;
@@ -229,20 +229,20 @@ class CLUTTERPLAN_API PushTable {
   /// Why a file could not be used.
   enum class LoadProblem {
     kNone,
-    kMissing,    // no such file
-    kIoError,    // it exists but cannot be read or mapped
-    kTruncated,  // shorter than its header or than the header says
-    kNotATable,  // wrong magic: some other file
+    kMissing,    ///< no such file
+    kIoError,    ///< it exists but cannot be read or mapped
+    kTruncated,  ///< shorter than its header or than the header says
+    kNotATable,  ///< wrong magic: some other file
     kWrongEndianness,
-    kWrongVersion,    // another format or engine version
-    kCorruptHeader,   // header checksum mismatch or inconsistent sizes
-    kKeyMismatch,     // a table for other inputs
-    kCorruptPayload,  // payload checksum mismatch or inconsistent records
+    kWrongVersion,    ///< another format or engine version
+    kCorruptHeader,   ///< header checksum mismatch or inconsistent sizes
+    kKeyMismatch,     ///< a table for other inputs
+    kCorruptPayload,  ///< payload checksum mismatch or inconsistent records
   };
   struct LoadResult {
-    std::shared_ptr<const PushTable> table;  // set iff problem == kNone
+    std::shared_ptr<const PushTable> table;  ///< set iff problem == kNone
     LoadProblem problem = LoadProblem::kMissing;
-    std::string message;  // one sentence naming the file and the problem
+    std::string message;  ///< one sentence naming the file and the problem
   };
   /// Maps and validates a file for these inputs; never throws for a bad file.
   static LoadResult load(const std::filesystem::path& file, const PushTableInputs& inputs);
@@ -268,7 +268,7 @@ class CLUTTERPLAN_API PushTable {
   /// touches the hand), nullopt if a push along +x never touches it.
   std::optional<double> contactX(double y, double yaw) const;
 
-  // Grid access.
+  /// Grid access.
   const PushTableInputs& inputs() const { return inputs_; }
   const PushTableKey& key() const { return key_; }
   int yCount() const { return yCount_; }
@@ -302,10 +302,10 @@ class CLUTTERPLAN_API PushTable {
   double yMin_ = 0.0;
   double yStep_ = 0.0;
   double yawStep_ = 0.0;
-  double maxHandY_ = 0.0;  // |y| beyond which nothing is touched
+  double maxHandY_ = 0.0;  ///< |y| beyond which nothing is touched
   std::optional<GraspRegion> grasp_;
-  double symmetry_ = 2.0 * kPi;  // the object's rotational symmetry (Shape::rotationalSymmetry)
-  std::vector<RoundedConvex> handRegions_;  // the hand's parts in H, for penetration checks
+  double symmetry_ = 2.0 * kPi;  ///< the object's rotational symmetry (Shape::rotationalSymmetry)
+  std::vector<RoundedConvex> handRegions_;  ///< the hand's parts in H, for penetration checks
   ShapeOutline objectOutline_;
 };
 

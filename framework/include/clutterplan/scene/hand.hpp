@@ -13,11 +13,11 @@ namespace clutterplan {
 
 /// A parallel-jaw gripper, open, seen from above.
 struct CLUTTERPLAN_API GripperGeometry {
-  double opening = 0.09;        // free space between the fingers' inner faces [m]
-  double fingerLength = 0.05;   // from the palm's front face to the fingertips [m]
-  double fingerWidth = 0.015;   // thickness of each finger along y [m]
-  double palmDepth = 0.03;      // extent of the palm behind its front face, along −x [m]
-  double height = 0.09;         // height of the hand above the support plane [m] (paper: 9 cm)
+  double opening = 0.09;        ///< free space between the fingers' inner faces [m]
+  double fingerLength = 0.05;   ///< from the palm's front face to the fingertips [m]
+  double fingerWidth = 0.015;   ///< thickness of each finger along y [m]
+  double palmDepth = 0.03;      ///< extent of the palm behind its front face, along −x [m]
+  double height = 0.09;         ///< height of the hand above the support plane [m] (paper: 9 cm)
 
   /// Throws InvalidArgument unless every dimension is positive and finite.
   void validate() const;
@@ -32,7 +32,7 @@ struct CLUTTERPLAN_API PusherGeometry {
 /// "pusher".
 struct CLUTTERPLAN_API HandPart {
   std::string name;
-  PlacedShape placed;  // X_PS = pose of the part's shape in the hand frame H
+  PlacedShape placed;  ///< X_PS = pose of the part's shape in the hand frame H
 };
 
 class CLUTTERPLAN_API Hand {

@@ -17,9 +17,9 @@ namespace clutterplan {
 
 /// Support pressure distribution between an object and the table (paper, Section II-B).
 enum class PressureDistribution {
-  kUniform,    // pressure spread evenly over the footprint
-  kPeriphery,  // pressure concentrated along the footprint's boundary
-  kCenter,     // pressure concentrated near the centre of mass
+  kUniform,    ///< pressure spread evenly over the footprint
+  kPeriphery,  ///< pressure concentrated along the footprint's boundary
+  kCenter,     ///< pressure concentrated near the centre of mass
 };
 
 CLUTTERPLAN_API const char* toString(PressureDistribution pressure);
@@ -28,18 +28,18 @@ CLUTTERPLAN_API std::optional<PressureDistribution> pressureFromString(const std
 
 /// Standard deviations of an object's pose estimate.
 struct PoseUncertainty {
-  double sigmaX = 0.0;    // [m]
-  double sigmaY = 0.0;    // [m]
-  double sigmaYaw = 0.0;  // [rad]
+  double sigmaX = 0.0;    ///< [m]
+  double sigmaY = 0.0;    ///< [m]
+  double sigmaYaw = 0.0;  ///< [rad]
 };
 
 struct CLUTTERPLAN_API SceneObject {
   std::string name;
   Shape shape;
-  Pose2 X_WO;  // pose of the object frame (origin at the COM) in the world
+  Pose2 X_WO;  ///< pose of the object frame (origin at the COM) in the world
   bool target = false;
   std::optional<PoseUncertainty> uncertainty;
-  std::optional<double> friction;  // hand–object friction; overrides physics.hand_object_friction
+  std::optional<double> friction;  ///< hand–object friction; overrides physics.hand_object_friction
   /// The footprint as the scene gave it, where `shape` is its enclosing simplification (a
   /// polygon with more vertices than the planner takes: simplifyFootprints). Box2D replays it.
   std::optional<Shape> givenShape;
@@ -50,7 +50,7 @@ struct CLUTTERPLAN_API Obstacle {
   std::string name;
   Shape shape;
   Pose2 X_WO;
-  std::optional<Shape> givenShape;  // as SceneObject::givenShape
+  std::optional<Shape> givenShape;  ///< as SceneObject::givenShape
   const Shape& replayShape() const { return givenShape ? *givenShape : shape; }
 };
 
@@ -68,14 +68,14 @@ struct WorldRect {
 };
 
 struct SupportPlane {
-  double friction = 0.5;  // object–support friction μ_s; cancels out of quasi-static predictions
+  double friction = 0.5;  ///< object–support friction μ_s; cancels out of quasi-static predictions
   /// Where the support ends, if the scene says: an object whose centre of mass is pushed past
   /// an edge falls off (a table's rim). Unbounded when not given.
   std::optional<WorldRect> extent;
 };
 
 struct CLUTTERPLAN_API PhysicsParams {
-  double handObjectFriction = 0.6;  // μ between hand and objects (the paper's 0.6)
+  double handObjectFriction = 0.6;  ///< μ between hand and objects (the paper's 0.6)
   std::vector<PressureDistribution> pressure = {PressureDistribution::kCenter,
                                                 PressureDistribution::kPeriphery};
 };
@@ -92,34 +92,34 @@ struct CLUTTERPLAN_API SampleRange {
 /// A value from a scene's `planner.params` section, kept as written: it is checked against the
 /// parameters the named primitive declares once that primitive is loaded.
 struct RawParameter {
-  std::string text;     // the YAML scalar as written
-  bool quoted = false;  // written in quotes: only a string parameter accepts it
-  std::string file;     // where it was written, for diagnostics
-  int line = 0;         // 1-based
-  int column = 0;       // 1-based
+  std::string text;     ///< the YAML scalar as written
+  bool quoted = false;  ///< written in quotes: only a string parameter accepts it
+  std::string file;     ///< where it was written, for diagnostics
+  int line = 0;         ///< 1-based
+  int column = 0;       ///< 1-based
 };
 
 /// The task planner's settings, `planner.task` (docs/task-planner.md).
 struct CLUTTERPLAN_API TaskSettings {
-  int maxActions = 3;         // actions in a plan, the final grasp included
-  double timeBudgetS = 10.0;  // wall-clock budget of one task plan [s]
+  int maxActions = 3;         ///< actions in a plan, the final grasp included
+  double timeBudgetS = 10.0;  ///< wall-clock budget of one task plan [s]
   /// The primitives the task planner may sequence, by plugin name; grasps among them are tried
   /// in this order.
   std::vector<std::string> primitives = {"clutter_grasp", "push"};
   /// Where the hand waits before the first action (X_WH); default: defaultRestPose(scene).
   std::optional<Pose2> restPose;
-  double transitClearance = 0.005;  // distance transits keep from everything [m]
+  double transitClearance = 0.005;  ///< distance transits keep from everything [m]
   /// Where a primitive that lifts an object may set it down (`pick_place`); default:
   /// defaultPlaceRegion(scene) (task_defaults.hpp).
   std::optional<WorldRect> placeRegion;
 };
 
 struct CLUTTERPLAN_API PlannerParams {
-  SampleRange approachDeg{0.0, 350.0, 10.0};       // approach directions in the world frame [deg]
-  SampleRange lateralOffset{-0.06, 0.06, 0.01};    // relative to the target's COM [m]
-  int uncertaintySamples = 0;                      // pose samples per uncertain object
-  std::uint64_t seed = 1;                          // every random choice flows from it
-  std::string primitive = "clutter_grasp";         // what `clutterplan plan` runs by default
+  SampleRange approachDeg{0.0, 350.0, 10.0};       ///< approach directions in the world frame [deg]
+  SampleRange lateralOffset{-0.06, 0.06, 0.01};    ///< relative to the target's COM [m]
+  int uncertaintySamples = 0;                      ///< pose samples per uncertain object
+  std::uint64_t seed = 1;                          ///< every random choice flows from it
+  std::string primitive = "clutter_grasp";         ///< what `clutterplan plan` runs by default
   /// Per-primitive parameter values: primitive name → parameter name → value as written.
   std::map<std::string, std::map<std::string, RawParameter>> params;
   TaskSettings task;
@@ -147,8 +147,8 @@ struct CLUTTERPLAN_API Scene {
 
 /// A footprint the planner takes instead of a polygon with more vertices than it holds.
 struct PlannedFootprint {
-  Shape shape;  // a polygon of at most RoundedConvex::kMaxOutlineVertices, containing the given
-  double error = 0;  // how far it reaches outside the given footprint [m]
+  Shape shape;  ///< a polygon of at most RoundedConvex::kMaxOutlineVertices, containing the given
+  double error = 0;  ///< how far it reaches outside the given footprint [m]
 };
 
 /// The enclosing simplification of `given` (geometry/enclosing_polygon.hpp), or nullopt when the
@@ -157,10 +157,10 @@ CLUTTERPLAN_API std::optional<PlannedFootprint> plannedFootprint(const Shape& gi
 
 /// What simplifyFootprints did to one footprint.
 struct FootprintSimplification {
-  std::string path;  // "objects[2]" or "obstacles[0]"
+  std::string path;  ///< "objects[2]" or "obstacles[0]"
   std::size_t givenVertices = 0;
   std::size_t plannedVertices = 0;
-  double error = 0.0;  // [m]
+  double error = 0.0;  ///< [m]
 };
 
 /// Gives every object and obstacle whose polygon has more vertices than the planner takes its
@@ -171,13 +171,13 @@ CLUTTERPLAN_API std::vector<FootprintSimplification> simplifyFootprints(Scene& s
 
 /// A problem with a scene found by semantic validation (after parsing).
 struct SceneProblem {
-  std::string path;     // key path, e.g. "objects[2]"
-  std::string message;  // e.g. "overlaps 'can' (penetration 4.1 mm)"
+  std::string path;     ///< key path, e.g. "objects[2]"
+  std::string message;  ///< e.g. "overlaps 'can' (penetration 4.1 mm)"
 };
 
 /// What validateScene did, for tests that its cost grows with the pairs that can meet.
 struct ValidationStats {
-  long pairTests = 0;  // footprint pairs whose distance was computed (after the broad phase)
+  long pairTests = 0;  ///< footprint pairs whose distance was computed (after the broad phase)
 };
 
 /// Checks what typed construction cannot: exactly one target, unique names, no overlapping

@@ -23,20 +23,20 @@ namespace clutterplan {
 struct TaskOverrides {
   std::optional<int> maxActions;
   std::optional<double> timeBudgetS;
-  long nodeBudget = 200;  // TaskRequest::nodeBudget
+  long nodeBudget = 200;  ///< TaskRequest::nodeBudget
 };
 
 struct ScenePlanRequest {
-  std::string primitive;  // empty: the scene's planner.primitive (not with `task`)
+  std::string primitive;  ///< empty: the scene's planner.primitive (not with `task`)
   /// Plan a sequence with the task planner (planner.task.primitives) instead of one action.
   std::optional<TaskOverrides> task;
   bool evaluateAll = false;
   int threads = 1;
-  std::optional<std::uint64_t> seed;  // order of evaluation; default: the scene's planner.seed
+  std::optional<std::uint64_t> seed;  ///< order of evaluation; default: the scene's planner.seed
   /// The push predictions, made only once the request has been validated (building push tables
   /// takes long; an error in the scene should not wait for it).
   std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> pushModel;
-  std::string checker;  // non-empty: replay the plan with this checker
+  std::string checker;  ///< non-empty: replay the plan with this checker
   CheckTolerance tolerance;
   TerminationCondition stop;
 };
@@ -44,9 +44,9 @@ struct ScenePlanRequest {
 /// Why planScene did not plan.
 enum class ScenePlanError {
   kNone,
-  kInvalidInput,      // unknown primitive, or a parameter value the scene got wrong
-  kUnknownChecker,    // the checker asked for is not loaded (a usage error: it came from options)
-  kUnknownPrimitive,  // ScenePlanRequest::primitive is not loaded (a usage error, like the checker)
+  kInvalidInput,      ///< unknown primitive, or a parameter value the scene got wrong
+  kUnknownChecker,    ///< the checker asked for is not loaded (a usage error: it came from options)
+  kUnknownPrimitive,  ///< ScenePlanRequest::primitive is not loaded (a usage error, like the checker)
 };
 
 struct CLUTTERPLAN_API ScenePlan {
@@ -55,10 +55,10 @@ struct CLUTTERPLAN_API ScenePlan {
   /// file (its message lists the available ones).
   Diagnostics diagnostics;
   ScenePlanError error = ScenePlanError::kNone;
-  std::optional<PlanResult> result;  // a single action's, unless error
-  std::optional<TaskResult> task;    // instead, when the request asked for a task plan
-  std::optional<GraspCheck> check;   // with a checker, when a single action was found
-  std::optional<TaskPlanCheck> taskCheck;  // with a checker, when a task plan was found
+  std::optional<PlanResult> result;  ///< a single action's, unless error
+  std::optional<TaskResult> task;    ///< instead, when the request asked for a task plan
+  std::optional<GraspCheck> check;   ///< with a checker, when a single action was found
+  std::optional<TaskPlanCheck> taskCheck;  ///< with a checker, when a task plan was found
 
   const ActionOutcome* plan() const { return result ? result->plan() : nullptr; }
 };

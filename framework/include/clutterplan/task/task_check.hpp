@@ -17,11 +17,11 @@ namespace clutterplan {
 
 /// The whole plan replayed under one combination of distributions.
 struct CLUTTERPLAN_API TaskReplay {
-  std::vector<PressureDistribution> objectPressures;  // per object, scene order
-  std::vector<PressureCheck> steps;                   // one replay per step, in order
+  std::vector<PressureDistribution> objectPressures;  ///< per object, scene order
+  std::vector<PressureCheck> steps;                   ///< one replay per step, in order
   /// Why it disagrees, each sentence naming its step ("step 2: 'can' touched 'wall' …").
   std::vector<std::string> disagreements;
-  bool targetGrasped = false;  // by the last step
+  bool targetGrasped = false;  ///< by the last step
   bool agrees = false;
 };
 
@@ -29,7 +29,7 @@ struct CLUTTERPLAN_API TaskPlanCheck {
   std::string engine;
   CheckTolerance tolerance;
   std::vector<TaskReplay> replays;
-  bool agrees() const;  // in every replay
+  bool agrees() const;  ///< in every replay
 };
 
 CLUTTERPLAN_API TaskPlanCheck checkTaskPlan(const PlanChecker& checker,

@@ -19,17 +19,17 @@ inline constexpr int kTaskPlanFileVersion = 1;
 /// the approach); the hand starts open, in the plane, at the first move's pose.
 struct HandCommand {
   enum class Kind {
-    kMove,       // move the open hand in the plane, straight, to `X_WH` (translation, shorter turn)
-    kPush,       // move in the plane straight along the hand's +x to `X_WH`, pushing what it meets
-    kClose,      // close the fingers on what is between them
-    kLift,       // raise the hand, and what it holds, above the scene
-    kMoveAbove,  // move above the scene to over `X_WH`
-    kPlace,      // lower the hand to the plane, setting what it holds down
-    kOpen,       // open the fingers
-    kLower,      // lower the open hand to the plane
+    kMove,       ///< move the open hand in the plane, straight, to `X_WH` (translation, shorter turn)
+    kPush,       ///< move in the plane straight along the hand's +x to `X_WH`, pushing what it meets
+    kClose,      ///< close the fingers on what is between them
+    kLift,       ///< raise the hand, and what it holds, above the scene
+    kMoveAbove,  ///< move above the scene to over `X_WH`
+    kPlace,      ///< lower the hand to the plane, setting what it holds down
+    kOpen,       ///< open the fingers
+    kLower,      ///< lower the open hand to the plane
   };
   Kind kind = Kind::kMove;
-  std::optional<Pose2> X_WH;  // for kMove, kPush and kMoveAbove
+  std::optional<Pose2> X_WH;  ///< for kMove, kPush and kMoveAbove
 };
 
 /// "move", "push", "close", "lift", "move_above", "place", "open", "lower".
@@ -49,7 +49,7 @@ struct TaskPlanFile {
   /// predicted outcomes' final poses (no paths); `predicted` (the state after the plan) is not
   /// stored.
   TaskPlan plan;
-  std::vector<HandCommand> trajectory;  // as written
+  std::vector<HandCommand> trajectory;  ///< as written
 };
 
 /// The file's text: the scene (sceneToYaml), then `task_plan:` (version, hand_travel, steps,

@@ -23,15 +23,15 @@
 namespace clutterplan {
 
 struct TaskRequest {
-  int maxActions = 3;         // actions in a plan, the final grasp included (≥ 1)
-  double timeBudgetS = 10.0;  // wall clock; the best plan so far when it runs out
+  int maxActions = 3;         ///< actions in a plan, the final grasp included (≥ 1)
+  double timeBudgetS = 10.0;  ///< wall clock; the best plan so far when it runs out
   /// Scene states expanded at most: with it (not the wall clock) cutting the search, the plan
   /// depends only on the scene and the seed, not on the machine or the thread count.
   long nodeBudget = 200;
   int threads = 1;
   std::uint64_t seed = 1;
-  Pose2 X_WH_rest;                  // where the hand starts (defaultRestPose)
-  double transitClearance = 0.005;  // transits keep this far from everything [m]
+  Pose2 X_WH_rest;                  ///< where the hand starts (defaultRestPose)
+  double transitClearance = 0.005;  ///< transits keep this far from everything [m]
   /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
   /// take tens; one that fails costs all of them.
   int transitIterations = 500;
@@ -51,11 +51,11 @@ struct TaskRequest {
 /// push) back out along the approach by `backOut`, or (after a pick) carry the object above the
 /// scene along `carry`.
 struct CLUTTERPLAN_API TaskStep {
-  PlannedAction action;  // primitive, candidate (object acted on), start pose, push, predictions
+  PlannedAction action;  ///< primitive, candidate (object acted on), start pose, push, predictions
   /// X_WH waypoints from where the hand was (the rest pose, or where the previous step left it)
   /// to action.X_WH_start; the last equals it.
   std::vector<Pose2> transit;
-  double backOut = 0.0;  // [m] along the hand's −x after the push; 0 for the final grasp
+  double backOut = 0.0;  ///< [m] along the hand's −x after the push; 0 for the final grasp
   /// For an action that places the object it picked (action.X_WH_place): the hand's way above
   /// the scene after lifting it at action.X_WH_end(): over the place pose (where it lowers, sets
   /// the object down, opens and lifts), then over the rest pose, where it lowers again. Empty
@@ -70,44 +70,44 @@ struct CLUTTERPLAN_API TaskStep {
 /// What one object reports of the search, when no plan was found.
 struct CLUTTERPLAN_API BlockerReport {
   std::size_t object = 0;
-  int graspsBlocked = 0;  // target grasps of the initial state it is in the way of
+  int graspsBlocked = 0;  ///< target grasps of the initial state it is in the way of
   /// Per primitive, actions on it evaluated, feasible, and transits that could not be planned.
   struct Tried {
     int evaluated = 0;
     int feasible = 0;
     int noTransit = 0;
-    std::map<std::string, int> rejections;  // reason code → count
-    std::string example;                    // the sentence of the most common rejection
+    std::map<std::string, int> rejections;  ///< reason code → count
+    std::string example;                    ///< the sentence of the most common rejection
   };
   std::map<std::string, Tried> tried;
 };
 
 struct CLUTTERPLAN_API TaskExplanation {
-  int graspCandidates = 0;                     // the grasp primitives' candidates in the scene
-  std::map<std::string, int> graspRejections;  // reason code → count, initial state
-  std::vector<BlockerReport> blockers;         // most blocking first
+  int graspCandidates = 0;                     ///< the grasp primitives' candidates in the scene
+  std::map<std::string, int> graspRejections;  ///< reason code → count, initial state
+  std::vector<BlockerReport> blockers;         ///< most blocking first
   /// The sequence that came closest (its state leaves the fewest grasps blocked by objects),
   /// empty if no action was feasible.
   std::vector<TaskStep> bestPartial;
-  int bestPartialBlocked = 0;  // grasps still blocked by objects after it
-  std::string summary;         // one sentence
+  int bestPartialBlocked = 0;  ///< grasps still blocked by objects after it
+  std::string summary;         ///< one sentence
 };
 
 struct CLUTTERPLAN_API TaskPlan {
-  std::vector<TaskStep> steps;  // the last one grasps the target
-  SceneState predicted;         // after the last step (the target held)
-  double handTravel = 0.0;      // [m]
+  std::vector<TaskStep> steps;  ///< the last one grasps the target
+  SceneState predicted;         ///< after the last step (the target held)
+  double handTravel = 0.0;      ///< [m]
 };
 
 struct CLUTTERPLAN_API TaskResult {
   std::optional<TaskPlan> plan;
-  TaskExplanation explanation;  // filled when there is no plan
+  TaskExplanation explanation;  ///< filled when there is no plan
   long nodesExpanded = 0;
-  long evaluations = 0;  // candidate evaluations over every primitive
+  long evaluations = 0;  ///< candidate evaluations over every primitive
   double planningTimeS = 0.0;
-  double timeToFirstPlanS = 0.0;  // until the first plan was found (0 without one)
-  long nodesToFirstPlan = 0;      // states expanded until then
-  bool terminated = false;        // a budget (time, nodes, the stop condition) cut the search
+  double timeToFirstPlanS = 0.0;  ///< until the first plan was found (0 without one)
+  long nodesToFirstPlan = 0;      ///< states expanded until then
+  bool terminated = false;        ///< a budget (time, nodes, the stop condition) cut the search
   PredictionCounts counts;
 };
 

@@ -23,7 +23,7 @@ struct TransitRequest {
   double clearance = 0.005;
   /// The hand's position stays in here (the workspace: transitBounds()).
   WorldRect bounds;
-  std::uint64_t seed = 1;  // the sampler's; the same seed gives the same motion
+  std::uint64_t seed = 1;  ///< the sampler's; the same seed gives the same motion
   /// RRTConnect iterations before giving up (a node budget, so the outcome does not depend on
   /// the machine's speed); `stop` may cut it sooner.
   int maxIterations = 1500;
@@ -35,7 +35,7 @@ struct CLUTTERPLAN_API Transit {
   /// X_WH from X_WH_from to X_WH_to; motion between consecutive waypoints is linear in x, y and
   /// the shorter way round in yaw.
   std::vector<Pose2> waypoints;
-  std::string failure;  // why not, when !found
+  std::string failure;  ///< why not, when !found
 
   /// Distance the hand's origin travels [m] (rotation in place counts nothing).
   double length() const;

@@ -11,18 +11,18 @@
 namespace clutterplan {
 
 struct ChartSeries {
-  std::string name;              // legend entry
+  std::string name;              ///< legend entry
   std::string colour = "#1f77b4";
-  std::vector<Vec2> points;      // data coordinates; points a log axis cannot show are skipped
-  bool line = true;              // join the points in order
-  bool markers = true;           // a dot at every point
-  std::string dash;              // SVG dash pattern of the line, e.g. "4 2"
+  std::vector<Vec2> points;      ///< data coordinates; points a log axis cannot show are skipped
+  bool line = true;              ///< join the points in order
+  bool markers = true;           ///< a dot at every point
+  std::string dash;              ///< SVG dash pattern of the line, e.g. "4 2"
 };
 
 struct ChartAxis {
   std::string label;
-  bool log = false;              // base-10 logarithmic scale (positive values only)
-  std::optional<double> min;     // default: from the data
+  bool log = false;              ///< base-10 logarithmic scale (positive values only)
+  std::optional<double> min;     ///< default: from the data
   std::optional<double> max;
 };
 

@@ -18,9 +18,9 @@ namespace clutterplan {
 
 /// What to show: a scene alone, or with one of a push, a grasp or a task plan.
 struct ViewContent {
-  std::optional<ScenePushRequest> push;  // a push file's push
-  std::optional<PlannedAction> grasp;    // a plan file's, or the plan of a scene
-  std::optional<TaskPlan> task;          // a task-plan file's
+  std::optional<ScenePushRequest> push;  ///< a push file's push
+  std::optional<PlannedAction> grasp;    ///< a plan file's, or the plan of a scene
+  std::optional<TaskPlan> task;          ///< a task-plan file's
   /// Every evaluated candidate of the scene (evaluateAll), for the rejection-map layer.
   std::optional<PlanResult> candidates;
 };

@@ -15,7 +15,7 @@ struct SvgStyle {
   std::string stroke = "#000000";
   double strokeWidthPx = 1.0;
   double opacity = 1.0;
-  std::string dash;  // e.g. "4 2"
+  std::string dash;  ///< e.g. "4 2"
 };
 
 class CLUTTERPLAN_API SvgCanvas {
