@@ -54,6 +54,17 @@ if(CLUTTERPLAN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The API reference of the public headers (docs/api): cmake --build build --target
+# clutterplan_api_docs writes build/docs/api/html/index.html; an undocumented declaration fails.
+find_package(Doxygen QUIET)
+set(CLUTTERPLAN_API_DOCS_DIR "${PROJECT_BINARY_DIR}/docs/api")
+if(DOXYGEN_FOUND)
+  configure_file(docs/api/Doxyfile.in "${CLUTTERPLAN_API_DOCS_DIR}/Doxyfile" @ONLY)
+  add_custom_target(clutterplan_api_docs
+    COMMAND "${DOXYGEN_EXECUTABLE}" "${CLUTTERPLAN_API_DOCS_DIR}/Doxyfile"
+    COMMENT "API reference: ${CLUTTERPLAN_API_DOCS_DIR}/html/index.html" VERBATIM)
+endif()
+
 if(CLUTTERPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -23,9 +23,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev librsvg2-bin
   python3-dev pybind11-dev python3-numpy python3-jsonschema
 )
-# The test mode also fuzzes (clang and its libFuzzer runtime) and loads the viewer's pages in a
-# real headless browser (chromium).
-[ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev chromium)
+# The test mode also fuzzes (clang and its libFuzzer runtime), loads the viewer's pages in a
+# real headless browser (chromium) and builds the API reference (doxygen).
+[ "${1:-demo}" = "test" ] && packages+=(clang-14 libclang-rt-14-dev chromium doxygen)
 
 install_missing() {
   local missing=()

@@ -100,6 +100,23 @@ if(TARGET clutterplan_python)
   endforeach()
 endif()
 
+# The API reference (docs/api): every public declaration documented, and the check can fail.
+if(DOXYGEN_FOUND)
+  add_test(NAME docs.api_reference
+           COMMAND "${DOXYGEN_EXECUTABLE}" "${CLUTTERPLAN_API_DOCS_DIR}/Doxyfile")
+  add_test(NAME docs.api_reference_detects_undocumented
+           COMMAND ${CMAKE_COMMAND} "-DDOXYGEN=${DOXYGEN_EXECUTABLE}"
+                   "-DDOXYFILE=${CLUTTERPLAN_API_DOCS_DIR}/Doxyfile"
+                   "-DFIXTURE=${CMAKE_CURRENT_SOURCE_DIR}/api_docs/undocumented.hpp"
+                   "-DNAMESPACES=${PROJECT_SOURCE_DIR}/docs/api/namespaces.dox"
+                   "-DSCRATCH=${PROJECT_BINARY_DIR}/test-scratch/api_docs_undocumented"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/api_docs/check_undocumented_fails.cmake)
+else()
+  # Skipped, not passed: bootstrap.sh installs doxygen for the suite.
+  add_test(NAME docs.api_reference COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found: skipped")
+  set_tests_properties(docs.api_reference PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()
+
 # The layering check must be able to fail: with the layer order reversed it reports violations.
 add_test(NAME architecture.layering_check_detects_violations
          COMMAND ${CMAKE_COMMAND} -DSOURCE_ROOT=${PROJECT_SOURCE_DIR}

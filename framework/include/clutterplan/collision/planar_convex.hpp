@@ -11,15 +11,18 @@
 
 namespace clutterplan {
 
-/// An axis-aligned bounding box in the plane.
+/// An axis-aligned bounding box in the plane. The default box is empty (min +∞, max −∞), so
+/// extending it by a box gives that box.
 struct Aabb {
-  Vec2 min = Vec2::Constant(std::numeric_limits<double>::infinity());
-  Vec2 max = Vec2::Constant(-std::numeric_limits<double>::infinity());
+  Vec2 min = Vec2::Constant(std::numeric_limits<double>::infinity());   ///< lower corner [m]
+  Vec2 max = Vec2::Constant(-std::numeric_limits<double>::infinity());  ///< upper corner [m]
 
+  /// True if the boxes overlap or, along both x and y, lie at most `margin` [m] apart.
   bool overlaps(const Aabb& o, double margin = 0.0) const {
     return min.x() <= o.max.x() + margin && o.min.x() <= max.x() + margin &&
            min.y() <= o.max.y() + margin && o.min.y() <= max.y() + margin;
   }
+  /// Grows this box to the smallest box that contains both it and `o`.
   void extend(const Aabb& o) {
     min = min.cwiseMin(o.min);
     max = max.cwiseMax(o.max);
@@ -30,6 +33,7 @@ struct Aabb {
 /// clockwise) and a disc of `radius`.
 class CLUTTERPLAN_API RoundedConvex {
  public:
+  /// The most core vertices a region holds (inline, no allocation).
   static constexpr int kMaxVertices = 128;
   /// The most vertices a placed shape may have, so that a swept one always fits. Scenes'
   /// larger polygons are planned with an enclosing simplification (simplifyFootprints).
@@ -49,9 +53,13 @@ class CLUTTERPLAN_API RoundedConvex {
   /// stand-in as hullOf.
   static RoundedConvex hullOfPoints(std::vector<Vec2> points, double radius);
 
+  /// Number of core vertices (1 for a disc; 0 for a default-constructed region).
   int size() const { return count_; }
+  /// Core vertex `i` for i in [0, size()) [m]; unchecked.
   const Vec2& vertex(int i) const { return core_[static_cast<std::size_t>(i)]; }
+  /// Radius of the disc the core is rounded by [m] (0 for a polygon).
   double radius() const { return radius_; }
+  /// Bounding box of the whole region, rounding included.
   const Aabb& bounds() const { return bounds_; }
 
  private:
@@ -71,6 +79,8 @@ class CLUTTERPLAN_API RoundedConvex {
 class CLUTTERPLAN_API ShapeOutline {
  public:
   ShapeOutline() = default;
+  /// Extracts the outline of `shape`. Throws InvalidArgument for a polygon of more than
+  /// RoundedConvex::kMaxOutlineVertices vertices, as RoundedConvex::fromShape does.
   explicit ShapeOutline(const Shape& shape);
   /// Equal to RoundedConvex::fromShape(shape, X_WS).
   RoundedConvex placed(const Pose2& X_WS) const {
@@ -78,6 +88,7 @@ class CLUTTERPLAN_API ShapeOutline {
     placeInto(X_WS, out);
     return out;
   }
+  /// As placed(), written into `out` (which is overwritten) rather than returned.
   void placeInto(const Pose2& X_WS, RoundedConvex& out) const {
     placeInto(X_WS, X_WS.translation(), out);
   }

@@ -11,14 +11,18 @@
 
 namespace clutterplan {
 
+/// Boxes filed under every square cell they cover, so that a query visits only the cells its
+/// box covers instead of every box.
 class CLUTTERPLAN_API SpatialGrid {
  public:
+  /// Square cells of side `cellSize` [m]; throws InvalidArgument unless it is positive.
   explicit SpatialGrid(double cellSize = 0.05);
 
   /// Ids should be small non-negative integers (they index an array).
   void insert(int id, const Aabb& box);
   /// Ids whose boxes overlap `box` (each once, ascending) appended to `out` after clearing it.
   void query(const Aabb& box, std::vector<int>& out) const;
+  /// How many boxes were inserted (one per insert() call).
   std::size_t size() const { return count_; }
 
  private:

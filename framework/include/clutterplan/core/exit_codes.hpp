@@ -3,8 +3,9 @@
 
 namespace clutterplan {
 
+/// Why the app ended, as its process exit status.
 enum class ExitCode : int {
-  kSuccess = 0,
+  kSuccess = 0,         ///< the command did what it was asked
   kInternalError = 1,   ///< a bug or an unexpected system failure
   kUsageError = 2,      ///< bad command line
   kInvalidInput = 3,    ///< a scene, push or plan file is invalid
@@ -13,6 +14,7 @@ enum class ExitCode : int {
   kInterrupted = 130,   ///< SIGINT
 };
 
+/// The process exit status of `code`.
 constexpr int toInt(ExitCode code) { return static_cast<int>(code); }
 
 }  // namespace clutterplan

@@ -14,8 +14,8 @@ namespace clutterplan {
 /// "a control character (U+000D) at byte 5"), or nullopt if it is.
 CLUTTERPLAN_API std::optional<std::string> textProblem(std::string_view text);
 
-/// `text` with control characters and bytes that are not UTF-8 written as escapes (\r, \t, \n,
-/// \xNN); valid UTF-8 is kept as it is.
+/// `text` with control characters and bytes that are not UTF-8 written as escapes (`\r`, `\t`,
+/// `\n`, `\xNN`); valid UTF-8 is kept as it is.
 CLUTTERPLAN_API std::string printable(std::string_view text);
 
 /// "1 obstacle", "2 obstacles", "0 threads": a count and its noun, plural unless it is one.

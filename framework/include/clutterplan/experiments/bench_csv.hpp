@@ -8,8 +8,9 @@
 
 namespace clutterplan {
 
-/// The header's columns: the seven first, then the details; `check_target_grasped` and
-/// `check_agrees` only when the result was checked.
+/// The header's columns: the seven first, then the details; `check_target_grasped`,
+/// `check_agrees`, `perturbed_draws` and `perturbed_succeeded` only when the result was checked,
+/// `engine_feasible`, `accepted_wrongly` and `missed` only with the differential check.
 CLUTTERPLAN_API std::vector<std::string> benchCsvColumns(bool checked, bool differential = false);
 
 /// The whole file, header included. Complexity is `inf` when static_grasp found nothing and

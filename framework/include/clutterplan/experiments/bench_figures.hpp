@@ -8,6 +8,8 @@
 
 namespace clutterplan {
 
+/// Feasible grasps on each of the `mostComplex` most complex scenes, least complex left, one
+/// series per primitive (the paper's Fig. 7).
 CLUTTERPLAN_API std::string graspsVsComplexitySvg(const BenchResult& result, std::size_t mostComplex = 60);
 /// Time to the first feasible grasp in ms on a log axis; a scene without one shows the time to
 /// evaluate every candidate (as in the paper).

@@ -14,6 +14,7 @@ namespace clutterplan {
 /// "Polygons with many vertices").
 inline constexpr double kFootprintEnclosureTolerance = 1e-4;
 
+/// What enclosingPolygon returns: the enclosing polygon and how far it reaches outside the input.
 struct EnclosingPolygon {
   std::vector<Vec2> vertices;  ///< counter-clockwise, convex, containing the input
   /// Hausdorff distance from the input: the farthest any point of `vertices` lies outside it [m].

@@ -9,6 +9,7 @@
 
 namespace clutterplan {
 
+/// A point or vector in the plane; its frame is in its name (p_AQ: point Q expressed in A).
 using Vec2 = Eigen::Vector2d;
 
 /// 2-D cross product a×b = a.x·b.y − a.y·b.x.
@@ -17,8 +18,11 @@ inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y()
 /// Rotates v by +90° (counter-clockwise).
 inline Vec2 perp(const Vec2& v) { return {-v.y(), v.x()}; }
 
+/// π.
 inline constexpr double kPi = std::numbers::pi;
+/// Converts an angle from degrees [deg] to radians [rad].
 inline double degToRad(double deg) { return deg * (kPi / 180.0); }
+/// Converts an angle from radians [rad] to degrees [deg].
 inline double radToDeg(double rad) { return rad * (180.0 / kPi); }
 
 /// Wraps an angle to (−π, π].
@@ -28,7 +32,9 @@ CLUTTERPLAN_API double wrapAngle(double angle);
 class CLUTTERPLAN_API Pose2 {
  public:
   Pose2() = default;
+  /// Translation (x, y) [m], rotation `yaw` [rad] (kept as given, not wrapped).
   Pose2(double x, double y, double yaw) : p_(x, y), yaw_(yaw) { updateTrig(); }
+  /// As above, with the translation as a vector [m].
   Pose2(const Vec2& translation, double yaw) : p_(translation), yaw_(yaw) { updateTrig(); }
 
   /// From a YAML-style [x, y, yaw_deg] triple.
@@ -36,10 +42,15 @@ class CLUTTERPLAN_API Pose2 {
     return Pose2(x, y, degToRad(yaw_deg));
   }
 
+  /// x of this frame's origin in the parent frame [m].
   double x() const { return p_.x(); }
+  /// y of this frame's origin in the parent frame [m].
   double y() const { return p_.y(); }
+  /// Rotation relative to the parent frame [rad], as constructed (not wrapped).
   double yaw() const { return yaw_; }
+  /// yaw() in degrees [deg].
   double yawDegrees() const { return radToDeg(yaw_); }
+  /// This frame's origin in the parent frame [m].
   const Vec2& translation() const { return p_; }
 
   /// Unit vector of this frame's +x axis, expressed in the parent frame.
@@ -62,6 +73,7 @@ class CLUTTERPLAN_API Pose2 {
   /// X_BA from X_AB.
   Pose2 inverse() const { return Pose2(rotateInverse(-p_), -yaw_); }
 
+  /// True if x, y and yaw are all finite (no NaN, no infinity).
   bool isFinite() const { return std::isfinite(p_.x()) && std::isfinite(p_.y()) && std::isfinite(yaw_); }
 
  private:

@@ -10,23 +10,28 @@
 
 namespace clutterplan {
 
+/// A push file's `push:` section: one straight push of the hand.
 struct PushSpec {
   Pose2 X_WH0;             ///< hand start pose in the world
   double distance = 0.0;   ///< hand travel along the hand's +x [m]
   bool stopWhenGraspable = false;  ///< end the push once the target is graspable (grippers)
 };
 
+/// A push file as read: the scene and the push to simulate in it.
 struct PushFile {
-  Scene scene;
-  PushSpec push;
+  Scene scene;    ///< the file's scene part
+  PushSpec push;  ///< the file's `push:` section
 };
 
+/// What loadPushFile and loadPushFileString return.
 struct PushFileLoadResult {
   std::optional<PushFile> file;  ///< set only when there is no error
-  Diagnostics diagnostics;
+  Diagnostics diagnostics;       ///< errors and warnings, in file order
 };
 
+/// Loads a push file. Never throws for bad content; I/O failures are diagnostics too.
 CLUTTERPLAN_API PushFileLoadResult loadPushFile(const std::filesystem::path& file);
+/// Loads a push file from YAML text; `displayName` names it in diagnostics.
 CLUTTERPLAN_API PushFileLoadResult loadPushFileString(const std::string& yaml,
                                                       const std::string& displayName);
 

@@ -22,18 +22,21 @@ inline constexpr double kMaxYawDeg = 3600.0;
 inline constexpr double kMaxGripperDimension = 0.5;
 /// Largest friction coefficient (hand–object, object–support).
 inline constexpr double kMaxFriction = 5.0;
-/// Largest standard deviation of an object's position estimate [m] and of its yaw [deg].
+/// Largest standard deviation of an object's position estimate (σx, σy) [m].
 inline constexpr double kMaxSigmaPosition = 0.05;
+/// Largest standard deviation of an object's yaw estimate [deg].
 inline constexpr double kMaxSigmaYawDeg = 30.0;
-/// Most objects and most obstacles in a scene.
+/// Most objects in a scene.
 inline constexpr std::size_t kMaxObjects = 200;
+/// Most obstacles in a scene.
 inline constexpr std::size_t kMaxObstacles = 500;
 /// Most pose samples per uncertain object (planner.uncertainty_samples).
 inline constexpr int kMaxUncertaintySamples = 100;
 /// Most candidates of the planner's grid (approach directions × lateral offsets).
 inline constexpr std::size_t kMaxCandidates = 100000;
-/// Largest |value| of a range of the planner's grid (approach_deg [deg] and lateral_offset [m]).
+/// Largest |value| of the planner's approach_deg range [deg].
 inline constexpr double kMaxApproachDeg = 3600.0;
+/// Largest |value| of the planner's lateral_offset range [m].
 inline constexpr double kMaxLateralOffset = 1.0;
 /// Most actions of a task plan (planner.task.max_actions), the final grasp included.
 inline constexpr int kMaxTaskActions = 8;

@@ -18,6 +18,7 @@ namespace clutterplan {
 /// enclosing simplification and replayed as given (docs/scene-format.md).
 inline constexpr std::size_t kMaxScenePolygonVertices = 1024;
 
+/// What loadSceneFile and loadSceneString return.
 struct SceneLoadResult {
   std::optional<Scene> scene;  ///< set only when there is no error
   Diagnostics diagnostics;     ///< errors and warnings, in file order

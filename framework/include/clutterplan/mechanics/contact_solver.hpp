@@ -18,6 +18,7 @@ namespace clutterplan {
 /// so the object's contact point slides along −t relative to the pusher; slide− the mirror image.
 enum class ContactMode : std::uint8_t { kSeparate, kStick, kSlidePositive, kSlideNegative };
 
+/// The mode's name: "separate", "stick", "slide+" or "slide-".
 CLUTTERPLAN_API const char* toString(ContactMode mode);
 
 /// One pusher contact, all vectors in the object frame.
@@ -28,20 +29,23 @@ struct ContactInput {
   double friction = 0.6;               ///< μ ≥ 0 between pusher and object
 };
 
+/// Most contacts solveContacts() accepts; sizes the fixed arrays of ContactSolution.
 inline constexpr int kMaxSolverContacts = 6;
 
+/// Whether solveContacts() found a mode that satisfies every condition.
 enum class SolveStatus : std::uint8_t {
   kSolved,       ///< every complementarity condition holds (to a relative 1e-9)
   kApproximate,  ///< no mode satisfied all conditions; the least-violating candidate is returned
 };
 
+/// The result of solveContacts(): the object's twist and, per contact, its force and mode.
 struct ContactSolution {
-  SolveStatus status = SolveStatus::kSolved;
+  SolveStatus status = SolveStatus::kSolved;  ///< kApproximate when no mode was exact
   Twist twist = Twist::Zero();  ///< object twist, object frame
-  int count = 0;
+  int count = 0;  ///< contacts solved: the first `count` entries of the arrays below are set
   std::array<double, kMaxSolverContacts> normalForce{};      ///< f_n ≥ 0, along n
   std::array<double, kMaxSolverContacts> tangentialForce{};  ///< f_t, along t = perp(n)
-  std::array<ContactMode, kMaxSolverContacts> mode{};
+  std::array<ContactMode, kMaxSolverContacts> mode{};        ///< what each contact does
   /// Largest violated complementarity condition of the returned candidate, relative to the
   /// problem's velocity and force scale; 0 when kSolved.
   double violation = 0.0;

@@ -15,15 +15,21 @@ namespace clutterplan {
 /// outward edge normals (edge i runs from vertex i to vertex i+1).
 class CLUTTERPLAN_API ConvexOutline {
  public:
+  /// Prepares the outline of `shape` and places it at X_PS (the shape frame S in the parent).
   explicit ConvexOutline(const Shape& shape, const Pose2& X_PS = Pose2());
 
   /// Moves the outline to pose X_PS (of the shape frame in the parent frame). No allocation.
   void place(const Pose2& X_PS);
 
+  /// True for an exact disc (radius() > 0); false for a polygon.
   bool isCircle() const { return radius_ > 0.0; }
+  /// The disc's radius [m]; 0 for a polygon.
   double radius() const { return radius_; }
+  /// The shape frame's origin in the parent frame (a disc's centre).
   const Vec2& center() const { return center_; }
+  /// The polygon's vertices in the parent frame, counter-clockwise; empty for a disc.
   const std::vector<Vec2>& vertices() const { return vertices_; }
+  /// Unit outward normal of each edge in the parent frame; empty for a disc.
   const std::vector<Vec2>& normals() const { return normals_; }
 
  private:
@@ -41,9 +47,10 @@ struct OutlineContact {
   double gap = 0.0;             ///< separation along the normal; negative when the outlines overlap
 };
 
+/// What collideOutlines() found: up to two contacts, and the outlines' separation.
 struct OutlineContacts {
-  int count = 0;
-  std::array<OutlineContact, 2> points{};
+  int count = 0;                           ///< contacts in `points` (0, 1 or 2)
+  std::array<OutlineContact, 2> points{};  ///< the first `count` are set
   /// A lower bound on the distance between the outlines (exact for discs, and for polygons whose
   /// closest features are an edge and a vertex); negative: an overlap of at least that depth.
   double separation = 0.0;

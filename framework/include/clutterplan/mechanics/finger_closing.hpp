@@ -20,7 +20,10 @@ inline constexpr double kFingerContactBand = 5e-4;
 /// may move it forward a little (the Box2D checker judges its replays the same way) [m].
 inline constexpr double kHeldComBeyondFingertips = 0.01;
 
+/// The outcome of closeFingersOn(): whether the closed fingers hold the object, and where it ends.
 struct FingerClosing {
+  /// Both fingers touch it, not only with the corners of their tips, and its centre of mass is
+  /// at most kHeldComBeyondFingertips past the fingertips.
   bool held = false;
   Pose2 X_HO;           ///< the object where both fingers touch it, in the hand frame
   double pushed = 0.0;  ///< how far the first finger pushed it before the other touched [m]

@@ -9,6 +9,7 @@
 
 namespace clutterplan {
 
+/// One contact between a hand part and the object, in the hand frame.
 struct HandContact {
   Vec2 point_H = Vec2::Zero();    ///< on the object's boundary
   Vec2 normal_H = Vec2::UnitX();  ///< unit, from the hand part into the object
@@ -16,13 +17,15 @@ struct HandContact {
   int part = 0;                   ///< index into the parts the finder was built from
 };
 
+/// Most rigid parts a HandContactFinder accepts.
 inline constexpr int kMaxHandParts = 4;
+/// Most contacts a HandContactSet holds: two per part.
 inline constexpr int kMaxHandContacts = 2 * kMaxHandParts;
 
 /// Up to two contacts per part, ordered by part then along the face.
 struct HandContactSet {
-  int count = 0;
-  std::array<HandContact, kMaxHandContacts> contacts{};
+  int count = 0;                                         ///< contacts found
+  std::array<HandContact, kMaxHandContacts> contacts{};  ///< the first `count` are set
   /// Smallest lower bound on the part–object distance over all parts (negative: overlap depth).
   double minSeparation = 0.0;
 };
@@ -37,6 +40,7 @@ class CLUTTERPLAN_API HandContactFinder {
   /// Contacts whose gap is ≤ maxGap with the object at X_HO (its pose in the hand frame).
   HandContactSet find(const Pose2& X_HO, double maxGap);
 
+  /// Number of hand parts the finder was built from.
   int partCount() const { return static_cast<int>(parts_.size()); }
 
  private:

@@ -33,10 +33,12 @@ class CLUTTERPLAN_API LimitSurface {
  public:
   /// Throws InvalidArgument unless c is finite and ≥ 0. c = 0 is the mass-at-centre limit.
   explicit LimitSurface(double c);
+  /// The surface of `footprint` under `pressure`, with c from limitSurfaceRadius().
   static LimitSurface of(const Shape& footprint, PressureDistribution pressure) {
     return LimitSurface(limitSurfaceRadius(footprint, pressure));
   }
 
+  /// The radius c = m_max / f_max [m].
   double c() const { return c_; }
 
   /// The twist the surface's normal gives for wrench W, scaled so its translational part equals

@@ -21,6 +21,7 @@ inline constexpr double kPenetrationTolerance = 1e-4;
 /// considered (speculatively; they only act once they would close) [m].
 inline constexpr double kContactSlop = 1e-5;
 
+/// How far and how finely to push.
 struct PushOptions {
   double distance = 0.5;           ///< total hand travel [m]
   double step = 1e-3;              ///< largest hand travel per integration step [m]
@@ -32,11 +33,13 @@ struct PushOptions {
   bool allowBounded = false;
 };
 
+/// One sample of a push trajectory.
 struct PushSample {
   double travel;  ///< hand travel s from the start [m]
   Pose2 X_H0O;    ///< object pose in the hand's start frame H0
 };
 
+/// What a push did, for checking the simulation's health.
 struct PushDiagnostics {
   int steps = 0;                    ///< integration steps with the object in contact
   int freeSteps = 0;                ///< steps the hand travelled without touching the object
@@ -48,13 +51,16 @@ struct PushDiagnostics {
   double minHandPower = 0.0;      ///< min over steps of Σ f·vp / Σ|f| (≥ 0: the hand does work)
 };
 
+/// One simulated push: the object's trajectory, and when it became graspable.
 struct PushResult {
   std::vector<PushSample> trajectory;     ///< at s = 0, every sample spacing, and the final travel
   bool moved = false;                     ///< the object's pose changed (by more than 1e-9 m or rad)
   std::optional<double> graspableTravel;  ///< first travel at which the object is graspable
-  PushDiagnostics diagnostics;
+  PushDiagnostics diagnostics;            ///< the simulation's step counts and error measures
 
+  /// The object's pose in H0 at the last sample.
   const Pose2& finalPose() const { return trajectory.back().X_H0O; }
+  /// Hand travel at the last sample [m] (short of the distance when stopped at graspable).
   double finalTravel() const { return trajectory.back().travel; }
 };
 
@@ -62,8 +68,9 @@ struct PushResult {
 /// the line joining the fingertips (x < fingertipX) and between the fingers' inner faces
 /// (|y| < halfOpening).
 struct GraspRegion {
-  double fingertipX;
-  double halfOpening;
+  double fingertipX;   ///< x of the line joining the fingertips (the finger length) [m]
+  double halfOpening;  ///< half the distance between the open fingers' inner faces [m]
+  /// Whether a COM at com_H (hand frame) lies inside the region.
   bool contains(const Vec2& com_H) const {
     return com_H.x() < fingertipX && std::abs(com_H.y()) < halfOpening;
   }
@@ -74,6 +81,7 @@ class CLUTTERPLAN_API PushSimulator {
  public:
   /// c is the limit-surface radius (≥ 0), mu the hand–object friction (≥ 0).
   PushSimulator(const Hand& hand, const Shape& object, double c, double mu);
+  /// As above, with c the limit-surface radius of `object` under `pressure`.
   PushSimulator(const Hand& hand, const Shape& object, PressureDistribution pressure, double mu);
   /// Any rigid parts in the hand frame; `grasp` enables graspability detection.
   PushSimulator(const std::vector<HandPart>& parts, std::optional<GraspRegion> grasp,
@@ -83,8 +91,11 @@ class CLUTTERPLAN_API PushSimulator {
   /// InvalidArgument for a non-positive distance, step or sample spacing, or a non-finite pose.
   PushResult push(const Pose2& X_HO, const PushOptions& options = {});
 
+  /// The object's limit-surface radius [m].
   double c() const { return c_; }
+  /// The hand–object friction coefficient μ.
   double friction() const { return mu_; }
+  /// The region in which the object is graspable; nullopt for a hand without one (a pusher).
   const std::optional<GraspRegion>& graspRegion() const { return grasp_; }
 
  private:
@@ -94,10 +105,12 @@ class CLUTTERPLAN_API PushSimulator {
   double mu_;
 };
 
-/// One-shot wrappers.
+/// One-shot wrapper: builds a PushSimulator for `hand` and `object` (c from `pressure`) and
+/// pushes the object from X_HO.
 CLUTTERPLAN_API PushResult simulatePush(const Hand& hand, const Shape& object,
                                         PressureDistribution pressure, double mu, const Pose2& X_HO,
                                         const PushOptions& options = {});
+/// As above, with the limit-surface radius c given directly.
 CLUTTERPLAN_API PushResult simulatePush(const Hand& hand, const Shape& object, double c, double mu,
                                         const Pose2& X_HO, const PushOptions& options = {});
 

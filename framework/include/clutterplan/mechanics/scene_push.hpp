@@ -17,6 +17,7 @@ namespace clutterplan {
 
 /// Most poses a bounded prediction names at one travel (LazyPushResult::bounded).
 inline constexpr int kMaxBoundPoses = 6;
+/// Room for the poses of a bounded prediction; boundsAt() returns how many it filled.
 using BoundPoses = std::array<Pose2, kMaxBoundPoses>;
 
 /// Object poses of one push looked up on demand (the push database's prepared queries).
@@ -42,8 +43,8 @@ class CLUTTERPLAN_API LazyPushResult {
   /// Samples `source` at 0, spacing, 2·spacing, … and at `distance`.
   LazyPushResult(std::shared_ptr<const PushPoseSource> source, double distance, double spacing);
 
-  bool moved = false;
-  std::optional<double> graspableTravel;
+  bool moved = false;                     ///< the object's pose changed (as PushResult::moved)
+  std::optional<double> graspableTravel;  ///< first travel at which the object is graspable
   /// Set when a model that answers by lookup asked the engine instead: why (for counting and
   /// for reports); nullptr when answered as the model normally does.
   const char* fallbackReason = nullptr;
@@ -52,8 +53,9 @@ class CLUTTERPLAN_API LazyPushResult {
   /// hull of boundsAt()'s footprints (grown by kBoundMargin and the turn between them). The
   /// graspable travel is still the model's answer. boundReason says why it was not trusted.
   bool bounded = false;
-  const char* boundReason = nullptr;
+  const char* boundReason = nullptr;  ///< the doubt's name (PushLookupDoubt) when bounded
 
+  /// Number of trajectory samples.
   std::size_t size() const { return count_; }
   /// Hand travel of sample i, as in PushResult::trajectory[i].travel.
   double travel(std::size_t i) const {
@@ -64,6 +66,7 @@ class CLUTTERPLAN_API LazyPushResult {
   Pose2 pose(std::size_t i) const {
     return eager_.empty() ? source_->poseAt(travel(i)) : eager_[i].X_H0O;
   }
+  /// Hand travel of the last sample [m].
   double finalTravel() const { return travel(count_ - 1); }
   /// PushPoseSource::boundsAt of a looked-up result at `travel`; poseAtTravel alone otherwise.
   int boundsAt(double travel, BoundPoses& out) const;
@@ -107,8 +110,8 @@ class CLUTTERPLAN_API DirectPushModel final : public ObjectPushModel {
 
 /// One object's predicted motion under one pressure distribution.
 struct ObjectPushPrediction {
-  std::size_t objectIndex = 0;
-  PressureDistribution pressure = PressureDistribution::kUniform;
+  std::size_t objectIndex = 0;                                     ///< index into scene.objects
+  PressureDistribution pressure = PressureDistribution::kUniform;  ///< assumed for this object
   PushResult result;                     ///< in the hand's start frame H0
   std::vector<PushSample> trajectory_W;  ///< the same samples, poses in the world (X_WO)
 };
@@ -117,10 +120,12 @@ struct ObjectPushPrediction {
 struct PredictedCollision {
   std::string a;  ///< the moving object, or "hand"
   std::string b;  ///< the object or obstacle it meets
+  /// The pressure distribution of the predictions that collide.
   PressureDistribution pressure = PressureDistribution::kUniform;
   double travel = 0.0;  ///< hand travel at the first overlap [m]
 };
 
+/// Every object's predicted motion under one push, and where those predictions collide.
 struct ScenePushPrediction {
   double distance = 0.0;  ///< hand travel simulated [m] (shorter when stopped at graspable)
   std::vector<ObjectPushPrediction> objects;  ///< object-major, then pressure, scene order
@@ -130,6 +135,7 @@ struct ScenePushPrediction {
   std::vector<PredictedCollision> collisions;  ///< ordered by pressure, then travel
 };
 
+/// A linear push of the hand through a scene, for predictScenePush().
 struct ScenePushRequest {
   Pose2 X_WH0;                     ///< hand start pose in the world
   double distance = 0.0;           ///< hand travel [m]
@@ -137,6 +143,8 @@ struct ScenePushRequest {
   double step = 1e-3;              ///< integration step and trajectory resolution [m]
 };
 
+/// Predicts with `model` each object's motion, in isolation, under each of the scene's pressure
+/// distributions, and reports the collisions where those predictions no longer hold.
 CLUTTERPLAN_API ScenePushPrediction predictScenePush(const Scene& scene,
                                                      const ScenePushRequest& request,
                                                      const ObjectPushModel& model);

@@ -15,9 +15,13 @@ CLUTTERPLAN_API Twist stickingTwist(double c, const Vec2& r, const Vec2& vp);
 /// The motion cone of a contact: twists and contact-point velocities produced by the two
 /// friction-cone edges, left = n + μt and right = n − μt (t = perp(n)). Requires c > 0.
 struct MotionCone {
-  Twist twistLeft, twistRight;
+  /// V_L = (f_L, r×f_L/c²): the twist produced by the left edge's force f_L = n + μt.
+  Twist twistLeft, twistRight;  ///< V_R = (f_R, r×f_R/c²), for the right edge f_R = n − μt
+  /// The contact point's velocity under V_L.
   Vec2 velocityLeft, velocityRight;  ///< v_L = v_{V_L}(r), v_R = v_{V_R}(r)
 };
+/// The motion cone of contact point r with inward normal n and friction mu. Throws
+/// InvalidArgument unless c > 0.
 CLUTTERPLAN_API MotionCone motionCone(double c, const Vec2& r, const Vec2& n, double mu);
 
 /// Coefficients (α, β) with vp = α·v_L + β·v_R; the contact sticks iff both are ≥ 0.
@@ -38,9 +42,10 @@ CLUTTERPLAN_API Twist frictionlessTwist(double c, const Vec2& r, const Vec2& n, 
 CLUTTERPLAN_API std::pair<double, double> faceMotionConeSlopes(double c, double px, double py,
                                                                double mu);
 
+/// The answer of singleContactMotion(): the object's twist and what the contact does.
 struct SingleContactMotion {
-  Twist twist = Twist::Zero();
-  ContactMode mode = ContactMode::kSeparate;
+  Twist twist = Twist::Zero();                ///< object twist, object frame; zero when separating
+  ContactMode mode = ContactMode::kSeparate;  ///< separate, stick, or slide on one cone edge
 };
 
 /// The full single-contact answer by the classical construction: separate if vp·n ≤ 0; stick if vp

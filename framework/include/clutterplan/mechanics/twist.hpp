@@ -11,7 +11,9 @@
 
 namespace clutterplan {
 
+/// Planar twist (vx, vy, ω) in the object frame: COM velocity and rate of turn.
 using Twist = Eigen::Vector3d;
+/// Planar wrench (fx, fy, m) in the object frame: force and moment about the COM.
 using Wrench = Eigen::Vector3d;
 
 /// Velocity of the body point r (object frame) under twist V: v + ω × r.

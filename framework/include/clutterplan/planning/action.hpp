@@ -16,6 +16,8 @@
 
 namespace clutterplan {
 
+/// What a primitive will try: for grasps an approach direction and a lateral offset (the
+/// paper's Section II-C), for pushes also a distance; `object` says what it acts on.
 struct ActionCandidate {
   int index = 0;               ///< position in the primitive's candidate list
   double approachDeg = 0.0;    ///< approach direction in the world frame [deg]
@@ -31,17 +33,29 @@ struct ActionCandidate {
 
 /// Reason codes of rejected candidates (docs/primitives.md explains each).
 namespace reason {
+/// The hand sweeps into an immovable obstacle.
 inline constexpr const char* kHandHitsObstacle = "hand_hits_obstacle";
+/// A pushed object's predicted footprint meets another object or an obstacle.
 inline constexpr const char* kPushedObjectCollides = "pushed_object_collides";
+/// A pushed object's centre of mass is predicted to pass an edge of the support.
 inline constexpr const char* kPushedOffSupport = "pushed_off_support";
+/// The target never ends between the fingers, or leaves them before they close.
 inline constexpr const char* kTargetNotGraspable = "target_not_graspable";
+/// Another object ends, or an obstacle stands, between the fingers where they close.
 inline constexpr const char* kHandBlocked = "hand_blocked";
+/// The target is wider across the fingers where they close than the opening allows.
 inline constexpr const char* kTargetTooWide = "target_too_wide";
+/// Closing the fingers does not hold the target.
 inline constexpr const char* kTargetNotHeld = "target_not_held";
+/// The hand touches an object other than the target, which the policy does not let move.
 inline constexpr const char* kTouchesOtherObject = "touches_other_object";
+/// The hand touches the target where it may not (static_grasp, push, pick_place).
 inline constexpr const char* kTargetMoves = "target_moves";
+/// Backing up from the object never frees the hand within the longest back-up.
 inline constexpr const char* kNoStartPose = "no_start_pose";
+/// A push misses its object, or the object does not move under some distribution.
 inline constexpr const char* kObjectNotMoved = "object_not_moved";
+/// No position of the place region takes every sample of the held object.
 inline constexpr const char* kNoPlacePose = "no_place_pose";
 /// The termination condition (TerminationCondition) stopped the evaluation before a verdict.
 inline constexpr const char* kBudgetExhausted = "budget_exhausted";
@@ -49,11 +63,12 @@ inline constexpr const char* kBudgetExhausted = "budget_exhausted";
 
 /// One object's predicted motion under an action (nominal pose sample).
 struct ObjectOutcome {
-  std::string name;
+  std::string name;  ///< the object's name in the scene
+  /// The pressure distribution this prediction assumes.
   PressureDistribution pressure = PressureDistribution::kUniform;
   Pose2 initial;  ///< X_WO before the action
   Pose2 final;    ///< X_WO where the action ends (for grasps, where the fingers close)
-  bool moved = false;
+  bool moved = false;       ///< whether `final` differs from `initial`
   std::vector<Pose2> path;  ///< X_WO along the push, every trajectory sample (empty if not moved)
 };
 
@@ -61,7 +76,7 @@ struct ObjectOutcome {
 /// along its +x over pushDistance, then (for grasps) closing the fingers.
 struct CLUTTERPLAN_API PlannedAction {
   std::string primitive;  ///< the primitive that planned it (set by the planner)
-  ActionCandidate candidate;
+  ActionCandidate candidate;             ///< the candidate it was planned from
   Pose2 X_WH_start;                      ///< hand pose where the push starts
   double pushDistance = 0.0;             ///< hand travel until the push ends [m]
   std::vector<ObjectOutcome> predicted;  ///< every object × pressure distribution, scene order
@@ -91,6 +106,7 @@ struct CLUTTERPLAN_API PredictionCounts {
   /// engine answering); counted in `predictions` too.
   long refined = 0;
 
+  /// Adds every count of `other`, fallback reasons included.
   PredictionCounts& operator+=(const PredictionCounts& other);
   /// fallbacks / predictions; 0 without predictions.
   double fallbackShare() const {
@@ -101,15 +117,15 @@ struct CLUTTERPLAN_API PredictionCounts {
 
 /// A primitive's verdict on one candidate.
 struct CLUTTERPLAN_API ActionOutcome {
-  PlannedAction action;
-  bool feasible = false;
+  PlannedAction action;    ///< the action evaluated, with what the primitive predicts of it
+  bool feasible = false;   ///< the action passes every check of the primitive
   std::string reasonCode;  ///< empty when feasible
   std::string reason;      ///< a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
   /// Movable objects (scene indices, ascending, never the target) the rejection names as in the
   /// way: moved first, they might let the action through. Task planners move these. Empty when
   /// feasible or when nothing movable is to blame (an obstacle, the target itself).
   std::vector<std::size_t> blockers;
-  PredictionCounts counts;
+  PredictionCounts counts;  ///< how the push model answered this evaluation's predictions
   /// The scene after the action, under every pressure distribution and sample (scene_state.hpp):
   /// for a feasible outcome when EvaluationRequest::predictNextState asked for it.
   std::optional<SceneState> next;

@@ -33,6 +33,7 @@ enum class ActsOn {
   kOtherObject,  ///< one object other than the target, named by each candidate (pushes, pick-ups)
 };
 
+/// "target" or "other_object", as plugin listings write `acts_on`.
 CLUTTERPLAN_API const char* toString(ActsOn actsOn);
 
 /// What a primitive's actions may do, declared once; task planners choose by it, never by name.
@@ -43,7 +44,7 @@ struct PrimitiveCapabilities {
   /// A feasible action lifts the object it acts on and sets it down elsewhere
   /// (PlannedAction::X_WH_place); the hand then returns to its rest pose above the scene.
   bool placesObject = false;
-  ActsOn actsOn = ActsOn::kTarget;
+  ActsOn actsOn = ActsOn::kTarget;  ///< which object its candidates aim at
 };
 
 /// A primitive's identity, written once as a `static constexpr PrimitiveInfo kInfo` member of
@@ -52,18 +53,24 @@ struct PrimitiveCapabilities {
 struct PrimitiveInfo {
   const char* name;         ///< unique, used in scene files and on the command line
   const char* description;  ///< one sentence for `clutterplan plugins`
-  PrimitiveCapabilities capabilities;
+  PrimitiveCapabilities capabilities;  ///< what its actions may do
 };
 
+/// An action primitive: proposes candidate actions for a planning context and evaluates each.
+/// Construct, setup(), then candidates() and evaluate() any number of times, concurrently.
 class CLUTTERPLAN_API ActionPrimitive {
  public:
+  /// Takes name, description and capabilities from `info` (a null string becomes empty).
   explicit ActionPrimitive(const PrimitiveInfo& info);
   virtual ~ActionPrimitive();
   ActionPrimitive(const ActionPrimitive&) = delete;
   ActionPrimitive& operator=(const ActionPrimitive&) = delete;
 
+  /// The unique name (PrimitiveInfo::name).
   const std::string& name() const { return name_; }
+  /// One sentence for `clutterplan plugins` (PrimitiveInfo::description).
   const std::string& description() const { return description_; }
+  /// What its actions may do (PrimitiveInfo::capabilities).
   const PrimitiveCapabilities& capabilities() const { return capabilities_; }
 
   /// Parameters a scene's `planner.params.<name>` may set. Default: none.
@@ -72,6 +79,7 @@ class CLUTTERPLAN_API ActionPrimitive {
   /// Takes the parameter values to plan with (declared by parameters(); throws InvalidArgument
   /// for a set of other declarations), then calls configure(). Not concurrent with planning.
   void setup(ParameterSet values);
+  /// Whether setup() has succeeded; the planners refuse a primitive that is not set up.
   bool isSetup() const { return isSetup_; }
   /// The values of the last setup(); throws InternalError before the first.
   const ParameterSet& parameterValues() const;

@@ -20,15 +20,16 @@ struct CheckTolerance {
   double yawDeg = 10.0;    ///< [deg]
 };
 
+/// One object's simulated pose compared with the planner's prediction, in one replay.
 struct ObjectCheck {
-  std::string name;
+  std::string name;  ///< the object's name in the scene
   PressureDistribution pressure = PressureDistribution::kUniform;  ///< the one it was replayed with
   Pose2 predictedFinal;  ///< X_WO the planner predicted where the fingers close
   Pose2 simulatedFinal;  ///< X_WO the checker simulated at the end of the push
   double positionError = 0.0;  ///< [m]
   double yawErrorDeg = 0.0;    ///< |wrapped yaw difference| [deg]
-  bool predictedMoved = false;
-  bool simulatedMoved = false;
+  bool predictedMoved = false;  ///< the planner predicts that it moves (under `pressure`)
+  bool simulatedMoved = false;  ///< the replay moved it by more than kReplayMovedTolerance
   bool yawChecked = true;  ///< false for discs: a disc's yaw does not change its footprint
 };
 
@@ -37,20 +38,21 @@ struct CLUTTERPLAN_API PressureCheck {
   /// The distribution every object rests with; where they differ (mixed()), the target's.
   PressureDistribution pressure = PressureDistribution::kUniform;
   std::vector<PressureDistribution> objectPressures;  ///< per object, scene order
-  bool mixed() const;
-  bool targetGrasped = false;
+  bool mixed() const;          ///< the objects do not all rest with the same distribution
+  bool targetGrasped = false;  ///< the fingers closed and hold the target (false for a push)
   /// Grasped, no object–object or object–obstacle contact, every object within tolerance (a
   /// disc's yaw excepted).
   bool agrees = false;
-  std::vector<ReplayContact> contacts;
+  std::vector<ReplayContact> contacts;  ///< the replay's object–object and object–obstacle ones
   std::vector<ObjectCheck> objects;   ///< scene order
   std::vector<std::string> disagreements;  ///< why `agrees` is false, one sentence each
-  int steps = 0;
+  int steps = 0;                           ///< simulation steps the replay took
 };
 
+/// The cross-check of one planned grasp (checkGrasp()): its replays and their verdicts.
 struct CLUTTERPLAN_API GraspCheck {
-  std::string engine;
-  CheckTolerance tolerance;
+  std::string engine;        ///< the checker's name()
+  CheckTolerance tolerance;  ///< what the replays were compared with
   /// One replay per combination replayPressureCombinations() gives: the scene's distributions
   /// shared by every object first (physics.pressure order), then the mixed ones.
   std::vector<PressureCheck> pressures;

@@ -12,6 +12,7 @@
 
 namespace clutterplan {
 
+/// What a grasp evaluation (evaluateGrasp()) lets move, and how it checks the push.
 struct GraspPolicy {
   bool targetMayMove = true;     ///< false: the target must be graspable where it stands
   bool othersMayMove = true;     ///< false: the hand may not touch any other object
@@ -39,8 +40,11 @@ CLUTTERPLAN_API void boundedFootprint(const ShapeOutline& outline, const Pose2* 
 CLUTTERPLAN_API double boundedWidthAlongY(const ShapeOutline& outline, const Pose2* poses,
                                           int count);
 
-/// The parameters every grasp primitive declares, and the policy they give.
+/// The parameters every grasp primitive declares: max_push_distance, the deprecated check_step
+/// (ignored) and bounded_lookups.
 CLUTTERPLAN_API std::vector<ParameterDecl> graspParameters();
+/// The policy that values of graspParameters() give, with targetMayMove and othersMayMove as
+/// passed.
 CLUTTERPLAN_API GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove,
                                             bool othersMayMove);
 

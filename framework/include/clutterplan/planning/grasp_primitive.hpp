@@ -10,6 +10,8 @@
 
 namespace clutterplan {
 
+/// A grasp primitive that is evaluateGrasp() with a policy: its capabilities' movesTarget and
+/// movesOthers say what may move, its parameters the rest.
 class CLUTTERPLAN_API PolicyGraspPrimitive : public ActionPrimitive {
  public:
   /// Set up with graspParameters()' defaults. Throws InvalidArgument unless `info` declares a
@@ -23,6 +25,7 @@ class CLUTTERPLAN_API PolicyGraspPrimitive : public ActionPrimitive {
   ActionOutcome evaluate(const PlanningContext& context, const ActionCandidate& candidate,
                          const EvaluationRequest& request) const override;
 
+  /// The policy evaluate() uses, from the values of the last setup().
   const GraspPolicy& policy() const { return policy_; }
 
  protected:

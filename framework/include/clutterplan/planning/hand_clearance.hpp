@@ -11,6 +11,7 @@
 
 namespace clutterplan {
 
+/// How far the open hand (or a footprint) is from the nearest obstacle or object sample.
 struct HandClearance {
   /// Smallest distance from a hand part to an obstacle or object sample, capped at the query's
   /// `upTo`; 0 when something touches or overlaps the hand.

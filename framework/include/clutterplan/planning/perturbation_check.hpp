@@ -12,24 +12,27 @@
 
 namespace clutterplan {
 
+/// How many perturbed replays checkUnderPerturbation() makes, and how it draws them.
 struct PerturbationOptions {
   int draws = 10;          ///< replays, each on its own draw of the true poses
   std::uint64_t seed = 1;  ///< independent of the planner's seed (planner.seed)
   int maxRedraws = 100;    ///< draws whose objects overlap are redrawn, at most this often each
 };
 
+/// One replay of the plan in a drawn world.
 struct PerturbedReplay {
   std::vector<Pose2> X_WO;                      ///< the true poses drawn, scene order
   std::vector<PressureDistribution> pressures;  ///< each object's distribution, scene order
   int redraws = 0;                              ///< draws thrown away because objects overlapped
-  bool success = false;
+  bool success = false;  ///< the plan works there (as checkUnderPerturbation() defines)
   std::string failure;  ///< why not, one sentence (empty on success)
 };
 
+/// The perturbed replays of one plan.
 struct CLUTTERPLAN_API PerturbationCheck {
-  PerturbationOptions options;
-  std::vector<PerturbedReplay> replays;
-  int succeeded() const;
+  PerturbationOptions options;           ///< what the worlds were drawn with
+  std::vector<PerturbedReplay> replays;  ///< one per draw, in draw order
+  int succeeded() const;                 ///< how many replays succeeded
 };
 
 /// Draws `options.draws` worlds: every object with an `uncertainty` displaced by a normal draw

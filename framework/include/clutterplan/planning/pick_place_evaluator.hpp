@@ -13,14 +13,18 @@
 
 namespace clutterplan {
 
+/// The rules of a pick-and-place (evaluatePickPlace()): the pick's grasp policy and the place's
+/// search grid and clearance.
 struct PickPlacePolicy {
   GraspPolicy grasp;              ///< the pick: clutter_grasp's rules, aimed at the object
   double placeStep = 0.02;        ///< place positions are tried on this grid over the region [m]
   double placeClearance = 0.005;  ///< set-down footprints and the open hand keep this free [m]
 };
 
-/// max_push_distance and bounded_lookups (as clutter_grasp's), place_step, place_clearance.
+/// The parameters the pick_place primitive declares: max_push_distance (as clutter_grasp's),
+/// place_step and place_clearance. No bounded_lookups: the pick never uses bounded lookups.
 CLUTTERPLAN_API std::vector<ParameterDecl> pickPlaceParameters();
+/// The policy those parameters give: the pick may move every object, without bounded lookups.
 CLUTTERPLAN_API PickPlacePolicy pickPlacePolicyFrom(const ParameterSet& parameters);
 
 /// Every object other than the target × approach direction × lateral offset (the scene's planner
@@ -45,6 +49,7 @@ CLUTTERPLAN_API ActionOutcome evaluatePickPlace(const PlanningContext& context,
 /// `info` acts on other objects and places them.
 class CLUTTERPLAN_API PickPlacePrimitive : public ActionPrimitive {
  public:
+  /// Checks `info` and sets up with the defaults, as the class says.
   explicit PickPlacePrimitive(const PrimitiveInfo& info);
   ~PickPlacePrimitive() override;
 

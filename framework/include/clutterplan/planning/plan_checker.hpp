@@ -15,6 +15,7 @@
 
 namespace clutterplan {
 
+/// One push for a checker to replay (PlanChecker::replay()).
 struct ReplayRequest {
   Pose2 X_WH0;                     ///< hand start pose in the world
   double distance = 0.0;           ///< hand travel along the hand's +x [m], ≥ 0
@@ -41,6 +42,7 @@ struct ReplayContact {
   bool whileClosing = false;  ///< during the closing of the fingers (after the push)
 };
 
+/// What a checker's replay of one push simulated.
 struct ReplayResult {
   /// Per scene object (scene order): X_WO at hand travel 0, every sample spacing and the end of
   /// the push (before the fingers close).
@@ -54,6 +56,8 @@ struct ReplayResult {
   int steps = 0;                            ///< simulation steps taken
 };
 
+/// A cross-checker: a full rigid-body simulation that replays a push, and optionally the
+/// closing of the fingers, through a whole scene.
 class CLUTTERPLAN_API PlanChecker {
  public:
   virtual ~PlanChecker();

@@ -14,6 +14,7 @@
 
 namespace clutterplan {
 
+/// How runPlanner() searches: when it stops, on how many threads, in which order.
 struct PlanRequest {
   bool evaluateAll = false;  ///< false: stop at the first feasible candidates (in random order)
   /// Without evaluateAll, how many feasible candidates to find before stopping (≥ 1).
@@ -27,13 +28,15 @@ struct PlanRequest {
   bool predictNextStates = false;
 };
 
+/// What one planner run evaluated and found.
 struct CLUTTERPLAN_API PlanResult {
-  std::string primitive;
-  /// Evaluations in evaluation order: up to and including the first feasible one, or all.
+  std::string primitive;  ///< name of the primitive run
+  /// Evaluations in evaluation order: up to and including the last feasible one asked for
+  /// (PlanRequest::feasibleLimit, the first by default), or all.
   std::vector<ActionOutcome> evaluations;    ///< each action's `primitive` is this one's
   std::optional<std::size_t> firstFeasible;  ///< index into evaluations
   int candidates = 0;                         ///< size of the search space
-  int feasibleCount = 0;
+  int feasibleCount = 0;                      ///< feasible outcomes in `evaluations`
   /// Wall time from the start until the first feasible candidate and every one before it in the
   /// order had been evaluated (candidates evaluated after it in the same parallel batch do not
   /// count); without a feasible one, until every candidate had been. With --all and 1 thread this
@@ -46,6 +49,7 @@ struct CLUTTERPLAN_API PlanResult {
   /// The request's termination condition stopped the search before it was done.
   bool terminated = false;
 
+  /// The first feasible outcome, or nullptr without one.
   const ActionOutcome* plan() const {
     return firstFeasible ? &evaluations[*firstFeasible] : nullptr;
   }

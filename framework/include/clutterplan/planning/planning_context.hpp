@@ -16,6 +16,8 @@
 
 namespace clutterplan {
 
+/// Everything a primitive needs to evaluate candidates in one scene state, prepared once and
+/// shared by every primitive planning in it.
 class CLUTTERPLAN_API PlanningContext {
  public:
   /// The scene before any action (SceneState::initial). `model` must be safe to call
@@ -26,10 +28,14 @@ class CLUTTERPLAN_API PlanningContext {
   PlanningContext(const Scene& scene, SceneState state,
                   std::shared_ptr<const ObjectPushModel> model);
 
+  /// The scene, held by reference: it must outlive the context.
   const Scene& scene() const { return scene_; }
+  /// The model that predicts how pushed objects move.
   const ObjectPushModel& pushModel() const { return *model_; }
+  /// The same model, shared: for contexts of later states.
   const std::shared_ptr<const ObjectPushModel>& sharedPushModel() const { return model_; }
 
+  /// The state planned in: every object's pose samples.
   const SceneState& state() const { return state_; }
   /// Pose samples of object i, state().objects[i]'s poses (in the initial state, [0] is the
   /// nominal pose and the draws of its `uncertainty` follow).
@@ -38,30 +44,36 @@ class CLUTTERPLAN_API PlanningContext {
   bool admits(std::size_t object, std::size_t sample, PressureDistribution pressure) const {
     return state_.objects[object][sample].admits(pressure);
   }
-  std::size_t targetIndex() const { return targetIndex_; }
+  std::size_t targetIndex() const { return targetIndex_; }  ///< the target's scene index
 
   /// Footprints at their initial poses, prepared for fast collision tests.
   const RoundedConvex& obstacleRegion(std::size_t obstacle) const { return obstacleRegions_[obstacle]; }
+  /// As above, for sample `sample` of object `object`.
   const RoundedConvex& objectRegion(std::size_t object, std::size_t sample) const {
     return objectRegions_[object][sample];
   }
   /// Broad phase over every obstacle and every object sample at its initial pose. An id below
   /// obstacleCount() is an obstacle; the others decode with sampleOfId().
   const SpatialGrid& staticGrid() const { return grid_; }
+  /// The number of obstacles in the scene.
   int obstacleCount() const { return static_cast<int>(scene_.obstacles.size()); }
+  /// One object sample: sample `sample` of object `object`.
   struct SampleRef {
-    std::size_t object;
-    std::size_t sample;
+    std::size_t object;  ///< scene index of the object
+    std::size_t sample;  ///< index into samplesOf(object)
   };
+  /// The object sample a staticGrid() id at or above obstacleCount() stands for.
   SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
 
   /// Footprints as outlines in their own frames, extracted once so the evaluator's loops place
   /// them without allocating: every hand part (with its pose in the hand frame) and every object.
   struct HandPartOutline {
-    ShapeOutline outline;
-    Pose2 X_HS;
+    ShapeOutline outline;  ///< the part's shape, in its own frame S
+    Pose2 X_HS;            ///< pose of the part's shape in the hand frame H
   };
+  /// Every hand part's outline, in the hand's order of parts.
   const std::vector<HandPartOutline>& handOutlines() const { return handOutlines_; }
+  /// The outline of object `object` (scene index), in its own frame.
   const ShapeOutline& objectOutline(std::size_t object) const { return objectOutlines_[object]; }
 
  private:

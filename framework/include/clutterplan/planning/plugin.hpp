@@ -27,11 +27,13 @@ inline constexpr std::string_view kCheckerKind = "checker";
 inline constexpr const char* kPluginPathEnvVar = "CLUTTERPLAN_PLUGIN_PATH";
 /// Plugin libraries are named `<prefix><name><suffix>`, e.g. clutterplan_clutter_grasp.so.
 inline constexpr std::string_view kPluginFilePrefix = "clutterplan_";
+/// Suffix of plugin library names (see kPluginFilePrefix).
 inline constexpr std::string_view kPluginFileSuffix = ".so";
 
 /// A plugin asked for could not be created (unknown name, create() threw or returned null).
 class CLUTTERPLAN_API PluginError : public std::runtime_error {
  public:
+  /// An error with the message `what`.
   explicit PluginError(const std::string& what);
   ~PluginError() override;
 };
@@ -39,13 +41,14 @@ class CLUTTERPLAN_API PluginError : public std::runtime_error {
 /// What the registry knows about one available plugin.
 struct CLUTTERPLAN_API PluginDescriptor {
   std::string kind;  ///< "primitive", "checker", …
-  std::string name;
-  std::string description;
+  std::string name;  ///< unique within its kind
+  std::string description;                ///< one sentence
   std::string frameworkVersion;           ///< the version it was built against
   std::vector<ParameterDecl> parameters;  ///< primitives and checkers: from parameters()
   PrimitiveCapabilities capabilities;     ///< primitives: from capabilities()
   std::filesystem::path file;             ///< the library; empty when built into the binary
 
+  /// Whether it is built into the binary rather than loaded from a library.
   bool builtIn() const { return file.empty(); }
   /// The file, or "built-in".
   std::string origin() const;
@@ -60,7 +63,7 @@ struct CLUTTERPLAN_API PluginProblem {
 
 /// One place to look for plugins: a directory (every `*.so` in it, in name order) or a file.
 struct CLUTTERPLAN_API PluginSearchEntry {
-  std::filesystem::path path;
+  std::filesystem::path path;  ///< the directory or library file
   std::string source;     ///< where the entry came from, for messages: "command line", the env var…
   bool mustExist = true;  ///< a missing entry is a problem (but not the default folder)
 };
@@ -81,13 +84,18 @@ CLUTTERPLAN_API std::filesystem::path pluginDirectoryBeside(
 /// The running executable (/proc/self/exe), or empty if unknown.
 CLUTTERPLAN_API std::filesystem::path currentExecutable();
 
+/// The available plugins: primitives built into the binary and plugins loaded from libraries,
+/// with every problem met while loading.
 class CLUTTERPLAN_API PluginRegistry {
  public:
+  /// Makes one instance of a built-in primitive.
   using PrimitiveFactory = std::function<std::unique_ptr<ActionPrimitive>()>;
 
   PluginRegistry();
   ~PluginRegistry();
+  /// Takes over the plugins and problems of the registry moved from.
   PluginRegistry(PluginRegistry&&) noexcept;
+  /// As above, in place of this registry's own.
   PluginRegistry& operator=(PluginRegistry&&) noexcept;
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
@@ -95,6 +103,7 @@ class CLUTTERPLAN_API PluginRegistry {
   /// Registers a primitive compiled into the binary; its name, description and parameters come
   /// from one instance. Throws PluginError if the name is taken or the factory fails.
   void addPrimitive(const PrimitiveFactory& factory);
+  /// As above, with a factory that default-constructs a `Primitive`.
   template <class Primitive>
   void addPrimitive() {
     addPrimitive([] { return std::make_unique<Primitive>(); });

@@ -19,6 +19,8 @@
 
 extern "C" {
 
+/// What a plugin's entry point returns: which plugin it is, and how to create and destroy its
+/// instances.
 struct ClutterplanPluginInfo {
   std::uint32_t abiVersion;      ///< CLUTTERPLAN_PLUGIN_ABI_VERSION the plugin was built with
   const char* kind;              ///< "primitive" (an ActionPrimitive) or "checker" (a PlanChecker)

@@ -13,6 +13,7 @@
 
 namespace clutterplan {
 
+/// How a push evaluation (evaluatePush()) finds its start pose and checks the push.
 struct PushPolicy {
   double maxBackup = 0.5;        ///< longest back-up to a start pose [m]
   double trajectoryStep = 5e-3;  ///< as GraspPolicy::trajectoryStep [m]
@@ -22,6 +23,7 @@ struct PushPolicy {
 /// The parameters the push primitive declares: the distances its candidates push
 /// (min_distance to max_distance in distance_step), max_backup and bounded_lookups.
 CLUTTERPLAN_API std::vector<ParameterDecl> pushParameters();
+/// The policy those parameters give (trajectoryStep keeps its default).
 CLUTTERPLAN_API PushPolicy pushPolicyFrom(const ParameterSet& parameters);
 /// The push distances the parameters give, shortest first.
 CLUTTERPLAN_API std::vector<double> pushDistancesFrom(const ParameterSet& parameters);
@@ -46,6 +48,7 @@ CLUTTERPLAN_API ActionOutcome evaluatePush(const PlanningContext& context,
 /// pushParameters()' defaults. Throws InvalidArgument unless `info` acts on other objects.
 class CLUTTERPLAN_API PushPrimitive : public ActionPrimitive {
  public:
+  /// Checks `info` and sets up with the defaults, as the class says.
   explicit PushPrimitive(const PrimitiveInfo& info);
   ~PushPrimitive() override;
 

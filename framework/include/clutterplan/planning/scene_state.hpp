@@ -17,14 +17,17 @@ namespace clutterplan {
 
 /// One hypothesis of where an object is.
 struct PoseSample {
-  Pose2 X_WO;
+  Pose2 X_WO;  ///< the object's pose in this hypothesis
   /// The distribution an action moved it under, which it keeps; nullopt while it has not been
   /// moved (any of the scene's distributions may hold).
   std::optional<PressureDistribution> pressure;
 
+  /// Whether the object may rest with `p` here: the sample is uncommitted or committed to `p`.
   bool admits(PressureDistribution p) const { return !pressure || *pressure == p; }
 };
 
+/// The scene as a planner predicts it between actions: every object's pose samples, and whether
+/// the target is held.
 struct CLUTTERPLAN_API SceneState {
   /// Per scene object (scene order), its samples; never empty. In the initial state, [0] is the
   /// nominal pose.

@@ -9,6 +9,8 @@
 
 namespace clutterplan {
 
+/// When long work should stop: a predicate that planners and primitives call between units of
+/// work. Copies share their state.
 class CLUTTERPLAN_API TerminationCondition {
  public:
   /// Never true: work runs to completion.

@@ -12,6 +12,8 @@
 
 namespace clutterplan {
 
+/// Answers push predictions for one scene's objects from the push database, by table lookup,
+/// and asks the engine where a lookup cannot be trusted.
 class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
  public:
   /// Loads or builds, through `database`, the table of every object × pressure distribution of

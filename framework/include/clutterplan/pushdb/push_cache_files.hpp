@@ -11,18 +11,22 @@
 
 namespace clutterplan {
 
+/// What a cache directory holds (inspectPushCache()).
 struct PushCacheInfo {
+  /// The directory inspected.
   std::filesystem::path dir;
-  bool exists = false;
+  bool exists = false;       ///< it is a directory; when false, the counts are zero
   int tables = 0;            ///< *.cpdb files
   std::uintmax_t bytes = 0;  ///< their total size
   int temporaries = 0;       ///< unfinished writes (".NAME.tmp.PID.N"), of live writers or not
   std::optional<std::chrono::system_clock::time_point> oldestUse;  ///< of the tables
-  std::optional<std::chrono::system_clock::time_point> newestUse;
+  std::optional<std::chrono::system_clock::time_point> newestUse;  ///< of the tables
 };
 
+/// Counts the tables in `dir`, their total size and last uses, and the unfinished writes.
 CLUTTERPLAN_API PushCacheInfo inspectPushCache(const std::filesystem::path& dir);
 
+/// What cleanPushCache() did.
 struct PushCacheCleaning {
   int removed = 0;           ///< tables removed
   std::uintmax_t bytes = 0;  ///< their size

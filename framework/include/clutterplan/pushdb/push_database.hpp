@@ -16,7 +16,7 @@
 namespace clutterplan {
 
 /// The cache directory when none is given: $CLUTTERPLAN_CACHE_DIR, else
-/// $XDG_CACHE_HOME/clutterplan, else $HOME/.cache/clutterplan, else <temp>/clutterplan-cache.
+/// $XDG_CACHE_HOME/clutterplan, else $HOME/.cache/clutterplan, else `<temp>/clutterplan-cache`.
 CLUTTERPLAN_API std::filesystem::path defaultPushCacheDir();
 
 /// The file name of a table in a cache directory: "<shape>-<pressure>-<key hex>.cpdb".
@@ -25,14 +25,18 @@ CLUTTERPLAN_API std::string pushTableFileName(const PushTableInputs& inputs);
 /// A cheap, copyable handle on one table: the predictor planners hold (one per object × pressure).
 class CLUTTERPLAN_API PushPredictor {
  public:
+  /// Throws InvalidArgument for a null table.
   explicit PushPredictor(std::shared_ptr<const PushTable> table);
 
+  /// PushTable::predict with the default lookup method.
   PushPrediction predict(const Pose2& X_HO, double distance) const {
     return table_->predict(X_HO, distance);
   }
+  /// PushTable::trajectory with the default lookup method.
   std::vector<PushSample> trajectory(const Pose2& X_HO, double distance) const {
     return table_->trajectory(X_HO, distance);
   }
+  /// The table it looks up.
   const PushTable& table() const { return *table_; }
 
  private:
@@ -48,19 +52,24 @@ enum class PushCacheOutcome {
   kStopped,  ///< the build's shouldStop fired: no table (nothing is written or held)
 };
 
+/// The outcome as a report word: "in memory", "reused", "built", "rebuilt" or "stopped".
 CLUTTERPLAN_API const char* toString(PushCacheOutcome outcome);
 
+/// One table as PushDatabase::entry() obtained it.
 struct PushCacheEntry {
   std::shared_ptr<const PushTable> table;  ///< null only when outcome is kStopped
-  PushCacheOutcome outcome = PushCacheOutcome::kMemory;
+  PushCacheOutcome outcome = PushCacheOutcome::kMemory;  ///< how the table was obtained
   std::filesystem::path file;  ///< empty when the database has no directory
   std::string diagnostic;      ///< why the file was rebuilt or could not be written; else empty
   double seconds = 0.0;        ///< wall time of the load or build
 };
 
+/// A cache of push tables, built when missing: held in memory, and kept as files in a cache
+/// directory if it has one.
 class CLUTTERPLAN_API PushDatabase {
  public:
   /// cacheDir empty: tables live in memory only. The directory is created when first written.
+  /// Throws InvalidArgument for an invalid grid or fewer than one build thread.
   explicit PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid = {},
                         PushBuildOptions build = {});
 
@@ -72,10 +81,13 @@ class CLUTTERPLAN_API PushDatabase {
   /// grid.
   PushCacheEntry entry(const Hand& hand, const Shape& object, PressureDistribution pressure,
                        double friction);
+  /// A predictor on the entry for these inputs. Throws InvalidArgument if the build was stopped.
   PushPredictor predictor(const Hand& hand, const Shape& object, PressureDistribution pressure,
                           double friction);
 
+  /// The cache directory; empty for a database in memory only.
   const std::filesystem::path& cacheDir() const { return cacheDir_; }
+  /// The grid of every table it builds from a hand, an object, a pressure and μ.
   const PushGridSpec& grid() const { return grid_; }
 
  private:
@@ -89,14 +101,17 @@ class CLUTTERPLAN_API PushDatabase {
 /// Every table a scene needs: each object × each listed pressure distribution, with the object's
 /// friction. Entries are in scene order (object-major).
 struct ScenePushTables {
+  /// One object × pressure distribution and its table.
   struct Item {
-    std::string object;
-    PressureDistribution pressure;
-    PushCacheEntry entry;
+    std::string object;             ///< the object's name
+    PressureDistribution pressure;  ///< the pressure distribution of the table
+    PushCacheEntry entry;           ///< the table and how it was obtained
   };
-  std::vector<Item> items;
+  std::vector<Item> items;  ///< object-major, then the scene's pressure order
 };
 
+/// Obtains through `database` the table of every object of `scene` under each of its pressure
+/// distributions.
 CLUTTERPLAN_API ScenePushTables pushTablesForScene(const Scene& scene, PushDatabase& database);
 
 }  // namespace clutterplan

@@ -57,11 +57,12 @@ struct CLUTTERPLAN_API PushGridSpec {
 
 /// Everything that determines a table's content.
 struct CLUTTERPLAN_API PushTableInputs {
-  Hand hand = Hand::pr2();
-  Shape object = Circle(0.03);
+  Hand hand = Hand::pr2();      ///< the hand that pushes
+  Shape object = Circle(0.03);  ///< the object's footprint, its frame at the COM
+  /// The support pressure distribution, which sets the limit-surface radius.
   PressureDistribution pressure = PressureDistribution::kCenter;
   double friction = 0.6;  ///< hand–object μ
-  PushGridSpec grid;
+  PushGridSpec grid;      ///< the table's discretisation
 };
 
 /// XXH3-128 of the canonical byte encoding of every input that changes a table's content (shape
@@ -71,12 +72,14 @@ struct CLUTTERPLAN_API PushTableInputs {
 /// kPushEngineVersion still changes the key when it changes those pushes). The hand's preset
 /// name is not part of it.
 struct CLUTTERPLAN_API PushTableKey {
-  std::uint64_t low = 0;
-  std::uint64_t high = 0;
+  std::uint64_t low = 0;    ///< low 64 bits of the hash
+  std::uint64_t high = 0;   ///< high 64 bits of the hash
   std::string hex() const;  ///< 32 lower-case hex digits, high word first
+  /// Both words equal.
   bool operator==(const PushTableKey&) const = default;
 };
 
+/// The key of a table for `inputs` (runs the engine's three fingerprint pushes).
 CLUTTERPLAN_API PushTableKey pushTableKey(const PushTableInputs& inputs);
 /// The canonical encoding that is hashed (exposed for tests and debugging).
 CLUTTERPLAN_API std::string pushTableKeyBytes(const PushTableInputs& inputs);
@@ -94,6 +97,7 @@ enum class PushLookupMethod {
   kBilinearBodyOffset,
 };
 
+/// What a push of a given length does to the object, as the table answers it.
 enum class PushOutcome {
   kPushed,       ///< the hand reaches the object within the push (it may still not move much)
   kUntouched,    ///< the push ends before the hand reaches the object, or it never would
@@ -101,6 +105,7 @@ enum class PushOutcome {
   kBeyondTable,  ///< the push is longer than the stored one
 };
 
+/// The outcome's name: "pushed", "untouched", "overlapping" or "beyond table".
 CLUTTERPLAN_API const char* toString(PushOutcome outcome);
 
 /// Why a lookup's answer is not to be trusted, so that the caller asks the engine instead
@@ -114,13 +119,16 @@ enum class PushLookupDoubt {
   kSpread,        ///< the rows' predictions differ by more than a grid step (yaw modulo symmetry)
   kPenetration,   ///< the blended pose lies more than kLookupPenetrationLimit inside the hand
 };
+/// The doubt's name: "none", "graze", "contact_part", "offset", "graspability", "spread"
+/// or "penetration".
 CLUTTERPLAN_API const char* toString(PushLookupDoubt doubt);
 
 /// A trusted lookup never places the object deeper than this inside a hand part [m].
 inline constexpr double kLookupPenetrationLimit = 5e-4;
 
+/// The answer of PushTable::predict() for one start pose and push length.
 struct PushPrediction {
-  PushOutcome outcome = PushOutcome::kUntouched;
+  PushOutcome outcome = PushOutcome::kUntouched;  ///< what the push does to the object
   Pose2 X_H0O;                 ///< predicted object pose in the hand's start frame after the push
   double contactTravel = 0.0;  ///< hand travel before first contact [m] (∞ if never)
   /// First travel at which the predicted pose (the same blend as X_H0O) is graspable.
@@ -145,7 +153,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   std::vector<PushSample> trajectory(double distance) const;
   /// The outcome of a push of `distance` (kPushed once the hand reaches the object).
   PushOutcome outcomeAt(double distance) const;
-  double contactTravel() const { return pushedFrom_; }  // ∞ if never touched
+  double contactTravel() const { return pushedFrom_; }  ///< hand travel to first contact [m], or ∞
   /// First travel ≤ maxTravel at which poseAt() is graspable, with a doubt (kGraspability) when
   /// the rows disagree on it or the blend does not become graspable where they do.
   std::optional<double> graspableTravel(double maxTravel, PushLookupDoubt& doubt) const;
@@ -161,14 +169,18 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   /// does. A bound is graspable only where every row is, and "never graspable" is trusted
   /// only where no row is.
   struct RowGraspability {
-    int rows = 0;
-    int graspable = 0;
-    double lastTravel = 0.0;
+    int rows = 0;             ///< rows counted
+    int graspable = 0;        ///< of them, those graspable within maxTravel
+    double lastTravel = 0.0;  ///< the latest travel at which one becomes graspable [m]
   };
+  /// Counts the rows of boundsAt() that become graspable within maxTravel; all zero unless
+  /// boundable().
   RowGraspability rowGraspability(double maxTravel) const;
   /// True if boundsAt() names the rows that make the answer: the query touches a row and is
   /// answered by the bilinear blend.
   bool boundable() const;
+  /// Index of the nearest grid row (PushTable::rowIndex), −1 if the hand never touches the
+  /// object or overlaps it.
   int nearestRow() const { return row_; }
 
  private:
@@ -205,6 +217,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
 /// Progress of a build: rows done of rows total (called from worker threads, serialised).
 using PushBuildProgress = std::function<void(std::size_t done, std::size_t total)>;
 
+/// How PushTable::build() runs: threads, progress reports and an early stop.
 struct PushBuildOptions {
   int threads = 1;             ///< ≥ 1; the result does not depend on it
   PushBuildProgress progress;  ///< optional
@@ -239,9 +252,10 @@ class CLUTTERPLAN_API PushTable {
     kKeyMismatch,     ///< a table for other inputs
     kCorruptPayload,  ///< payload checksum mismatch or inconsistent records
   };
+  /// What load() found: the table, or why the file could not be used.
   struct LoadResult {
     std::shared_ptr<const PushTable> table;  ///< set iff problem == kNone
-    LoadProblem problem = LoadProblem::kMissing;
+    LoadProblem problem = LoadProblem::kMissing;  ///< kNone for a usable file
     std::string message;  ///< one sentence naming the file and the problem
   };
   /// Maps and validates a file for these inputs; never throws for a bad file.
@@ -268,18 +282,25 @@ class CLUTTERPLAN_API PushTable {
   /// touches the hand), nullopt if a push along +x never touches it.
   std::optional<double> contactX(double y, double yaw) const;
 
-  /// Grid access.
+  /// The inputs the table was built for.
   const PushTableInputs& inputs() const { return inputs_; }
+  /// The key of those inputs (pushTableKey()).
   const PushTableKey& key() const { return key_; }
+  /// Number of grid values of y, symmetric about 0.
   int yCount() const { return yCount_; }
+  /// Number of grid values of yaw (PushGridSpec::yawCount()).
   int yawCount() const { return yawCount_; }
+  /// The object's y in the hand frame at grid index j [m].
   double y(int j) const { return yMin_ + j * yStep_; }
+  /// The object's yaw at grid index k [rad].
   double yaw(int k) const { return k * yawStep_; }
+  /// Index of row (j, k): j-major, as storedSamples() and PushPrediction::row count rows.
   int rowIndex(int j, int k) const { return j * yawCount_ + k; }
   /// The contact pose of row (j, k), nullopt if the push never touches the object there.
   std::optional<Pose2> contactPose(int j, int k) const;
   /// Stored samples of a row (up to where its tail rule takes over; see docs/pushdb.md).
   std::size_t storedSamples(int row) const;
+  /// Number of rows whose push touches the object.
   std::size_t rowsInContact() const;
 
  private:
@@ -309,6 +330,8 @@ class CLUTTERPLAN_API PushTable {
   ShapeOutline objectOutline_;
 };
 
+/// The problem as LoadResult::message words it ("push table 'FILE' is …"): "valid",
+/// "missing", "unreadable", "truncated", …
 CLUTTERPLAN_API const char* toString(PushTable::LoadProblem problem);
 
 /// The x-interval [rear, contact] of object poses (x, y, yaw) in the hand frame that touch or
@@ -317,9 +340,10 @@ CLUTTERPLAN_API const char* toString(PushTable::LoadProblem problem);
 /// Exact for boxes, discs and convex polygons. A convenience that prepares the outlines per call;
 /// PushTable::contactX is the fast path.
 struct PushContactInterval {
-  double rear;
-  double contact;
+  double rear;     ///< x at or below which a push never touches the object [m]
+  double contact;  ///< x of the contact pose, where a push first touches it [m]
 };
+/// The contact interval of `object` at (y, yaw) in front of `hand`; see PushContactInterval.
 CLUTTERPLAN_API std::optional<PushContactInterval> pushContactInterval(const Hand& hand,
                                                                        const Shape& object,
                                                                        double y, double yaw);

@@ -25,19 +25,24 @@ struct CLUTTERPLAN_API GripperGeometry {
 
 /// A single pusher of any supported shape.
 struct CLUTTERPLAN_API PusherGeometry {
-  Shape shape = Circle(0.005);
+  Shape shape = Circle(0.005);  ///< footprint in the hand frame; default a disc of radius 5 mm
 };
 
 /// One rigid part of a hand, in the hand frame. Names: "palm", "left_finger", "right_finger",
 /// "pusher".
 struct CLUTTERPLAN_API HandPart {
-  std::string name;
+  std::string name;    ///< one of the names above
   PlacedShape placed;  ///< X_PS = pose of the part's shape in the hand frame H
 };
 
+/// The robot hand: a parallel-jaw gripper or a single pusher, as rigid parts in the hand frame H
+/// (origin at the middle of the palm's front face, +x the approach and push direction).
 class CLUTTERPLAN_API Hand {
  public:
+  /// A gripper of three box parts (palm, left and right finger); throws InvalidArgument unless
+  /// gripper.validate() passes. `presetName` is what presetName() returns.
   Hand(std::string presetName, GripperGeometry gripper);
+  /// A single pusher, one part whose shape frame is the hand frame.
   Hand(std::string presetName, PusherGeometry pusher);
 
   /// The PR2-like gripper preset documented in docs/scene-format.md.
@@ -45,8 +50,11 @@ class CLUTTERPLAN_API Hand {
 
   /// Preset this hand was built from, or "custom".
   const std::string& presetName() const { return preset_; }
+  /// True for a gripper, false for a pusher.
   bool isGripper() const { return std::holds_alternative<GripperGeometry>(geometry_); }
+  /// The gripper's geometry, or nullptr for a pusher.
   const GripperGeometry* gripper() const { return std::get_if<GripperGeometry>(&geometry_); }
+  /// The pusher's geometry, or nullptr for a gripper.
   const PusherGeometry* pusher() const { return std::get_if<PusherGeometry>(&geometry_); }
 
   /// The rigid parts that make up the hand, in the hand frame.

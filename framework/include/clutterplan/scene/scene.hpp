@@ -22,6 +22,7 @@ enum class PressureDistribution {
   kCenter,     ///< pressure concentrated near the centre of mass
 };
 
+/// "uniform", "periphery" or "center", as scene files spell it.
 CLUTTERPLAN_API const char* toString(PressureDistribution pressure);
 /// Parses "uniform", "periphery" or "center"; nullopt otherwise.
 CLUTTERPLAN_API std::optional<PressureDistribution> pressureFromString(const std::string& text);
@@ -33,31 +34,38 @@ struct PoseUncertainty {
   double sigmaYaw = 0.0;  ///< [rad]
 };
 
+/// A movable object: its footprint, its pose, and how well that pose is known.
 struct CLUTTERPLAN_API SceneObject {
-  std::string name;
-  Shape shape;
+  std::string name;  ///< unique among the scene's objects and obstacles
+  Shape shape;       ///< footprint in the object frame, as the planner takes it (see givenShape)
   Pose2 X_WO;  ///< pose of the object frame (origin at the COM) in the world
-  bool target = false;
+  bool target = false;  ///< the object to grasp; exactly one per valid scene
+  /// Standard deviations of the pose estimate; none for a pose taken as exact. Planned for only
+  /// when planner.uncertaintySamples is above 0.
   std::optional<PoseUncertainty> uncertainty;
   std::optional<double> friction;  ///< hand–object friction; overrides physics.hand_object_friction
   /// The footprint as the scene gave it, where `shape` is its enclosing simplification (a
   /// polygon with more vertices than the planner takes: simplifyFootprints). Box2D replays it.
   std::optional<Shape> givenShape;
+  /// The footprint as the scene gave it: givenShape if set, else shape.
   const Shape& replayShape() const { return givenShape ? *givenShape : shape; }
 };
 
+/// An immovable obstacle (a wall, a shelf side); obstacles may overlap each other.
 struct CLUTTERPLAN_API Obstacle {
-  std::string name;
-  Shape shape;
-  Pose2 X_WO;
+  std::string name;  ///< unique among the scene's objects and obstacles
+  Shape shape;       ///< footprint in the obstacle frame, as the planner takes it (see givenShape)
+  Pose2 X_WO;        ///< pose of the obstacle frame in the world
   std::optional<Shape> givenShape;  ///< as SceneObject::givenShape
+  /// As SceneObject::replayShape().
   const Shape& replayShape() const { return givenShape ? *givenShape : shape; }
 };
 
 /// An axis-aligned rectangle in the world frame [m].
 struct WorldRect {
-  Vec2 min = Vec2::Zero();
-  Vec2 max = Vec2::Zero();
+  Vec2 min = Vec2::Zero();  ///< corner with the smallest x and y
+  Vec2 max = Vec2::Zero();  ///< corner with the largest x and y
+  /// True if p lies inside the rectangle or on its boundary.
   bool contains(const Vec2& p) const {
     return p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();
   }
@@ -67,6 +75,7 @@ struct WorldRect {
   }
 };
 
+/// The plane the objects rest on: its friction and where it ends.
 struct SupportPlane {
   double friction = 0.5;  ///< object–support friction μ_s; cancels out of quasi-static predictions
   /// Where the support ends, if the scene says: an object whose centre of mass is pushed past
@@ -74,17 +83,19 @@ struct SupportPlane {
   std::optional<WorldRect> extent;
 };
 
+/// Friction and support pressure distributions for the push predictions.
 struct CLUTTERPLAN_API PhysicsParams {
   double handObjectFriction = 0.6;  ///< μ between hand and objects (the paper's 0.6)
+  /// The support pressure distributions every prediction must hold for.
   std::vector<PressureDistribution> pressure = {PressureDistribution::kCenter,
                                                 PressureDistribution::kPeriphery};
 };
 
 /// An inclusive arithmetic range {from, to, step}.
 struct CLUTTERPLAN_API SampleRange {
-  double from = 0.0;
-  double to = 0.0;
-  double step = 1.0;
+  double from = 0.0;  ///< first value
+  double to = 0.0;    ///< last value, included; at least `from`
+  double step = 1.0;  ///< spacing between values, positive
   /// from, from+step, … up to and including `to` (within a tolerance of step·1e-9).
   std::vector<double> values() const;
 };
@@ -114,6 +125,7 @@ struct CLUTTERPLAN_API TaskSettings {
   std::optional<WorldRect> placeRegion;
 };
 
+/// The planner's search space and settings, the scene's `planner` section.
 struct CLUTTERPLAN_API PlannerParams {
   SampleRange approachDeg{0.0, 350.0, 10.0};       ///< approach directions in the world frame [deg]
   SampleRange lateralOffset{-0.06, 0.06, 0.01};    ///< relative to the target's COM [m]
@@ -122,17 +134,18 @@ struct CLUTTERPLAN_API PlannerParams {
   std::string primitive = "clutter_grasp";         ///< what `clutterplan plan` runs by default
   /// Per-primitive parameter values: primitive name → parameter name → value as written.
   std::map<std::string, std::map<std::string, RawParameter>> params;
-  TaskSettings task;
+  TaskSettings task;  ///< `planner.task`, for the task planner
 };
 
+/// A whole scene, as a scene file describes it (docs/scene-format.md).
 struct CLUTTERPLAN_API Scene {
-  std::string name;
-  SupportPlane support;
-  Hand hand = Hand::pr2();
-  PhysicsParams physics;
-  std::vector<SceneObject> objects;
-  std::vector<Obstacle> obstacles;
-  PlannerParams planner;
+  std::string name;         ///< shown in output; a loaded scene without one is named after its file
+  SupportPlane support;     ///< the plane the objects rest on
+  Hand hand = Hand::pr2();  ///< the robot hand
+  PhysicsParams physics;    ///< friction and pressure distributions
+  std::vector<SceneObject> objects;  ///< movable objects, exactly one of them the target
+  std::vector<Obstacle> obstacles;   ///< immovable obstacles
+  PlannerParams planner;             ///< the planner's search space and settings
 
   /// The target object (exactly one in a valid scene). Throws InvalidArgument if there is none.
   const SceneObject& target() const;
@@ -140,8 +153,9 @@ struct CLUTTERPLAN_API Scene {
   std::size_t targetIndex() const;
   /// Hand–object friction for this object: its own, else the scene's.
   double frictionFor(const SceneObject& object) const;
-  /// Object or obstacle by name, nullptr if absent.
+  /// Object by name, nullptr if absent.
   const SceneObject* findObject(const std::string& name) const;
+  /// Obstacle by name, nullptr if absent.
   const Obstacle* findObstacle(const std::string& name) const;
 };
 
@@ -158,8 +172,8 @@ CLUTTERPLAN_API std::optional<PlannedFootprint> plannedFootprint(const Shape& gi
 /// What simplifyFootprints did to one footprint.
 struct FootprintSimplification {
   std::string path;  ///< "objects[2]" or "obstacles[0]"
-  std::size_t givenVertices = 0;
-  std::size_t plannedVertices = 0;
+  std::size_t givenVertices = 0;    ///< vertices of the polygon as given
+  std::size_t plannedVertices = 0;  ///< vertices of its simplification
   double error = 0.0;  ///< [m]
 };
 
@@ -172,7 +186,7 @@ CLUTTERPLAN_API std::vector<FootprintSimplification> simplifyFootprints(Scene& s
 /// A problem with a scene found by semantic validation (after parsing).
 struct SceneProblem {
   std::string path;     ///< key path, e.g. "objects[2]"
-  std::string message;  ///< e.g. "overlaps 'can' (penetration 4.1 mm)"
+  std::string message;  ///< e.g. "footprint overlaps 'can' (penetration 4.1 mm)"
 };
 
 /// What validateScene did, for tests that its cost grows with the pairs that can meet.

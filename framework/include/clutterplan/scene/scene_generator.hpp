@@ -13,14 +13,15 @@ namespace clutterplan {
 
 /// One kind of object the generator draws from (docs/scene-generator.md lists the set).
 struct CatalogObject {
-  std::string name;
-  Shape shape;
+  std::string name;  ///< the kind's name; generated objects are named NAME_INDEX
+  Shape shape;       ///< footprint in the object frame (origin at the COM)
   bool canBeTarget;  ///< fits the PR2 gripper's 9 cm opening with room to spare
 };
 
 /// The household object set: boxes, cans, bottles, a mug and a wedge with real sizes.
 CLUTTERPLAN_API const std::vector<CatalogObject>& householdCatalog();
 
+/// What generateScene draws: how many objects, in what area, from which seed.
 struct SceneGeneratorOptions {
   int objects = 6;               ///< how many objects (the paper: 6)
   double areaX = 0.4;            ///< placement area, x extent [m] (the paper: 0.4)
@@ -32,6 +33,7 @@ struct SceneGeneratorOptions {
   /// `uncertaintySamples` samples (scene.planner.uncertaintySamples). Placement does not depend
   /// on them: the same seed gives the same poses with or without.
   std::optional<PoseUncertainty> uncertainty;
+  /// The scene's planner.uncertaintySamples, set only when `uncertainty` is.
   int uncertaintySamples = 0;
 };
 
@@ -46,8 +48,9 @@ struct DenseShelfOptions {
   double width = 0.59;       ///< inner extent along x [m]
   double depth = 0.60;       ///< inner extent along y, from the open front at y = 0 [m]
   double targetBand = 0.15;  ///< the target's centre lies this close to the back wall, or closer [m]
+  /// The same seed gives the same scene; it is also the scene's planner seed.
   std::uint64_t seed = 1;
-  int maxAttemptsPerObject = 10000;
+  int maxAttemptsPerObject = 10000;  ///< redraws before giving up (InvalidArgument)
 };
 
 /// A valid dense shelf: the target placed first, then the others uniformly, redrawn on overlap;

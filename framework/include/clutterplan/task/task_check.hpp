@@ -22,16 +22,19 @@ struct CLUTTERPLAN_API TaskReplay {
   /// Why it disagrees, each sentence naming its step ("step 2: 'can' touched 'wall' …").
   std::vector<std::string> disagreements;
   bool targetGrasped = false;  ///< by the last step
-  bool agrees = false;
+  bool agrees = false;         ///< no disagreements
 };
 
+/// A task plan's cross-check: its replays under every combination of distributions that matters.
 struct CLUTTERPLAN_API TaskPlanCheck {
-  std::string engine;
-  CheckTolerance tolerance;
-  std::vector<TaskReplay> replays;
-  bool agrees() const;  ///< in every replay
+  std::string engine;               ///< the checker's name
+  CheckTolerance tolerance;         ///< what counted as agreeing with a prediction
+  std::vector<TaskReplay> replays;  ///< one per combination of the objects' distributions
+  bool agrees() const;              ///< in every replay (false without replays)
 };
 
+/// Replays `plan` on `scene` with `checker` (set up with `parameters`) under every combination
+/// of pressure distributions that matters, and compares each step with its prediction.
 CLUTTERPLAN_API TaskPlanCheck checkTaskPlan(const PlanChecker& checker,
                                             const ParameterSet& parameters, const Scene& scene,
                                             const TaskPlan& plan,

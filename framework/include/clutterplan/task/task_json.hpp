@@ -26,11 +26,13 @@ CLUTTERPLAN_API std::string taskPlanCheckToJson(const TaskPlanCheck& check, int 
 /// Each object's pose after the plan under each pressure distribution (its nominal sample), and
 /// whether the plan moved it: `predicted_final` in the JSON, the last lines of the text report.
 struct FinalPose {
-  std::string name;
-  PressureDistribution pressure = PressureDistribution::kUniform;
-  Pose2 X_WO;
-  bool moved = false;
+  std::string name;                                                ///< the object's name
+  PressureDistribution pressure = PressureDistribution::kUniform;  ///< the distribution assumed
+  Pose2 X_WO;          ///< the object's pose in the world after the plan
+  bool moved = false;  ///< it differs from the scene's initial pose (by more than 1e-9 m or rad)
 };
+/// The FinalPose of each object under each of the scene's distributions in `state`, object-major;
+/// an object with no nominal sample under a distribution is left out for it.
 CLUTTERPLAN_API std::vector<FinalPose> finalPoses(const Scene& scene, const SceneState& state);
 
 }  // namespace clutterplan

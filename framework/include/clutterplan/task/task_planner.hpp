@@ -22,14 +22,15 @@
 
 namespace clutterplan {
 
+/// What planTask() is to plan: its budgets, the hand's rest pose, and how widely to search.
 struct TaskRequest {
   int maxActions = 3;         ///< actions in a plan, the final grasp included (≥ 1)
-  double timeBudgetS = 10.0;  ///< wall clock; the best plan so far when it runs out
+  double timeBudgetS = 10.0;  ///< wall clock [s]; the best plan so far when it runs out
   /// Scene states expanded at most: with it (not the wall clock) cutting the search, the plan
   /// depends only on the scene and the seed, not on the machine or the thread count.
   long nodeBudget = 200;
-  int threads = 1;
-  std::uint64_t seed = 1;
+  int threads = 1;         ///< worker threads for evaluating candidates (PlanRequest::threads)
+  std::uint64_t seed = 1;  ///< orders the candidates and seeds the transits
   Pose2 X_WH_rest;                  ///< where the hand starts (defaultRestPose)
   double transitClearance = 0.005;  ///< transits keep this far from everything [m]
   /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
@@ -44,7 +45,7 @@ struct TaskRequest {
   /// After the first plan, the other states of its depth are tried for less hand travel (within
   /// the budgets, and expanding at most as many states again as the first plan took).
   bool refineTravel = true;
-  TerminationCondition stop;
+  TerminationCondition stop;  ///< cuts the search short, as the time budget does
 };
 
 /// One step of a task plan: move the hand along `transit`, perform the action, and (after a
@@ -69,19 +70,21 @@ struct CLUTTERPLAN_API TaskStep {
 
 /// What one object reports of the search, when no plan was found.
 struct CLUTTERPLAN_API BlockerReport {
-  std::size_t object = 0;
+  std::size_t object = 0;  ///< index into scene.objects
   int graspsBlocked = 0;  ///< target grasps of the initial state it is in the way of
   /// Per primitive, actions on it evaluated, feasible, and transits that could not be planned.
   struct Tried {
-    int evaluated = 0;
-    int feasible = 0;
-    int noTransit = 0;
+    int evaluated = 0;  ///< actions evaluated
+    int feasible = 0;   ///< of them, feasible
+    int noTransit = 0;  ///< feasible ones the hand could not reach or back out of
     std::map<std::string, int> rejections;  ///< reason code → count
     std::string example;                    ///< the sentence of the most common rejection
   };
-  std::map<std::string, Tried> tried;
+  std::map<std::string, Tried> tried;  ///< primitive name → what was tried with it
 };
 
+/// Why planTask() found no plan: the grasps of the initial state, the objects blocking them and
+/// what was tried on each.
 struct CLUTTERPLAN_API TaskExplanation {
   int graspCandidates = 0;                     ///< the grasp primitives' candidates in the scene
   std::map<std::string, int> graspRejections;  ///< reason code → count, initial state
@@ -93,22 +96,24 @@ struct CLUTTERPLAN_API TaskExplanation {
   std::string summary;         ///< one sentence
 };
 
+/// A sequence of actions that ends with the target grasped.
 struct CLUTTERPLAN_API TaskPlan {
   std::vector<TaskStep> steps;  ///< the last one grasps the target
   SceneState predicted;         ///< after the last step (the target held)
   double handTravel = 0.0;      ///< [m]
 };
 
+/// What planTask() returns: the plan (or why there is none) and what the search cost.
 struct CLUTTERPLAN_API TaskResult {
-  std::optional<TaskPlan> plan;
+  std::optional<TaskPlan> plan;  ///< the best plan found; nullopt if none was
   TaskExplanation explanation;  ///< filled when there is no plan
-  long nodesExpanded = 0;
+  long nodesExpanded = 0;       ///< scene states expanded
   long evaluations = 0;  ///< candidate evaluations over every primitive
-  double planningTimeS = 0.0;
+  double planningTimeS = 0.0;     ///< wall clock of the whole search [s]
   double timeToFirstPlanS = 0.0;  ///< until the first plan was found (0 without one)
   long nodesToFirstPlan = 0;      ///< states expanded until then
   bool terminated = false;        ///< a budget (time, nodes, the stop condition) cut the search
-  PredictionCounts counts;
+  PredictionCounts counts;        ///< how the push model answered every prediction of the search
 };
 
 /// Plans with `primitives` (set up; at least one grasps the target).

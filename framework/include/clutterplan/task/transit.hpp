@@ -16,9 +16,10 @@
 
 namespace clutterplan {
 
+/// One transit to plan: from where to where, how far from everything, and how hard to try.
 struct TransitRequest {
-  Pose2 X_WH_from;
-  Pose2 X_WH_to;
+  Pose2 X_WH_from;  ///< the hand's pose where the transit starts
+  Pose2 X_WH_to;    ///< the hand's pose where it ends
   /// Every pose of the motion keeps the hand at least this far from everything [m].
   double clearance = 0.005;
   /// The hand's position stays in here (the workspace: transitBounds()).
@@ -27,11 +28,12 @@ struct TransitRequest {
   /// RRTConnect iterations before giving up (a node budget, so the outcome does not depend on
   /// the machine's speed); `stop` may cut it sooner.
   int maxIterations = 1500;
-  TerminationCondition stop;
+  TerminationCondition stop;  ///< cuts RRTConnect short, which then finds no transit
 };
 
+/// A planned transit, or why none was found.
 struct CLUTTERPLAN_API Transit {
-  bool found = false;
+  bool found = false;  ///< a collision-free motion was found
   /// X_WH from X_WH_from to X_WH_to; motion between consecutive waypoints is linear in x, y and
   /// the shorter way round in yaw.
   std::vector<Pose2> waypoints;

@@ -13,9 +13,10 @@ CLUTTERPLAN_API const char* reasonColour(const std::string& reasonCode);
 /// map: from the hand's start (or 6 cm back along the approach where there is none) to the
 /// target's near side at the candidate's lateral offset [m, world frame].
 struct CandidateArrow {
-  Vec2 tail;
-  Vec2 tip;
+  Vec2 tail;  ///< the hand's start, or 6 cm back from `tip` along the approach
+  Vec2 tip;   ///< the target's near side at the candidate's lateral offset
 };
+/// The arrow of one evaluated candidate of `scene`.
 CLUTTERPLAN_API CandidateArrow candidateArrow(const Scene& scene, const ActionOutcome& evaluation);
 
 /// The scene, the chosen grasp (hand at the start, dashed, and where it closes, solid; the swept

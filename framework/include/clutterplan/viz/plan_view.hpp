@@ -27,8 +27,8 @@ struct ViewContent {
 
 /// The cross-checker whose replay is shown beside the prediction (`view --check`).
 struct ViewReplay {
-  const PlanChecker* checker = nullptr;
-  const ParameterSet* parameters = nullptr;
+  const PlanChecker* checker = nullptr;      ///< replays every push shown; not owned
+  const ParameterSet* parameters = nullptr;  ///< the checker's parameter values; not owned
 };
 
 /// The page. `model` predicts every push shown; `title` heads it (the file viewed).
