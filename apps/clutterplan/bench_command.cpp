@@ -5,8 +5,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,7 @@
 #include "clutterplan/core/version.hpp"
 #include "clutterplan/experiments/bench_csv.hpp"
 #include "clutterplan/experiments/bench_figures.hpp"
+#include "clutterplan/experiments/bench_part.hpp"
 #include "clutterplan/experiments/bench_statistics.hpp"
 #include "clutterplan/experiments/bench_summary.hpp"
 #include "clutterplan/experiments/check_validation.hpp"
@@ -30,6 +35,7 @@
 #include "plugin_options.hpp"
 #include "progress_bar.hpp"
 #include "push_model_options.hpp"
+#include "shard_option.hpp"
 #include "threads_option.hpp"
 #include "uncertainty_option.hpp"
 
@@ -54,6 +60,8 @@ struct BenchCommandOptions {
   std::string out = "bench-results";
   bool noProgress = false;
   int threads = 1;
+  std::string shard;               // --shard K/N, empty: every scene
+  std::vector<std::string> merge;  // --merge DIR...: the parts to merge instead of running
   ScalingCommandOptions scaling;
   TaskBenchOptions task;
 };
@@ -91,6 +99,94 @@ std::string commandLine(const BenchCommandOptions& o) {
 void writeInto(const std::filesystem::path& dir, const std::string& name, const std::string& content) {
   writeFileAtomically(dir / name, content);
   spdlog::info("wrote {}", (dir / name).string());
+}
+
+// Every output of a benchmark, and its lines on stdout: the same for a run, a shard and a merge.
+void writeBenchOutputs(const std::filesystem::path& dir, const BenchPart& part) {
+  const BenchResult& result = part.result;
+  const BenchSummaryContext& summary = part.summary;
+  BenchLogContext log;
+  log.version = summary.version;
+  log.host = part.host;
+  log.startTime = summary.startTime;
+  log.cpuInfo = summary.machine;
+  log.setup = summary.command + "\n";
+  log.totalSeconds = summary.totalSeconds;
+
+  writeInto(dir, "runs.csv", benchRunsCsv(result));
+  writeInto(dir, "summary.md", benchSummaryMarkdown(result, summary));
+  writeInto(dir, "bench.log", omplBenchmarkLog(benchOmplExperiment(result, log)));
+  writeInto(dir, "grasps_vs_complexity.svg", graspsVsComplexitySvg(result, summary.mostComplex));
+  writeInto(dir, "time_to_first.svg", timeToFirstSvg(result, summary.mostComplex));
+  if (result.checked) {
+    writeInto(dir, "checks.csv", benchChecksCsv(result));
+    writeInto(dir, "validation.md", checkValidationMarkdown(result, summary.command));
+  }
+
+  std::cout << fmt::format("bench: {} scenes x {} primitives in {:.1f} s ({})\n",
+                           result.scenes.size(), result.primitives.size(), summary.totalSeconds,
+                           summary.precomputation);
+  const auto all = allScenes(result);
+  for (std::size_t p = 0; p < result.primitives.size(); ++p) {
+    const PrimitiveStats s = primitiveStats(result, p, all);
+    std::cout << fmt::format(
+        "  {:<14} solves {:>3}/{} scenes, {:.1f} grasps per scene; median "
+        "{:.1f} us per evaluation, {:.3f} ms to the first\n",
+        s.primitive, s.solved, s.scenes, s.meanGraspsFeasible, s.medianTimePerEvaluationS * 1e6,
+        s.medianTimeToFirstS * 1e3);
+  }
+}
+
+// The name of a shard's part file in its output directory, which --merge reads.
+constexpr const char* kPartFile = "bench-part.json";
+
+// A part file's text; throws std::runtime_error when it is not a regular file, is larger than a
+// part of the largest benchmark can be, or cannot be read.
+std::string readPartFile(const std::filesystem::path& file) {
+  constexpr std::uintmax_t kMaxPartBytes = std::uintmax_t{1} << 30;
+  if (!std::filesystem::is_regular_file(file)) {
+    throw std::runtime_error(std::filesystem::exists(file) ? "not a regular file" : "no such file");
+  }
+  if (std::filesystem::file_size(file) > kMaxPartBytes) throw std::runtime_error("over 1 GiB");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in.good() && !in.eof()) throw std::runtime_error("read error");
+  return text.str();
+}
+
+// bench --merge DIR...: every shard's part as the outputs of one run.
+int runMergeCommand(const BenchCommandOptions& o) {
+  std::vector<BenchPart> parts;
+  for (const std::string& given : o.merge) {
+    std::filesystem::path file(given);
+    if (std::filesystem::is_directory(file)) file /= kPartFile;
+    std::string text;
+    try {
+      text = readPartFile(file);
+    } catch (const std::exception& e) {
+      spdlog::error("{}: cannot read: {} (a directory bench --shard wrote, or its {})",
+                    file.string(), e.what(), kPartFile);
+      return toInt(ExitCode::kInvalidInput);
+    }
+    try {
+      parts.push_back(readBenchPart(text, file.string()));
+    } catch (const InvalidArgument& e) {
+      spdlog::error("{}", e.what());
+      return toInt(ExitCode::kInvalidInput);
+    }
+  }
+  BenchPart merged;
+  try {
+    merged = mergeBenchParts(std::move(parts));
+  } catch (const InvalidArgument& e) {
+    spdlog::error("cannot merge: {}", e.what());
+    return toInt(ExitCode::kInvalidInput);
+  }
+  const std::filesystem::path dir(o.out);
+  std::filesystem::create_directories(dir);
+  writeBenchOutputs(dir, merged);
+  return toInt(ExitCode::kSuccess);
 }
 
 int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
@@ -132,6 +228,10 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   o.uncertainty->applyTo(bench.generator);
   bench.threads = o.threads;
   bench.differential = o.differential;
+  if (!o.shard.empty()) {
+    const Shard shard = *parseShard(o.shard);  // checked by the option
+    bench.shard = {shard.index, shard.count};
+  }
   auto stats = std::make_shared<PushModelStats>();
   bench.pushModel = makePushModelFactory(models, stats);
   auto bar = std::make_shared<ProgressBar>(ProgressBar::wanted(o.noProgress));
@@ -151,45 +251,29 @@ int runBenchCommand(const BenchCommandOptions& o, const PluginOptions& plugins,
   bar->clear();
 
   const MachineInfo machine = currentMachine();
-  const double totalSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  BenchSummaryContext summary;
+  BenchPart part;
+  part.result = std::move(result);
+  part.host = machine.host;
+  BenchSummaryContext& summary = part.summary;
   summary.command = commandLine(o);
   summary.machine = machine.describe();
   summary.startTime = startTime;
   summary.version = std::string(frameworkVersion());
   summary.precomputation = models.noCache ? "none (--no-cache: the engine predicts every push)"
                                           : stats->describe();
-  summary.totalSeconds = totalSeconds;
+  summary.totalSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.peakResidentBytes = peakResidentBytes();
   summary.mostComplex = o.mostComplex;
-  BenchLogContext log;
-  log.version = std::string(frameworkVersion());
-  log.host = machine.host;
-  log.startTime = startTime;
-  log.cpuInfo = machine.describe();
-  log.setup = summary.command + "\n";
-  log.totalSeconds = totalSeconds;
-
-  writeInto(dir, "runs.csv", benchRunsCsv(result));
-  writeInto(dir, "summary.md", benchSummaryMarkdown(result, summary));
-  writeInto(dir, "bench.log", omplBenchmarkLog(benchOmplExperiment(result, log)));
-  writeInto(dir, "grasps_vs_complexity.svg", graspsVsComplexitySvg(result, o.mostComplex));
-  writeInto(dir, "time_to_first.svg", timeToFirstSvg(result, o.mostComplex));
-  if (result.checked) {
-    writeInto(dir, "checks.csv", benchChecksCsv(result));
-    writeInto(dir, "validation.md", checkValidationMarkdown(result, summary.command));
-  }
-
-  std::cout << fmt::format("bench: {} scenes x {} primitives in {:.1f} s ({})\n", result.scenes.size(),
-                           result.primitives.size(), totalSeconds, summary.precomputation);
-  const auto all = allScenes(result);
-  for (std::size_t p = 0; p < result.primitives.size(); ++p) {
-    const PrimitiveStats s = primitiveStats(result, p, all);
-    std::cout << fmt::format("  {:<14} solves {:>3}/{} scenes, {:.1f} grasps per scene; median "
-                             "{:.1f} us per evaluation, {:.3f} ms to the first\n",
-                             s.primitive, s.solved, s.scenes, s.meanGraspsFeasible,
-                             s.medianTimePerEvaluationS * 1e6, s.medianTimeToFirstS * 1e3);
+  if (o.shard.empty()) {
+    writeBenchOutputs(dir, part);
+  } else {
+    // The part file keeps the command without --shard, which every part of one benchmark shares;
+    // the shard's own outputs say which part they are.
+    writeInto(dir, kPartFile, benchPartJson(part));
+    BenchPart shown = part;
+    shown.summary.command += " --shard " + o.shard;
+    writeBenchOutputs(dir, shown);
   }
   return toInt(ExitCode::kSuccess);
 }
@@ -239,6 +323,15 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
                     "Also evaluate every candidate with the engine predicting every push and count "
                     "the verdicts that differ (runs.csv columns and a summary section; slow)");
   command->add_option("--out", o->out, "Output directory")->capture_default_str();
+  addShardOption(*command, o->shard,
+                 "Run only part K of N of the scenes (scene i when i mod N = K - 1) and write "
+                 "bench-part.json beside the outputs, for --merge (docs/benchmarks.md, "
+                 "\"Sharding\")");
+  command
+      ->add_option("--merge", o->merge,
+                   "Merge the parts that bench --shard wrote (their directories or "
+                   "bench-part.json files) into the outputs of one run, in --out")
+      ->expected(1, -1);
   command->add_flag("--no-progress", o->noProgress, "No progress bar on stderr");
   // Default 1, unlike plan's: bench measures time per evaluation, and scenes run side by side
   // would share the cores it measures on.
@@ -258,10 +351,21 @@ void registerBenchCommand(CLI::App& app, CommandAction& action) {
     }
   }
   command->get_option("--task")->excludes(command->get_option("--scaling"));
+  // A merge runs nothing: every option that says what to run belongs to the shards' commands.
+  for (const char* runOnly :
+       {"--scenes", "--objects", "--area", "--seed", "--shelf", "--primitives",
+        "--complexity-primitive", "--most-complex", "--check", "--threads", "--uncertainty",
+        "--samples", "--differential", "--shard", "--scaling", "--task", "--perturb"}) {
+    command->get_option("--merge")->excludes(command->get_option(runOnly));
+  }
+  for (const char* notSharded : {"--scaling", "--task"}) {
+    command->get_option("--shard")->excludes(command->get_option(notSharded));
+  }
   auto plugins = addPluginOptions(*command);
   auto models = addPushModelOptions(*command);
   command->callback([&action, o, plugins, models] {
     action = [o, plugins, models] {
+      if (!o->merge.empty()) return runMergeCommand(*o);
       if (o->task.enabled) {
         return runTaskBenchCommand(o->task, o->seed, o->out, o->noProgress, *plugins, *models,
                                    o->check ? o->checker->checker : std::string(),

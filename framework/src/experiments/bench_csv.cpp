@@ -52,8 +52,9 @@ std::string benchRunsCsv(const BenchResult& result) {
   const auto columns = benchCsvColumns(result.checked, result.differential);
   for (std::size_t i = 0; i < columns.size(); ++i) out += (i ? "," : "") + columns[i];
   out += "\n";
-  for (const BenchRun& run : result.runs) {
-    const BenchScene& scene = result.scenes.at(static_cast<std::size_t>(run.scene));
+  for (std::size_t i = 0; i < result.runs.size(); ++i) {
+    const BenchRun& run = result.runs[i];
+    const BenchScene& scene = result.scenes.at(i / result.primitives.size());  // scene-major
     out += fmt::format(
         "{},{},{},{},{},{},{},{},{},{},{},{},{},{}", run.scene, number(scene.complexity),
         run.primitive, run.graspsEvaluated, run.graspsFeasible, number(run.timeToFirstS),

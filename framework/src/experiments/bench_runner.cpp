@@ -3,6 +3,9 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -109,21 +112,38 @@ BenchResult runBench(const BenchOptions& options) {
   for (const auto& primitive : options.primitives) {
     CLUTTERPLAN_INVARIANT(primitive != nullptr, "null primitive");
   }
+  const BenchShard& shard = options.shard;
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count) {
+    throw InvalidArgument(fmt::format("shard {} of {}: must be 1 to {}", shard.index + 1,
+                                      shard.count, std::max(shard.count, 1)));
+  }
   BenchResult result;
   result.generator = options.generator;
   result.threads = options.threads;
   result.checked = static_cast<bool>(options.check);
   result.differential = options.differential;
+  result.shard = shard;
   for (const auto& primitive : options.primitives) result.primitives.push_back(primitive->name());
 
   // Preparation, untimed by the runs: every scene and its push predictions (building a push
-  // table is the paper's one-off pre-computation).
+  // table is the paper's one-off pre-computation). A shard prepares only its own scenes.
   const auto prepareStart = std::chrono::steady_clock::now();
-  const auto count = given ? options.givenScenes.size() : static_cast<std::size_t>(options.scenes);
+  const auto total = given ? options.givenScenes.size() : static_cast<std::size_t>(options.scenes);
+  result.sceneCount = static_cast<int>(total);
+  std::vector<std::size_t> indices;  // the benchmark's index of each scene run here
+  for (std::size_t i = static_cast<std::size_t>(shard.index); i < total;
+       i += static_cast<std::size_t>(shard.count)) {
+    indices.push_back(i);
+  }
+  if (indices.empty()) {
+    throw InvalidArgument(fmt::format("shard {} of {} has no scene: the benchmark has {}",
+                                      shard.index + 1, shard.count, total));
+  }
+  const std::size_t count = indices.size();
   std::vector<Scene> scenes;
   scenes.reserve(count);  // contexts keep references: never reallocated after this
   std::vector<std::shared_ptr<const ObjectPushModel>> models;
-  for (std::size_t i = 0; i < count; ++i) {
+  for (const std::size_t i : indices) {
     if (given) {
       scenes.push_back(options.givenScenes[i]);
     } else {
@@ -153,8 +173,9 @@ BenchResult runBench(const BenchOptions& options) {
   const auto runStart = std::chrono::steady_clock::now();
   tbb::task_arena arena(options.threads);
   arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, count, std::size_t{1}, [&](std::size_t i) {
-      outcomes[i] = runScene(options, scenes[i], static_cast<int>(i), models[i], onRunDone);
+    tbb::parallel_for(std::size_t{0}, count, std::size_t{1}, [&](std::size_t k) {
+      outcomes[k] =
+          runScene(options, scenes[k], static_cast<int>(indices[k]), models[k], onRunDone);
     });
   });
   result.runSeconds = secondsSince(runStart);

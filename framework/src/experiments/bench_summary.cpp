@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -186,15 +185,22 @@ void differential(std::string& out, const BenchResult& result) {
 
 std::string benchSummaryMarkdown(const BenchResult& result, const BenchSummaryContext& context) {
   const auto& g = result.generator;
+  // Results built by hand may leave sceneCount 0: then the scenes are all of them.
+  const std::size_t all =
+      result.sceneCount > 0 ? static_cast<std::size_t>(result.sceneCount) : result.scenes.size();
+  const std::string shard =
+      result.shard.count > 1 ? fmt::format(" (shard {} of {}: scenes i with i mod {} = {} of {})",
+                                           result.shard.index + 1, result.shard.count,
+                                           result.shard.count, result.shard.index, all)
+                             : std::string();
   std::string out = fmt::format(
-      "# Benchmark: {} random scenes of {} objects{}\n\n"
+      "# Benchmark: {} random scenes of {} objects{}{}\n\n"
       "- Command: `{}`\n- Machine: {}\n- Started: {}; clutterplan {}\n"
       "- Scenes: `generateScene` with seeds {}–{} (scene i: seed {} + i), area {:g} m × {:g} m; "
       "push predictions: {}; {} scene{} at a time\n\n",
-      result.scenes.size(), g.objects, g.shelf ? " on a shelf" : "", context.command,
-      context.machine, context.startTime, context.version, g.seed,
-      g.seed + result.scenes.size() - 1, g.seed, g.areaX, g.areaY, result.pushModel, result.threads,
-      result.threads == 1 ? "" : "s");
+      result.scenes.size(), g.objects, g.shelf ? " on a shelf" : "", shard, context.command,
+      context.machine, context.startTime, context.version, g.seed, g.seed + all - 1, g.seed,
+      g.areaX, g.areaY, result.pushModel, result.threads, result.threads == 1 ? "" : "s");
   tableI(out, result);
   graspsFound(out, result, context.mostComplex);
   ordering(out, result, context.mostComplex);

@@ -1,5 +1,6 @@
 // `clutterplan bench` as a user runs it: files written, exit codes, --check with the Box2D
 // checker, the same counts and checks with 1 and 2 threads.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -144,6 +145,92 @@ TEST(BenchCli, TaskComparesTheTaskPlannerWithASingleGraspOnDenseShelves) {
   EXPECT_THAT(r.output, HasSubstr("8 cylinders: clutter_grasp alone"));
   EXPECT_EQ(bench("--task --scaling").exitCode, 2);
   EXPECT_EQ(bench("--task --differential").exitCode, 2);
+}
+
+// Sharding (docs/benchmarks.md, "Sharding"): four parts merged, in any order and named by
+// directory or by file, give the single run's counts and checks.
+TEST(BenchCli, FourShardsMergeToTheSingleRun) {
+  const auto dir = testing::scratchDir("cli_bench_shards");
+  const std::string common =
+      "--scenes 6 --seed 30 --primitives clutter_grasp,static_grasp --check --no-progress ";
+  const auto single = bench(common + "--out " + (dir / "single").string());
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  for (int k = 1; k <= 4; ++k) {
+    const auto part = bench(common + fmt::format("--shard {}/4 --out ", k) +
+                            (dir / fmt::format("part{}", k)).string());
+    ASSERT_EQ(part.exitCode, 0) << part.output;
+    ASSERT_TRUE(std::filesystem::exists(dir / fmt::format("part{}", k) / "bench-part.json"));
+  }
+  // Scenes 0 and 4 in part 1, 2 alone in part 3: a part's rows are its own scenes.
+  EXPECT_EQ(countsOf(read(dir / "part3" / "runs.csv")).find("\n0,"), std::string::npos);
+  EXPECT_THAT(read(dir / "part1" / "summary.md"), HasSubstr("(shard 1 of 4: scenes i with i mod "
+                                                            "4 = 0 of 6)"));
+  const std::string parts = (dir / "part3").string() + " " + (dir / "part1").string() + " " +
+                            (dir / "part4" / "bench-part.json").string() + " " +
+                            (dir / "part2").string();
+  const auto merged = bench("--merge " + parts + " --out " + (dir / "merged").string());
+  ASSERT_EQ(merged.exitCode, 0) << merged.output;
+  EXPECT_THAT(merged.output, HasSubstr("bench: 6 scenes x 2 primitives"));
+  EXPECT_EQ(countsOf(read(dir / "merged" / "runs.csv")),
+            countsOf(read(dir / "single" / "runs.csv")));
+  EXPECT_EQ(read(dir / "merged" / "checks.csv"), read(dir / "single" / "checks.csv"));
+  const std::string summary = read(dir / "merged" / "summary.md");
+  EXPECT_THAT(summary, HasSubstr("- Command: `clutterplan bench --scenes 6 --objects 6 --area "
+                                 "0.4x0.5 --seed 30 --primitives clutter_grasp,static_grasp "
+                                 "--threads 1 --check`"));
+  EXPECT_THAT(summary, HasSubstr("seeds 30–35"));
+  // Every line of summary.md but those with a time or the memory is the single run's, and
+  // validation.md is the same text.
+  auto withoutTimings = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string out;
+    for (std::string line; std::getline(in, line);) {
+      bool timed = false;
+      for (const char* unit : {"µs", " ms", " s |", "Started:", "MiB"}) {
+        timed = timed || line.find(unit) != std::string::npos;
+      }
+      if (!timed) out += line + "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(withoutTimings(summary), withoutTimings(read(dir / "single" / "summary.md")));
+  EXPECT_EQ(read(dir / "merged" / "validation.md"), read(dir / "single" / "validation.md"));
+
+  // Parts that do not make one benchmark are refused, saying why (exit 3, invalid input).
+  const auto missing =
+      bench("--merge " + (dir / "part1").string() + " " + (dir / "part2").string() + " " +
+            (dir / "part3").string() + " --out " + (dir / "x").string());
+  EXPECT_EQ(missing.exitCode, 3);
+  EXPECT_THAT(missing.output, HasSubstr("shard 4 of 4 is missing"));
+  const auto twice =
+      bench("--merge " + parts + " " + (dir / "part2").string() + " --out " + (dir / "x").string());
+  EXPECT_EQ(twice.exitCode, 3);
+  EXPECT_THAT(twice.output, HasSubstr("shard 2 of 4 is given twice"));
+  ASSERT_EQ(bench("--scenes 6 --seed 31 --primitives clutter_grasp,static_grasp --check "
+                  "--no-progress --shard 4/4 --out " +
+                  (dir / "other").string())
+                .exitCode,
+            0);
+  const auto foreign = bench("--merge " + (dir / "part1").string() + " " +
+                             (dir / "part2").string() + " " + (dir / "part3").string() + " " +
+                             (dir / "other").string() + " --out " + (dir / "x").string());
+  EXPECT_EQ(foreign.exitCode, 3);
+  EXPECT_THAT(foreign.output, HasSubstr("shard 4 of 4 belongs to another benchmark: another "
+                                        "command"));
+  const auto notAPart =
+      bench("--merge " + (dir / "single").string() + " --out " + (dir / "x").string());
+  EXPECT_EQ(notAPart.exitCode, 3);
+  EXPECT_THAT(notAPart.output, HasSubstr("bench-part.json: cannot read: no such file"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "x"));
+
+  EXPECT_EQ(bench("--scenes 6 --shard 5/4").exitCode, 2);
+  EXPECT_EQ(bench("--scenes 6 --shard 0/4").exitCode, 2);
+  EXPECT_EQ(bench("--scenes 6 --shard two").exitCode, 2);
+  EXPECT_EQ(bench("--merge " + parts + " --scenes 6").exitCode, 2);  // a merge runs nothing
+  EXPECT_EQ(bench("--task --shard 1/2").exitCode, 2);
+  const auto empty = bench("--scenes 2 --shard 3/4 --out " + (dir / "y").string());
+  EXPECT_EQ(empty.exitCode, 3);
+  EXPECT_THAT(empty.output, HasSubstr("shard 3 of 4 has no scene: the benchmark has 2"));
 }
 
 TEST(BenchCli, UnknownPrimitiveOrBadOptionsAreErrors) {

@@ -1,4 +1,5 @@
 // The app as a user runs it: exit codes, messages on stderr, files written.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -6,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <regex>
 
 #include "test_paths.hpp"
 
@@ -172,6 +174,46 @@ TEST(CliGenerate, UncertaintyComesWithSamples) {
 
 namespace clutterplan {
 namespace {
+
+// precompute over several scenes and folders builds each distinct table once; two shards into
+// one cache build every table between them, and nothing is left to build after them.
+TEST(Cli, PrecomputeShardsTheDistinctTablesOfSeveralScenes) {
+  const auto dir = testing::scratchDir("cli_precompute_shards");
+  std::filesystem::create_directories(dir / "scenes");
+  std::filesystem::copy_file(scene("shelf.yaml"), dir / "scenes" / "shelf.yaml");
+  std::filesystem::copy_file(scene("table_six.yaml"), dir / "scenes" / "table_six.yml");
+  const std::string app = (testing::binaryDir() / "bin" / "clutterplan").string();
+  // The folder and one of its scenes again: the shelf's tables are counted once.
+  const std::string command = app + " precompute " + (dir / "scenes").string() + " " +
+                              scene("shelf.yaml") + " --no-progress --cache " +
+                              (dir / "cache").string();
+  const auto first = testing::runShell(command + " --shard 1/2 2>&1");
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  const auto second = testing::runShell(command + " --shard 2/2 2>&1");
+  ASSERT_EQ(second.exitCode, 0) << second.output;
+  const auto whole = testing::runShell(command + " 2>&1");
+  ASSERT_EQ(whole.exitCode, 0) << whole.output;
+  // "precompute: 6 tables (6 built, 0 reused), ...": the count before `word`.
+  const auto countOf = [](const std::string& output, const std::string& word) {
+    std::smatch m;
+    const std::regex count("\\((\\d+) built, (\\d+) reused\\)");
+    if (!std::regex_search(output, m, count)) return -1;
+    return std::stoi(m[word == "built" ? 1 : 2].str());
+  };
+  const int built = countOf(first.output, "built") + countOf(second.output, "built");
+  EXPECT_GT(countOf(first.output, "built"), 0) << first.output;
+  EXPECT_GT(countOf(second.output, "built"), 0) << second.output;
+  EXPECT_EQ(countOf(whole.output, "built"), 0) << whole.output;
+  EXPECT_EQ(countOf(whole.output, "reused"), built) << whole.output;
+  EXPECT_THAT(whole.output,
+              HasSubstr(fmt::format("precompute 3 scenes: {} distinct tables: cache", built)));
+  EXPECT_THAT(first.output, HasSubstr("in shard 1 of 2"));
+  EXPECT_EQ(testing::runShell(command + " --shard 3/2 2>&1").exitCode, 2);
+  const auto bad = testing::runShell(app + " precompute " + (dir / "scenes").string() + " " +
+                                     (dir / "missing.yaml").string() + " 2>&1");
+  EXPECT_EQ(bad.exitCode, 3);
+  EXPECT_THAT(bad.output, HasSubstr("missing.yaml: error: no such file"));
+}
 
 // Not on a terminal (here, a pipe), long work prints plain progress lines at a low rate: with
 // the interval at 0 s, one per update; --no-progress prints none.
