@@ -291,6 +291,11 @@ std::optional<WorldRect> readRect(YamlContext& context, const YAML::Node& node,
   return WorldRect{Vec2((*values)[0], (*values)[1]), Vec2((*values)[2], (*values)[3])};
 }
 
+// Where `node` was written, for a diagnostic the planner makes later.
+SourceLocation locationOf(const YamlContext& context, const YAML::Node& node) {
+  return {context.file(), node.Mark().line + 1, node.Mark().column + 1};
+}
+
 // planner.task: the task planner's settings (docs/task-planner.md).
 std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& node,
                                      const std::string& path) {
@@ -342,8 +347,10 @@ std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& nod
                           return;
                         }
                         names.push_back(*name);
+                        task.primitiveAt.push_back(locationOf(context, item));
                       }) &&
          ok;
+    task.primitivesAt = locationOf(context, *value);
     if (value->IsSequence() && value->size() == 0) {
       context.error(*value, listPath, "list at least one primitive (and one that grasps)");
       ok = false;

@@ -102,6 +102,16 @@ std::optional<CheckerSetUp> setUpChecker(const Scene& scene, const PluginRegistr
   return setUp;
 }
 
+// An error about a value of the scene at `where` (the scene file, unlocated, when unknown).
+Diagnostic errorAt(const SourceLocation& where, const std::string& sceneFile, std::string path,
+                   std::string message) {
+  if (where.line == 0)
+    return {Severity::kError, sceneFile, 0, 0, std::move(path), std::move(message)};
+  return {Severity::kError, where.file.empty() ? sceneFile : where.file,
+          where.line,       where.column,
+          std::move(path),  std::move(message)};
+}
+
 // The task planner over the scene's planner.task.primitives.
 ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
                         const PluginRegistry& registry, const ScenePlanRequest& request) {
@@ -110,7 +120,19 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
   const TaskSettings& settings = scene.planner.task;
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
   bool grasps = false;
-  for (const std::string& name : settings.primitives) {
+  for (std::size_t i = 0; i < settings.primitives.size(); ++i) {
+    const std::string& name = settings.primitives[i];
+    if (!registry.find(kPrimitiveKind, name)) {  // the registry's message, where the name is
+      try {
+        registry.createPrimitive(name);
+      } catch (const PluginError& e) {
+        const SourceLocation where =
+            i < settings.primitiveAt.size() ? settings.primitiveAt[i] : SourceLocation{};
+        out.diagnostics.add(
+            errorAt(where, sceneFile, fmt::format("planner.task.primitives[{}]", i), e.what()));
+      }
+      continue;
+    }
     auto primitive = setUpPrimitive(scene, sceneFile, registry, name, out);
     if (!primitive) continue;
     grasps = grasps || primitive->capabilities().graspsTarget;
@@ -123,9 +145,9 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
     return out;
   }
   if (!grasps) {
-    out.diagnostics.add({Severity::kError, sceneFile, 0, 0, "planner.task.primitives",
-                         "none of the primitives ends with the target grasped, and a task plan "
-                         "must; add a grasp primitive such as clutter_grasp"});
+    out.diagnostics.add(errorAt(settings.primitivesAt, sceneFile, "planner.task.primitives",
+                                "none of the primitives ends with the target grasped, and a task "
+                                "plan must; add a grasp primitive such as clutter_grasp"));
     out.error = ScenePlanError::kInvalidInput;
     return out;
   }

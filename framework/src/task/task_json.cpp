@@ -91,8 +91,9 @@ std::vector<FinalPose> finalPoses(const Scene& scene, const SceneState& state) {
       if (!k) continue;
       const Pose2& X = state.objects[i][*k].X_WO;
       const Pose2& X0 = initial.objects[i][0].X_WO;
-      const bool moved =
-          (X.translation() - X0.translation()).norm() > 1e-9 || std::abs(X.yaw() - X0.yaw()) > 1e-9;
+      // The yaw difference wrapped: π and −π are one orientation, not a turn.
+      const bool moved = (X.translation() - X0.translation()).norm() > 1e-9 ||
+                         std::abs(wrapAngle(X.yaw() - X0.yaw())) > 1e-9;
       out.push_back({scene.objects[i].name, p, X, moved});
     }
   }

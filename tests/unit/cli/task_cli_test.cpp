@@ -166,8 +166,18 @@ TEST(CliTask, APrimitiveListWithoutAGraspIsTheScenesError) {
                     scene("task_fig12a_touching.yaml") + " > " + file);
   const auto r = run("plan --task --no-cache " + file);
   EXPECT_EQ(r.exitCode, 3) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("planner.task.primitives"));
-  EXPECT_THAT(r.output, HasSubstr("ends with the target grasped"));
+  // Located at the list, as every scene error is.
+  EXPECT_THAT(r.output, HasSubstr(file + ":34:17: error: planner.task.primitives: none of the "
+                                         "primitives ends with the target grasped"));
+  // A name no plugin has: located at the name, with the registry's guess.
+  testing::runShell(
+      "sed 's/primitives: \\[clutter_grasp, push\\]/primitives: [clutter_grasp, "
+      "pusj]/' " +
+      scene("task_fig12a_touching.yaml") + " > " + file);
+  const auto unknown = run("plan --task --no-cache " + file);
+  EXPECT_EQ(unknown.exitCode, 3) << unknown.output;
+  EXPECT_THAT(unknown.output, HasSubstr(file + ":34:33: error: planner.task.primitives[1]: "));
+  EXPECT_THAT(unknown.output, HasSubstr("'pusj'"));
 }
 
 }  // namespace

@@ -110,6 +110,14 @@ struct RawParameter {
   int column = 0;       ///< 1-based
 };
 
+/// Where a value was written in a scene file, for diagnostics about it found after loading (by
+/// the planner, which knows the plugins); line 0 when it was not read from a file.
+struct SourceLocation {
+  std::string file;  ///< the scene file
+  int line = 0;      ///< 1-based; 0: unknown
+  int column = 0;    ///< 1-based
+};
+
 /// The task planner's settings, `planner.task` (docs/task-planner.md).
 struct CLUTTERPLAN_API TaskSettings {
   int maxActions = 3;         ///< actions in a plan, the final grasp included
@@ -117,6 +125,10 @@ struct CLUTTERPLAN_API TaskSettings {
   /// The primitives the task planner may sequence, by plugin name; grasps among them are tried
   /// in this order.
   std::vector<std::string> primitives = {"clutter_grasp", "push"};
+  /// Where the scene wrote `primitives` (the list), and each of its names; unknown (line 0) for
+  /// the default list or a scene built in code.
+  SourceLocation primitivesAt;
+  std::vector<SourceLocation> primitiveAt;  ///< one per name of `primitives`, when read
   /// Where the hand waits before the first action (X_WH); default: defaultRestPose(scene).
   std::optional<Pose2> restPose;
   double transitClearance = 0.005;  ///< distance transits keep from everything [m]
