@@ -105,11 +105,13 @@ std::optional<CheckerSetUp> setUpChecker(const Scene& scene, const PluginRegistr
 // An error about a value of the scene at `where` (the scene file, unlocated, when unknown).
 Diagnostic errorAt(const SourceLocation& where, const std::string& sceneFile, std::string path,
                    std::string message) {
-  if (where.line == 0)
-    return {Severity::kError, sceneFile, 0, 0, std::move(path), std::move(message)};
-  return {Severity::kError, where.file.empty() ? sceneFile : where.file,
-          where.line,       where.column,
-          std::move(path),  std::move(message)};
+  Diagnostic out{Severity::kError, sceneFile, 0, 0, std::move(path), std::move(message)};
+  if (where.line != 0) {
+    if (!where.file.empty()) out.file = where.file;
+    out.line = where.line;
+    out.column = where.column;
+  }
+  return out;
 }
 
 // The task planner over the scene's planner.task.primitives.
