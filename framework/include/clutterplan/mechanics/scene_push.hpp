@@ -132,7 +132,9 @@ struct ScenePushPrediction {
   /// Hand travel at which the target is graspable under every pressure distribution; nullopt if
   /// it is not under one of them, or the hand is not a gripper.
   std::optional<double> targetGraspableAt;
-  std::vector<PredictedCollision> collisions;  ///< ordered by pressure, then travel
+  /// Ordered by pressure; within one, the hand's collisions with obstacles first (in obstacle
+  /// order), then the objects' by travel.
+  std::vector<PredictedCollision> collisions;
 };
 
 /// A linear push of the hand through a scene, for predictScenePush().

@@ -30,8 +30,9 @@ class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
   /// predict(), with the trajectory looked up sample by sample when asked for (the engine's
   /// answer is computed whole, as predict() does); fallbackReason says when and why the engine
   /// answered. With options.allowBounded, a lookup in doubt about the pose only (a graze, rows
-  /// touching different parts or far apart, rows that spread, a blend inside the hand) is
-  /// answered with a bound over the rows instead (LazyPushResult::bounded).
+  /// touching different parts or far apart, rows that spread, a blend inside the hand), or about
+  /// where it becomes graspable when every row does, is answered with a bound over the rows
+  /// instead (LazyPushResult::bounded).
   LazyPushResult predictLazy(const Scene& scene, std::size_t objectIndex,
                              PressureDistribution pressure, const Pose2& X_H0O,
                              const PushOptions& options) const override;

@@ -47,7 +47,8 @@ class CLUTTERPLAN_API PushPredictor {
 enum class PushCacheOutcome {
   kMemory,   ///< already held by this database
   kLoaded,   ///< read from a valid file
-  kBuilt,    ///< no file: simulated, then written
+  kBuilt,    ///< no file: simulated, then written (when the database has a directory and the
+             ///< write succeeds; a failed write is in the entry's diagnostic)
   kRebuilt,  ///< the file was unusable (see diagnostic): simulated, then written
   kStopped,  ///< the build's shouldStop fired: no table (nothing is written or held)
 };
@@ -60,7 +61,9 @@ struct PushCacheEntry {
   std::shared_ptr<const PushTable> table;  ///< null only when outcome is kStopped
   PushCacheOutcome outcome = PushCacheOutcome::kMemory;  ///< how the table was obtained
   std::filesystem::path file;  ///< empty when the database has no directory
-  std::string diagnostic;      ///< why the file was rebuilt or could not be written; else empty
+  /// Why the file was rebuilt or could not be written, or that the build was stopped; else
+  /// empty.
+  std::string diagnostic;
   double seconds = 0.0;        ///< wall time of the load or build
 };
 
@@ -73,9 +76,10 @@ class CLUTTERPLAN_API PushDatabase {
   explicit PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid = {},
                         PushBuildOptions build = {});
 
-  /// The table for these inputs: held, loaded, or built (and written). Thread-safe; concurrent
-  /// callers for the same entry wait for one build. A bad file is reported once (spdlog warning
-  /// and the entry's diagnostic) and rebuilt. A file that cannot be written is a warning.
+  /// The table for these inputs: held, loaded, or built (and written). Thread-safe: one lock
+  /// covers the whole load or build, so concurrent callers (for this entry or another) wait for
+  /// it and a table is never built twice. A bad file is reported once (spdlog warning and the
+  /// entry's diagnostic) and rebuilt. A file that cannot be written is a warning.
   PushCacheEntry entry(const PushTableInputs& inputs);
   /// Convenience: inputs from a scene's hand, an object, a pressure and μ with this database's
   /// grid.

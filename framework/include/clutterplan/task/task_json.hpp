@@ -14,8 +14,9 @@ inline constexpr int kTaskJsonSchemaVersion = 2;
 /// `schema_version` of a task plan's check alone (`check --json` on a task-plan file).
 inline constexpr int kTaskCheckJsonSchemaVersion = 1;
 
-/// With `check`, its replays under "check": {"engine", "agrees", "replays": [{"object_pressures",
-/// "agrees", "target_grasped", "disagreements"}]}.
+/// With `check`, its replays under "check": {"engine", "agrees", "position_tolerance",
+/// "yaw_tolerance_deg", "replays": [{"object_pressures", "agrees", "target_grasped",
+/// "disagreements"}]}.
 CLUTTERPLAN_API std::string taskResultToJson(const Scene& scene, const TaskResult& result,
                                              const TaskPlanCheck* check = nullptr, int indent = -1);
 
