@@ -141,13 +141,14 @@ void writeBenchOutputs(const std::filesystem::path& dir, const BenchPart& part) 
 constexpr const char* kPartFile = "bench-part.json";
 
 // A part file's text; throws std::runtime_error when it is not a regular file, is larger than a
-// part of the largest benchmark can be, or cannot be read.
+// part of the largest benchmark can be (100 000 scenes of three primitives with checks are about
+// 200 MB), or cannot be read.
 std::string readPartFile(const std::filesystem::path& file) {
-  constexpr std::uintmax_t kMaxPartBytes = std::uintmax_t{1} << 30;
+  constexpr std::uintmax_t kMaxPartBytes = std::uintmax_t{256} << 20;
   if (!std::filesystem::is_regular_file(file)) {
     throw std::runtime_error(std::filesystem::exists(file) ? "not a regular file" : "no such file");
   }
-  if (std::filesystem::file_size(file) > kMaxPartBytes) throw std::runtime_error("over 1 GiB");
+  if (std::filesystem::file_size(file) > kMaxPartBytes) throw std::runtime_error("over 256 MiB");
   std::ifstream in(file, std::ios::binary);
   std::ostringstream text;
   text << in.rdbuf();
