@@ -141,8 +141,8 @@ void writeBenchOutputs(const std::filesystem::path& dir, const BenchPart& part) 
 constexpr const char* kPartFile = "bench-part.json";
 
 // A part file's text; throws std::runtime_error when it is not a regular file, is larger than a
-// part of the largest benchmark can be (100 000 scenes of three primitives with checks are about
-// 200 MB), or cannot be read.
+// part needs to be (about 800 bytes per run: 100 000 scenes of three primitives in two shards
+// are 120 MB each), or cannot be read. The cap bounds the memory the JSON parser takes.
 std::string readPartFile(const std::filesystem::path& file) {
   constexpr std::uintmax_t kMaxPartBytes = std::uintmax_t{256} << 20;
   if (!std::filesystem::is_regular_file(file)) {
