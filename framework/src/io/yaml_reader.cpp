@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <numeric>
+#include <string_view>
 
 #include "clutterplan/core/text.hpp"
 #include "clutterplan/io/scene_limits.hpp"
@@ -214,7 +215,8 @@ bool withinRule(const NumberRule& rule, double value) {
 std::string outOfRangeHint(const NumberRule& rule, const std::string& text, double value) {
   if (!rule.hint) return {};
   std::vector<std::string> guesses;
-  if (rule.hint == kMetresHint && rule.max && *rule.max > 0.0 &&
+  // By content: one string literal may have several addresses (clang gives each use its own).
+  if (std::string_view(rule.hint) == kMetresHint && rule.max && *rule.max > 0.0 &&
       std::abs(value) >= 10.0 * *rule.max) {
     for (const auto& [unit, perMetre] : {std::pair{"mm", 1000.0}, std::pair{"cm", 100.0}}) {
       const double metres = value / perMetre;  // divided, so that 60 mm prints as 0.06

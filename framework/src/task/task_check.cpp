@@ -106,7 +106,8 @@ TaskReplay replayPlan(const PlanChecker& checker, const ParameterSet& parameters
     if (grasp) out.targetGrasped = replay.targetGrasped;
     out.steps.push_back(std::move(replay));
     if (step.backOut > 0.0) {
-      const PlanningContext after(replayedScene(scene, poses), model);
+      const Scene backing = replayedScene(scene, poses);  // outlives the context that holds it
+      const PlanningContext after(backing, model);
       const std::string touched =
           touchedAlong(after, step.action.X_WH_end(), step.X_WH_after(), kTouchingEnd, 0.0);
       if (!touched.empty()) {

@@ -104,7 +104,8 @@ TEST(PickPlace, ThePickFollowsTheGraspRulesAndMayNotTouchTheTarget) {
   // Without them, the same pick from farther back pushes the can into the hand.
   EXPECT_TRUE(pick(table(), 0.0, 0.0, {}, 0.20).feasible);
   // The target is not an object it picks.
-  const PlanningContext context(table(), std::make_shared<DirectPushModel>());
+  const Scene scene = table();
+  const PlanningContext context(scene, std::make_shared<DirectPushModel>());
   EXPECT_THROW(evaluatePickPlace(context, {0, 0.0, 0.0, 0, 0.0}, PickPlacePolicy{}),
                InvalidArgument);
 }

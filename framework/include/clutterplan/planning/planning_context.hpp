@@ -27,6 +27,11 @@ class CLUTTERPLAN_API PlanningContext {
   /// InvalidArgument if stateProblem() finds one.
   PlanningContext(const Scene& scene, SceneState state,
                   std::shared_ptr<const ObjectPushModel> model);
+  /// Refused: the context holds the scene by reference, and a temporary would not outlive it.
+  PlanningContext(Scene&& scene, std::shared_ptr<const ObjectPushModel> model) = delete;
+  /// Refused, as above.
+  PlanningContext(Scene&& scene, SceneState state,
+                  std::shared_ptr<const ObjectPushModel> model) = delete;
 
   /// The scene, held by reference: it must outlive the context.
   const Scene& scene() const { return scene_; }
