@@ -80,7 +80,13 @@ Scene generateScene(const SceneGeneratorOptions& options) {
     const Shape& shape = catalog[kind].shape;
     bool placed = false;
     for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
-      const Pose2 X_WO(unit(rng) * options.areaX, unit(rng) * options.areaY, (2.0 * unit(rng) - 1.0) * kPi);
+      // Drawn one statement at a time: the order of a call's arguments is unspecified (GCC
+      // evaluates them last first, clang first first), and scenes must not depend on the
+      // compiler. This is the order GCC used, so earlier scenes stay the same.
+      const double yaw = (2.0 * unit(rng) - 1.0) * kPi;
+      const double y = unit(rng) * options.areaY;
+      const double x = unit(rng) * options.areaX;
+      const Pose2 X_WO(x, y, yaw);
       if (!freeOf(scene, shape, X_WO)) continue;
       scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}, {}});
       placed = true;
@@ -117,8 +123,9 @@ Scene generateDenseShelf(const DenseShelfOptions& options) {
     const double yLow = target ? std::max(r, options.depth - options.targetBand) : r;
     bool placed = false;
     for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
-      const Pose2 X_WO(r + unit(rng) * (options.width - 2 * r),
-                       yLow + unit(rng) * (options.depth - r - yLow), 0.0);
+      const double y = yLow + unit(rng) * (options.depth - r - yLow);  // y first, as above
+      const double x = r + unit(rng) * (options.width - 2 * r);
+      const Pose2 X_WO(x, y, 0.0);
       if (!freeOf(scene, cylinder, X_WO)) continue;
       scene.objects.push_back({target ? std::string("target") : fmt::format("cylinder_{}", i),
                                cylinder,

@@ -45,6 +45,25 @@ TEST(SceneGenerator, SameSeedSameSceneOtherSeedOtherScene) {
   EXPECT_NE(a.objects[0].X_WO.x(), c.objects[0].X_WO.x());
 }
 
+// The same seed gives the same scene with any compiler: these are the poses every earlier scene,
+// benchmark and tutorial was made with. (Clang once drew them in another order: the arguments of
+// a call are evaluated in an unspecified order, so each draw is its own statement.)
+TEST(SceneGenerator, PosesDoNotDependOnTheCompiler) {
+  SceneGeneratorOptions options;
+  options.seed = 1;
+  const Scene scene = generateScene(options);
+  EXPECT_EQ(scene.objects[0].name, "cracker_box_0");
+  EXPECT_DOUBLE_EQ(scene.objects[0].X_WO.x(), 0.14035924551316778);
+  EXPECT_DOUBLE_EQ(scene.objects[0].X_WO.y(), 0.01051211420836351);
+  EXPECT_DOUBLE_EQ(scene.objects[0].X_WO.yawDegrees(), -17.56263461596628);
+  DenseShelfOptions shelf;
+  shelf.cylinders = 10;
+  shelf.seed = 1;
+  const Scene dense = generateDenseShelf(shelf);
+  EXPECT_DOUBLE_EQ(dense.objects[0].X_WO.x(), 0.10229572927408453);
+  EXPECT_DOUBLE_EQ(dense.objects[0].X_WO.y(), 0.46606519728150386);
+}
+
 TEST(SceneGenerator, TargetsFitTheGripperAndShelvesHaveWalls) {
   SceneGeneratorOptions options;
   options.shelf = true;
