@@ -18,6 +18,9 @@ namespace {
 constexpr double kSpeculativeSteps = 2.0;
 constexpr int kMaxProjectionPasses = 4;
 constexpr double kMovedThreshold = 1e-9;
+// A step is split into at most this many parts, however fast the object turns (at c = 0 a
+// contact off the centre of mass spins it without bound).
+constexpr int kMaxStepParts = 64;
 
 // The hand frame at travel s, seen from the start frame, is a translation by s along x.
 Pose2 objectInHand(const Pose2& X_H0O, double s) {
@@ -43,7 +46,11 @@ std::optional<GraspRegion> graspRegionOf(const Hand& hand) {
 
 PushSimulator::PushSimulator(const std::vector<HandPart>& parts, std::optional<GraspRegion> grasp,
                              const Shape& object, double c, double mu)
-    : finder_(parts, object), grasp_(grasp), c_(c), mu_(mu) {
+    : finder_(parts, object),
+      grasp_(grasp),
+      c_(c),
+      mu_(mu),
+      objectRadius_(object.boundingRadius()) {
   validateInputs(c, mu);
 }
 
@@ -93,14 +100,10 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
   }
 
   std::array<ContactInput, kMaxSolverContacts> inputs;
-  long i = 0;
-  while (i < totalSteps) {
-    const double s = travelAt(i);
-    const double hStep = travelAt(i + 1) - s;
-    const double maxGap = kSpeculativeSteps * hStep + kContactSlop;
-    HandContactSet set = finder_.find(objectInHand(pose, s), maxGap);
-
-    // Measure, and if needed remove, overlap left by the previous step.
+  // The contacts within maxGap of the object at q and travel t. Overlap deeper than the
+  // tolerance (left by the previous step) is measured into `worst` and removed.
+  auto settle = [&](Pose2& q, double t, double maxGap, double& worst) {
+    HandContactSet set = finder_.find(objectInHand(q, t), maxGap);
     for (int pass = 0; pass < kMaxProjectionPasses; ++pass) {
       int deepest = -1;
       double deepestGap = 0.0;
@@ -110,16 +113,89 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
           deepest = k;
         }
       }
-      if (pass == 0) {
-        double& worst = i == 0 ? diag.initialPenetration : diag.maxPenetration;
-        worst = std::max(worst, -deepestGap);
-      }
+      if (pass == 0) worst = std::max(worst, -deepestGap);
       if (deepest < 0 || deepestGap >= -kPenetrationTolerance) break;
       const Vec2 shift = -deepestGap * set.contacts[deepest].normal_H;
-      pose = Pose2(pose.translation() + shift, pose.yaw());
+      q = Pose2(q.translation() + shift, q.yaw());
       ++diag.projections;
-      set = finder_.find(objectInHand(pose, s), maxGap);
+      set = finder_.find(objectInHand(q, t), maxGap);
     }
+    return set;
+  };
+  // The object's body twist under the contacts of `set` (sorted by gap) over a step of dt. The
+  // pusher moves at unit speed along the hand's +x; the gap enters as a velocity offset so a
+  // contact acts only once it would close within the step.
+  auto solve = [&](const HandContactSet& set, const Pose2& q, double t, double dt) {
+    const int count = std::min(set.count, kMaxSolverContacts);
+    const Pose2 X_OH = objectInHand(q, t).inverse();
+    const Vec2 vp_O = X_OH.rotate(Vec2(1.0, 0.0));
+    for (int k = 0; k < count; ++k) {
+      const HandContact& hc = set.contacts[k];
+      const Vec2 n_O = X_OH.rotate(hc.normal_H);
+      inputs[k] = {X_OH * hc.point_H, n_O, vp_O - (hc.gap / dt) * n_O, mu_};
+    }
+    const ContactSolution sol = solveContacts(c_, std::span(inputs.data(), count));
+    if (sol.status != SolveStatus::kSolved) ++diag.approximateSolves;
+    double forceSum = 0.0;
+    double power = 0.0;
+    double largest = 0.0;
+    for (int k = 0; k < count; ++k) {
+      const Vec2 f = sol.force(k, inputs[k].normal);
+      forceSum += f.norm();
+      power += f.dot(vp_O);
+      largest = std::max(largest, f.norm());
+    }
+    if (largest > 0.0) {
+      for (int k = 0; k < count; ++k) {
+        const double fn = sol.normalForce[k];
+        const double ft = sol.tangentialForce[k];
+        diag.maxConeViolation =
+            std::max({diag.maxConeViolation, (std::abs(ft) - mu_ * fn) / largest, -fn / largest});
+      }
+      diag.minHandPower = std::min(diag.minHandPower, power / forceSum);
+    }
+    return sol.twist;
+  };
+  // The pose after dt more travel from q at travel t, where V is the twist solved for the whole
+  // step. A step in which the object would turn more than kMaxTurnPerStep goes in parts that each
+  // turn about that much, every part with its own contacts (looked for far enough out for a corner
+  // swinging in) and its own solve: a fast-spinning corner follows its arc instead of the chord.
+  auto advance = [&](const Pose2& q, double t, double dt, const Twist& V) {
+    if (std::abs(V.z()) * dt <= kMaxTurnPerStep) return integrateBodyTwist(q, V, dt);
+    const double shortest = dt / kMaxStepParts;
+    auto partFor = [&](const Twist& W, double left) {
+      const double turn = std::abs(W.z()) * left;
+      return turn <= kMaxTurnPerStep ? left : std::max(shortest, kMaxTurnPerStep / std::abs(W.z()));
+    };
+    Pose2 p = q;
+    Twist W = V;
+    double done = 0.0;
+    for (int part = 0; part < kMaxStepParts && dt - done > 1e-15; ++part) {
+      const double left = dt - done;
+      double hp = part + 1 == kMaxStepParts ? left : partFor(W, left);
+      const double reach = kSpeculativeSteps * hp + kContactSlop + kMaxTurnPerStep * objectRadius_;
+      HandContactSet sub = settle(p, t + done, reach, diag.maxPenetration);
+      std::sort(sub.contacts.begin(), sub.contacts.begin() + sub.count,
+                [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
+      W = sub.count == 0 ? Twist::Zero() : solve(sub, p, t + done, hp);
+      if (part + 1 < kMaxStepParts && partFor(W, hp) < 0.5 * hp) {
+        hp = partFor(W, hp);  // it turns faster here than the last part did
+        W = solve(sub, p, t + done, hp);
+      }
+      p = integrateBodyTwist(p, W, hp);
+      done += hp;
+    }
+    return p;
+  };
+
+  long i = 0;
+  while (i < totalSteps) {
+    const double s = travelAt(i);
+    const double hStep = travelAt(i + 1) - s;
+    const double maxGap = kSpeculativeSteps * hStep + kContactSlop;
+    // Overlap left by the previous step is measured (and if deep, removed) here.
+    double& worst = i == 0 ? diag.initialPenetration : diag.maxPenetration;
+    HandContactSet set = settle(pose, s, maxGap, worst);
 
     long stepsTaken = 1;
     Twist V = Twist::Zero();
@@ -130,45 +206,16 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
       stepsTaken = std::min(stepsTaken, totalSteps - i);
       diag.freeSteps += static_cast<int>(stepsTaken);
     } else {
-      // Contacts in the object frame. The pusher moves at unit speed along the hand's +x; the
-      // gap enters as a velocity offset so a contact acts only once it would close this step.
       std::sort(set.contacts.begin(), set.contacts.begin() + set.count,
                 [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
-      const int count = std::min(set.count, kMaxSolverContacts);
-      const Pose2 X_OH = objectInHand(pose, s).inverse();
-      const Vec2 vp_O = X_OH.rotate(Vec2(1.0, 0.0));
-      for (int k = 0; k < count; ++k) {
-        const HandContact& hc = set.contacts[k];
-        const Vec2 n_O = X_OH.rotate(hc.normal_H);
-        inputs[k] = {X_OH * hc.point_H, n_O, vp_O - (hc.gap / hStep) * n_O, mu_};
-      }
-      const ContactSolution sol = solveContacts(c_, std::span(inputs.data(), count));
-      if (sol.status != SolveStatus::kSolved) ++diag.approximateSolves;
-      V = sol.twist;
-      double forceSum = 0.0;
-      double power = 0.0;
-      double largest = 0.0;
-      for (int k = 0; k < count; ++k) {
-        const Vec2 f = sol.force(k, inputs[k].normal);
-        forceSum += f.norm();
-        power += f.dot(vp_O);
-        largest = std::max(largest, f.norm());
-      }
-      if (largest > 0.0) {
-        for (int k = 0; k < count; ++k) {
-          const double fn = sol.normalForce[k];
-          const double ft = sol.tangentialForce[k];
-          diag.maxConeViolation =
-              std::max({diag.maxConeViolation, (std::abs(ft) - mu_ * fn) / largest, -fn / largest});
-        }
-        diag.minHandPower = std::min(diag.minHandPower, power / forceSum);
-      }
+      V = solve(set, pose, s, hStep);
       ++diag.steps;
+      if (std::abs(V.z()) * hStep > kMaxTurnPerStep) ++diag.splitSteps;
     }
 
     const long next = i + stepsTaken;
     const double sNext = travelAt(next);
-    Pose2 nextPose = set.count == 0 ? pose : integrateBodyTwist(pose, V, hStep);
+    Pose2 nextPose = set.count == 0 ? pose : advance(pose, s, hStep, V);
 
     if (grasp_ && !result.graspableTravel && graspable(nextPose, sNext)) {
       // Interpolate where the COM crossed the fingertip line; the pose is linear within a step.
@@ -178,7 +225,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
       if (before >= 0.0 && after < 0.0) sCross = s + (sNext - s) * before / (before - after);
       result.graspableTravel = sCross;
       if (options.stopWhenGraspable) {
-        const Pose2 stopPose = set.count == 0 ? pose : integrateBodyTwist(pose, V, sCross - s);
+        const Pose2 stopPose = set.count == 0 ? pose : advance(pose, s, sCross - s, V);
         // Samples passed during free travel before the crossing.
         for (long j = i + 1; j < next; ++j) {
           if (j % sampleEvery == 0 && travelAt(j) < sCross)

@@ -314,7 +314,9 @@ TEST(PushSimulator, RandomPushesArePhysical) {
   const std::vector<const Hand*> hands{&gripper, &pointPusher, &boxPusher};
   int moved = 0;
   int tried = 0;
-  for (int trial = 0; trial < 80; ++trial) {
+  // 400 trials: about one in fifty (a thin polygon spun by centre pressure) once met the hand
+  // late, and 80 trials did not include one.
+  for (int trial = 0; trial < 400; ++trial) {
     const double s1 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
     const double s2 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
     std::vector<Shape> shapes{Box(Vec2(2 * s1, 2 * s2)), Circle(s1)};
@@ -334,7 +336,11 @@ TEST(PushSimulator, RandomPushesArePhysical) {
     const Hand& hand = *hands[static_cast<std::size_t>(trial / 3) % hands.size()];
     const auto pressure = static_cast<PressureDistribution>(trial % 3);
     const double mu = 0.1 + 0.9 * (0.5 + 0.5 * unit(rng));
-    const Pose2 start(0.12 + 0.05 * unit(rng), 0.06 * unit(rng), kPi * unit(rng));
+    // One draw per statement (a call's arguments are evaluated in an unspecified order), so
+    // every compiler tries the same pushes; the order is the one GCC used.
+    const double yaw = kPi * unit(rng);
+    const double y = 0.06 * unit(rng);
+    const Pose2 start(0.12 + 0.05 * unit(rng), y, yaw);
     if (!findHandContacts(hand.parts(), shape, start, 0.0).empty()) continue;  // starts overlapping
     ++tried;
     PushOptions options;
@@ -343,8 +349,34 @@ TEST(PushSimulator, RandomPushesArePhysical) {
     expectHealthy(r, "trial " + std::to_string(trial));
     moved += r.moved;
   }
-  EXPECT_GT(tried, 40);
+  EXPECT_GT(tried, 200);
   EXPECT_GT(moved, tried / 2);
+}
+
+TEST(PushSimulator, AFastTurningObjectIsIntegratedInParts) {
+  // A thin polygon under centre pressure (c = 0.73 mm) spins about its centre of mass, by up to
+  // 40° per millimetre of travel. Integrated in whole 1 mm steps, its corner followed the chord
+  // instead of the arc and ended 0.81 mm inside the gripper; in parts of 1° it stays out.
+  const ConvexPolygon sliver({{0.0021263559873934612, -0.030006300907838141},
+                              {0.0036039735425030398, -0.030311326374961822},
+                              {0.0057701339626694981, -0.030547031302035326},
+                              {0.0085344161854353853, 0.02264324088621911},
+                              {0.0052514598947538283, 0.022665606239786508},
+                              {-0.0026300533634774801, 0.020316251532863049},
+                              {-0.013092175514259504, 0.0088194403924763375}});
+  const Pose2 start(0.12300518724987197, 0.030488495845576821, 1.2071899139513484);
+  PushOptions options;
+  options.distance = 0.3;
+  const PushResult r = simulatePush(Hand::pr2(), sliver, PressureDistribution::kCenter,
+                                    0.57213241185802, start, options);
+  expectHealthy(r, "sliver");
+  EXPECT_GT(r.diagnostics.splitSteps, 0);
+  EXPECT_LT(r.diagnostics.splitSteps, r.diagnostics.steps);
+  // An object that turns slowly is integrated in whole steps, as before.
+  const PushResult box =
+      simulatePush(Hand::pr2(), Box(Vec2(0.07, 0.05)), PressureDistribution::kUniform, kMu,
+                   Pose2(0.12, 0.03, degToRad(35.0)), options);
+  EXPECT_EQ(box.diagnostics.splitSteps, 0);
 }
 
 TEST(PushSimulator, StartingInOverlapIsProjectedOut) {

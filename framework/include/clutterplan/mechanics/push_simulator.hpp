@@ -17,6 +17,10 @@ namespace clutterplan {
 /// Overlap beyond this (after a step) is removed by translating the object out along the contact
 /// normal; smaller overlap is left to the velocity-level correction of the next step [m].
 inline constexpr double kPenetrationTolerance = 1e-4;
+/// The most an object may turn within one integration step [rad] (1°): a step in which it would
+/// turn more (a small limit surface spins an object about its centre of mass) is integrated in
+/// parts, so that its corners follow their arcs and no contact is met late.
+inline constexpr double kMaxTurnPerStep = 0.017453292519943295;
 /// Extra distance beyond what the hand can close in one step at which contacts are already
 /// considered (speculatively; they only act once they would close) [m].
 inline constexpr double kContactSlop = 1e-5;
@@ -45,6 +49,8 @@ struct PushDiagnostics {
   int freeSteps = 0;                ///< steps the hand travelled without touching the object
   int approximateSolves = 0;        ///< contact solves without an exact mode (see SolveStatus)
   int projections = 0;              ///< times overlap beyond kPenetrationTolerance was projected out
+  int splitSteps =
+      0;  ///< steps integrated in parts because the object turned faster than kMaxTurnPerStep
   double initialPenetration = 0.0;  ///< overlap of the start pose, projected out first [m]
   double maxPenetration = 0.0;  ///< deepest overlap at the start of any later step or at the end [m]
   double maxConeViolation = 0.0;  ///< max(|f_t| − μ f_n, −f_n) relative to the largest force
@@ -103,6 +109,7 @@ class CLUTTERPLAN_API PushSimulator {
   std::optional<GraspRegion> grasp_;
   double c_;
   double mu_;
+  double objectRadius_;  // the object's farthest point from its COM [m]
 };
 
 /// One-shot wrapper: builds a PushSimulator for `hand` and `object` (c from `pressure`) and

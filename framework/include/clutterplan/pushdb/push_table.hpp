@@ -31,8 +31,9 @@
 namespace clutterplan {
 
 /// Bumped whenever the mechanics engine or the way tables are filled changes results; part of the
-/// cache key, so old files are never loaded after such a change.
-inline constexpr std::uint32_t kPushEngineVersion = 2;
+/// cache key, so old files are never loaded after such a change. 3: steps in which the object
+/// turns more than kMaxTurnPerStep are integrated in parts.
+inline constexpr std::uint32_t kPushEngineVersion = 3;
 /// Version of the binary layout (header and records); see docs/pushdb.md. 2: rows record the
 /// hand part of their first contact.
 inline constexpr std::uint32_t kPushTableFormatVersion = 2;
