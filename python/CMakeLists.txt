@@ -16,7 +16,9 @@ set(CLUTTERPLAN_PYTHON_INSTALL_DIR
 set(package_dir "${PROJECT_BINARY_DIR}/python/clutterplan")
 
 file(GLOB module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-pybind11_add_module(clutterplan_python MODULE ${module_sources})
+# NO_EXTRAS: without pybind11's link-time optimisation, whose serial LTRANS warning was the one
+# line a fresh build printed (the bindings are thin; the work is in libclutterplan).
+pybind11_add_module(clutterplan_python MODULE NO_EXTRAS ${module_sources})
 target_link_libraries(clutterplan_python PRIVATE clutterplan::clutterplan)
 target_compile_options(clutterplan_python PRIVATE -Wall -Wextra -Wshadow)
 if(CLUTTERPLAN_WERROR)

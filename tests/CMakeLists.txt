@@ -162,3 +162,20 @@ add_test(NAME plugins.out_of_tree
                  -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree_plugin_test.cmake)
 set_tests_properties(plugins.out_of_tree PROPERTIES TIMEOUT 120)
+
+# The parallel loop's header is used directly by the core tests.
+if(TARGET clutterplan_tests_core)
+  target_link_libraries(clutterplan_tests_core PRIVATE TBB::tbb)
+endif()
+
+# Under ThreadSanitizer: a deliberate race in a parallel loop must be reported (the run would
+# otherwise pass just as well if TSan could not see the loops' threads).
+if(CLUTTERPLAN_SANITIZE MATCHES "thread")
+  add_executable(clutterplan_tsan_deliberate_race tsan/deliberate_race.cpp)
+  target_include_directories(clutterplan_tsan_deliberate_race PRIVATE ${PROJECT_SOURCE_DIR}/framework/src)
+  target_link_libraries(clutterplan_tsan_deliberate_race PRIVATE TBB::tbb)
+  add_test(NAME tsan.detects_a_race_in_a_parallel_loop COMMAND clutterplan_tsan_deliberate_race)
+  set_tests_properties(tsan.detects_a_race_in_a_parallel_loop PROPERTIES
+    ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1"
+    PASS_REGULAR_EXPRESSION "WARNING: ThreadSanitizer: data race")
+endif()

@@ -1,8 +1,5 @@
 #include "clutterplan/experiments/bench_runner.hpp"
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,6 +11,7 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/experiments/scene_complexity.hpp"
 #include "clutterplan/planning/planning_context.hpp"
+#include "core/parallel_for.hpp"
 
 namespace clutterplan {
 namespace {
@@ -171,12 +169,11 @@ BenchResult runBench(const BenchOptions& options) {
     options.progress(++runsDone, runsTotal);
   };
   const auto runStart = std::chrono::steady_clock::now();
-  tbb::task_arena arena(options.threads);
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, count, std::size_t{1}, [&](std::size_t k) {
+  detail::ParallelLoop(options.threads).run(count, 1, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
       outcomes[k] =
           runScene(options, scenes[k], static_cast<int>(indices[k]), models[k], onRunDone);
-    });
+    }
   });
   result.runSeconds = secondsSince(runStart);
 

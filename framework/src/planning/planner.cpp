@@ -1,14 +1,11 @@
 #include "clutterplan/planning/planner.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
 #include <random>
 
 #include "clutterplan/core/error.hpp"
+#include "core/parallel_for.hpp"
 
 namespace clutterplan {
 namespace {
@@ -73,7 +70,7 @@ PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningCon
   auto enough = [&] {
     return !request.evaluateAll && result.feasibleCount >= request.feasibleLimit;
   };
-  tbb::task_arena arena(request.threads);
+  detail::ParallelLoop loop(request.threads);
   const std::size_t batch = static_cast<std::size_t>(request.threads * kBatchPerThread);
   std::size_t done = 0;
   double evaluationSeconds = 0.0;  // summed over the evaluations kept in the result
@@ -86,14 +83,14 @@ PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningCon
     std::vector<ActionOutcome> evaluations(end - done);
     std::vector<double> durations(end - done, 0.0);
     std::vector<double> finishedAt(end - done, 0.0);  // seconds since t0
-    arena.execute([&] {
-      tbb::parallel_for(std::size_t{0}, evaluations.size(), [&](std::size_t i) {
+    loop.run(evaluations.size(), 1, [&](std::size_t begin, std::size_t stop) {
+      for (std::size_t i = begin; i < stop; ++i) {
         const auto start = std::chrono::steady_clock::now();
         evaluations[i] = primitive.evaluate(context, order[done + i], evaluationRequest);
         const auto finish = std::chrono::steady_clock::now();
         durations[i] = std::chrono::duration<double>(finish - start).count();
         finishedAt[i] = std::chrono::duration<double>(finish - t0).count();
-      });
+      }
     });
     // The first feasible one is known once it and every candidate before it have finished; the
     // rest of its batch (evaluated only to keep threads busy) does not count.

@@ -4,9 +4,6 @@
 #include <fmt/format.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +20,7 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/version.hpp"
 #include "clutterplan/mechanics/limit_surface.hpp"
+#include "core/parallel_for.hpp"
 #include "pushdb/contact_region.hpp"
 #include "pushdb/hash.hpp"
 #include "pushdb/table_format.hpp"
@@ -354,9 +352,9 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
   push.step = in.grid.simulationStep;
   push.sampleSpacing = in.grid.sampleSpacing;
 
-  auto work = [&](const tbb::blocked_range<std::size_t>& range) {
+  auto work = [&](std::size_t begin, std::size_t end) {
     PushSimulator simulator(in.hand.parts(), grasp, in.object, c, in.friction);
-    for (std::size_t row = range.begin(); row != range.end(); ++row) {
+    for (std::size_t row = begin; row != end; ++row) {
       if (stopped.load(std::memory_order_relaxed)) return;
       if (options.shouldStop && options.shouldStop()) {
         stopped.store(true);
@@ -401,13 +399,7 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
       }
     }
   };
-  if (options.threads == 1) {
-    work(tbb::blocked_range<std::size_t>(0, rowCount));
-  } else {
-    tbb::task_arena arena(options.threads);
-    arena.execute(
-        [&] { tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rowCount, 4), work); });
-  }
+  detail::ParallelLoop(options.threads).run(rowCount, 4, work);
 
   if (stopped.load()) return nullptr;
   // Serialise in row order: the image does not depend on the thread count.
