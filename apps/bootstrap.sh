@@ -4,7 +4,8 @@
 #                                 and replay it in Box2D
 #   bash apps/bootstrap.sh test   install what is missing, build, run the whole test suite, then
 #                                 build the fuzz targets with clang (ASan + UBSan) and run each
-#                                 on a fixed number of inputs (docs/hardening.md)
+#                                 on a fixed number of inputs, and most of the suite under the
+#                                 same sanitizers (docs/hardening.md)
 # Environment: CLUTTERPLAN_BUILD_DIR (default: build/ in the checkout), JOBS (default: nproc),
 # CLUTTERPLAN_FUZZ_BUILD_DIR (default: the build folder with -fuzz appended).
 set -euo pipefail
@@ -92,6 +93,14 @@ case "$mode" in
     cmake --build "$fuzz_dir" --parallel "$jobs" --target fuzz_scene_loader \
       fuzz_push_file_loader fuzz_plan_file_loaders fuzz_push_table_reader
     ctest --test-dir "$fuzz_dir" --output-on-failure --parallel "$jobs" -L fuzz
+    # The suite under the same ASan + UBSan build, but for the groups that run the app's
+    # commands end to end (cli, experiments: two thirds of its time under ASan; they run in the
+    # normal build above). docs/hardening.md, "Sanitizers".
+    cmake --build "$fuzz_dir" --parallel "$jobs"
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" \
+      ctest --test-dir "$fuzz_dir" --output-on-failure --parallel "$jobs" -LE fuzz \
+      -E '^(cli|experiments)\.'
     ;;
   *)
     echo "usage: bash apps/bootstrap.sh demo|test" >&2
