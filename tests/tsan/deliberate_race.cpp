@@ -1,7 +1,7 @@
 // Built only under ThreadSanitizer: two ranges of a parallel loop write one counter without
 // synchronisation. The test `tsan.detects_a_race_in_a_parallel_loop` expects TSan to report it,
 // which shows that the TSan run sees the framework's loops (docs/hardening.md, "Sanitizers").
-#include <chrono>
+#include <atomic>
 #include <cstdio>
 #include <thread>
 
@@ -9,9 +9,12 @@
 
 int main() {
   long counter = 0;
-  // Two ranges, each taking 50 ms, so that each of the two threads takes one.
+  // Two ranges of one index each; each waits for the other to start (a relaxed counter, which
+  // orders nothing), so that the two threads take one each and both write the counter.
+  std::atomic<int> started{0};
   clutterplan::detail::ParallelLoop(2).run(2, 1, [&](std::size_t, std::size_t) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    started.fetch_add(1, std::memory_order_relaxed);
+    while (started.load(std::memory_order_relaxed) < 2) std::this_thread::yield();
     counter += 1;  // the race
   });
   std::printf("%ld\n", counter);

@@ -23,6 +23,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 #else
@@ -73,7 +74,11 @@ class ParallelLoop {
     const std::size_t ranges = (n + grain - 1) / grain;
     std::vector<std::thread> pool;
     for (std::size_t t = 1; t < std::min(static_cast<std::size_t>(threads_), ranges); ++t) {
-      pool.emplace_back(worker);
+      try {
+        pool.emplace_back(worker);
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: the ones running (and this one) do all the ranges
+      }
     }
     worker();
     for (std::thread& thread : pool) thread.join();

@@ -163,18 +163,24 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
   auto advance = [&](const Pose2& q, double t, double dt, const Twist& V) {
     if (std::abs(V.z()) * dt <= kMaxTurnPerStep) return integrateBodyTwist(q, V, dt);
     const double shortest = dt / kMaxStepParts;
+    // The part that turns about kMaxTurnPerStep under W, never shorter than `shortest`, and the
+    // whole remainder when less than `shortest` would be left after it.
     auto partFor = [&](const Twist& W, double left) {
-      const double turn = std::abs(W.z()) * left;
-      return turn <= kMaxTurnPerStep ? left : std::max(shortest, kMaxTurnPerStep / std::abs(W.z()));
+      if (std::abs(W.z()) * left <= kMaxTurnPerStep) return left;
+      const double part = std::max(shortest, kMaxTurnPerStep / std::abs(W.z()));
+      return left - part < shortest ? left : part;
     };
     Pose2 p = q;
     Twist W = V;
     double done = 0.0;
-    for (int part = 0; part < kMaxStepParts && dt - done > 1e-15; ++part) {
+    double unused = 0.0;  // the step's start was measured by the caller
+    for (int part = 0; part < kMaxStepParts && done < dt; ++part) {
       const double left = dt - done;
       double hp = part + 1 == kMaxStepParts ? left : partFor(W, left);
-      const double reach = kSpeculativeSteps * hp + kContactSlop + kMaxTurnPerStep * objectRadius_;
-      HandContactSet sub = settle(p, t + done, reach, diag.maxPenetration);
+      // Far enough out for a corner swinging in as fast as the last part turned.
+      const double turn = std::min(kPi, std::max(kMaxTurnPerStep, std::abs(W.z()) * hp));
+      const double reach = kSpeculativeSteps * hp + kContactSlop + turn * objectRadius_;
+      HandContactSet sub = settle(p, t + done, reach, part == 0 ? unused : diag.maxPenetration);
       std::sort(sub.contacts.begin(), sub.contacts.begin() + sub.count,
                 [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
       W = sub.count == 0 ? Twist::Zero() : solve(sub, p, t + done, hp);
@@ -183,7 +189,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
         W = solve(sub, p, t + done, hp);
       }
       p = integrateBodyTwist(p, W, hp);
-      done += hp;
+      done = hp == left ? dt : done + hp;
     }
     return p;
   };
@@ -218,7 +224,8 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
     Pose2 nextPose = set.count == 0 ? pose : advance(pose, s, hStep, V);
 
     if (grasp_ && !result.graspableTravel && graspable(nextPose, sNext)) {
-      // Interpolate where the COM crossed the fingertip line; the pose is linear within a step.
+      // Interpolate where the COM crossed the fingertip line, as if the pose were linear within
+      // the step (it nearly is, but for a step integrated in parts).
       const double before = objectInHand(pose, s).x() - grasp_->fingertipX;
       const double after = objectInHand(nextPose, sNext).x() - grasp_->fingertipX;
       double sCross = sNext;

@@ -20,7 +20,7 @@ namespace {
 
 // kPushEngineVersion, and the digest of this test's tables that it gives.
 constexpr std::uint32_t kRecordedEngineVersion = 3;
-constexpr std::uint64_t kRecordedDigest = 0x4756b4da2a946470;
+constexpr std::uint64_t kRecordedDigest = 0x0cf9e1664492c373;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;

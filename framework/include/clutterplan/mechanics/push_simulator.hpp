@@ -52,7 +52,8 @@ struct PushDiagnostics {
   int splitSteps =
       0;  ///< steps integrated in parts because the object turned faster than kMaxTurnPerStep
   double initialPenetration = 0.0;  ///< overlap of the start pose, projected out first [m]
-  double maxPenetration = 0.0;  ///< deepest overlap at the start of any later step or at the end [m]
+  double maxPenetration =
+      0.0;  ///< deepest overlap at the start of any later step or part of one, or at the end [m]
   double maxConeViolation = 0.0;  ///< max(|f_t| − μ f_n, −f_n) relative to the largest force
   double minHandPower = 0.0;      ///< min over steps of Σ f·vp / Σ|f| (≥ 0: the hand does work)
 };
