@@ -27,6 +27,12 @@ Pose2 objectInHand(const Pose2& X_H0O, double s) {
   return Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw());
 }
 
+// Nearest first: the solver keeps the first kMaxSolverContacts.
+void sortByGap(HandContactSet& set) {
+  std::sort(set.contacts.begin(), set.contacts.begin() + set.count,
+            [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
+}
+
 void validateInputs(double c, double mu) {
   if (!(std::isfinite(c) && c >= 0.0)) {
     throw InvalidArgument(fmt::format("push: limit-surface radius c must be >= 0, got {}", c));
@@ -181,8 +187,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
       const double turn = std::min(kPi, std::max(kMaxTurnPerStep, std::abs(W.z()) * hp));
       const double reach = kSpeculativeSteps * hp + kContactSlop + turn * objectRadius_;
       HandContactSet sub = settle(p, t + done, reach, part == 0 ? unused : diag.maxPenetration);
-      std::sort(sub.contacts.begin(), sub.contacts.begin() + sub.count,
-                [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
+      sortByGap(sub);
       W = sub.count == 0 ? Twist::Zero() : solve(sub, p, t + done, hp);
       if (part + 1 < kMaxStepParts && partFor(W, hp) < 0.5 * hp) {
         hp = partFor(W, hp);  // it turns faster here than the last part did
@@ -212,8 +217,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
       stepsTaken = std::min(stepsTaken, totalSteps - i);
       diag.freeSteps += static_cast<int>(stepsTaken);
     } else {
-      std::sort(set.contacts.begin(), set.contacts.begin() + set.count,
-                [](const HandContact& a, const HandContact& b) { return a.gap < b.gap; });
+      sortByGap(set);
       V = solve(set, pose, s, hStep);
       ++diag.steps;
       if (std::abs(V.z()) * hStep > kMaxTurnPerStep) ++diag.splitSteps;

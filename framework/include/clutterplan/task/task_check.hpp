@@ -19,7 +19,8 @@ namespace clutterplan {
 struct CLUTTERPLAN_API TaskReplay {
   std::vector<PressureDistribution> objectPressures;  ///< per object, scene order
   std::vector<PressureCheck> steps;                   ///< one replay per step, in order
-  /// Why it disagrees, each sentence naming its step ("step 2: the hand's transit touches 'can'", "step 3: 'can' is set down on 'mug'").
+  /// Why it disagrees, each sentence naming its step ("step 2: the hand's transit touches 'can'",
+  /// "step 3: 'can' is set down on 'mug'").
   std::vector<std::string> disagreements;
   bool targetGrasped = false;  ///< by the last step
   bool agrees = false;         ///< no disagreements
