@@ -33,6 +33,9 @@ foreach(dir IN LISTS unit_dirs)
   gtest_discover_tests(${target} TEST_PREFIX "${group}." DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "CLUTTERPLAN_CACHE_DIR=${PROJECT_BINARY_DIR}/test-cache")
 endforeach()
+# The trajectory codec is private to the library (hidden symbols): its test compiles it in.
+target_sources(clutterplan_tests_pushdb
+               PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/pushdb/trajectory_codec.cpp)
 
 # Lower layers never include higher ones.
 add_test(NAME architecture.layering

@@ -14,6 +14,7 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/pushdb/push_table.hpp"
 #include "pushdb/table_storage.hpp"
+#include "pushdb/trajectory_codec.hpp"
 
 namespace clutterplan {
 
@@ -38,18 +39,53 @@ constexpr int kGraspableSearchSamples = 3;
 
 bool hasContact(const RowRecord& r) { return (r.flags & pushdb_detail::kRowContact) != 0; }
 
+// The decoded block `block` (of `count` samples) of a table. A sample is decoded from its block's
+// first, and lookups read the same few rows at many travels (a push, its trajectory, the search
+// for the graspable travel), so each thread keeps the blocks it decoded last, keyed by the
+// table's serial (never reused in a process) and the block's index.
+const SampleRecord* decodedBlock(const PushTable::Storage& st, std::uint64_t block,
+                                 std::uint32_t count) {
+  struct Entry {
+    std::uint64_t serial = 0;  // 0: empty
+    std::uint64_t block = 0;
+    std::array<SampleRecord, pushdb_detail::kBlockSamples> samples{};
+  };
+  constexpr std::size_t kEntries = 16;
+  thread_local std::array<Entry, kEntries> cache;
+  const std::uint64_t mixed = (block ^ (st.serial << 40)) * 0x9E3779B97F4A7C15ull;
+  Entry& e = cache[static_cast<std::size_t>(mixed >> 60) % kEntries];
+  if (e.serial != st.serial || e.block != block) {
+    const pushdb_detail::BlockRecord& record = st.blocks[block];
+    const auto* stream = reinterpret_cast<const std::uint8_t*>(st.stream);
+    // The load (or the build) decoded every block once already, so this cannot fail.
+    (void)pushdb_detail::decodeBlock(record, count, stream + record.streamOffset,
+                                     st.header.streamSize - record.streamOffset, e.samples.data());
+    e.serial = st.serial;
+    e.block = block;
+  }
+  return e.samples.data();
+}
+
+// Stored sample i (< sampleCount) of a row.
+SampleRecord storedSample(const PushTable::Storage& st, const RowRecord& r, std::uint64_t i) {
+  const std::uint64_t b = i / pushdb_detail::kBlockSamples;
+  const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
+      pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
+  return decodedBlock(st, r.firstBlock + b, count)[i % pushdb_detail::kBlockSamples];
+}
+
 // Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
-// as raw numbers (no trigonometry).
-SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double spacing,
-                       double travel) {
-  const SampleRecord* s = samples + r.firstSample;
+// as raw numbers (no trigonometry; the yaw is not wrapped).
+SampleRecord rowSample(const PushTable::Storage& st, const RowRecord& r, double travel) {
+  const double spacing = st.header.sampleSpacing;
   const std::uint32_t last = r.sampleCount - 1;
   auto sample = [&](std::uint64_t i) -> SampleRecord {
-    if (i <= last) return s[i];
+    if (i <= last) return storedSample(st, r, i);
+    const SampleRecord end = storedSample(st, r, last);
     if (static_cast<Tail>(r.tail) == Tail::kCarried) {
-      return {s[last].x + static_cast<double>(i - last) * spacing, s[last].y, s[last].yaw};
+      return {end.x + static_cast<double>(i - last) * spacing, end.y, end.yaw};
     }
-    return s[last];
+    return end;
   };
   const double t = std::max(0.0, travel / spacing);
   const double nearest = std::round(t);
@@ -60,7 +96,7 @@ SampleRecord rowSample(const RowRecord& r, const SampleRecord* samples, double s
   const double f = t - static_cast<double>(i);
   const SampleRecord a = sample(i);
   const SampleRecord b = sample(i + 1);
-  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * wrapAngle(b.yaw - a.yaw)};
+  return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)};
 }
 
 // Callers often prepare the same pose again (a push and then its trajectory): the contact
@@ -132,12 +168,10 @@ const char* toString(PushLookupDoubt doubt) {
 }
 
 const RowRecord* PushTable::rows() const { return storage_->rows; }
-const void* PushTable::samples() const { return storage_->samples; }
 double PushTable::storedSpacing() const { return storage_->header.sampleSpacing; }
 
 Pose2 PushTable::rowPose(int row, double travel) const {
-  const SampleRecord s =
-      rowSample(storage_->rows[row], storage_->samples, storage_->header.sampleSpacing, travel);
+  const SampleRecord s = rowSample(*storage_, storage_->rows[row], travel);
   return Pose2(s.x, s.y, wrapAngle(s.yaw));
 }
 
@@ -237,8 +271,7 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
 // the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the free
 // travel is added along x. One sine and cosine per row.
 PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) const {
-  const auto* samples = static_cast<const SampleRecord*>(table_->samples());
-  const SampleRecord P = rowSample(*c.row, samples, table_->storedSpacing(), contactTravel);
+  const SampleRecord P = rowSample(table_->storage(), *c.row, contactTravel);
   const double turn = P.yaw - c.yawK;
   const double cs = std::cos(turn);
   const double sn = std::sin(turn);
@@ -250,9 +283,7 @@ Pose2 PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
   const double contactTravel = s - freeTravel_;
   if (rowless_) return X_HO_;
   if (method_ == PushLookupMethod::kNearestHandOffset) {
-    const auto* samples = static_cast<const SampleRecord*>(table_->samples());
-    const SampleRecord P =
-        rowSample(*nearest_.row, samples, table_->storedSpacing(), contactTravel);
+    const SampleRecord P = rowSample(table_->storage(), *nearest_.row, contactTravel);
     return Pose2(P.x + freeTravel_ + nearest_.dx, P.y + nearest_.dy,
                  wrapAngle(P.yaw + wrapAngle(X_HO_.yaw() - nearest_.yawK)));
   }

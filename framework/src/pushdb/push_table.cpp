@@ -14,7 +14,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <string_view>
 
 #include "clutterplan/core/atomic_file.hpp"
 #include "clutterplan/core/error.hpp"
@@ -25,18 +27,17 @@
 #include "pushdb/hash.hpp"
 #include "pushdb/table_format.hpp"
 #include "pushdb/table_storage.hpp"
+#include "pushdb/trajectory_codec.hpp"
 
 namespace clutterplan {
 
+using pushdb_detail::BlockRecord;
 using pushdb_detail::FileHeader;
 using pushdb_detail::RowRecord;
 using pushdb_detail::SampleRecord;
 using pushdb_detail::Tail;
 
 namespace {
-
-// Tail detection: samples within this of the tail rule are not stored [m, rad].
-constexpr double kTailTolerance = 1e-10;
 
 // ---------------------------------------------------------------------------------------------
 // Canonical key encoding: little-endian fixed-width fields, +0.0 for zeros.
@@ -75,11 +76,18 @@ class KeyWriter {
     f64(X.y());
     f64(X.yaw());
   }
+  void bytes(std::string_view b) { bytes_.append(b); }
+  std::string_view view() const { return bytes_; }
   std::string take() { return std::move(bytes_); }
 
  private:
   std::string bytes_;
 };
+
+// The engine's answer to the key's probe pushes (defined with the key).
+std::string engineFingerprint(std::string_view inputs, const PushTableInputs& in);
+// Fingerprints a process keeps (of different inputs) before it forgets them all.
+constexpr std::size_t kKnownFingerprints = 64;
 
 struct GridLayout {
   int yCount;
@@ -112,8 +120,9 @@ std::uint64_t headerChecksumOf(FileHeader header) {
   return pushdb_detail::hash64(&header, sizeof header);
 }
 
-// Trims a simulated trajectory: the shortest prefix after which a tail rule reproduces every
-// remaining sample within kTailTolerance.
+// Trims a simulated trajectory: the shortest prefix after which a tail rule, applied to the
+// last kept sample as it is stored (quantised), reproduces every remaining sample within half a
+// quantisation step, as close as a stored sample is.
 struct Trimmed {
   std::size_t count;
   Tail tail;
@@ -122,36 +131,40 @@ struct Trimmed {
 Trimmed trimTrajectory(const std::vector<SampleRecord>& s, double spacing) {
   const std::size_t n = s.size();
   if (n <= 1) return {n, Tail::kNone};
-  auto close = [](double a, double b) { return std::abs(a - b) <= kTailTolerance; };
-  auto closeYaw = [](double a, double b) { return std::abs(wrapAngle(a - b)) <= kTailTolerance; };
-  // At rest: every later sample equals the anchor.
+  using pushdb_detail::kPositionQuantum;
+  using pushdb_detail::kYawQuantum;
+  using pushdb_detail::quantised;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  struct Range {
+    double lo = kInf;
+    double hi = -kInf;
+    void add(double v) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    bool within(double anchor, double tolerance) const {
+      return anchor - tolerance <= lo && hi <= anchor + tolerance;
+    }
+  };
+  const double positionTolerance = 0.5 * kPositionQuantum;
+  const double yawTolerance = 0.5 * kYawQuantum;
+  // Ranges of the samples after the anchor a: x, y, yaw, and x − i·spacing (carried).
+  Range x, y, yaw, carriedX;
   std::size_t rest = n - 1;
-  while (rest > 0 && close(s[rest - 1].x, s[n - 1].x) && close(s[rest - 1].y, s[n - 1].y) &&
-         closeYaw(s[rest - 1].yaw, s[n - 1].yaw)) {
-    --rest;
-  }
-  // Carried: x advances by the spacing per sample, y and yaw fixed. Verified from the anchor.
   std::size_t carried = n - 1;
-  while (carried > 0) {
-    const SampleRecord& a = s[carried - 1];
-    const SampleRecord& b = s[n - 1];
-    if (!(close(a.x + static_cast<double>(n - carried) * spacing, b.x) && close(a.y, b.y) &&
-          closeYaw(a.yaw, b.yaw))) {
-      break;
-    }
-    --carried;
-  }
-  for (std::size_t i = carried + 1; i < n; ++i) {
-    if (!close(s[carried].x + static_cast<double>(i - carried) * spacing, s[i].x)) {
-      carried = n - 1;
-      break;
-    }
-  }
-  // Anything that stays within tolerance of the anchor was accepted as "rest".
-  for (std::size_t i = rest + 1; i < n; ++i) {
-    if (!close(s[rest].x, s[i].x) || !close(s[rest].y, s[i].y)) {
-      rest = n - 1;
-      break;
+  for (std::size_t a = n - 1; a-- > 0;) {
+    const SampleRecord& next = s[a + 1];
+    x.add(next.x);
+    y.add(next.y);
+    yaw.add(next.yaw);
+    carriedX.add(next.x - static_cast<double>(a + 1) * spacing);
+    const SampleRecord anchor{quantised(s[a].x, kPositionQuantum),
+                              quantised(s[a].y, kPositionQuantum),
+                              quantised(s[a].yaw, kYawQuantum)};
+    if (!y.within(anchor.y, positionTolerance) || !yaw.within(anchor.yaw, yawTolerance)) continue;
+    if (x.within(anchor.x, positionTolerance)) rest = a;
+    if (carriedX.within(anchor.x - static_cast<double>(a) * spacing, positionTolerance)) {
+      carried = a;
     }
   }
   if (rest == n - 1 && carried == n - 1) return {n, Tail::kNone};
@@ -231,9 +244,31 @@ std::string pushTableKeyBytes(const PushTableInputs& in) {
   w.f64(in.grid.distance);
   w.f64(in.grid.sampleSpacing);
   w.f64(in.grid.simulationStep);
-  // Engine fingerprint: a few short pushes of this very object, so that a change of the
-  // mechanics that nobody recorded in kPushEngineVersion still changes the key (for the common
-  // case that it changes these pushes).
+  w.bytes(engineFingerprint(w.view(), in));
+  return w.take();
+}
+
+PushTableKey pushTableKey(const PushTableInputs& inputs) {
+  const std::string bytes = pushTableKeyBytes(inputs);
+  const auto [low, high] = pushdb_detail::hash128(bytes.data(), bytes.size());
+  return {low, high};
+}
+
+namespace {
+
+// Engine fingerprint: a few short pushes of this very object, so that a change of the mechanics
+// that nobody recorded in kPushEngineVersion still changes the key (for the common case that it
+// changes these pushes). They depend only on the inputs written before them (`inputs`), and every
+// load asks for them again, so each process keeps the last few.
+std::string engineFingerprint(std::string_view inputs, const PushTableInputs& in) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string, std::less<>> known;
+  {
+    std::lock_guard lock(mutex);
+    if (const auto it = known.find(inputs); it != known.end()) return it->second;
+  }
+  KeyWriter w;
+  const auto grasp = graspRegionOf(in.hand);
   const pushdb_detail::ContactRegion region(in.hand.parts(), in.object);
   PushSimulator simulator(in.hand.parts(), grasp, in.object,
                           limitSurfaceRadius(in.object, in.pressure), in.friction);
@@ -249,14 +284,14 @@ std::string pushTableKeyBytes(const PushTableInputs& in) {
     w.pose(r.finalPose());
     w.f64(r.graspableTravel.value_or(-1.0));
   }
-  return w.take();
+  std::string fingerprint = w.take();
+  std::lock_guard lock(mutex);
+  if (known.size() >= kKnownFingerprints) known.clear();
+  known.emplace(std::string(inputs), fingerprint);
+  return fingerprint;
 }
 
-PushTableKey pushTableKey(const PushTableInputs& inputs) {
-  const std::string bytes = pushTableKeyBytes(inputs);
-  const auto [low, high] = pushdb_detail::hash128(bytes.data(), bytes.size());
-  return {low, high};
-}
+}  // namespace
 
 // -----------------------------------------------------------------------------------------------
 // Storage: the file image, owned or mapped.
@@ -281,6 +316,8 @@ PushTable::PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> sto
 PushTable::~PushTable() = default;
 
 std::span<const std::byte> PushTable::bytes() const { return {storage_->data, storage_->size}; }
+
+std::size_t PushTable::sizeBytes() const { return storage_->size; }
 
 void PushTable::save(const std::filesystem::path& file) const {
   writeFileAtomically(
@@ -339,7 +376,7 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
 
   struct Slot {
     RowRecord record{};
-    std::vector<SampleRecord> samples;
+    pushdb_detail::CodedRow coded;
   };
   std::vector<Slot> slots(rowCount);
   std::atomic<std::size_t> done{0};
@@ -373,15 +410,19 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
         std::vector<SampleRecord> samples;
         samples.reserve(result.trajectory.size());
         for (const PushSample& s : result.trajectory) {
-          samples.push_back({s.X_H0O.x(), s.X_H0O.y(), s.X_H0O.yaw()});
+          // The yaw unwrapped along the row: its steps are small, so they code short.
+          const double unwrapped =
+              samples.empty() ? s.X_H0O.yaw()
+                              : samples.back().yaw + wrapAngle(s.X_H0O.yaw() - samples.back().yaw);
+          samples.push_back({s.X_H0O.x(), s.X_H0O.y(), unwrapped});
         }
         const Trimmed t = trimTrajectory(samples, in.grid.sampleSpacing);
         samples.resize(t.count);
-        slot.samples = std::move(samples);
+        slot.coded = pushdb_detail::encodeRow(samples);
         slot.record.contactX = iv->hi;
         slot.record.rearX = iv->lo;
         slot.record.graspableTravel = result.graspableTravel ? *result.graspableTravel : -1.0;
-        slot.record.sampleCount = checkedU32(slot.samples.size(), "samples per row");
+        slot.record.sampleCount = checkedU32(samples.size(), "samples per row");
         slot.record.tail = static_cast<std::uint8_t>(t.tail);
         slot.record.flags = static_cast<std::uint8_t>(
             pushdb_detail::kRowContact | (result.moved ? pushdb_detail::kRowMoved : 0));
@@ -403,10 +444,18 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
 
   if (stopped.load()) return nullptr;
   // Serialise in row order: the image does not depend on the thread count.
-  std::uint64_t sampleCount = 0;
+  std::uint64_t blockCount = 0;
+  std::uint64_t streamSize = 0;
   for (Slot& slot : slots) {
-    slot.record.firstSample = sampleCount;
-    sampleCount += slot.samples.size();
+    slot.record.firstBlock = blockCount;
+    blockCount += slot.coded.blocks.size();
+    for (auto& block : slot.coded.blocks) {
+      const std::uint64_t offset = block.streamOffset + streamSize;
+      CLUTTERPLAN_INVARIANT(offset <= std::numeric_limits<std::uint32_t>::max(),
+                            "push table: residual stream over 4 GB");
+      block.streamOffset = static_cast<std::uint32_t>(offset);
+    }
+    streamSize += slot.coded.stream.size();
   }
   FileHeader h{};
   std::memcpy(h.magic, pushdb_detail::kMagic, sizeof h.magic);
@@ -426,14 +475,18 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
   h.sampleSpacing = in.grid.sampleSpacing;
   h.rowCount = rowCount;
   h.rowStride = sizeof(RowRecord);
-  h.sampleStride = sizeof(SampleRecord);
-  h.sampleCount = sampleCount;
+  h.blockStride = sizeof(BlockRecord);
+  h.blockCount = blockCount;
   h.rowsOffset = pushdb_detail::kHeaderSize;
-  h.samplesOffset = pushdb_detail::alignUp(h.rowsOffset + rowCount * sizeof(RowRecord));
+  h.blocksOffset = pushdb_detail::alignUp(h.rowsOffset + rowCount * sizeof(RowRecord));
+  h.streamOffset = pushdb_detail::alignUp(h.blocksOffset + blockCount * sizeof(BlockRecord));
+  h.streamSize = streamSize;
   h.payloadOffset = pushdb_detail::kHeaderSize;
-  const std::uint64_t fileSize =
-      pushdb_detail::alignUp(h.samplesOffset + sampleCount * sizeof(SampleRecord));
+  const std::uint64_t fileSize = pushdb_detail::alignUp(h.streamOffset + streamSize);
   h.payloadSize = fileSize - h.payloadOffset;
+  h.positionQuantum = pushdb_detail::kPositionQuantum;
+  h.yawQuantum = pushdb_detail::kYawQuantum;
+  h.blockSamples = pushdb_detail::kBlockSamples;
   const std::string producer = producerString();
   std::memcpy(h.producer, producer.data(), std::min(producer.size(), sizeof h.producer - 1));
 
@@ -441,11 +494,15 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
   storage->owned.assign(fileSize / 8, 0);
   auto* base = reinterpret_cast<std::byte*>(storage->owned.data());
   for (std::size_t row = 0; row < rowCount; ++row) {
-    std::memcpy(base + h.rowsOffset + row * sizeof(RowRecord), &slots[row].record,
-                sizeof(RowRecord));
-    if (!slots[row].samples.empty()) {
-      std::memcpy(base + h.samplesOffset + slots[row].record.firstSample * sizeof(SampleRecord),
-                  slots[row].samples.data(), slots[row].samples.size() * sizeof(SampleRecord));
+    const Slot& slot = slots[row];
+    std::memcpy(base + h.rowsOffset + row * sizeof(RowRecord), &slot.record, sizeof(RowRecord));
+    if (!slot.coded.blocks.empty()) {
+      std::memcpy(base + h.blocksOffset + slot.record.firstBlock * sizeof(BlockRecord),
+                  slot.coded.blocks.data(), slot.coded.blocks.size() * sizeof(BlockRecord));
+    }
+    if (!slot.coded.stream.empty()) {
+      std::memcpy(base + h.streamOffset + slot.coded.blocks.front().streamOffset,
+                  slot.coded.stream.data(), slot.coded.stream.size());
     }
   }
   h.payloadChecksum = pushdb_detail::hash64(base + h.payloadOffset, h.payloadSize);
@@ -547,17 +604,22 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
   }
   // Sizes: the header is trusted from here on (checksummed), but check its arithmetic anyway.
   const GridLayout g = layoutOf(inputs, storage->region);
+  const std::uint64_t rowsEnd = h.rowsOffset + h.rowCount * sizeof(RowRecord);
   const bool shapeOk =
-      h.rowStride == sizeof(RowRecord) && h.sampleStride == sizeof(SampleRecord) &&
+      h.rowStride == sizeof(RowRecord) && h.blockStride == sizeof(BlockRecord) &&
+      h.blockSamples == pushdb_detail::kBlockSamples &&
+      h.positionQuantum == pushdb_detail::kPositionQuantum &&
+      h.yawQuantum == pushdb_detail::kYawQuantum &&
       h.yCount == static_cast<std::uint32_t>(g.yCount) &&
       h.yawCount == static_cast<std::uint32_t>(g.yawCount) &&
       h.rowCount == static_cast<std::uint64_t>(g.yCount) * g.yawCount &&
       h.payloadOffset == pushdb_detail::kHeaderSize && h.rowsOffset == pushdb_detail::kHeaderSize &&
-      h.samplesOffset == pushdb_detail::alignUp(h.rowsOffset + h.rowCount * sizeof(RowRecord)) &&
-      h.sampleCount < (std::uint64_t{1} << 40) &&
-      h.payloadSize ==
-          pushdb_detail::alignUp(h.samplesOffset + h.sampleCount * sizeof(SampleRecord)) -
-              h.payloadOffset;
+      h.blockCount < (std::uint64_t{1} << 36) &&
+      h.streamSize <= std::numeric_limits<std::uint32_t>::max() &&
+      h.blocksOffset == pushdb_detail::alignUp(rowsEnd) &&
+      h.streamOffset ==
+          pushdb_detail::alignUp(h.blocksOffset + h.blockCount * sizeof(BlockRecord)) &&
+      h.payloadSize == pushdb_detail::alignUp(h.streamOffset + h.streamSize) - h.payloadOffset;
   if (!shapeOk) return fail(LoadProblem::kCorruptHeader, "inconsistent sizes");
   if (h.payloadOffset + h.payloadSize > fileSize) {
     return fail(LoadProblem::kTruncated, fmt::format("{} bytes, the header says {}", fileSize,
@@ -571,18 +633,39 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
     return fail(LoadProblem::kCorruptPayload, "payload checksum mismatch");
   }
   storage->bind();
-  // Records must point inside the sample array (a checksum guards against accidents, this
-  // against a bug in a producer).
+  // The rows' blocks must follow each other in row order and decode to exactly the bytes
+  // between them (a checksum guards against accidents, this against a bug in a producer); from
+  // here on a lookup reads only what this pass has read.
   const std::uint64_t maxSamples =
       std::lround(inputs.grid.distance / inputs.grid.sampleSpacing) + 1;
+  const auto* stream = reinterpret_cast<const std::uint8_t*>(storage->stream);
+  std::uint64_t nextBlock = 0;
+  std::uint64_t nextByte = 0;
+  std::array<SampleRecord, pushdb_detail::kBlockSamples> decoded{};
   for (std::uint64_t i = 0; i < h.rowCount; ++i) {
     const RowRecord& r = storage->rows[i];
     const bool contact = (r.flags & pushdb_detail::kRowContact) != 0;
-    if (r.firstSample > h.sampleCount || r.sampleCount > h.sampleCount - r.firstSample ||
-        r.sampleCount > maxSamples || (contact && r.sampleCount == 0) || r.tail > 2 ||
-        (contact && (r.firstPart == 0 || r.firstPart > inputs.hand.parts().size()))) {
-      return fail(LoadProblem::kCorruptPayload, fmt::format("row {} is inconsistent", i));
+    const std::uint64_t blocks = (std::uint64_t{r.sampleCount} + pushdb_detail::kBlockSamples - 1) /
+                                 pushdb_detail::kBlockSamples;
+    bool ok = r.firstBlock == nextBlock && blocks <= h.blockCount - nextBlock &&
+              r.sampleCount <= maxSamples && contact == (r.sampleCount > 0) && r.tail <= 2 &&
+              (!contact || (r.firstPart > 0 && r.firstPart <= inputs.hand.parts().size()));
+    for (std::uint64_t b = 0; ok && b < blocks; ++b) {
+      const BlockRecord& block = storage->blocks[nextBlock + b];
+      const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
+          pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
+      ok = block.streamOffset == nextByte;
+      if (!ok) break;
+      const std::size_t used = pushdb_detail::decodeBlock(block, count, stream + nextByte,
+                                                          h.streamSize - nextByte, decoded.data());
+      ok = used > 0 || count == 1;
+      nextByte += used;
     }
+    if (!ok) return fail(LoadProblem::kCorruptPayload, fmt::format("row {} is inconsistent", i));
+    nextBlock += blocks;
+  }
+  if (nextBlock != h.blockCount || nextByte != h.streamSize) {
+    return fail(LoadProblem::kCorruptPayload, "blocks or residuals that no row uses");
   }
   out.problem = LoadProblem::kNone;
   out.table = std::shared_ptr<const PushTable>(new PushTable(inputs, std::move(storage)));

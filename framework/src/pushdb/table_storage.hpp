@@ -3,6 +3,7 @@
 // record arrays bound and the contact region of its inputs. Private to pushdb.
 #include <sys/mman.h>
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -21,21 +22,30 @@ struct PushTable::Storage {
   const std::byte* data = nullptr;
   std::size_t size = 0;
   const pushdb_detail::RowRecord* rows = nullptr;
-  const pushdb_detail::SampleRecord* samples = nullptr;
+  const pushdb_detail::BlockRecord* blocks = nullptr;
+  const std::byte* stream = nullptr;  // the residual bytes
   pushdb_detail::FileHeader header{};
   pushdb_detail::ContactRegion region;
+  /// Unique among the process's tables, never reused: keys the lookups' decoded-block cache.
+  std::uint64_t serial;
 
-  explicit Storage(pushdb_detail::ContactRegion r) : region(std::move(r)) {}
+  explicit Storage(pushdb_detail::ContactRegion r) : region(std::move(r)), serial(nextSerial()) {}
   ~Storage() {
     if (map != nullptr) ::munmap(map, mapSize);
   }
   Storage(const Storage&) = delete;
   Storage& operator=(const Storage&) = delete;
 
+  static std::uint64_t nextSerial() {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+  }
+
   void bind() {
     std::memcpy(&header, data, sizeof header);
     rows = reinterpret_cast<const pushdb_detail::RowRecord*>(data + header.rowsOffset);
-    samples = reinterpret_cast<const pushdb_detail::SampleRecord*>(data + header.samplesOffset);
+    blocks = reinterpret_cast<const pushdb_detail::BlockRecord*>(data + header.blocksOffset);
+    stream = data + header.streamOffset;
   }
 };
 

@@ -19,8 +19,8 @@ namespace clutterplan {
 namespace {
 
 // kPushEngineVersion, and the digest of this test's tables that it gives.
-constexpr std::uint32_t kRecordedEngineVersion = 3;
-constexpr std::uint64_t kRecordedDigest = 0x0cf9e1664492c373;
+constexpr std::uint32_t kRecordedEngineVersion = 4;
+constexpr std::uint64_t kRecordedDigest = 0xa61759875af345b0;
 
 std::uint64_t fnv1a(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;

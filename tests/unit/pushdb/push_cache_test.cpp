@@ -58,7 +58,7 @@ pushdb_detail::FileHeader headerOf(const std::string& bytes) {
 std::string withHeader(std::string bytes, pushdb_detail::FileHeader h) {
   h.headerChecksum = 0;
   h.headerChecksum = XXH3_64bits(&h, sizeof h);
-  std::memcpy(bytes.data(), &h, sizeof h);
+  bytes.replace(0, std::min(bytes.size(), sizeof h), reinterpret_cast<const char*>(&h), sizeof h);
   return bytes;
 }
 
@@ -96,7 +96,8 @@ TEST_F(PushCache, RoundTripIsByteIdenticalAndPredictsTheSame) {
   EXPECT_EQ(std::string(h.producer).rfind("clutterplan ", 0), 0u);
   EXPECT_EQ(h.formatVersion, kPushTableFormatVersion);
   EXPECT_EQ(h.rowsOffset % 64, 0u);
-  EXPECT_EQ(h.samplesOffset % 64, 0u);
+  EXPECT_EQ(h.blocksOffset % 64, 0u);
+  EXPECT_EQ(h.streamOffset % 64, 0u);
 }
 
 TEST_F(PushCache, EveryCorruptionIsDetected) {
@@ -120,8 +121,24 @@ TEST_F(PushCache, EveryCorruptionIsDetected) {
   flipped[60] = static_cast<char>(flipped[60] ^ 0x10);  // inside yStep
   expectProblem(flipped, LoadProblem::kCorruptHeader, "header byte flipped");
   flipped = good;
-  flipped[h.samplesOffset + 13] = static_cast<char>(flipped[h.samplesOffset + 13] ^ 0x01);
+  flipped[h.streamOffset + 13] = static_cast<char>(flipped[h.streamOffset + 13] ^ 0x01);
   expectProblem(flipped, LoadProblem::kCorruptPayload, "payload byte flipped");
+  // A producer's bug sealed with valid checksums: the structure is checked as well.
+  auto sealed = [](std::string bytes) {
+    auto sh = headerOf(bytes);
+    sh.payloadChecksum = XXH3_64bits(bytes.data() + sh.payloadOffset, sh.payloadSize);
+    return withHeader(std::move(bytes), sh);
+  };
+  EXPECT_TRUE(PushTable::load((writeAll(file, sealed(good)), file), in).table) << "resealed as is";
+  flipped = good;
+  flipped[h.blocksOffset + sizeof(pushdb_detail::BlockRecord) + 12] ^= 0x01;
+  expectProblem(sealed(flipped), LoadProblem::kCorruptPayload, "sealed: a block's offset");
+  flipped = good;
+  flipped[h.streamOffset] = static_cast<char>(0xF8);  // an escape of 16 nibbles
+  expectProblem(sealed(flipped), LoadProblem::kCorruptPayload, "sealed: a long residual");
+  flipped = good;
+  flipped[h.rowsOffset + 32] ^= 0x01;  // the first row's sample count
+  expectProblem(sealed(flipped), LoadProblem::kCorruptPayload, "sealed: a row's sample count");
   flipped = good;
   flipped[h.rowsOffset + 3] = static_cast<char>(flipped[h.rowsOffset + 3] ^ 0x80);
   expectProblem(flipped, LoadProblem::kCorruptPayload, "row byte flipped");

@@ -10,9 +10,14 @@
 
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
+#include "pushdb/table_format.hpp"
 
 namespace clutterplan {
 namespace {
+
+// A stored sample is the engine's rounded to the table's quantisation steps (docs/pushdb.md).
+constexpr double kStoredPosition = 0.5 * pushdb_detail::kPositionQuantum + 1e-9;
+constexpr double kStoredYaw = 0.5 * pushdb_detail::kYawQuantum + 1e-9;
 
 PushTableInputs coarseInputs(Shape shape = Box(Vec2(0.06, 0.09)),
                              PressureDistribution pressure = PressureDistribution::kCenter) {
@@ -180,9 +185,9 @@ TEST_F(PushTableLookup, EqualsDirectSimulationOnGridPoses) {
         EXPECT_NEAR(looked[i].travel, direct.trajectory[i].travel, 1e-12);
         const Pose2& a = looked[i].X_H0O;
         const Pose2& b = direct.trajectory[i].X_H0O;
-        ASSERT_NEAR(a.x(), b.x(), 1e-9) << "row " << j << "," << k << " sample " << i;
-        ASSERT_NEAR(a.y(), b.y(), 1e-9);
-        ASSERT_NEAR(wrapAngle(a.yaw() - b.yaw()), 0.0, 1e-9);
+        ASSERT_NEAR(a.x(), b.x(), kStoredPosition) << "row " << j << "," << k << " sample " << i;
+        ASSERT_NEAR(a.y(), b.y(), kStoredPosition);
+        ASSERT_NEAR(wrapAngle(a.yaw() - b.yaw()), 0.0, kStoredYaw);
       }
       // A shorter push is a prefix; its graspable travel is the simulation's.
       const double d = 0.1;
@@ -190,8 +195,9 @@ TEST_F(PushTableLookup, EqualsDirectSimulationOnGridPoses) {
       const PushPrediction p = t.predict(*G, d);
       EXPECT_EQ(p.outcome, PushOutcome::kPushed);
       EXPECT_NEAR(p.contactTravel, 0.0, 1e-12);
-      EXPECT_NEAR((p.X_H0O.translation() - shorter.finalPose().translation()).norm(), 0.0, 1e-9);
-      EXPECT_NEAR(wrapAngle(p.X_H0O.yaw() - shorter.finalPose().yaw()), 0.0, 1e-9);
+      EXPECT_NEAR((p.X_H0O.translation() - shorter.finalPose().translation()).norm(), 0.0,
+                  std::sqrt(2.0) * kStoredPosition);
+      EXPECT_NEAR(wrapAngle(p.X_H0O.yaw() - shorter.finalPose().yaw()), 0.0, kStoredYaw);
       ASSERT_EQ(p.graspableTravel.has_value(), shorter.graspableTravel.has_value())
           << "row " << j << "," << k;
       // The lookup's graspable travel is where its own (sampled) pose crosses the fingertip
@@ -313,7 +319,8 @@ TEST(PushTableBuild, WorksForAPusherAndAPolygon) {
   ASSERT_TRUE(G);
   const Pose2 truth = simulator.push(*G, optionsOf(in.grid, 0.1)).finalPose();
   const Pose2 looked = table->predict(*G, 0.1).X_H0O;
-  EXPECT_NEAR((looked.translation() - truth.translation()).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((looked.translation() - truth.translation()).norm(), 0.0,
+              std::sqrt(2.0) * kStoredPosition);
   EXPECT_FALSE(table->predict(*G, 0.1).graspableTravel);  // a pusher never grasps
 }
 

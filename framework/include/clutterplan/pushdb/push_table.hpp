@@ -32,11 +32,12 @@ namespace clutterplan {
 
 /// Bumped whenever the mechanics engine or the way tables are filled changes results; part of the
 /// cache key, so old files are never loaded after such a change. 3: steps in which the object
-/// turns more than kMaxTurnPerStep are integrated in parts.
-inline constexpr std::uint32_t kPushEngineVersion = 3;
+/// turns more than kMaxTurnPerStep are integrated in parts. 4: tables hold samples quantised to
+/// 10 µm and 1e-4 rad, and their tails start where they reproduce the rest that closely.
+inline constexpr std::uint32_t kPushEngineVersion = 4;
 /// Version of the binary layout (header and records); see docs/pushdb.md. 2: rows record the
-/// hand part of their first contact.
-inline constexpr std::uint32_t kPushTableFormatVersion = 2;
+/// hand part of their first contact. 3: samples quantised and coded in blocks of residuals.
+inline constexpr std::uint32_t kPushTableFormatVersion = 3;
 
 /// The discretisation of the contact region and of the trajectories: the knob that trades
 /// pre-computation time and file size against lookup error (docs/pushdb.md has the table).
@@ -303,14 +304,18 @@ class CLUTTERPLAN_API PushTable {
   std::size_t storedSamples(int row) const;
   /// Number of rows whose push touches the object.
   std::size_t rowsInContact() const;
+  /// Size of the table's file image [bytes].
+  std::size_t sizeBytes() const;
+
+  /// The memory behind a table (its file image, owned or mapped); opaque, defined privately.
+  struct Storage;
 
  private:
   friend class PushQuery;
-  struct Storage;
   PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage);
   Pose2 rowPose(int row, double travel) const;
   const pushdb_detail::RowRecord* rows() const;
-  const void* samples() const;
+  const Storage& storage() const { return *storage_; }
   double storedSpacing() const;
   /// True if the object at X_HO (hand frame at the current travel) is deeper than `depth`
   /// inside some hand part.

@@ -1,0 +1,168 @@
+#include "pushdb/trajectory_codec.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+
+#include "clutterplan/core/error.hpp"
+
+namespace clutterplan::pushdb_detail {
+
+namespace {
+
+constexpr std::array<double, 3> kQuanta = {kPositionQuantum, kPositionQuantum, kYawQuantum};
+constexpr std::uint8_t kEscape = 8;  // the nibble of −8, which a short residual never uses
+constexpr std::int64_t kShortLimit = 7;
+
+std::uint64_t zigzag(std::int64_t v) {
+  return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+}
+
+std::int64_t unzigzag(std::uint64_t z) {
+  return static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1u);
+}
+
+std::array<std::int64_t, 3> quantise(const SampleRecord& s) {
+  const std::array<double, 3> v = {s.x, s.y, s.yaw};
+  std::array<std::int64_t, 3> q{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    const double steps = v[c] / kQuanta[c];
+    if (!(std::abs(steps) <= static_cast<double>(kMaxQuantised - 1))) {
+      throw InvalidArgument(fmt::format(
+          "push table: a trajectory value {} lies beyond what a table stores (±{} steps of {})",
+          v[c], kMaxQuantised, kQuanta[c]));
+    }
+    q[c] = std::llround(steps);
+  }
+  return q;
+}
+
+class NibbleWriter {
+ public:
+  explicit NibbleWriter(std::vector<std::uint8_t>& out) : out_(out) {}
+  void put(std::uint8_t nibble) {
+    if (!high_) {
+      out_.push_back(nibble);
+    } else {
+      out_.back() = static_cast<std::uint8_t>(out_.back() | (nibble << 4));
+    }
+    high_ = !high_;
+  }
+  void residual(std::int64_t r) {
+    if (r >= -kShortLimit && r <= kShortLimit) {
+      put(static_cast<std::uint8_t>(r & 0xF));
+      return;
+    }
+    std::uint64_t z = zigzag(r);
+    int length = 0;
+    for (std::uint64_t t = z; t != 0; t >>= 4) ++length;
+    put(kEscape);
+    put(static_cast<std::uint8_t>(length - 1));
+    for (int i = 0; i < length; ++i, z >>= 4) put(static_cast<std::uint8_t>(z & 0xF));
+  }
+  void endBlock() { high_ = false; }
+
+ private:
+  std::vector<std::uint8_t>& out_;
+  bool high_ = false;
+};
+
+class NibbleReader {
+ public:
+  NibbleReader(const std::uint8_t* bytes, std::size_t available)
+      : bytes_(bytes), limit_(2 * available) {}
+  bool get(std::uint8_t& nibble) {
+    if (at_ >= limit_) return false;
+    const std::uint8_t byte = bytes_[at_ / 2];
+    nibble = (at_ % 2 == 0) ? (byte & 0xF) : (byte >> 4);
+    ++at_;
+    return true;
+  }
+  bool residual(std::int64_t& r) {
+    std::uint8_t n = 0;
+    if (!get(n)) return false;
+    if (n != kEscape) {
+      r = (n & 0x8) != 0 ? static_cast<std::int64_t>(n) - 16 : static_cast<std::int64_t>(n);
+      return true;
+    }
+    std::uint8_t length = 0;
+    if (!get(length)) return false;
+    std::uint64_t z = 0;
+    for (int i = 0; i <= length; ++i) {
+      if (!get(n)) return false;
+      z |= std::uint64_t{n} << (4 * i);
+    }
+    r = unzigzag(z);
+    return true;
+  }
+  std::size_t bytesUsed() const { return (at_ + 1) / 2; }
+
+ private:
+  const std::uint8_t* bytes_;
+  std::size_t limit_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace
+
+double quantised(double value, double quantum) {
+  return static_cast<double>(std::llround(value / quantum)) * quantum;
+}
+
+CodedRow encodeRow(std::span<const SampleRecord> samples) {
+  CodedRow row;
+  NibbleWriter writer(row.stream);
+  for (std::size_t begin = 0; begin < samples.size(); begin += kBlockSamples) {
+    const std::size_t end = std::min(samples.size(), begin + kBlockSamples);
+    const auto first = quantise(samples[begin]);
+    BlockRecord block{};
+    for (std::size_t c = 0; c < 3; ++c) block.first[c] = static_cast<std::int32_t>(first[c]);
+    CLUTTERPLAN_INVARIANT(row.stream.size() <= UINT32_MAX, "push table: residual stream > 4 GB");
+    block.streamOffset = static_cast<std::uint32_t>(row.stream.size());
+    row.blocks.push_back(block);
+    auto before = first;  // q[i − 2]
+    auto last = first;    // q[i − 1]
+    for (std::size_t i = begin + 1; i < end; ++i) {
+      const auto q = quantise(samples[i]);
+      for (std::size_t c = 0; c < 3; ++c) {
+        const std::int64_t predicted = i == begin + 1 ? last[c] : 2 * last[c] - before[c];
+        writer.residual(q[c] - predicted);
+      }
+      before = last;
+      last = q;
+    }
+    writer.endBlock();
+  }
+  return row;
+}
+
+std::size_t decodeBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                        std::size_t available, SampleRecord* out) {
+  if (count == 0 || count > kBlockSamples) return 0;
+  std::array<std::int64_t, 3> before{};
+  std::array<std::int64_t, 3> last{};
+  for (std::size_t c = 0; c < 3; ++c) before[c] = last[c] = block.first[c];
+  out[0] = {static_cast<double>(last[0]) * kPositionQuantum,
+            static_cast<double>(last[1]) * kPositionQuantum,
+            static_cast<double>(last[2]) * kYawQuantum};
+  if (count == 1) return 0;
+  NibbleReader reader(bytes, available);
+  for (std::uint32_t i = 1; i < count; ++i) {
+    std::array<std::int64_t, 3> q{};
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::int64_t r = 0;
+      if (!reader.residual(r) || r > 4 * kMaxQuantised || r < -4 * kMaxQuantised) return 0;
+      q[c] = (i == 1 ? last[c] : 2 * last[c] - before[c]) + r;
+      if (q[c] > kMaxQuantised || q[c] < -kMaxQuantised) return 0;
+    }
+    out[i] = {static_cast<double>(q[0]) * kPositionQuantum,
+              static_cast<double>(q[1]) * kPositionQuantum,
+              static_cast<double>(q[2]) * kYawQuantum};
+    before = last;
+    last = q;
+  }
+  return reader.bytesUsed();
+}
+
+}  // namespace clutterplan::pushdb_detail

@@ -1,0 +1,125 @@
+// The coding of a push table's trajectories (trajectory_codec.hpp): every decoded sample within
+// half a quantisation step of the sample coded, whatever the residuals; damaged residuals
+// detected, never read past; and the tables of the generator's household objects under 1 MB.
+#include "pushdb/trajectory_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/pushdb/push_table.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
+
+namespace clutterplan::pushdb_detail {
+namespace {
+
+// Decodes every block of a coded row back into samples.
+std::vector<SampleRecord> decodeRow(const CodedRow& row, std::size_t count) {
+  std::vector<SampleRecord> out(count);
+  for (std::size_t b = 0; b < row.blocks.size(); ++b) {
+    const std::size_t begin = b * kBlockSamples;
+    const auto n = static_cast<std::uint32_t>(std::min<std::size_t>(kBlockSamples, count - begin));
+    const std::size_t offset = row.blocks[b].streamOffset;
+    const std::size_t used = decodeBlock(row.blocks[b], n, row.stream.data() + offset,
+                                         row.stream.size() - offset, out.data() + begin);
+    EXPECT_TRUE(used > 0 || n == 1) << "block " << b;
+    const std::size_t next =
+        b + 1 < row.blocks.size() ? row.blocks[b + 1].streamOffset : row.stream.size();
+    EXPECT_EQ(offset + used, next) << "block " << b;
+  }
+  return out;
+}
+
+void expectWithinHalfAStep(const std::vector<SampleRecord>& coded,
+                           const std::vector<SampleRecord>& decoded) {
+  ASSERT_EQ(coded.size(), decoded.size());
+  for (std::size_t i = 0; i < coded.size(); ++i) {
+    ASSERT_LE(std::abs(decoded[i].x - coded[i].x), 0.5 * kPositionQuantum + 1e-12) << i;
+    ASSERT_LE(std::abs(decoded[i].y - coded[i].y), 0.5 * kPositionQuantum + 1e-12) << i;
+    ASSERT_LE(std::abs(decoded[i].yaw - coded[i].yaw), 0.5 * kYawQuantum + 1e-12) << i;
+  }
+}
+
+TEST(TrajectoryCodec, SmoothRowsCodeInAboutANibblePerValue) {
+  // A push: the object carried at 1 mm per sample, turning slowly, then sliding off.
+  std::vector<SampleRecord> row;
+  for (int i = 0; i < 501; ++i) {
+    const double s = i * 1e-3;
+    row.push_back(
+        {0.05 + s - 0.02 * std::max(0.0, s - 0.3), 0.01 * std::sin(3.0 * s), 0.3 + 0.8 * s});
+  }
+  const CodedRow coded = encodeRow(row);
+  EXPECT_EQ(coded.blocks.size(), (row.size() + kBlockSamples - 1) / kBlockSamples);
+  expectWithinHalfAStep(row, decodeRow(coded, row.size()));
+  // Three values per sample at half a byte each, plus an escape for the x step of each block's
+  // second sample (it is predicted from the first alone).
+  EXPECT_LE(coded.stream.size(), row.size() * 3 / 2 + 3 * coded.blocks.size());
+}
+
+TEST(TrajectoryCodec, AnyResidualRoundTrips) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<SampleRecord> row;
+  for (int i = 0; i < 300; ++i) {
+    // Jumps of every magnitude, up to the limit of what a table stores.
+    const double scale = std::pow(10.0, static_cast<double>(i % 9) - 6.0);
+    row.push_back({unit(rng) * scale * 1e2, unit(rng) * scale, unit(rng) * scale * 1e3});
+  }
+  row.push_back({2.1e4, -2.1e4, 2.1e5});  // near ±2³¹ steps
+  row.push_back({-2.1e4, 2.1e4, -2.1e5});
+  expectWithinHalfAStep(row, decodeRow(encodeRow(row), row.size()));
+  // One sample, or none.
+  expectWithinHalfAStep({row[0]}, decodeRow(encodeRow({row.data(), 1}), 1));
+  EXPECT_TRUE(encodeRow({}).blocks.empty());
+}
+
+TEST(TrajectoryCodec, RefusesWhatItCannotStore) {
+  const std::vector<SampleRecord> far = {{0.0, 0.0, 0.0}, {3e4, 0.0, 0.0}};
+  EXPECT_THROW(encodeRow(far), InvalidArgument);
+  const std::vector<SampleRecord> nan = {{0.0, std::nan(""), 0.0}};
+  EXPECT_THROW(encodeRow(nan), InvalidArgument);
+}
+
+TEST(TrajectoryCodec, DamagedResidualsAreDetectedWithinTheirBytes) {
+  std::vector<SampleRecord> row;
+  for (int i = 0; i < 32; ++i) row.push_back({i * 1e-3, 0.0, i * 0.5});  // long residuals
+  const CodedRow coded = encodeRow(row);
+  ASSERT_EQ(coded.blocks.size(), 1u);
+  std::vector<SampleRecord> out(32);
+  // Every shorter stream fails; the decoder is given exactly those bytes (a sanitizer run sees
+  // any read past them).
+  for (std::size_t n = 0; n < coded.stream.size(); ++n) {
+    const std::vector<std::uint8_t> cut(coded.stream.begin(), coded.stream.begin() + n);
+    EXPECT_EQ(decodeBlock(coded.blocks[0], 32, cut.data(), cut.size(), out.data()), 0u) << n;
+  }
+  // Garbage decodes to something or fails, never beyond its bytes.
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::vector<std::uint8_t> bytes(1 + rng() % 200);
+    for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
+    EXPECT_LE(decodeBlock(coded.blocks[0], 1 + rng() % 32, bytes.data(), bytes.size(), out.data()),
+              bytes.size());
+  }
+  EXPECT_EQ(decodeBlock(coded.blocks[0], 0, coded.stream.data(), coded.stream.size(), out.data()),
+            0u);
+  EXPECT_EQ(decodeBlock(coded.blocks[0], 33, coded.stream.data(), coded.stream.size(), out.data()),
+            0u);
+}
+
+// The size target (docs/pushdb.md): the paper grid's table of every object the scene generator
+// places, under its most demanding pressure distribution, fits in 1 MB.
+TEST(TrajectoryCodec, HouseholdTablesFitInAMegabyte) {
+  for (const CatalogObject& object : householdCatalog()) {
+    PushTableInputs in;
+    in.object = object.shape;
+    in.pressure = PressureDistribution::kPeriphery;  // the longest trajectories
+    const auto table = PushTable::build(in, {2, {}, {}});
+    EXPECT_LE(table->sizeBytes(), 1'000'000u) << object.name;
+  }
+}
+
+}  // namespace
+}  // namespace clutterplan::pushdb_detail
