@@ -39,12 +39,13 @@ constexpr int kGraspableSearchSamples = 3;
 
 bool hasContact(const RowRecord& r) { return (r.flags & pushdb_detail::kRowContact) != 0; }
 
-// The decoded block `block` (of `count` samples) of a table. A sample is decoded from its block's
-// first, and lookups read the same few rows at many travels (a push, its trajectory, the search
-// for the graspable travel), so each thread keeps the blocks it decoded last, keyed by the
-// table's serial (never reused in a process) and the block's index.
-const SampleRecord* decodedBlock(const PushTable::Storage& st, std::uint64_t block,
-                                 std::uint32_t count) {
+// The samples of block b of a row, decoded. A sample is decoded from its block's first, and
+// lookups read the same few rows at many travels (a push, its trajectory, the search for the
+// graspable travel), so each thread keeps the blocks it decoded last, keyed by the table's serial
+// (never reused in a process) and the block's index. The pointer is valid until the thread's next
+// call.
+const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& r,
+                                 std::uint64_t b) {
   struct Entry {
     std::uint64_t serial = 0;  // 0: empty
     std::uint64_t block = 0;
@@ -52,40 +53,35 @@ const SampleRecord* decodedBlock(const PushTable::Storage& st, std::uint64_t blo
   };
   constexpr std::size_t kEntries = 16;
   thread_local std::array<Entry, kEntries> cache;
+  const std::uint64_t block = r.firstBlock + b;
   const std::uint64_t mixed = (block ^ (st.serial << 40)) * 0x9E3779B97F4A7C15ull;
-  Entry& e = cache[static_cast<std::size_t>(mixed >> 60) % kEntries];
+  Entry& e = cache[static_cast<std::size_t>(mixed >> 60)];
   if (e.serial != st.serial || e.block != block) {
     const pushdb_detail::BlockRecord& record = st.blocks[block];
-    const auto* stream = reinterpret_cast<const std::uint8_t*>(st.stream);
-    // The load (or the build) decoded every block once already, so this cannot fail.
-    (void)pushdb_detail::decodeBlock(record, count, stream + record.streamOffset,
-                                     st.header.streamSize - record.streamOffset, e.samples.data());
+    const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
+        pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
+    pushdb_detail::decodeTrustedBlock(
+        record, count, reinterpret_cast<const std::uint8_t*>(st.stream) + record.streamOffset,
+        e.samples.data());
     e.serial = st.serial;
     e.block = block;
   }
   return e.samples.data();
 }
 
-// Stored sample i (< sampleCount) of a row.
-SampleRecord storedSample(const PushTable::Storage& st, const RowRecord& r, std::uint64_t i) {
-  const std::uint64_t b = i / pushdb_detail::kBlockSamples;
-  const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
-      pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
-  return decodedBlock(st, r.firstBlock + b, count)[i % pushdb_detail::kBlockSamples];
-}
-
 // Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
 // as raw numbers (no trigonometry; the yaw is not wrapped).
 SampleRecord rowSample(const PushTable::Storage& st, const RowRecord& r, double travel) {
+  constexpr std::uint32_t kBlock = pushdb_detail::kBlockSamples;
   const double spacing = st.header.sampleSpacing;
   const std::uint32_t last = r.sampleCount - 1;
   auto sample = [&](std::uint64_t i) -> SampleRecord {
-    if (i <= last) return storedSample(st, r, i);
-    const SampleRecord end = storedSample(st, r, last);
-    if (static_cast<Tail>(r.tail) == Tail::kCarried) {
-      return {end.x + static_cast<double>(i - last) * spacing, end.y, end.yaw};
+    const std::uint64_t stored = std::min<std::uint64_t>(i, last);
+    const SampleRecord s = decodedBlock(st, r, stored / kBlock)[stored % kBlock];
+    if (i > last && static_cast<Tail>(r.tail) == Tail::kCarried) {
+      return {s.x + static_cast<double>(i - last) * spacing, s.y, s.yaw};
     }
-    return end;
+    return s;
   };
   const double t = std::max(0.0, travel / spacing);
   const double nearest = std::round(t);
@@ -94,8 +90,16 @@ SampleRecord rowSample(const PushTable::Storage& st, const RowRecord& r, double 
   }
   const auto i = static_cast<std::uint64_t>(std::floor(t));
   const double f = t - static_cast<double>(i);
-  const SampleRecord a = sample(i);
-  const SampleRecord b = sample(i + 1);
+  SampleRecord a{};
+  SampleRecord b{};
+  if (i + 1 <= last && (i + 1) % kBlock != 0) {  // both stored, in one block
+    const SampleRecord* s = decodedBlock(st, r, i / kBlock);
+    a = s[i % kBlock];
+    b = s[i % kBlock + 1];
+  } else {
+    a = sample(i);
+    b = sample(i + 1);
+  }
   return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)};
 }
 

@@ -68,33 +68,34 @@ class NibbleWriter {
   bool high_ = false;
 };
 
+// Reads nibbles, low first; kChecked: never past `available` bytes, and long residuals bounded.
+template <bool kChecked>
 class NibbleReader {
  public:
   NibbleReader(const std::uint8_t* bytes, std::size_t available)
       : bytes_(bytes), limit_(2 * available) {}
-  bool get(std::uint8_t& nibble) {
-    if (at_ >= limit_) return false;
-    const std::uint8_t byte = bytes_[at_ / 2];
-    nibble = (at_ % 2 == 0) ? (byte & 0xF) : (byte >> 4);
+  bool get(std::uint32_t& nibble) {
+    if (kChecked && at_ >= limit_) return false;
+    nibble = (bytes_[at_ >> 1] >> ((at_ & 1u) << 2)) & 0xFu;
     ++at_;
     return true;
   }
   bool residual(std::int64_t& r) {
-    std::uint8_t n = 0;
+    std::uint32_t n = 0;
     if (!get(n)) return false;
     if (n != kEscape) {
-      r = (n & 0x8) != 0 ? static_cast<std::int64_t>(n) - 16 : static_cast<std::int64_t>(n);
+      r = static_cast<std::int64_t>(n) - static_cast<std::int64_t>((n & 8u) << 1);
       return true;
     }
-    std::uint8_t length = 0;
+    std::uint32_t length = 0;
     if (!get(length)) return false;
     std::uint64_t z = 0;
-    for (int i = 0; i <= length; ++i) {
+    for (std::uint32_t i = 0; i <= length; ++i) {
       if (!get(n)) return false;
       z |= std::uint64_t{n} << (4 * i);
     }
     r = unzigzag(z);
-    return true;
+    return !kChecked || (r <= 4 * kMaxQuantised && r >= -4 * kMaxQuantised);
   }
   std::size_t bytesUsed() const { return (at_ + 1) / 2; }
 
@@ -103,6 +104,35 @@ class NibbleReader {
   std::size_t limit_;
   std::size_t at_ = 0;
 };
+
+SampleRecord dequantise(const std::array<std::int64_t, 3>& q) {
+  return {static_cast<double>(q[0]) * kPositionQuantum,
+          static_cast<double>(q[1]) * kPositionQuantum, static_cast<double>(q[2]) * kYawQuantum};
+}
+
+// The decoder of both: returns the bytes used, or 0 when checked and the bytes are not a block.
+template <bool kChecked>
+std::size_t decode(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                   std::size_t available, SampleRecord* out) {
+  std::array<std::int64_t, 3> before{};
+  std::array<std::int64_t, 3> last{};
+  for (std::size_t c = 0; c < 3; ++c) before[c] = last[c] = block.first[c];
+  out[0] = dequantise(last);
+  NibbleReader<kChecked> reader(bytes, available);
+  for (std::uint32_t i = 1; i < count; ++i) {
+    std::array<std::int64_t, 3> q{};
+    for (std::size_t c = 0; c < 3; ++c) {
+      std::int64_t r = 0;
+      if (!reader.residual(r)) return 0;
+      q[c] = (i == 1 ? last[c] : 2 * last[c] - before[c]) + r;
+      if (kChecked && (q[c] > kMaxQuantised || q[c] < -kMaxQuantised)) return 0;
+    }
+    out[i] = dequantise(q);
+    before = last;
+    last = q;
+  }
+  return count == 1 ? 0 : reader.bytesUsed();
+}
 
 }  // namespace
 
@@ -140,29 +170,12 @@ CodedRow encodeRow(std::span<const SampleRecord> samples) {
 std::size_t decodeBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                         std::size_t available, SampleRecord* out) {
   if (count == 0 || count > kBlockSamples) return 0;
-  std::array<std::int64_t, 3> before{};
-  std::array<std::int64_t, 3> last{};
-  for (std::size_t c = 0; c < 3; ++c) before[c] = last[c] = block.first[c];
-  out[0] = {static_cast<double>(last[0]) * kPositionQuantum,
-            static_cast<double>(last[1]) * kPositionQuantum,
-            static_cast<double>(last[2]) * kYawQuantum};
-  if (count == 1) return 0;
-  NibbleReader reader(bytes, available);
-  for (std::uint32_t i = 1; i < count; ++i) {
-    std::array<std::int64_t, 3> q{};
-    for (std::size_t c = 0; c < 3; ++c) {
-      std::int64_t r = 0;
-      if (!reader.residual(r) || r > 4 * kMaxQuantised || r < -4 * kMaxQuantised) return 0;
-      q[c] = (i == 1 ? last[c] : 2 * last[c] - before[c]) + r;
-      if (q[c] > kMaxQuantised || q[c] < -kMaxQuantised) return 0;
-    }
-    out[i] = {static_cast<double>(q[0]) * kPositionQuantum,
-              static_cast<double>(q[1]) * kPositionQuantum,
-              static_cast<double>(q[2]) * kYawQuantum};
-    before = last;
-    last = q;
-  }
-  return reader.bytesUsed();
+  return decode<true>(block, count, bytes, available, out);
+}
+
+void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                        SampleRecord* out) {
+  (void)decode<false>(block, count, bytes, 0, out);
 }
 
 }  // namespace clutterplan::pushdb_detail

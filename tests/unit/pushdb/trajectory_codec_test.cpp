@@ -29,6 +29,14 @@ std::vector<SampleRecord> decodeRow(const CodedRow& row, std::size_t count) {
     const std::size_t next =
         b + 1 < row.blocks.size() ? row.blocks[b + 1].streamOffset : row.stream.size();
     EXPECT_EQ(offset + used, next) << "block " << b;
+    // The lookups' decoder reads the same samples, bit for bit.
+    std::vector<SampleRecord> trusted(n);
+    decodeTrustedBlock(row.blocks[b], n, row.stream.data() + offset, trusted.data());
+    for (std::uint32_t i = 0; i < n; ++i) {
+      EXPECT_EQ(trusted[i].x, out[begin + i].x);
+      EXPECT_EQ(trusted[i].y, out[begin + i].y);
+      EXPECT_EQ(trusted[i].yaw, out[begin + i].yaw);
+    }
   }
   return out;
 }
