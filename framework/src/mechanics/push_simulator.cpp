@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/mechanics/contact_solver.hpp"
 #include "clutterplan/mechanics/limit_surface.hpp"
@@ -21,6 +22,9 @@ constexpr double kMovedThreshold = 1e-9;
 // A step is split into at most this many parts, however fast the object turns (at c = 0 a
 // contact off the centre of mass spins it without bound).
 constexpr int kMaxStepParts = 64;
+// A step that changes the object's pose in the hand frame by no more than this [m, rad] leaves
+// it in a steady state: the next step starts where this one did, so it does the same.
+constexpr double kSteadyTolerance = 1e-12;
 
 // The hand frame at travel s, seen from the start frame, is a translation by s along x.
 Pose2 objectInHand(const Pose2& X_H0O, double s) {
@@ -58,6 +62,9 @@ PushSimulator::PushSimulator(const std::vector<HandPart>& parts, std::optional<G
       mu_(mu),
       objectRadius_(object.boundingRadius()) {
   validateInputs(c, mu);
+  for (const HandPart& part : parts) {
+    handBounds_.extend(RoundedConvex::fromShape(part.placed.shape, part.placed.X_PS).bounds());
+  }
 }
 
 PushSimulator::PushSimulator(const Hand& hand, const Shape& object, double c, double mu)
@@ -199,11 +206,26 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
     return p;
   };
 
+  // Whether the object, untouched and at rest at X_H (hand frame), is out of the hand's reach
+  // for good: the hand only moves along +x, so beside its y band or behind it, it never arrives.
+  const double reachMargin = objectRadius_ + 2.0 * kContactSlop;
+  auto outOfReach = [&](const Pose2& X_H) {
+    return X_H.y() - reachMargin > handBounds_.max.y() ||
+           X_H.y() + reachMargin < handBounds_.min.y() ||
+           X_H.x() + reachMargin < handBounds_.min.x();
+  };
+  auto samePose = [](const Pose2& a, const Pose2& b) {
+    return std::abs(a.x() - b.x()) <= kSteadyTolerance &&
+           std::abs(a.y() - b.y()) <= kSteadyTolerance &&
+           std::abs(wrapAngle(a.yaw() - b.yaw())) <= kSteadyTolerance;
+  };
+
   long i = 0;
   while (i < totalSteps) {
     const double s = travelAt(i);
     const double hStep = travelAt(i + 1) - s;
     const double maxGap = kSpeculativeSteps * hStep + kContactSlop;
+    const Pose2 startPose = pose;  // before this step's projection, as the next step's will be
     // Overlap left by the previous step is measured (and if deep, removed) here.
     double& worst = i == 0 ? diag.initialPenetration : diag.maxPenetration;
     HandContactSet set = settle(pose, s, maxGap, worst);
@@ -255,6 +277,23 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
     }
     pose = nextPose;
     i = next;
+
+    // A steady state: carried at a fixed pose in H (a full step in contact that ended where it
+    // began, seen from the hand), or at rest out of reach. Every later step would repeat this
+    // one, so the remaining samples follow without integrating.
+    if (!options.extrapolateSteadyStates || i >= totalSteps) continue;
+    const bool carried = set.count > 0 && stepsTaken == 1 &&
+                         samePose(objectInHand(nextPose, sNext), objectInHand(startPose, s));
+    const bool resting = set.count == 0 && outOfReach(objectInHand(pose, sNext));
+    if (!carried && !resting) continue;
+    diag.steadySteps += static_cast<int>(totalSteps - i);
+    for (long j = i + 1; j <= totalSteps; ++j) {
+      if (j % sampleEvery != 0 && j != totalSteps) continue;
+      const double advanced = carried ? travelAt(j) - sNext : 0.0;
+      result.trajectory.push_back({travelAt(j), Pose2(pose.x() + advanced, pose.y(), pose.yaw())});
+    }
+    pose = result.trajectory.back().X_H0O;
+    break;
   }
 
   // Overlap left after the final step.

@@ -305,52 +305,102 @@ TEST(PushSimulator, ConvergesAsTheStepHalves) {
   }
 }
 
+// A random push of the trial's kind: a box, disc or convex polygon of 4–10 cm, one of three
+// hands, one of the three pressure distributions, μ in [0.1, 1], a start 7–17 cm ahead of the hand.
+struct RandomPush {
+  Shape shape;
+  const Hand* hand;
+  PressureDistribution pressure;
+  double mu;
+  Pose2 start;
+};
+
+RandomPush randomPush(int trial, std::mt19937_64& rng, const std::vector<const Hand*>& hands) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double s1 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
+  const double s2 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
+  std::vector<Shape> shapes{Box(Vec2(2 * s1, 2 * s2)), Circle(s1)};
+  // A random convex polygon: sorted angles on an ellipse.
+  std::vector<double> angles;
+  for (int k = 0; k < 7; ++k) angles.push_back(kPi * unit(rng));
+  std::sort(angles.begin(), angles.end());
+  std::vector<Vec2> v;
+  for (double a : angles) v.emplace_back(s1 * std::cos(a), s2 * std::sin(a));
+  if (!ConvexPolygon::validate(v)) {
+    const ConvexPolygon poly(v);
+    const Vec2 centroid = Shape(poly).centroid();
+    for (Vec2& p : v) p -= centroid;
+    shapes.push_back(ConvexPolygon(v));
+  }
+  RandomPush push{shapes[static_cast<std::size_t>(trial) % shapes.size()],
+                  hands[static_cast<std::size_t>(trial / 3) % hands.size()],
+                  static_cast<PressureDistribution>(trial % 3), 0.0, Pose2()};
+  push.mu = 0.1 + 0.9 * (0.5 + 0.5 * unit(rng));
+  // One draw per statement (a call's arguments are evaluated in an unspecified order), so
+  // every compiler tries the same pushes; the order is the one GCC used.
+  const double yaw = kPi * unit(rng);
+  const double y = 0.06 * unit(rng);
+  push.start = Pose2(0.12 + 0.05 * unit(rng), y, yaw);
+  return push;
+}
+
+const std::vector<const Hand*>& threeHands() {
+  static const Hand gripper = Hand::pr2();
+  static const Hand pointPusher("point", PusherGeometry{Circle(0.008)});
+  static const Hand boxPusher("box", PusherGeometry{Box(Vec2(0.03, 0.06))});
+  static const std::vector<const Hand*> hands{&gripper, &pointPusher, &boxPusher};
+  return hands;
+}
+
 TEST(PushSimulator, RandomPushesArePhysical) {
   std::mt19937_64 rng(2012);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Hand gripper = Hand::pr2();
-  const Hand pointPusher("point", PusherGeometry{Circle(0.008)});
-  const Hand boxPusher("box", PusherGeometry{Box(Vec2(0.03, 0.06))});
-  const std::vector<const Hand*> hands{&gripper, &pointPusher, &boxPusher};
   int moved = 0;
   int tried = 0;
   // 400 trials: about one in fifty (a thin polygon spun by centre pressure) once met the hand
   // late, and 80 trials did not include one.
   for (int trial = 0; trial < 400; ++trial) {
-    const double s1 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
-    const double s2 = 0.02 + 0.03 * (0.5 + 0.5 * unit(rng));
-    std::vector<Shape> shapes{Box(Vec2(2 * s1, 2 * s2)), Circle(s1)};
-    // A random convex polygon: sorted angles on an ellipse.
-    std::vector<double> angles;
-    for (int k = 0; k < 7; ++k) angles.push_back(kPi * unit(rng));
-    std::sort(angles.begin(), angles.end());
-    std::vector<Vec2> v;
-    for (double a : angles) v.emplace_back(s1 * std::cos(a), s2 * std::sin(a));
-    if (!ConvexPolygon::validate(v)) {
-      const ConvexPolygon poly(v);
-      const Vec2 centroid = Shape(poly).centroid();
-      for (Vec2& p : v) p -= centroid;
-      shapes.push_back(ConvexPolygon(v));
-    }
-    const Shape& shape = shapes[static_cast<std::size_t>(trial) % shapes.size()];
-    const Hand& hand = *hands[static_cast<std::size_t>(trial / 3) % hands.size()];
-    const auto pressure = static_cast<PressureDistribution>(trial % 3);
-    const double mu = 0.1 + 0.9 * (0.5 + 0.5 * unit(rng));
-    // One draw per statement (a call's arguments are evaluated in an unspecified order), so
-    // every compiler tries the same pushes; the order is the one GCC used.
-    const double yaw = kPi * unit(rng);
-    const double y = 0.06 * unit(rng);
-    const Pose2 start(0.12 + 0.05 * unit(rng), y, yaw);
-    if (!findHandContacts(hand.parts(), shape, start, 0.0).empty()) continue;  // starts overlapping
+    const RandomPush p = randomPush(trial, rng, threeHands());
+    if (!findHandContacts(p.hand->parts(), p.shape, p.start, 0.0).empty()) continue;  // overlaps
     ++tried;
     PushOptions options;
     options.distance = 0.3;
-    const PushResult r = simulatePush(hand, shape, pressure, mu, start, options);
+    const PushResult r = simulatePush(*p.hand, p.shape, p.pressure, p.mu, p.start, options);
     expectHealthy(r, "trial " + std::to_string(trial));
     moved += r.moved;
   }
   EXPECT_GT(tried, 200);
   EXPECT_GT(moved, tried / 2);
+}
+
+TEST(PushSimulator, SteadyStatesEndTheIntegrationWithTheSameTrajectory) {
+  std::mt19937_64 rng(1999);
+  long steady = 0;
+  long integrated = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const RandomPush p = randomPush(trial, rng, threeHands());
+    if (!findHandContacts(p.hand->parts(), p.shape, p.start, 0.0).empty()) continue;
+    PushOptions options;
+    options.distance = 0.3;
+    const PushResult fast = simulatePush(*p.hand, p.shape, p.pressure, p.mu, p.start, options);
+    options.extrapolateSteadyStates = false;
+    const PushResult full = simulatePush(*p.hand, p.shape, p.pressure, p.mu, p.start, options);
+    ASSERT_EQ(fast.trajectory.size(), full.trajectory.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < full.trajectory.size(); ++i) {
+      const Pose2& a = fast.trajectory[i].X_H0O;
+      const Pose2& b = full.trajectory[i].X_H0O;
+      ASSERT_EQ(fast.trajectory[i].travel, full.trajectory[i].travel);
+      ASSERT_NEAR(a.x(), b.x(), 1e-9) << "trial " << trial << " sample " << i;
+      ASSERT_NEAR(a.y(), b.y(), 1e-9) << "trial " << trial << " sample " << i;
+      ASSERT_NEAR(wrapAngle(a.yaw() - b.yaw()), 0.0, 1e-9) << "trial " << trial;
+    }
+    EXPECT_EQ(fast.graspableTravel, full.graspableTravel) << "trial " << trial;
+    EXPECT_EQ(fast.moved, full.moved) << "trial " << trial;
+    EXPECT_EQ(full.diagnostics.steadySteps, 0);
+    steady += fast.diagnostics.steadySteps;
+    integrated += full.diagnostics.steps + full.diagnostics.freeSteps;
+  }
+  // The shortcut is taken: a good part of the steps follow from a steady state.
+  EXPECT_GT(steady, integrated / 5);
 }
 
 TEST(PushSimulator, AFastTurningObjectIsIntegratedInParts) {

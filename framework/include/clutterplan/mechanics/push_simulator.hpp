@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/geometry/pose2.hpp"
 #include "clutterplan/geometry/shape.hpp"
@@ -35,6 +36,10 @@ struct PushOptions {
   /// Models that answer by lookup: where a lookup is in doubt about the pose only, answer with a
   /// bound (LazyPushResult::bounded) instead of running the engine. The engine ignores it.
   bool allowBounded = false;
+  /// End the integration once nothing can change any more (docs/physics.md, "Steady states"):
+  /// the object rides with the hand at a fixed pose in H, or rests where the hand can never
+  /// touch it again. The remaining samples follow from that state; off only to check it.
+  bool extrapolateSteadyStates = true;
 };
 
 /// One sample of a push trajectory.
@@ -56,6 +61,7 @@ struct PushDiagnostics {
       0.0;  ///< deepest overlap at the start of any later step or part of one, or at the end [m]
   double maxConeViolation = 0.0;  ///< max(|f_t| − μ f_n, −f_n) relative to the largest force
   double minHandPower = 0.0;      ///< min over steps of Σ f·vp / Σ|f| (≥ 0: the hand does work)
+  int steadySteps = 0;  ///< steps not integrated: they follow from a steady state (PushOptions)
 };
 
 /// One simulated push: the object's trajectory, and when it became graspable.
@@ -111,6 +117,7 @@ class CLUTTERPLAN_API PushSimulator {
   double c_;
   double mu_;
   double objectRadius_;  // the object's farthest point from its COM [m]
+  Aabb handBounds_;      // of every hand part, in H
 };
 
 /// One-shot wrapper: builds a PushSimulator for `hand` and `object` (c from `pressure`) and
