@@ -60,7 +60,8 @@ PushSimulator::PushSimulator(const std::vector<HandPart>& parts, std::optional<G
       grasp_(grasp),
       c_(c),
       mu_(mu),
-      objectRadius_(object.boundingRadius()) {
+      objectRadius_(object.boundingRadius()),
+      objectOutline_(object) {
   validateInputs(c, mu);
   for (const HandPart& part : parts) {
     handBounds_.extend(RoundedConvex::fromShape(part.placed.shape, part.placed.X_PS).bounds());
@@ -208,11 +209,12 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
 
   // Whether the object, untouched and at rest at X_H (hand frame), is out of the hand's reach
   // for good: the hand only moves along +x, so beside its y band or behind it, it never arrives.
-  const double reachMargin = objectRadius_ + 2.0 * kContactSlop;
   auto outOfReach = [&](const Pose2& X_H) {
-    return X_H.y() - reachMargin > handBounds_.max.y() ||
-           X_H.y() + reachMargin < handBounds_.min.y() ||
-           X_H.x() + reachMargin < handBounds_.min.x();
+    const Aabb object = objectOutline_.placed(X_H).bounds();
+    const double margin = 2.0 * kContactSlop;
+    return object.min.y() - margin > handBounds_.max.y() ||
+           object.max.y() + margin < handBounds_.min.y() ||
+           object.max.x() + margin < handBounds_.min.x();
   };
   auto samePose = [](const Pose2& a, const Pose2& b) {
     return std::abs(a.x() - b.x()) <= kSteadyTolerance &&

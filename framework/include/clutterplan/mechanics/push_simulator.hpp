@@ -116,8 +116,9 @@ class CLUTTERPLAN_API PushSimulator {
   std::optional<GraspRegion> grasp_;
   double c_;
   double mu_;
-  double objectRadius_;  // the object's farthest point from its COM [m]
-  Aabb handBounds_;      // of every hand part, in H
+  double objectRadius_;        // the object's farthest point from its COM [m]
+  ShapeOutline objectOutline_;  // for its bounds at rest
+  Aabb handBounds_;             // of every hand part, in H
 };
 
 /// One-shot wrapper: builds a PushSimulator for `hand` and `object` (c from `pressure`) and
