@@ -26,11 +26,13 @@ struct SweepHit {
 // The continuous search of step 4c over the movers' predicted trajectories. Each object's
 // pressure distribution is its own unknown: a mover is checked against what stands still under
 // each of its distributions, and two movers under every combination of theirs (P² per pair of
-// moving samples and step; a bounding-box test first makes the pairs that stay apart cost one
-// comparison each). Each stretch of `step` is checked with the region its footprints sweep
-// (WorldTrack::sweep; boxed first, hulled only where the box meets something), and where that
-// region meets something, segment by segment between trajectory samples (where the prediction
-// moves linearly), so nothing slips between two checks.
+// moving samples and step; one box around a sample's every distribution first makes the pairs
+// that stay apart cost one comparison each). What stands still is tested object by object first,
+// against one region around all of an object's samples (PlanningContext::objectGrid and
+// objectHull), and sample by sample only where that region is met. Each stretch of `step` is
+// checked with the region its footprints sweep (WorldTrack::sweep; boxed first, hulled only where
+// the box meets something), and where that region meets something, segment by segment between
+// trajectory samples (where the prediction moves linearly), so nothing slips between two checks.
 class MoverSweep {
  public:
   MoverSweep(const PlanningContext& context, const std::vector<MovingSample>& moving, double d,
@@ -47,7 +49,13 @@ class MoverSweep {
         boxes_(moving.size() * pressureCount_),
         sweeps_(boxes_.size()),
         swept_(boxes_.size(), 0),
-        hulls_(boxes_.size()) {
+        hulls_(boxes_.size()),
+        movingMask_(context.sampleCount(), 0),
+        moverBoxes_(moving.size()) {
+    for (const MovingSample& m : moving) {
+      movingMask_[static_cast<std::size_t>(context.sampleId(m.object, m.sample) -
+                                           context.obstacleCount())] = 1;
+    }
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
     // prediction.
     for (std::size_t m = 0; m < moving.size(); ++m) {
@@ -74,6 +82,10 @@ class MoverSweep {
           swept_[i] = 0;
           hulls_[i].reset();
         }
+        moverBoxes_[m] = Aabb{};
+        for (std::size_t p = 0; p < pressureCount_; ++p) {
+          moverBoxes_[m].extend(boxes_[m * pressureCount_ + p]);
+        }
       }
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         if (auto hit = standingHit(m)) return hit;
@@ -96,7 +108,9 @@ class MoverSweep {
         }
       }
       const std::size_t i = m * pressureCount_ + p;
-      context_.staticGrid().query(boxes_[i], ids_);
+      // Objects first as one region around all their samples, then the samples themselves
+      // (ascending, as the sample grid would list them).
+      context_.objectGrid().query(boxes_[i], ids_);
       for (int id : ids_) {
         if (id < context_.obstacleCount()) {
           const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
@@ -112,16 +126,27 @@ class MoverSweep {
           }
           continue;
         }
-        const auto ref = context_.sampleOfId(id);
-        if (ref.object == mover.object || isMoving(ref.object, ref.sample)) continue;
-        const auto& other = context_.objectRegion(ref.object, ref.sample);
-        if (overlapsDeeperThan(context_.objectRegion(mover.object, mover.sample), other,
-                               kPredictionOverlapTolerance)) {
+        const auto object = static_cast<std::size_t>(id - context_.obstacleCount());
+        if (object == mover.object || !overlapsDeeperThan(hullOf(i), context_.objectHull(object),
+                                                          kPredictionOverlapTolerance)) {
           continue;
         }
-        if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
-          if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
-            return SweepHit{m, p, std::nullopt, scene_.objects[ref.object].name, ref.object, *at};
+        const std::size_t samples = context_.samplesOf(object).size();
+        for (std::size_t k = 0; k < samples; ++k) {
+          if (movingMask_[static_cast<std::size_t>(context_.sampleId(object, k) -
+                                                   context_.obstacleCount())]) {
+            continue;
+          }
+          const auto& other = context_.objectRegion(object, k);
+          if (!other.bounds().overlaps(boxes_[i]) ||
+              overlapsDeeperThan(context_.objectRegion(mover.object, mover.sample), other,
+                                 kPredictionOverlapTolerance)) {
+            continue;
+          }
+          if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
+            if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
+              return SweepHit{m, p, std::nullopt, scene_.objects[object].name, object, *at};
+            }
           }
         }
       }
@@ -134,7 +159,11 @@ class MoverSweep {
     const auto& mover = moving_[m];
     const ShapeOutline& outline = context_.objectOutline(mover.object);
     for (std::size_t n = m + 1; n < moving_.size(); ++n) {
-      if (!pairChecked_[m * moving_.size() + n]) continue;
+      // One box around each sample's every distribution first: the pairs that stay apart cost
+      // one comparison, not P².
+      if (!pairChecked_[m * moving_.size() + n] || !moverBoxes_[m].overlaps(moverBoxes_[n])) {
+        continue;
+      }
       for (std::size_t p = 0; p < pressureCount_; ++p) {
         for (std::size_t q = 0; q < pressureCount_; ++q) {
           if (!mover.moved[p] && !moving_[n].moved[q]) continue;
@@ -153,12 +182,6 @@ class MoverSweep {
       }
     }
     return std::nullopt;
-  }
-
-  bool isMoving(std::size_t object, std::size_t sample) const {
-    return std::any_of(moving_.begin(), moving_.end(), [&](const MovingSample& m) {
-      return m.object == object && m.sample == sample;
-    });
   }
 
   // The sweep of mover × pressure i over this stretch, hulled on first use.
@@ -230,6 +253,8 @@ class MoverSweep {
   std::vector<WorldTrack::Sweep> sweeps_;
   std::vector<char> swept_;
   std::vector<std::optional<RoundedConvex>> hulls_;
+  std::vector<char> movingMask_;  // per object sample (staticGrid() id − obstacles): it moves
+  std::vector<Aabb> moverBoxes_;  // per mover, for one stretch: around boxes_ of every pressure
   double from_ = 0.0;  // the stretch [from_, s_] being checked
   double s_ = 0.0;
 };

@@ -23,14 +23,19 @@ PlanningContext::PlanningContext(const Scene& scene, SceneState state,
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
     obstacleRegions_.push_back(RoundedConvex::fromShape(scene.obstacles[j].shape, scene.obstacles[j].X_WO));
     grid_.insert(static_cast<int>(j), obstacleRegions_.back().bounds());
+    objectGrid_.insert(static_cast<int>(j), obstacleRegions_.back().bounds());
   }
   objectRegions_.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    firstSampleIds_.push_back(static_cast<int>(sampleRefs_.size()));
     for (std::size_t k = 0; k < samples_[i].size(); ++k) {
       objectRegions_[i].push_back(RoundedConvex::fromShape(scene.objects[i].shape, samples_[i][k]));
       grid_.insert(obstacleCount() + static_cast<int>(sampleRefs_.size()), objectRegions_[i].back().bounds());
       sampleRefs_.push_back({i, k});
     }
+    objectHulls_.push_back(RoundedConvex::hullOf(objectRegions_[i].data(),
+                                                 static_cast<int>(objectRegions_[i].size()), 0.0));
+    objectGrid_.insert(obstacleCount() + static_cast<int>(i), objectHulls_.back().bounds());
   }
   for (const auto& part : scene.hand.parts()) {
     handOutlines_.push_back({ShapeOutline(part.placed.shape), part.placed.X_PS});

@@ -69,6 +69,20 @@ class CLUTTERPLAN_API PlanningContext {
   };
   /// The object sample a staticGrid() id at or above obstacleCount() stands for.
   SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
+  /// The staticGrid() id of sample `sample` of object `object` (the inverse of sampleOfId()).
+  int sampleId(std::size_t object, std::size_t sample) const {
+    return obstacleCount() + firstSampleIds_[object] + static_cast<int>(sample);
+  }
+  /// Object samples in staticGrid(): every sample of every object.
+  std::size_t sampleCount() const { return sampleRefs_.size(); }
+
+  /// The broad phase one level up: every obstacle (an id below obstacleCount()) and every object
+  /// as one box around all its samples (id obstacleCount() + the object's scene index), so that
+  /// a test against a distant object costs one box whatever its number of samples.
+  const SpatialGrid& objectGrid() const { return objectGrid_; }
+  /// A region that holds every sample of object `object` (RoundedConvex::hullOf): what misses it
+  /// misses them all.
+  const RoundedConvex& objectHull(std::size_t object) const { return objectHulls_[object]; }
 
   /// Footprints as outlines in their own frames, extracted once so the evaluator's loops place
   /// them without allocating: every hand part (with its pose in the hand frame) and every object.
@@ -90,7 +104,10 @@ class CLUTTERPLAN_API PlanningContext {
   std::vector<RoundedConvex> obstacleRegions_;
   std::vector<std::vector<RoundedConvex>> objectRegions_;
   std::vector<SampleRef> sampleRefs_;
+  std::vector<int> firstSampleIds_;  // per object: sampleRefs_ index of its sample 0
   SpatialGrid grid_;
+  SpatialGrid objectGrid_;
+  std::vector<RoundedConvex> objectHulls_;
   std::vector<HandPartOutline> handOutlines_;
   std::vector<ShapeOutline> objectOutlines_;
 };
