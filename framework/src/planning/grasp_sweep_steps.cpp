@@ -51,7 +51,9 @@ class MoverSweep {
         swept_(boxes_.size(), 0),
         hulls_(boxes_.size()),
         movingMask_(context.sampleCount(), 0),
-        moverBoxes_(moving.size()) {
+        moverBoxes_(moving.size()),
+        objectBoxes_(scene_.objects.size()),
+        objectNear_(scene_.objects.size(), 0) {
     for (const MovingSample& m : moving) {
       movingMask_[static_cast<std::size_t>(context.sampleId(m.object, m.sample) -
                                            context.obstacleCount())] = 1;
@@ -87,6 +89,18 @@ class MoverSweep {
           moverBoxes_[m].extend(boxes_[m * pressureCount_ + p]);
         }
       }
+      // One box around each moving object's every sample and distribution: an object whose box
+      // meets nothing standing skips the test of each of its samples.
+      for (const MovingSample& mover : moving_) objectBoxes_[mover.object] = Aabb{};
+      for (std::size_t m = 0; m < moving_.size(); ++m) {
+        objectBoxes_[moving_[m].object].extend(moverBoxes_[m]);
+      }
+      for (const MovingSample& mover : moving_) {
+        context_.objectGrid().query(objectBoxes_[mover.object], ids_);
+        const int own = context_.obstacleCount() + static_cast<int>(mover.object);
+        objectNear_[mover.object] =
+            std::any_of(ids_.begin(), ids_.end(), [own](int id) { return id != own; });
+      }
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         if (auto hit = standingHit(m)) return hit;
         if (auto hit = moverHit(m)) return hit;
@@ -107,6 +121,7 @@ class MoverSweep {
           return SweepHit{m, p, std::nullopt, {}, std::nullopt, *at, true};
         }
       }
+      if (!objectNear_[mover.object]) continue;
       const std::size_t i = m * pressureCount_ + p;
       // Objects first as one region around all their samples, then the samples themselves
       // (ascending, as the sample grid would list them).
@@ -137,16 +152,17 @@ class MoverSweep {
                                                    context_.obstacleCount())]) {
             continue;
           }
+          // A sample the mover's overlaps before the push is an inconsistent hypothesis, not
+          // something it hits (tested second: the sweep misses most samples near it).
           const auto& other = context_.objectRegion(object, k);
           if (!other.bounds().overlaps(boxes_[i]) ||
+              !overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance) ||
               overlapsDeeperThan(context_.objectRegion(mover.object, mover.sample), other,
                                  kPredictionOverlapTolerance)) {
             continue;
           }
-          if (overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance)) {
-            if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
-              return SweepHit{m, p, std::nullopt, scene_.objects[object].name, object, *at};
-            }
+          if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
+            return SweepHit{m, p, std::nullopt, scene_.objects[object].name, object, *at};
           }
         }
       }
@@ -255,6 +271,10 @@ class MoverSweep {
   std::vector<std::optional<RoundedConvex>> hulls_;
   std::vector<char> movingMask_;  // per object sample (staticGrid() id − obstacles): it moves
   std::vector<Aabb> moverBoxes_;  // per mover, for one stretch: around boxes_ of every pressure
+  // Per moving object (scene index), for one stretch: around its movers' boxes, and whether an
+  // obstacle or another object's samples lie in it.
+  std::vector<Aabb> objectBoxes_;
+  std::vector<char> objectNear_;
   double from_ = 0.0;  // the stretch [from_, s_] being checked
   double s_ = 0.0;
 };
