@@ -43,20 +43,24 @@ void BM_SolveContactsMassAtCentre(benchmark::State& state) {
 BENCHMARK(BM_SolveContactsMassAtCentre)->Arg(1)->Arg(2)->Arg(3);
 
 // A 7×5 cm box 2 cm in front of the palm, tilted 30° and off-centre: it is in contact for almost
-// the whole 0.5 m push (turns onto the palm, then is carried).
+// the whole 0.5 m push (turns onto the palm, then is carried). Argument 0: every step integrated;
+// 1: the default, which ends the integration once the box is carried steadily.
 void BM_GripperPush(benchmark::State& state) {
   const Box box(Vec2(0.07, 0.05));
   PushSimulator simulator(Hand::pr2(), box, PressureDistribution::kUniform, 0.6);
   const Pose2 start(0.07, 0.015, degToRad(30.0));
-  int steps = 0;
+  PushOptions options;
+  options.extrapolateSteadyStates = state.range(0) != 0;
+  PushDiagnostics diagnostics;
   for (auto _ : state) {
-    PushResult r = simulator.push(start);
-    steps = r.diagnostics.steps;
+    PushResult r = simulator.push(start, options);
+    diagnostics = r.diagnostics;
     benchmark::DoNotOptimize(r);
   }
-  state.counters["contact_steps"] = steps;
+  state.counters["contact_steps"] = diagnostics.steps;
+  state.counters["steady_steps"] = diagnostics.steadySteps;
 }
-BENCHMARK(BM_GripperPush)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GripperPush)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // The same push through the one-shot wrapper (builds the outlines each time).
 void BM_GripperPushOneShot(benchmark::State& state) {
