@@ -55,8 +55,11 @@ class MoverSweep {
         objectBoxes_(scene_.objects.size()),
         objectNear_(scene_.objects.size(), 0) {
     for (const MovingSample& m : moving) {
-      movingMask_[static_cast<std::size_t>(context.sampleId(m.object, m.sample) -
-                                           context.obstacleCount())] = 1;
+      movingMask_[context.sampleIndex(m.object, m.sample)] = 1;
+      if (std::find(movingObjects_.begin(), movingObjects_.end(), m.object) ==
+          movingObjects_.end()) {
+        movingObjects_.push_back(m.object);
+      }
     }
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
     // prediction.
@@ -91,14 +94,14 @@ class MoverSweep {
       }
       // One box around each moving object's every sample and distribution: an object whose box
       // meets nothing standing skips the test of each of its samples.
-      for (const MovingSample& mover : moving_) objectBoxes_[mover.object] = Aabb{};
+      for (std::size_t object : movingObjects_) objectBoxes_[object] = Aabb{};
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         objectBoxes_[moving_[m].object].extend(moverBoxes_[m]);
       }
-      for (const MovingSample& mover : moving_) {
-        context_.objectGrid().query(objectBoxes_[mover.object], ids_);
-        const int own = context_.obstacleCount() + static_cast<int>(mover.object);
-        objectNear_[mover.object] =
+      for (std::size_t object : movingObjects_) {
+        context_.objectGrid().query(objectBoxes_[object], ids_);
+        const int own = context_.obstacleCount() + static_cast<int>(object);
+        objectNear_[object] =
             std::any_of(ids_.begin(), ids_.end(), [own](int id) { return id != own; });
       }
       for (std::size_t m = 0; m < moving_.size(); ++m) {
@@ -148,10 +151,7 @@ class MoverSweep {
         }
         const std::size_t samples = context_.samplesOf(object).size();
         for (std::size_t k = 0; k < samples; ++k) {
-          if (movingMask_[static_cast<std::size_t>(context_.sampleId(object, k) -
-                                                   context_.obstacleCount())]) {
-            continue;
-          }
+          if (movingMask_[context_.sampleIndex(object, k)]) continue;
           // A sample the mover's overlaps before the push is an inconsistent hypothesis, not
           // something it hits (tested second: the sweep misses most samples near it).
           const auto& other = context_.objectRegion(object, k);
@@ -269,7 +269,8 @@ class MoverSweep {
   std::vector<WorldTrack::Sweep> sweeps_;
   std::vector<char> swept_;
   std::vector<std::optional<RoundedConvex>> hulls_;
-  std::vector<char> movingMask_;  // per object sample (staticGrid() id − obstacles): it moves
+  std::vector<char> movingMask_;  // per object sample (PlanningContext::sampleIndex): it moves
+  std::vector<std::size_t> movingObjects_;  // the objects with a moving sample, each once
   std::vector<Aabb> moverBoxes_;  // per mover, for one stretch: around boxes_ of every pressure
   // Per moving object (scene index), for one stretch: around its movers' boxes, and whether an
   // obstacle or another object's samples lie in it.

@@ -27,7 +27,7 @@ PlanningContext::PlanningContext(const Scene& scene, SceneState state,
   }
   objectRegions_.resize(scene.objects.size());
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    firstSampleIds_.push_back(static_cast<int>(sampleRefs_.size()));
+    firstSampleIndices_.push_back(sampleRefs_.size());
     for (std::size_t k = 0; k < samples_[i].size(); ++k) {
       objectRegions_[i].push_back(RoundedConvex::fromShape(scene.objects[i].shape, samples_[i][k]));
       grid_.insert(obstacleCount() + static_cast<int>(sampleRefs_.size()), objectRegions_[i].back().bounds());

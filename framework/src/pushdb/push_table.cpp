@@ -317,8 +317,6 @@ PushTable::~PushTable() = default;
 
 std::span<const std::byte> PushTable::bytes() const { return {storage_->data, storage_->size}; }
 
-std::size_t PushTable::sizeBytes() const { return storage_->size; }
-
 void PushTable::save(const std::filesystem::path& file) const {
   writeFileAtomically(
       file, std::string_view(reinterpret_cast<const char*>(storage_->data), storage_->size));

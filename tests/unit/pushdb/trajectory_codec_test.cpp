@@ -125,7 +125,7 @@ TEST(TrajectoryCodec, HouseholdTablesFitInAMegabyte) {
     in.object = object.shape;
     in.pressure = PressureDistribution::kPeriphery;  // the longest trajectories
     const auto table = PushTable::build(in, {2, {}, {}});
-    EXPECT_LE(table->sizeBytes(), 1'000'000u) << object.name;
+    EXPECT_LE(table->bytes().size(), 1'000'000u) << object.name;
   }
 }
 

@@ -69,11 +69,12 @@ class CLUTTERPLAN_API PlanningContext {
   };
   /// The object sample a staticGrid() id at or above obstacleCount() stands for.
   SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
-  /// The staticGrid() id of sample `sample` of object `object` (the inverse of sampleOfId()).
-  int sampleId(std::size_t object, std::size_t sample) const {
-    return obstacleCount() + firstSampleIds_[object] + static_cast<int>(sample);
+  /// Position of sample `sample` of object `object` among every object's samples, object by
+  /// object (its staticGrid() id less obstacleCount()): an index for per-sample arrays.
+  std::size_t sampleIndex(std::size_t object, std::size_t sample) const {
+    return firstSampleIndices_[object] + sample;
   }
-  /// Object samples in staticGrid(): every sample of every object.
+  /// Every sample of every object: the size of a per-sample array.
   std::size_t sampleCount() const { return sampleRefs_.size(); }
 
   /// The broad phase one level up: every obstacle (an id below obstacleCount()) and every object
@@ -104,7 +105,7 @@ class CLUTTERPLAN_API PlanningContext {
   std::vector<RoundedConvex> obstacleRegions_;
   std::vector<std::vector<RoundedConvex>> objectRegions_;
   std::vector<SampleRef> sampleRefs_;
-  std::vector<int> firstSampleIds_;  // per object: sampleRefs_ index of its sample 0
+  std::vector<std::size_t> firstSampleIndices_;  // per object: sampleRefs_ index of its sample 0
   SpatialGrid grid_;
   SpatialGrid objectGrid_;
   std::vector<RoundedConvex> objectHulls_;

@@ -304,8 +304,6 @@ class CLUTTERPLAN_API PushTable {
   std::size_t storedSamples(int row) const;
   /// Number of rows whose push touches the object.
   std::size_t rowsInContact() const;
-  /// Size of the table's file image [bytes].
-  std::size_t sizeBytes() const;
 
   /// The memory behind a table (its file image, owned or mapped); opaque, defined privately.
   struct Storage;
