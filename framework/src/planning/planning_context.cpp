@@ -21,7 +21,8 @@ PlanningContext::PlanningContext(const Scene& scene, SceneState state,
   }
 
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
-    obstacleRegions_.push_back(RoundedConvex::fromShape(scene.obstacles[j].shape, scene.obstacles[j].X_WO));
+    obstacleRegions_.push_back(
+        RoundedConvex::fromShape(scene.obstacles[j].shape, scene.obstacles[j].X_WO));
     grid_.insert(static_cast<int>(j), obstacleRegions_.back().bounds());
     objectGrid_.insert(static_cast<int>(j), obstacleRegions_.back().bounds());
   }
@@ -30,7 +31,8 @@ PlanningContext::PlanningContext(const Scene& scene, SceneState state,
     firstSampleIndices_.push_back(sampleRefs_.size());
     for (std::size_t k = 0; k < samples_[i].size(); ++k) {
       objectRegions_[i].push_back(RoundedConvex::fromShape(scene.objects[i].shape, samples_[i][k]));
-      grid_.insert(obstacleCount() + static_cast<int>(sampleRefs_.size()), objectRegions_[i].back().bounds());
+      grid_.insert(obstacleCount() + static_cast<int>(sampleRefs_.size()),
+                   objectRegions_[i].back().bounds());
       sampleRefs_.push_back({i, k});
     }
     objectHulls_.push_back(RoundedConvex::hullOf(objectRegions_[i].data(),

@@ -71,9 +71,9 @@ inline constexpr std::uint8_t kRowContact = 1;  // the push touches the object i
 inline constexpr std::uint8_t kRowMoved = 2;    // the simulated object moved
 
 struct RowRecord {
-  double contactX;         // x of the contact pose (largest x touching the hand); 0 if none
-  double rearX;            // smallest x touching the hand; at or below it nothing is touched
-  double graspableTravel;  // hand travel from the contact pose to graspable; < 0 if never
+  double contactX;            // x of the contact pose (largest x touching the hand); 0 if none
+  double rearX;               // smallest x touching the hand; at or below it nothing is touched
+  double graspableTravel;     // hand travel from the contact pose to graspable; < 0 if never
   std::uint64_t firstBlock;   // its samples are in blocks [firstBlock, firstBlock + ⌈n / 32⌉)
   std::uint32_t sampleCount;  // n stored samples, at travel 0, Δ, 2Δ, …
   std::uint8_t tail;          // Tail

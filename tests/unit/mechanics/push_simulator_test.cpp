@@ -488,17 +488,21 @@ TEST(PushSimulator, PartialLastStepIsHandledAndIsAPrefixOfTheLongPush) {
   const Pose2 X_HO(0.0825, 0.073, -kPi / 2);
   PushOptions longPush;
   longPush.distance = 0.1;
-  const PushResult full = simulatePush(hand, disc, PressureDistribution::kPeriphery, 0.6, X_HO, longPush);
+  const PushResult full =
+      simulatePush(hand, disc, PressureDistribution::kPeriphery, 0.6, X_HO, longPush);
   for (double distance : {0.0325, 0.0335352, 0.0309961, 0.0005}) {
     PushOptions options;
     options.distance = distance;
-    const PushResult r = simulatePush(hand, disc, PressureDistribution::kPeriphery, 0.6, X_HO, options);
+    const PushResult r =
+        simulatePush(hand, disc, PressureDistribution::kPeriphery, 0.6, X_HO, options);
     EXPECT_DOUBLE_EQ(r.finalTravel(), distance);
     ASSERT_TRUE(r.finalPose().isFinite());
     // Every whole-step sample equals the long push's sample at the same travel.
     for (std::size_t k = 0; k + 1 < r.trajectory.size(); ++k) {
       EXPECT_NEAR(r.trajectory[k].travel, full.trajectory[k].travel, 1e-12);
-      EXPECT_NEAR((r.trajectory[k].X_H0O.translation() - full.trajectory[k].X_H0O.translation()).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(
+          (r.trajectory[k].X_H0O.translation() - full.trajectory[k].X_H0O.translation()).norm(),
+          0.0, 1e-12);
     }
   }
 }

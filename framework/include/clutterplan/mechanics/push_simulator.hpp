@@ -28,11 +28,12 @@ inline constexpr double kContactSlop = 1e-5;
 
 /// How far and how finely to push.
 struct PushOptions {
-  double distance = 0.5;           ///< total hand travel [m]
-  double step = 1e-3;              ///< largest hand travel per integration step [m]
-  double sampleSpacing = 1e-3;     ///< trajectory resolution in hand travel [m]; a smaller step is
-                                   ///< shortened to divide it, a larger one samples every step
-  bool stopWhenGraspable = false;  ///< grippers only: end the push where the object becomes graspable
+  double distance = 0.5;        ///< total hand travel [m]
+  double step = 1e-3;           ///< largest hand travel per integration step [m]
+  double sampleSpacing = 1e-3;  ///< trajectory resolution in hand travel [m]; a smaller step is
+                                ///< shortened to divide it, a larger one samples every step
+  bool stopWhenGraspable =
+      false;  ///< grippers only: end the push where the object becomes graspable
   /// Models that answer by lookup: where a lookup is in doubt about the pose only, answer with a
   /// bound (LazyPushResult::bounded) instead of running the engine. The engine ignores it.
   bool allowBounded = false;
@@ -50,24 +51,24 @@ struct PushSample {
 
 /// What a push did, for checking the simulation's health.
 struct PushDiagnostics {
-  int steps = 0;                    ///< integration steps with the object in contact
-  int freeSteps = 0;                ///< steps the hand travelled without touching the object
-  int approximateSolves = 0;        ///< contact solves without an exact mode (see SolveStatus)
-  int projections = 0;              ///< times overlap beyond kPenetrationTolerance was projected out
+  int steps = 0;              ///< integration steps with the object in contact
+  int freeSteps = 0;          ///< steps the hand travelled without touching the object
+  int approximateSolves = 0;  ///< contact solves without an exact mode (see SolveStatus)
+  int projections = 0;        ///< times overlap beyond kPenetrationTolerance was projected out
   int splitSteps =
       0;  ///< steps integrated in parts because the object turned faster than kMaxTurnPerStep
   double initialPenetration = 0.0;  ///< overlap of the start pose, projected out first [m]
   double maxPenetration =
       0.0;  ///< deepest overlap at the start of any later step or part of one, or at the end [m]
   double maxConeViolation = 0.0;  ///< max(|f_t| − μ f_n, −f_n) relative to the largest force
-  double minHandPower = 0.0;      ///< min over steps of Σ f·vp / Σ|f| (≥ 0: the hand does work)
+  double minHandPower = 0.0;  ///< min over steps of Σ f·vp / Σ|f| (≥ 0: the hand does work)
   int steadySteps = 0;  ///< steps not integrated: they follow from a steady state (PushOptions)
 };
 
 /// One simulated push: the object's trajectory, and when it became graspable.
 struct PushResult {
-  std::vector<PushSample> trajectory;     ///< at s = 0, every sample spacing, and the final travel
-  bool moved = false;                     ///< the object's pose changed (by more than 1e-9 m or rad)
+  std::vector<PushSample> trajectory;  ///< at s = 0, every sample spacing, and the final travel
+  bool moved = false;                  ///< the object's pose changed (by more than 1e-9 m or rad)
   std::optional<double> graspableTravel;  ///< first travel at which the object is graspable
   PushDiagnostics diagnostics;            ///< the simulation's step counts and error measures
 
@@ -116,7 +117,7 @@ class CLUTTERPLAN_API PushSimulator {
   std::optional<GraspRegion> grasp_;
   double c_;
   double mu_;
-  double objectRadius_;        // the object's farthest point from its COM [m]
+  double objectRadius_;         // the object's farthest point from its COM [m]
   ShapeOutline objectOutline_;  // for its bounds at rest
   Aabb handBounds_;             // of every hand part, in H
 };

@@ -44,7 +44,9 @@ class CLUTTERPLAN_API PlanningContext {
   const SceneState& state() const { return state_; }
   /// Pose samples of object i, state().objects[i]'s poses (in the initial state, [0] is the
   /// nominal pose and the draws of its `uncertainty` follow).
-  const std::vector<Pose2>& samplesOf(std::size_t objectIndex) const { return samples_[objectIndex]; }
+  const std::vector<Pose2>& samplesOf(std::size_t objectIndex) const {
+    return samples_[objectIndex];
+  }
   /// Whether sample k of object i may rest with `pressure` (it was not committed to another).
   bool admits(std::size_t object, std::size_t sample, PressureDistribution pressure) const {
     return state_.objects[object][sample].admits(pressure);
@@ -52,7 +54,9 @@ class CLUTTERPLAN_API PlanningContext {
   std::size_t targetIndex() const { return targetIndex_; }  ///< the target's scene index
 
   /// Footprints at their initial poses, prepared for fast collision tests.
-  const RoundedConvex& obstacleRegion(std::size_t obstacle) const { return obstacleRegions_[obstacle]; }
+  const RoundedConvex& obstacleRegion(std::size_t obstacle) const {
+    return obstacleRegions_[obstacle];
+  }
   /// As above, for sample `sample` of object `object`.
   const RoundedConvex& objectRegion(std::size_t object, std::size_t sample) const {
     return objectRegions_[object][sample];
@@ -68,7 +72,9 @@ class CLUTTERPLAN_API PlanningContext {
     std::size_t sample;  ///< index into samplesOf(object)
   };
   /// The object sample a staticGrid() id at or above obstacleCount() stands for.
-  SampleRef sampleOfId(int id) const { return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())]; }
+  SampleRef sampleOfId(int id) const {
+    return sampleRefs_[static_cast<std::size_t>(id - obstacleCount())];
+  }
   /// Position of sample `sample` of object `object` among every object's samples, object by
   /// object (its staticGrid() id less obstacleCount()): an index for per-sample arrays.
   std::size_t sampleIndex(std::size_t object, std::size_t sample) const {

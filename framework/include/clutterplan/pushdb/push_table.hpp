@@ -42,10 +42,10 @@ inline constexpr std::uint32_t kPushTableFormatVersion = 3;
 /// The discretisation of the contact region and of the trajectories: the knob that trades
 /// pre-computation time and file size against lookup error (docs/pushdb.md has the table).
 struct CLUTTERPLAN_API PushGridSpec {
-  double yStep = 0.005;          ///< grid step of the object's y in the hand frame [m] (paper: 5 mm)
-  double yawStep = kPi / 18.0;   ///< grid step of yaw [rad] (paper: 10°); rounded so it divides 2π
-  double distance = 0.5;         ///< length of the stored push [m] (paper: 0.5 m)
-  double sampleSpacing = 1e-3;   ///< trajectory resolution in hand travel [m]; divides distance
+  double yStep = 0.005;         ///< grid step of the object's y in the hand frame [m] (paper: 5 mm)
+  double yawStep = kPi / 18.0;  ///< grid step of yaw [rad] (paper: 10°); rounded so it divides 2π
+  double distance = 0.5;        ///< length of the stored push [m] (paper: 0.5 m)
+  double sampleSpacing = 1e-3;  ///< trajectory resolution in hand travel [m]; divides distance
   double simulationStep = 1e-3;  ///< integration step handed to the engine [m]
 
   /// Throws InvalidArgument (naming the value) unless every field is positive and finite, yawStep
@@ -256,9 +256,9 @@ class CLUTTERPLAN_API PushTable {
   };
   /// What load() found: the table, or why the file could not be used.
   struct LoadResult {
-    std::shared_ptr<const PushTable> table;  ///< set iff problem == kNone
+    std::shared_ptr<const PushTable> table;       ///< set iff problem == kNone
     LoadProblem problem = LoadProblem::kMissing;  ///< kNone for a usable file
-    std::string message;  ///< one sentence naming the file and the problem
+    std::string message;                          ///< one sentence naming the file and the problem
   };
   /// Maps and validates a file for these inputs; never throws for a bad file.
   static LoadResult load(const std::filesystem::path& file, const PushTableInputs& inputs);
