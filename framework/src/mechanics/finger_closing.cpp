@@ -157,7 +157,7 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
     // A disc pushed by a flat finger only translates (the contact normal passes through its
     // centre) and stays as wide: it ends centred between the fingers.
     const double shift = leftFirst ? -0.5 * rest : 0.5 * rest;
-    return judge(*g, object, Pose2(X_HO.x(), X_HO.y() + shift, X_HO.yaw()));
+    return judge(*g, object, X_HO.translated(Vec2(0.0, shift)));
   }
   // A finger that first meets it with its tip's corner, where it widens on beyond the
   // fingertips, pushes on an edge that slopes away. A footprint symmetric about its centre of

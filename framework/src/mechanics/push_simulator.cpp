@@ -28,7 +28,7 @@ constexpr double kSteadyTolerance = 1e-12;
 
 // The hand frame at travel s, seen from the start frame, is a translation by s along x.
 Pose2 objectInHand(const Pose2& X_H0O, double s) {
-  return Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw());
+  return X_H0O.translated(Vec2(-s, 0.0));
 }
 
 // Nearest first: the solver keeps the first kMaxSolverContacts.
@@ -130,7 +130,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
       if (pass == 0) worst = std::max(worst, -deepestGap);
       if (deepest < 0 || deepestGap >= -kPenetrationTolerance) break;
       const Vec2 shift = -deepestGap * set.contacts[deepest].normal_H;
-      q = Pose2(q.translation() + shift, q.yaw());
+      q = q.translated(shift);
       ++diag.projections;
       set = finder_.find(objectInHand(q, t), maxGap);
     }
@@ -292,7 +292,7 @@ PushResult PushSimulator::push(const Pose2& X_HO, const PushOptions& options) {
     for (long j = i + 1; j <= totalSteps; ++j) {
       if (j % sampleEvery != 0 && j != totalSteps) continue;
       const double advanced = carried ? travelAt(j) - sNext : 0.0;
-      result.trajectory.push_back({travelAt(j), Pose2(pose.x() + advanced, pose.y(), pose.yaw())});
+      result.trajectory.push_back({travelAt(j), pose.translated(Vec2(advanced, 0.0))});
     }
     pose = result.trajectory.back().X_H0O;
     break;

@@ -26,7 +26,7 @@ using Regions = std::array<RoundedConvex, kMaxHandParts>;
 int handRegions(const PlanningContext& context, const Pose2& X_WH, Regions& out);
 
 inline Pose2 advanced(const Pose2& X_WH0, double s) {
-  return Pose2(X_WH0.translation() + s * X_WH0.xAxis(), X_WH0.yaw());
+  return X_WH0.translated(s * X_WH0.xAxis());
 }
 
 /// ", sample N" for an uncertainty sample, nothing for the nominal pose.

@@ -49,7 +49,7 @@ TargetAtClose targetAtClose(const PlanningContext& context, std::size_t held,
   }
   for (int i = 0; i < count; ++i) {
     Pose2& pose = X_HO[static_cast<std::size_t>(i)];
-    pose = Pose2(pose.translation() - closeTravel, pose.yaw());
+    pose = pose.translated(-closeTravel);
   }
   TargetAtClose at;
   at.held = std::all_of(X_HO.begin(), X_HO.begin() + count,
@@ -74,7 +74,7 @@ bool boundGraspableAt(const LazyPushResult& result, const GraspRegion& region, d
   BoundPoses bound;
   const int n = result.boundsAt(s, bound);
   return std::all_of(bound.begin(), bound.begin() + n, [&](const Pose2& X_H0O) {
-    return inGraspRegion(region, Pose2(X_H0O.x() - s, X_H0O.y(), X_H0O.yaw()));
+    return inGraspRegion(region, X_H0O.translated(Vec2(-s, 0.0)));
   });
 }
 
@@ -247,7 +247,7 @@ bool GraspEvaluation::standingTargetNotHeld() {
       const PressureDistribution pressure = pressures_[p];
       const FingerClosing closing =
           closeFingersOn(scene_.hand, target_.shape, limitSurfaceRadius(target_.shape, pressure),
-                         scene_.frictionFor(target_), Pose2(X_HO.x() - d_, X_HO.y(), X_HO.yaw()));
+                         scene_.frictionFor(target_), X_HO.translated(Vec2(-d_, 0.0)));
       if (!closing.held) {
         return reject(reason::kTargetNotHeld,
                       fmt::format("target '{}' is not held when the fingers close: {} "

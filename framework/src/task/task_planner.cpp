@@ -40,7 +40,7 @@ constexpr int kGraspRounds = 3;
 constexpr int kConsideredPerKept = 3;
 
 Pose2 advanced(const Pose2& X_WH, double s) {
-  return Pose2(X_WH.translation() + s * X_WH.xAxis(), X_WH.yaw());
+  return X_WH.translated(s * X_WH.xAxis());
 }
 
 // The first distance s ∈ (0, longest] behind X_WH (along its −x) where the hand keeps the

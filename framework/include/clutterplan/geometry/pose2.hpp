@@ -70,8 +70,23 @@ class CLUTTERPLAN_API Pose2 {
   Pose2 operator*(const Pose2& other) const {
     return Pose2(*this * other.p_, wrapAngle(yaw_ + other.yaw_));
   }
-  /// X_BA from X_AB.
-  Pose2 inverse() const { return Pose2(rotateInverse(-p_), -yaw_); }
+  /// X_BA from X_AB. No trigonometry: cos(−yaw) and sin(−yaw) are the cosine and the negated
+  /// sine already held (std::cos and std::sin are exactly even and odd).
+  Pose2 inverse() const {
+    Pose2 out;
+    out.p_ = rotateInverse(-p_);
+    out.yaw_ = -yaw_;
+    out.cos_ = cos_;
+    out.sin_ = -sin_;
+    return out;
+  }
+  /// This pose moved by `offset` (in the parent frame), with the same rotation; the same numbers
+  /// as Pose2(translation() + offset, yaw()) without recomputing its trigonometry.
+  Pose2 translated(const Vec2& offset) const {
+    Pose2 out = *this;
+    out.p_ += offset;
+    return out;
+  }
 
   /// True if x, y and yaw are all finite (no NaN, no infinity).
   bool isFinite() const { return std::isfinite(p_.x()) && std::isfinite(p_.y()) && std::isfinite(yaw_); }

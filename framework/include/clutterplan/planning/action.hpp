@@ -87,7 +87,7 @@ struct CLUTTERPLAN_API PlannedAction {
 
   /// The hand pose where the push ends (for grasps, where the fingers close).
   Pose2 X_WH_end() const {
-    return Pose2(X_WH_start.translation() + pushDistance * X_WH_start.xAxis(), X_WH_start.yaw());
+    return X_WH_start.translated(pushDistance * X_WH_start.xAxis());
   }
   /// Where an object held at X_WO when the fingers close is set down (X_WH_place given).
   Pose2 placedPose(const Pose2& X_WO_closed) const {
