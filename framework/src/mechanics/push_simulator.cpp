@@ -27,9 +27,7 @@ constexpr int kMaxStepParts = 64;
 constexpr double kSteadyTolerance = 1e-12;
 
 // The hand frame at travel s, seen from the start frame, is a translation by s along x.
-Pose2 objectInHand(const Pose2& X_H0O, double s) {
-  return X_H0O.translated(Vec2(-s, 0.0));
-}
+Pose2 objectInHand(const Pose2& X_H0O, double s) { return X_H0O.translated(Vec2(-s, 0.0)); }
 
 // Nearest first: the solver keeps the first kMaxSolverContacts.
 void sortByGap(HandContactSet& set) {

@@ -25,9 +25,7 @@ using Regions = std::array<RoundedConvex, kMaxHandParts>;
 /// The hand's parts at X_WH, from the context's outlines (no allocation). Returns how many.
 int handRegions(const PlanningContext& context, const Pose2& X_WH, Regions& out);
 
-inline Pose2 advanced(const Pose2& X_WH0, double s) {
-  return X_WH0.translated(s * X_WH0.xAxis());
-}
+inline Pose2 advanced(const Pose2& X_WH0, double s) { return X_WH0.translated(s * X_WH0.xAxis()); }
 
 /// ", sample N" for an uncertainty sample, nothing for the nominal pose.
 std::string sampleSuffix(std::size_t sample);

@@ -39,9 +39,7 @@ constexpr int kGraspRounds = 3;
 // take it farthest from the target.
 constexpr int kConsideredPerKept = 3;
 
-Pose2 advanced(const Pose2& X_WH, double s) {
-  return X_WH.translated(s * X_WH.xAxis());
-}
+Pose2 advanced(const Pose2& X_WH, double s) { return X_WH.translated(s * X_WH.xAxis()); }
 
 // The first distance s ∈ (0, longest] behind X_WH (along its −x) where the hand keeps the
 // clearance, with the hand sinking into nothing on the way; nullopt if there is none.

@@ -86,9 +86,7 @@ struct CLUTTERPLAN_API PlannedAction {
   std::optional<Pose2> X_WH_place;
 
   /// The hand pose where the push ends (for grasps, where the fingers close).
-  Pose2 X_WH_end() const {
-    return X_WH_start.translated(pushDistance * X_WH_start.xAxis());
-  }
+  Pose2 X_WH_end() const { return X_WH_start.translated(pushDistance * X_WH_start.xAxis()); }
   /// Where an object held at X_WO when the fingers close is set down (X_WH_place given).
   Pose2 placedPose(const Pose2& X_WO_closed) const {
     return *X_WH_place * (X_WH_end().inverse() * X_WO_closed);
