@@ -84,6 +84,39 @@ TEST(TrajectoryCodec, AnyResidualRoundTrips) {
   EXPECT_TRUE(encodeRow({}).blocks.empty());
 }
 
+TEST(TrajectoryCodec, RoundsAsTheLibraryDoes) {
+  // The coder rounds without std::llround; halves go away from zero as llround's do, so the
+  // bytes of a table do not depend on which of the two rounded.
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.5,
+                                -0.5,
+                                1.5,
+                                -1.5,
+                                2.5,
+                                -2.5,
+                                0.49999999999999994,
+                                -0.49999999999999994,
+                                1e15 + 0.5,
+                                -1e15 - 0.5,
+                                0x1p52 + 1.0,
+                                0x1p61,
+                                -0x1p61,
+                                0x1p63};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> any(-4e4, 4e4);
+  for (int i = 0; i < 100000; ++i) {
+    values.push_back(any(rng));
+    values.push_back(std::round(any(rng)) + (i % 2 == 0 ? 0.5 : -0.5));
+  }
+  for (double v : values) {
+    EXPECT_EQ(quantised(v, 1.0), static_cast<double>(std::llround(v))) << v;
+    EXPECT_EQ(quantised(v * kYawQuantum, kYawQuantum),
+              static_cast<double>(std::llround(v * kYawQuantum / kYawQuantum)) * kYawQuantum)
+        << v;
+  }
+}
+
 TEST(TrajectoryCodec, RefusesWhatItCannotStore) {
   const std::vector<SampleRecord> far = {{0.0, 0.0, 0.0}, {3e4, 0.0, 0.0}};
   EXPECT_THROW(encodeRow(far), InvalidArgument);
