@@ -82,9 +82,16 @@ class MoverSweep {
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         for (std::size_t p = 0; p < pressureCount_; ++p) {
           const std::size_t i = m * pressureCount_ + p;
-          boxes_[i] = moving_[m].trajectories[p].reachBox(
-              from_, s_, context_.objectOutline(moving_[m].object));
-          swept_[i] = 0;
+          const WorldTrack& track = moving_[m].trajectories[p];
+          const ShapeOutline& outline = context_.objectOutline(moving_[m].object);
+          // A bounded track's box is its sweep's own, kept for the hull.
+          swept_[i] = track.bounded() ? 1 : 0;
+          if (track.bounded()) {
+            track.sweep(from_, s_, outline, sweeps_[i]);
+            boxes_[i] = sweeps_[i].bounds;
+          } else {
+            boxes_[i] = track.reachBox(from_, s_, outline);
+          }
           hulls_[i].reset();
         }
         moverBoxes_[m] = Aabb{};
@@ -132,7 +139,8 @@ class MoverSweep {
       for (int id : ids_) {
         if (id < context_.obstacleCount()) {
           const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
-          if (overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
+          if (sweptBounds(i).overlaps(obstacle.bounds()) &&
+              overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
             if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
               return SweepHit{m,
                               p,
@@ -145,8 +153,10 @@ class MoverSweep {
           continue;
         }
         const auto object = static_cast<std::size_t>(id - context_.obstacleCount());
-        if (object == mover.object || !overlapsDeeperThan(hullOf(i), context_.objectHull(object),
-                                                          kPredictionOverlapTolerance)) {
+        if (object == mover.object ||
+            !sweptBounds(i).overlaps(context_.objectHull(object).bounds()) ||
+            !overlapsDeeperThan(hullOf(i), context_.objectHull(object),
+                                kPredictionOverlapTolerance)) {
           continue;
         }
         const std::size_t samples = context_.samplesOf(object).size();
@@ -186,7 +196,7 @@ class MoverSweep {
           if (!mover.admitted[p] || !moving_[n].admitted[q]) continue;
           const std::size_t a = m * pressureCount_ + p;
           const std::size_t b = n * pressureCount_ + q;
-          if (!boxes_[a].overlaps(boxes_[b]) ||
+          if (!boxes_[a].overlaps(boxes_[b]) || !sweptBounds(a).overlaps(sweptBounds(b)) ||
               !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
             continue;
           }
@@ -200,15 +210,23 @@ class MoverSweep {
     return std::nullopt;
   }
 
+  // The box of the sweep of mover × pressure i over this stretch (its footprints as placed,
+  // tighter than the broad phase's reach box): a hull is made only where this box meets
+  // something.
+  const Aabb& sweptBounds(std::size_t i) {
+    if (!swept_[i]) {
+      const MovingSample& mover = moving_[i / pressureCount_];
+      mover.trajectories[i % pressureCount_].sweep(from_, s_, context_.objectOutline(mover.object),
+                                                   sweeps_[i]);
+      swept_[i] = 1;
+    }
+    return sweeps_[i].bounds;
+  }
+
   // The sweep of mover × pressure i over this stretch, hulled on first use.
   const RoundedConvex& hullOf(std::size_t i) {
     if (!hulls_[i]) {
-      if (!swept_[i]) {
-        const MovingSample& mover = moving_[i / pressureCount_];
-        mover.trajectories[i % pressureCount_].sweep(
-            from_, s_, context_.objectOutline(mover.object), sweeps_[i]);
-        swept_[i] = 1;
-      }
+      sweptBounds(i);
       hulls_[i] = sweeps_[i].region();
     }
     return *hulls_[i];

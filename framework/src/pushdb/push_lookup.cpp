@@ -51,11 +51,11 @@ const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& 
     std::uint64_t block = 0;
     std::array<SampleRecord, pushdb_detail::kBlockSamples> samples{};
   };
-  constexpr std::size_t kEntries = 16;
-  thread_local std::array<Entry, kEntries> cache;
+  constexpr int kEntryBits = 6;
+  thread_local std::array<Entry, std::size_t{1} << kEntryBits> cache;
   const std::uint64_t block = r.firstBlock + b;
   const std::uint64_t mixed = (block ^ (st.serial << 40)) * 0x9E3779B97F4A7C15ull;
-  Entry& e = cache[static_cast<std::size_t>(mixed >> 60)];
+  Entry& e = cache[static_cast<std::size_t>(mixed >> (64 - kEntryBits))];
   if (e.serial != st.serial || e.block != block) {
     const pushdb_detail::BlockRecord& record = st.blocks[block];
     const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
