@@ -55,8 +55,16 @@ double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
 }
 
 // Distance between the cores as point sets (0 if they intersect).
+double featureDistance(const RoundedConvex& a, const RoundedConvex& b);
+
 double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
   if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b) <= 0) return 0.0;
+  return featureDistance(a, b);
+}
+
+// coreDistance() past its separating-axis test: containment, crossing edges, else the closest
+// vertex–edge distance.
+double featureDistance(const RoundedConvex& a, const RoundedConvex& b) {
   double best = std::numeric_limits<double>::infinity();
   const int na = a.size();
   const int nb = b.size();
@@ -64,7 +72,8 @@ double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
   auto inside = [](const RoundedConvex& poly, const Vec2& p) {
     if (poly.size() < 3) return false;
     for (int i = 0; i < poly.size(); ++i) {
-      if (cross(poly.vertex((i + 1) % poly.size()) - poly.vertex(i), p - poly.vertex(i)) < 0) return false;
+      if (cross(poly.vertex((i + 1) % poly.size()) - poly.vertex(i), p - poly.vertex(i)) < 0)
+        return false;
     }
     return true;
   };
@@ -76,8 +85,8 @@ double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
       const Vec2& b0 = b.vertex(j);
       const Vec2& b1 = b.vertex(nb > 1 ? (j + 1) % nb : j);
       if (segmentsCross(a0, a1, b0, b1)) return 0.0;
-      best = std::min({best, pointSegmentDistanceSquared(a0, b0, b1),
-                       pointSegmentDistanceSquared(b0, a0, a1)});
+      best = std::min(
+          {best, pointSegmentDistanceSquared(a0, b0, b1), pointSegmentDistanceSquared(b0, a0, a1)});
     }
   }
   return std::sqrt(best);
@@ -222,7 +231,8 @@ RoundedConvex RoundedConvex::swept(const RoundedConvex& a, const Vec2& d) {
   // d to facing along it.
   const int n = a.count_;
   auto facesAlong = [&](int i) {  // edge i → i+1 has outward normal with positive d component
-    const Vec2 edge = a.core_[static_cast<std::size_t>((i + 1) % n)] - a.core_[static_cast<std::size_t>(i)];
+    const Vec2 edge =
+        a.core_[static_cast<std::size_t>((i + 1) % n)] - a.core_[static_cast<std::size_t>(i)];
     return cross(edge, d) < 0;  // outward normal (edge.y, −edge.x) · d > 0
   };
   if (d.squaredNorm() == 0) return a;
@@ -254,12 +264,19 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
   const double rounding = a.radius() + b.radius();
   const bool polygons = a.size() >= 3 && b.size() >= 3;
-  if (rounding == 0.0 && polygons) return satDepth(a, b) < -tolerance;
+  if (polygons) {
+    const double sat = satDepth(a, b);
+    if (rounding == 0.0) return sat < -tolerance;
+    // The cores' gap along an edge normal is a lower bound on their distance, so a gap of at
+    // least the rounding less the tolerance settles it without the closest features.
+    if (sat >= rounding - tolerance) return false;
+    if (sat <= 0.0) return rounding > tolerance || rounding - sat > tolerance;
+    return featureDistance(a, b) < rounding - tolerance;
+  }
+  // Polygons whose cores touch or cross, with the rounding alone within the tolerance (a hull
+  // grown by a hair), were answered above by the cores' own penetration plus the rounding.
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
-  // The cores touch or cross, and the rounding alone is within the tolerance (a hull grown by a
-  // hair): the depth is the cores' own penetration plus the rounding.
-  if (polygons) return rounding - satDepth(a, b) > tolerance;
   return true;  // a point or segment core across another core, with a negligible rounding
 }
 

@@ -53,13 +53,20 @@ class MoverSweep {
         movingMask_(context.sampleCount(), 0),
         moverBoxes_(moving.size()),
         objectBoxes_(scene_.objects.size()),
-        objectNear_(scene_.objects.size(), 0) {
-    for (const MovingSample& m : moving) {
+        objectNear_(scene_.objects.size(), 0),
+        moversOf_(scene_.objects.size()),
+        objectSpans_(scene_.objects.size()),
+        meets_(pressureCount_, 0),
+        standingDiagonals_(static_cast<std::size_t>(context.obstacleCount()) +
+                           scene_.objects.size()) {
+    for (std::size_t i = 0; i < moving.size(); ++i) {
+      const MovingSample& m = moving[i];
       movingMask_[context.sampleIndex(m.object, m.sample)] = 1;
       if (std::find(movingObjects_.begin(), movingObjects_.end(), m.object) ==
           movingObjects_.end()) {
         movingObjects_.push_back(m.object);
       }
+      moversOf_[m.object].push_back(i);
     }
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
     // prediction.
@@ -101,7 +108,10 @@ class MoverSweep {
       }
       // One box around each moving object's every sample and distribution: an object whose box
       // meets nothing standing skips the test of each of its samples.
-      for (std::size_t object : movingObjects_) objectBoxes_[object] = Aabb{};
+      for (std::size_t object : movingObjects_) {
+        objectBoxes_[object] = Aabb{};
+        objectSpans_[object].reset();
+      }
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         objectBoxes_[moving_[m].object].extend(moverBoxes_[m]);
       }
@@ -140,6 +150,7 @@ class MoverSweep {
         if (id < context_.obstacleCount()) {
           const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
           if (sweptBounds(i).overlaps(obstacle.bounds()) &&
+              sweeps_[i].diagonals.overlaps(standingDiagonals(static_cast<std::size_t>(id))) &&
               overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
             if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
               return SweepHit{m,
@@ -155,6 +166,7 @@ class MoverSweep {
         const auto object = static_cast<std::size_t>(id - context_.obstacleCount());
         if (object == mover.object ||
             !sweptBounds(i).overlaps(context_.objectHull(object).bounds()) ||
+            !sweeps_[i].diagonals.overlaps(standingDiagonals(static_cast<std::size_t>(id))) ||
             !overlapsDeeperThan(hullOf(i), context_.objectHull(object),
                                 kPredictionOverlapTolerance)) {
           continue;
@@ -184,19 +196,35 @@ class MoverSweep {
   std::optional<SweepHit> moverHit(std::size_t m) {
     const auto& mover = moving_[m];
     const ShapeOutline& outline = context_.objectOutline(mover.object);
+    std::size_t metObject = scene_.objects.size();  // the object meets_ is for
     for (std::size_t n = m + 1; n < moving_.size(); ++n) {
       // One box around each sample's every distribution first: the pairs that stay apart cost
       // one comparison, not P².
       if (!pairChecked_[m * moving_.size() + n] || !moverBoxes_[m].overlaps(moverBoxes_[n])) {
         continue;
       }
+      // Then the other object's every sample and distribution at once: a sweep of m whose
+      // eight-sided bound misses theirs misses each of them (N·P tests, not N²·P², where two
+      // objects move side by side).
+      const std::size_t other = moving_[n].object;
+      if (other != metObject) {
+        metObject = other;
+        const ObjectSpan& span = objectSpan(other);
+        for (std::size_t p = 0; p < pressureCount_; ++p) {
+          const std::size_t a = m * pressureCount_ + p;
+          meets_[p] =
+              sweptBounds(a).overlaps(span.box) && sweeps_[a].diagonals.overlaps(span.diagonals);
+        }
+      }
       for (std::size_t p = 0; p < pressureCount_; ++p) {
+        if (!meets_[p]) continue;
         for (std::size_t q = 0; q < pressureCount_; ++q) {
           if (!mover.moved[p] && !moving_[n].moved[q]) continue;
           if (!mover.admitted[p] || !moving_[n].admitted[q]) continue;
           const std::size_t a = m * pressureCount_ + p;
           const std::size_t b = n * pressureCount_ + q;
           if (!boxes_[a].overlaps(boxes_[b]) || !sweptBounds(a).overlaps(sweptBounds(b)) ||
+              !sweeps_[a].diagonals.overlaps(sweeps_[b].diagonals) ||
               !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
             continue;
           }
@@ -221,6 +249,39 @@ class MoverSweep {
       swept_[i] = 1;
     }
     return sweeps_[i].bounds;
+  }
+
+  // The eight-sided bound around the sweeps of every sample and distribution of a moving object
+  // over this stretch, made on first use.
+  struct ObjectSpan {
+    Aabb box;
+    DiagonalSpan diagonals;
+  };
+  const ObjectSpan& objectSpan(std::size_t object) {
+    auto& span = objectSpans_[object];
+    if (!span) {
+      span.emplace();
+      for (std::size_t m : moversOf_[object]) {
+        for (std::size_t p = 0; p < pressureCount_; ++p) {
+          const std::size_t i = m * pressureCount_ + p;
+          span->box.extend(sweptBounds(i));
+          span->diagonals.extend(sweeps_[i].diagonals);
+        }
+      }
+    }
+    return *span;
+  }
+
+  // The diagonal span of an obstacle's region or of a standing object's region around all its
+  // samples (by objectGrid id), made on first use.
+  const DiagonalSpan& standingDiagonals(std::size_t id) {
+    auto& span = standingDiagonals_[id];
+    if (!span) {
+      const auto obstacles = static_cast<std::size_t>(context_.obstacleCount());
+      span = DiagonalSpan::of(id < obstacles ? context_.obstacleRegion(id)
+                                             : context_.objectHull(id - obstacles));
+    }
+    return *span;
   }
 
   // The sweep of mover × pressure i over this stretch, hulled on first use.
@@ -294,6 +355,10 @@ class MoverSweep {
   // obstacle or another object's samples lie in it.
   std::vector<Aabb> objectBoxes_;
   std::vector<char> objectNear_;
+  std::vector<std::vector<std::size_t>> moversOf_;      // per object: its movers (in moving_)
+  std::vector<std::optional<ObjectSpan>> objectSpans_;  // per moving object, one stretch
+  std::vector<char> meets_;  // moverHit(): per distribution of m, it meets the other object
+  std::vector<std::optional<DiagonalSpan>> standingDiagonals_;  // per objectGrid id
   double from_ = 0.0;  // the stretch [from_, s_] being checked
   double s_ = 0.0;
 };

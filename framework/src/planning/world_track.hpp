@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,41 @@ inline double largestDistance(const Pose2* poses, int count) {
   }
   return out;
 }
+
+// A region's extent along the two diagonals, (x + y)/√2 and (x − y)/√2. With the region's box it
+// makes an eight-sided bound: two sweeps are compared with it before their hulls are made and
+// compared (boxes of footprints that turn are loose; most pairs whose boxes meet are apart here).
+struct DiagonalSpan {
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity());
+  Vec2 hi = Vec2::Constant(-std::numeric_limits<double>::infinity());
+
+  /// The span of `points` grown by `radius`.
+  static DiagonalSpan of(const std::vector<Vec2>& points, double radius) {
+    constexpr double k = 0.70710678118654752440;  // 1/√2
+    DiagonalSpan out;
+    for (const Vec2& p : points) {
+      const Vec2 d(k * (p.x() + p.y()), k * (p.x() - p.y()));
+      out.lo = out.lo.cwiseMin(d);
+      out.hi = out.hi.cwiseMax(d);
+    }
+    out.lo -= Vec2::Constant(radius);
+    out.hi += Vec2::Constant(radius);
+    return out;
+  }
+  /// The span of a region.
+  static DiagonalSpan of(const RoundedConvex& region) {
+    std::vector<Vec2> core(static_cast<std::size_t>(region.size()));
+    for (int v = 0; v < region.size(); ++v) core[static_cast<std::size_t>(v)] = region.vertex(v);
+    return of(core, region.radius());
+  }
+  void extend(const DiagonalSpan& o) {
+    lo = lo.cwiseMin(o.lo);
+    hi = hi.cwiseMax(o.hi);
+  }
+  bool overlaps(const DiagonalSpan& o) const {
+    return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
+  }
+};
 
 // Footprints gathered into one hull: their core points and box, the turn between their yaws,
 // and the largest distance between the poses of one group (a bound's poses at one travel).
@@ -167,6 +203,7 @@ class WorldTrack {
     FootprintSpan span;
     double radius = 0.0;
     Aabb bounds;
+    DiagonalSpan diagonals;  ///< of the hull of span.points grown by radius
     RoundedConvex region() const { return RoundedConvex::hullOfPoints(span.points, radius); }
   };
   void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
@@ -182,6 +219,7 @@ class WorldTrack {
     out.bounds = out.span.bounds;
     out.bounds.min -= Vec2::Constant(grow);
     out.bounds.max += Vec2::Constant(grow);
+    out.diagonals = DiagonalSpan::of(out.span.points, out.radius);
   }
 
   /// The footprint at travel s; for a bounded prediction, a region holding every footprint the
