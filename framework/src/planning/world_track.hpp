@@ -41,22 +41,17 @@ struct DiagonalSpan {
 
   /// The span of `points` grown by `radius`.
   static DiagonalSpan of(const std::vector<Vec2>& points, double radius) {
-    constexpr double k = 0.70710678118654752440;  // 1/√2
     DiagonalSpan out;
-    for (const Vec2& p : points) {
-      const Vec2 d(k * (p.x() + p.y()), k * (p.x() - p.y()));
-      out.lo = out.lo.cwiseMin(d);
-      out.hi = out.hi.cwiseMax(d);
-    }
-    out.lo -= Vec2::Constant(radius);
-    out.hi += Vec2::Constant(radius);
+    for (const Vec2& p : points) out.add(p);
+    out.grow(radius);
     return out;
   }
-  /// The span of a region.
+  /// The span of a region (its core's vertices grown by its rounding).
   static DiagonalSpan of(const RoundedConvex& region) {
-    std::vector<Vec2> core(static_cast<std::size_t>(region.size()));
-    for (int v = 0; v < region.size(); ++v) core[static_cast<std::size_t>(v)] = region.vertex(v);
-    return of(core, region.radius());
+    DiagonalSpan out;
+    for (int v = 0; v < region.size(); ++v) out.add(region.vertex(v));
+    out.grow(region.radius());
+    return out;
   }
   void extend(const DiagonalSpan& o) {
     lo = lo.cwiseMin(o.lo);
@@ -64,6 +59,18 @@ struct DiagonalSpan {
   }
   bool overlaps(const DiagonalSpan& o) const {
     return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
+  }
+
+ private:
+  void add(const Vec2& p) {
+    constexpr double k = 0.70710678118654752440;  // 1/√2
+    const Vec2 d(k * (p.x() + p.y()), k * (p.x() - p.y()));
+    lo = lo.cwiseMin(d);
+    hi = hi.cwiseMax(d);
+  }
+  void grow(double radius) {
+    lo -= Vec2::Constant(radius);
+    hi += Vec2::Constant(radius);
   }
 };
 
