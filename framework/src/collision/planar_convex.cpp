@@ -29,29 +29,32 @@ bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
+// The largest gap of q's vertices beyond an edge line of polygon p (over p's outward edge
+// normals). Where positive, q's core lies at least that far from p's: a lower bound on their
+// distance.
+double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p.size(); ++i) {
+    const Vec2& v0 = p.vertex(i);
+    const Vec2& v1 = p.vertex((i + 1) % p.size());
+    const Vec2 edge = v1 - v0;
+    const double length = edge.norm();
+    if (length == 0) continue;
+    const Vec2 normal(edge.y() / length, -edge.x() / length);  // outward for CCW
+    double minProjection = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < q.size(); ++j) {
+      minProjection = std::min(minProjection, normal.dot(q.vertex(j) - v0));
+    }
+    best = std::max(best, minProjection);
+  }
+  return best;
+}
+
 // Separating-axis depth of polygon cores: the largest gap over both polygons' edge normals;
 // negative means the cores overlap by at least −depth along every edge axis (the penetration).
 // Cores with fewer than 3 vertices have no area and use edge-based distance instead.
 double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
-  double best = -std::numeric_limits<double>::infinity();
-  auto axesOf = [&](const RoundedConvex& p, const RoundedConvex& q) {
-    for (int i = 0; i < p.size(); ++i) {
-      const Vec2& v0 = p.vertex(i);
-      const Vec2& v1 = p.vertex((i + 1) % p.size());
-      const Vec2 edge = v1 - v0;
-      const double length = edge.norm();
-      if (length == 0) continue;
-      const Vec2 normal(edge.y() / length, -edge.x() / length);  // outward for CCW
-      double minProjection = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < q.size(); ++j) {
-        minProjection = std::min(minProjection, normal.dot(q.vertex(j) - v0));
-      }
-      best = std::max(best, minProjection);
-    }
-  };
-  axesOf(a, b);
-  axesOf(b, a);
-  return best;
+  return std::max(edgeNormalGap(a, b), edgeNormalGap(b, a));
 }
 
 // Distance between the cores as point sets (0 if they intersect).
@@ -275,6 +278,12 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   }
   // Polygons whose cores touch or cross, with the rounding alone within the tolerance (a hull
   // grown by a hair), were answered above by the cores' own penetration plus the rounding.
+  // A point or segment core against a polygon: the polygon's edge normals may already show the
+  // cores apart by the rounding less the tolerance.
+  double gap = -std::numeric_limits<double>::infinity();
+  if (a.size() >= 3) gap = edgeNormalGap(a, b);
+  if (b.size() >= 3) gap = std::max(gap, edgeNormalGap(b, a));
+  if (gap > 0.0 && gap >= rounding - tolerance) return false;
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
   return true;  // a point or segment core across another core, with a negligible rounding
