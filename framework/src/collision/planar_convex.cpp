@@ -57,16 +57,8 @@ double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
   return std::max(edgeNormalGap(a, b), edgeNormalGap(b, a));
 }
 
-// Distance between the cores as point sets (0 if they intersect).
-double featureDistance(const RoundedConvex& a, const RoundedConvex& b);
-
-double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
-  if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b) <= 0) return 0.0;
-  return featureDistance(a, b);
-}
-
-// coreDistance() past its separating-axis test: containment, crossing edges, else the closest
-// vertex–edge distance.
+// The distance between two cores past the separating-axis test: 0 if one holds a vertex of the
+// other or their edges cross, else the closest vertex–edge distance.
 double featureDistance(const RoundedConvex& a, const RoundedConvex& b) {
   double best = std::numeric_limits<double>::infinity();
   const int na = a.size();
@@ -93,6 +85,12 @@ double featureDistance(const RoundedConvex& a, const RoundedConvex& b) {
     }
   }
   return std::sqrt(best);
+}
+
+// Distance between the cores as point sets (0 if they intersect).
+double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
+  if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b) <= 0) return 0.0;
+  return featureDistance(a, b);
 }
 
 // The planner's kernel holds outlines of up to kMaxOutlineVertices; scenes simplify larger ones.

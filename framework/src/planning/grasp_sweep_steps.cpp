@@ -89,16 +89,8 @@ class MoverSweep {
       for (std::size_t m = 0; m < moving_.size(); ++m) {
         for (std::size_t p = 0; p < pressureCount_; ++p) {
           const std::size_t i = m * pressureCount_ + p;
-          const WorldTrack& track = moving_[m].trajectories[p];
-          const ShapeOutline& outline = context_.objectOutline(moving_[m].object);
-          // A bounded track's box is its sweep's own, kept for the hull.
-          swept_[i] = track.bounded() ? 1 : 0;
-          if (track.bounded()) {
-            track.sweep(from_, s_, outline, sweeps_[i]);
-            boxes_[i] = sweeps_[i].bounds;
-          } else {
-            boxes_[i] = track.reachBox(from_, s_, outline);
-          }
+          swept_[i] = moving_[m].trajectories[p].reachBox(
+              from_, s_, context_.objectOutline(moving_[m].object), boxes_[i], sweeps_[i]);
           hulls_[i].reset();
         }
         moverBoxes_[m] = Aabb{};

@@ -182,16 +182,18 @@ class WorldTrack {
     return std::nullopt;
   }
 
+  struct Sweep;
   /// A box holding every footprint from travel a to b, for the broad phase: the centres' box
-  /// grown by the outline's reach (any turn); the sweep's own box for a bounded prediction.
-  Aabb reachBox(double a, double b, const ShapeOutline& outline) const {
+  /// grown by the outline's reach (any turn). For a bounded prediction it is the box of its
+  /// sweep, which `made` then holds (returns true), so the caller need not make it again.
+  bool reachBox(double a, double b, const ShapeOutline& outline, Aabb& box, Sweep& made) const {
     if (result_.bounded) {
-      Sweep all;
-      sweep(a, b, outline, all);
-      return all.bounds;
+      sweep(a, b, outline, made);
+      box = made.bounds;
+      return true;
     }
     travelsIn(a, b, scratch_);
-    Aabb box;
+    box = Aabb{};
     for (double t : scratch_) {
       const Vec2 p = positionAt(t);
       box.extend(Aabb{p, p});
@@ -199,7 +201,7 @@ class WorldTrack {
     const double reach = outline.coreRadius() + outline.rounding();
     box.min -= Vec2::Constant(reach);
     box.max += Vec2::Constant(reach);
-    return box;
+    return false;
   }
 
   /// Every footprint from travel a to b (travelsIn(a, b); for a bounded prediction, every pose
