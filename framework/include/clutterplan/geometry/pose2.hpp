@@ -59,7 +59,9 @@ class CLUTTERPLAN_API Pose2 {
   Vec2 yAxis() const { return {-sin_, cos_}; }
 
   /// Rotates a vector expressed in this frame into the parent frame.
-  Vec2 rotate(const Vec2& v) const { return {cos_ * v.x() - sin_ * v.y(), sin_ * v.x() + cos_ * v.y()}; }
+  Vec2 rotate(const Vec2& v) const {
+    return {cos_ * v.x() - sin_ * v.y(), sin_ * v.x() + cos_ * v.y()};
+  }
   /// Rotates a vector expressed in the parent frame into this frame.
   Vec2 rotateInverse(const Vec2& v) const {
     return {cos_ * v.x() + sin_ * v.y(), -sin_ * v.x() + cos_ * v.y()};
@@ -89,7 +91,9 @@ class CLUTTERPLAN_API Pose2 {
   }
 
   /// True if x, y and yaw are all finite (no NaN, no infinity).
-  bool isFinite() const { return std::isfinite(p_.x()) && std::isfinite(p_.y()) && std::isfinite(yaw_); }
+  bool isFinite() const {
+    return std::isfinite(p_.x()) && std::isfinite(p_.y()) && std::isfinite(yaw_);
+  }
 
  private:
   void updateTrig() {

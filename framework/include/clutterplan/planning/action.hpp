@@ -66,8 +66,8 @@ struct ObjectOutcome {
   std::string name;  ///< the object's name in the scene
   /// The pressure distribution this prediction assumes.
   PressureDistribution pressure = PressureDistribution::kUniform;
-  Pose2 initial;  ///< X_WO before the action
-  Pose2 final;    ///< X_WO where the action ends (for grasps, where the fingers close)
+  Pose2 initial;            ///< X_WO before the action
+  Pose2 final;              ///< X_WO where the action ends (for grasps, where the fingers close)
   bool moved = false;       ///< whether `final` differs from `initial`
   std::vector<Pose2> path;  ///< X_WO along the push, every trajectory sample (empty if not moved)
 };
@@ -75,7 +75,7 @@ struct ObjectOutcome {
 /// What the hand does and what the planner predicts: a push of the open hand from X_WH_start
 /// along its +x over pushDistance, then (for grasps) closing the fingers.
 struct CLUTTERPLAN_API PlannedAction {
-  std::string primitive;  ///< the primitive that planned it (set by the planner)
+  std::string primitive;                 ///< the primitive that planned it (set by the planner)
   ActionCandidate candidate;             ///< the candidate it was planned from
   Pose2 X_WH_start;                      ///< hand pose where the push starts
   double pushDistance = 0.0;             ///< hand travel until the push ends [m]
@@ -118,7 +118,7 @@ struct CLUTTERPLAN_API ActionOutcome {
   PlannedAction action;    ///< the action evaluated, with what the primitive predicts of it
   bool feasible = false;   ///< the action passes every check of the primitive
   std::string reasonCode;  ///< empty when feasible
-  std::string reason;      ///< a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
+  std::string reason;  ///< a sentence, e.g. "pushed object 'can' hits 'left_wall' after 0.120 m"
   /// Movable objects (scene indices, ascending, never the target) the rejection names as in the
   /// way: moved first, they might let the action through. Task planners move these. Empty when
   /// feasible or when nothing movable is to blame (an obstacle, the target itself).
