@@ -1,9 +1,7 @@
 #pragma once
 // A uniform-grid broad phase over axis-aligned boxes: queries return the ids whose boxes may
 // overlap the query box, so narrow-phase tests stay proportional to what is nearby.
-#include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "clutterplan/collision/planar_convex.hpp"
@@ -12,32 +10,49 @@
 namespace clutterplan {
 
 /// Boxes filed under every square cell they cover, so that a query visits only the cells its
-/// box covers instead of every box.
+/// box covers instead of every box. The cells are one dense array over the boxes inserted so
+/// far (grown as they come, coarsened past kMaxCells); the answer of a query does not depend on
+/// the cells, only its cost.
 class CLUTTERPLAN_API SpatialGrid {
  public:
-  /// Square cells of side `cellSize` [m]; throws InvalidArgument unless it is positive.
+  /// The most cells the grid keeps; beyond, its cells are made coarser.
+  static constexpr std::int64_t kMaxCells = std::int64_t{1} << 16;
+
+  /// Square cells of side `cellSize` [m] (a hint: coarser where the boxes spread over more than
+  /// kMaxCells); throws InvalidArgument unless it is positive.
   explicit SpatialGrid(double cellSize = 0.05);
 
-  /// Ids should be small non-negative integers (they index an array).
+  /// Ids should be small non-negative integers. Boxes with a coordinate beyond 1e4 m, or none
+  /// (the empty Aabb{}), are kept aside and tested by every query.
   void insert(int id, const Aabb& box);
-  /// Ids whose boxes overlap `box` (each once, ascending) appended to `out` after clearing it.
+  /// Ids whose boxes overlap `box` (Aabb::overlaps; each once, ascending) appended to `out`
+  /// after clearing it. A box whose min exceeds its max along an axis finds nothing.
   void query(const Aabb& box, std::vector<int>& out) const;
   /// How many boxes were inserted (one per insert() call).
   std::size_t size() const { return count_; }
 
  private:
-  std::int64_t key(std::int64_t ix, std::int64_t iy) const { return (ix << 32) ^ (iy & 0xffffffff); }
-  /// Clamped, so that a coordinate far out (or not a number) never overflows the cast.
-  std::int64_t cell(double v) const {
-    const double c = std::floor(v / cellSize_);
-    if (!(c > -1e15)) return c != c ? 0 : -1'000'000'000'000'000;
-    if (!(c < 1e15)) return 1'000'000'000'000'000;
-    return static_cast<std::int64_t>(c);
-  }
+  struct Entry {
+    Aabb box;
+    int id = 0;
+    std::int32_t cellX = 0;  // the lowest cell the box covers, in the window
+    std::int32_t cellY = 0;
+  };
+  struct Range {  // cells [x0, x1] × [y0, y1], absolute
+    std::int64_t x0, x1, y0, y1;
+  };
+  Range rangeOf(const Aabb& box) const;
+  void file(const Entry& entry, const Range& r);
+  void regrid(const Range& needed);
 
   double cellSize_;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
-  std::vector<Aabb> boxes_;
+  std::int64_t originX_ = 0;  // absolute index of the window's first cell
+  std::int64_t originY_ = 0;
+  std::int64_t width_ = 0;  // cells in the window along x (0: no window yet)
+  std::int64_t height_ = 0;
+  std::vector<std::vector<Entry>> cells_;  // width_ × height_, row-major in y
+  std::vector<Entry> entries_;             // every filed box, in insertion order (for regrids)
+  std::vector<Entry> aside_;               // boxes out of the grid's reach
   std::size_t count_ = 0;
 };
 
