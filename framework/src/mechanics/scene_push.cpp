@@ -45,6 +45,27 @@ int PushPoseSource::boundsAt(double travel, BoundPoses& out) const {
   return 1;
 }
 
+PlanarPose PushPoseSource::planarPoseAt(double travel) const {
+  return PlanarPose::of(poseAt(travel));
+}
+
+int PushPoseSource::planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const {
+  BoundPoses poses;
+  const int n = boundsAt(travel, poses);
+  const int skip = withPose ? 0 : 1;
+  for (int j = skip; j < n; ++j) {
+    out[static_cast<std::size_t>(j - skip)] = PlanarPose::of(poses[static_cast<std::size_t>(j)]);
+  }
+  return n - skip;
+}
+
+int LazyPushResult::planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const {
+  if (source_) return source_->planarBoundsAt(travel, out, withPose);
+  if (!withPose) return 0;
+  out[0] = PlanarPose::of(poseAtTravel(eager_, travel));
+  return 1;
+}
+
 int LazyPushResult::boundsAt(double travel, BoundPoses& out) const {
   if (source_) return source_->boundsAt(travel, out);
   out[0] = poseAtTravel(eager_, travel);

@@ -125,28 +125,27 @@ class WorldTrack {
   /// poseAtTravel() of the world trajectory.
   Pose2 at(double s) const {
     const std::size_t n = result_.size();
-    if (s <= result_.travel(0)) return sample(0);
-    if (s >= result_.travel(n - 1)) return sample(n - 1);
+    if (s <= result_.travel(0)) return sample(0).pose();
+    if (s >= result_.travel(n - 1)) return sample(n - 1).pose();
     const std::size_t upper = firstAtOrAbove(s);
     const std::size_t lower = upper - 1;
     const double span = result_.travel(upper) - result_.travel(lower);
     const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
-    const Pose2& a = sample(lower);
-    const Pose2& b = sample(upper);
-    return Pose2((1 - w) * a.translation() + w * b.translation(),
-                 a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
+    const PlanarPose& a = sample(lower);
+    const PlanarPose& b = sample(upper);
+    return Pose2((1 - w) * a.p + w * b.p, a.yaw + w * wrapAngle(b.yaw - a.yaw));
   }
 
   /// at(s).translation(), without the rotation.
   Vec2 positionAt(double s) const {
     const std::size_t n = result_.size();
-    if (s <= result_.travel(0)) return sample(0).translation();
-    if (s >= result_.travel(n - 1)) return sample(n - 1).translation();
+    if (s <= result_.travel(0)) return sample(0).p;
+    if (s >= result_.travel(n - 1)) return sample(n - 1).p;
     const std::size_t upper = firstAtOrAbove(s);
     const std::size_t lower = upper - 1;
     const double span = result_.travel(upper) - result_.travel(lower);
     const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
-    return (1 - w) * sample(lower).translation() + w * sample(upper).translation();
+    return (1 - w) * sample(lower).p + w * sample(upper).p;
   }
 
   bool bounded() const { return result_.bounded; }
@@ -245,14 +244,21 @@ class WorldTrack {
 
  private:
   // at(t), then (for a bounded prediction) the bound's poses at t in the world; returns how many.
+  // The bound's first pose is the prediction itself: at a sample's travel, that sample's.
   int posesAt(double t, std::array<Pose2, kMaxBoundPoses + 1>& out) const {
     out[0] = at(t);
     if (!result_.bounded) return 1;
-    BoundPoses bound;
-    const int n = result_.boundsAt(t, bound);
-    for (int j = 0; j < n; ++j)
-      out[static_cast<std::size_t>(j + 1)] = X_WH0_ * bound[static_cast<std::size_t>(j)];
-    return n + 1;
+    const std::size_t i = firstAtOrAbove(t);
+    const bool onSample = i < result_.size() && result_.travel(i) == t;
+    PlanarBoundPoses bound;
+    const int n = result_.planarBoundsAt(t, bound, !onSample);
+    int count = 1;
+    if (onSample) out[static_cast<std::size_t>(count++)] = sample(i).pose();
+    for (int j = 0; j < n; ++j) {
+      out[static_cast<std::size_t>(count++)] =
+          bound[static_cast<std::size_t>(j)].composedAfter(X_WH0_).pose();
+    }
+    return count;
   }
 
   // The first sample with travel ≥ s (std::lower_bound's answer).
@@ -271,9 +277,11 @@ class WorldTrack {
     return lo;
   }
 
-  const Pose2& sample(std::size_t i) const {
+  // Sample i in the world, as X_WH0 * pose(i) gives its numbers (without their trigonometry,
+  // which no reader needs).
+  const PlanarPose& sample(std::size_t i) const {
     if (!known_[i]) {
-      world_[i] = X_WH0_ * result_.pose(i);
+      world_[i] = result_.planarPose(i).composedAfter(X_WH0_);
       known_[i] = 1;
     }
     return world_[i];
@@ -281,7 +289,7 @@ class WorldTrack {
 
   Pose2 X_WH0_;
   LazyPushResult result_;
-  mutable std::vector<Pose2> world_;
+  mutable std::vector<PlanarPose> world_;
   mutable std::vector<char> known_;
   mutable std::vector<double> scratch_;  // travelsIn's answer for one check (no allocation each)
 };

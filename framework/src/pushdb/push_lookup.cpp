@@ -283,17 +283,17 @@ PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) cons
              turn + X_HO_.yaw()};
 }
 
-Pose2 PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
+PlanarPose PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
   const double contactTravel = s - freeTravel_;
-  if (rowless_) return X_HO_;
+  if (rowless_) return PlanarPose::of(X_HO_);
   if (method_ == PushLookupMethod::kNearestHandOffset) {
     const SampleRecord P = rowSample(table_->storage(), *nearest_.row, contactTravel);
-    return Pose2(P.x + freeTravel_ + nearest_.dx, P.y + nearest_.dy,
-                 wrapAngle(P.yaw + wrapAngle(X_HO_.yaw() - nearest_.yawK)));
+    return {Vec2(P.x + freeTravel_ + nearest_.dx, P.y + nearest_.dy),
+            wrapAngle(P.yaw + wrapAngle(X_HO_.yaw() - nearest_.yawK))};
   }
   if (cornerCount_ == 0) {
     const Raw X = fromCorner(nearest_, contactTravel);
-    return Pose2(X.x, X.y, wrapAngle(X.yaw));
+    return {Vec2(X.x, X.y), wrapAngle(X.yaw)};
   }
   // Bilinear over the corners; yaws as offsets from the heaviest corner's, each taken modulo the
   // footprint's symmetry (a square turned flush at 0° and at 90° is the same square).
@@ -322,11 +322,18 @@ Pose2 PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
     py += corner.weight * X.y;
     dTurn += corner.weight * (X.yaw - turnRef);
   }
-  return Pose2(px / wSum, py / wSum, wrapAngle(turnRef + dTurn / wSum));
+  return {Vec2(px / wSum, py / wSum), wrapAngle(turnRef + dTurn / wSum)};
 }
 
 Pose2 PushQuery::poseAt(double s) const {
   if (rowless_ || !(s > pushedFrom_) || s > table_->inputs().grid.distance + 1e-12) return X_HO_;
+  return blendAt(s, nullptr).pose();
+}
+
+PlanarPose PushQuery::planarPoseAt(double s) const {
+  if (rowless_ || !(s > pushedFrom_) || s > table_->inputs().grid.distance + 1e-12) {
+    return PlanarPose::of(X_HO_);
+  }
   return blendAt(s, nullptr);
 }
 
@@ -388,8 +395,8 @@ std::optional<double> PushQuery::graspableTravel(double maxTravel, PushLookupDou
   double beforeTravel = 0.0;
   for (long i = from; i <= to; ++i) {
     const double s = std::min(freeTravel_ + static_cast<double>(i) * spacing, maxTravel);
-    const Pose2 X = i == 0 ? X_HO_ : blendAt(s, nullptr);
-    const Vec2 com_H(X.x() - s, X.y());
+    const PlanarPose X = i == 0 ? PlanarPose::of(X_HO_) : blendAt(s, nullptr);
+    const Vec2 com_H(X.p.x() - s, X.p.y());
     const double ahead = com_H.x() - grasp->fingertipX;
     if (grasp->contains(com_H)) {
       if (!std::isnan(before) && before >= 0.0 && ahead < 0.0) {
@@ -408,21 +415,21 @@ PushLookupDoubt PushQuery::doubtAt(double distance) const {
   if (overlapping_ || !(distance > pushedFrom_)) return PushLookupDoubt::kNone;
   if (startDoubt_ != PushLookupDoubt::kNone) return startDoubt_;
   std::array<Raw, 4> raw{};
-  const Pose2 X = blendAt(distance, &raw);
+  const PlanarPose X = blendAt(distance, &raw);
   if (method_ == PushLookupMethod::kBilinearBodyOffset && cornerCount_ > 1) {
     const double positionLimit = kSpreadSteps * table_->yStep_;
     const double yawLimit = kSpreadSteps * table_->yawStep_;
     const bool judgeYaw = table_->symmetry_ > 0.0;
-    const double meanTurn = X.yaw();
+    const double meanTurn = X.yaw;
     for (int c = 0; c < cornerCount_; ++c) {
       const Raw& r = raw[static_cast<std::size_t>(c)];
-      if (std::hypot(r.x - X.x(), r.y - X.y()) > positionLimit ||
+      if (std::hypot(r.x - X.p.x(), r.y - X.p.y()) > positionLimit ||
           (judgeYaw && std::abs(wrapSymmetric(r.yaw - meanTurn, table_->symmetry_)) > yawLimit)) {
         return PushLookupDoubt::kSpread;
       }
     }
   }
-  const Pose2 X_HO(X.x() - distance, X.y(), X.yaw());
+  const Pose2 X_HO(X.p.x() - distance, X.p.y(), X.yaw);
   if (table_->penetratesHand(X_HO, kLookupPenetrationLimit - kPenetrationCheckMargin)) {
     return PushLookupDoubt::kPenetration;
   }
@@ -453,24 +460,34 @@ PushQuery::RowGraspability PushQuery::rowGraspability(double maxTravel) const {
   return out;
 }
 
-int PushQuery::boundsAt(double travel, BoundPoses& out) const {
-  out[0] = poseAt(travel);
+int PushQuery::planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const {
+  int n = 0;
+  if (withPose) out[static_cast<std::size_t>(n++)] = planarPoseAt(travel);
   if (!boundable() || !(travel > pushedFrom_) || travel > table_->inputs().grid.distance + 1e-12) {
-    return 1;
+    return n;
   }
   const double contactTravel = travel - freeTravel_;
-  int n = 1;
   auto add = [&](const Corner& c) {
     const Raw X = fromCorner(c, contactTravel);
-    out[static_cast<std::size_t>(n++)] = Pose2(X.x, X.y, wrapAngle(X.yaw));
+    out[static_cast<std::size_t>(n++)] = {Vec2(X.x, X.y), wrapAngle(X.yaw)};
   };
   if (cornerCount_ == 0) {
     add(nearest_);
   } else {
     for (int c = 0; c < cornerCount_; ++c) add(corners_[static_cast<std::size_t>(c)]);
   }
-  if (stillCorner_) out[static_cast<std::size_t>(n++)] = X_HO_;
+  if (stillCorner_) out[static_cast<std::size_t>(n++)] = PlanarPose::of(X_HO_);
   return n;
+}
+
+int PushQuery::boundsAt(double travel, BoundPoses& out) const {
+  PlanarBoundPoses planar;
+  const int n = planarBoundsAt(travel, planar, false);
+  out[0] = poseAt(travel);
+  for (int j = 0; j < n; ++j) {
+    out[static_cast<std::size_t>(j + 1)] = planar[static_cast<std::size_t>(j)].pose();
+  }
+  return n + 1;
 }
 
 // -----------------------------------------------------------------------------------------------

@@ -126,5 +126,41 @@ TEST(LookupFidelity, EngineFingerprintChangesTheKey) {
   EXPECT_EQ(pushTableKey(a), pushTableKey(a));
 }
 
+// The planar answers (for poses that are only moved to the world) are poseAt()'s and boundsAt()'s
+// numbers bit for bit, and moving one to the world gives Pose2's composition's numbers.
+TEST(LookupFidelity, PlanarAnswersAreThePosesNumbers) {
+  auto same = [](const PlanarPose& a, const Pose2& b) {
+    return a.p.x() == b.x() && a.p.y() == b.y() && a.yaw == b.yaw();
+  };
+  const Pose2 X_WH0(0.3, -0.2, 2.5);
+  for (const Shape& shape : shapes()) {
+    const auto table = paperTable(shape, PressureDistribution::kPeriphery);
+    RandomPushQueries queries(table, 13, 0.0, 0.3);
+    int withBounds = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const auto draw = queries.next();
+      if (!draw) continue;
+      const PushQuery query = table->query(draw->X_HO);
+      for (const double s : {0.0, 0.5 * draw->distance, draw->distance, 0.6}) {
+        const Pose2 pose = query.poseAt(s);
+        ASSERT_TRUE(same(query.planarPoseAt(s), pose)) << "travel " << s;
+        ASSERT_TRUE(same(query.planarPoseAt(s).composedAfter(X_WH0), X_WH0 * pose));
+        BoundPoses bound;
+        const int n = query.boundsAt(s, bound);
+        PlanarBoundPoses planar;
+        ASSERT_EQ(query.planarBoundsAt(s, planar, true), n);
+        ASSERT_EQ(query.planarBoundsAt(s, planar, false), n - 1);
+        for (int j = 1; j < n; ++j) {
+          ASSERT_TRUE(
+              same(planar[static_cast<std::size_t>(j - 1)], bound[static_cast<std::size_t>(j)]))
+              << "bound pose " << j << " at travel " << s;
+        }
+        withBounds += n > 1;
+      }
+    }
+    EXPECT_GT(withBounds, 100) << toString(shape.type());
+  }
+}
+
 }  // namespace
 }  // namespace clutterplan

@@ -20,6 +20,25 @@ inline constexpr int kMaxBoundPoses = 6;
 /// Room for the poses of a bounded prediction; boundsAt() returns how many it filled.
 using BoundPoses = std::array<Pose2, kMaxBoundPoses>;
 
+/// A pose as the numbers a Pose2 holds (translation [m], yaw [rad]) without the cosine and sine
+/// it computes: for a pose that is only moved to another frame, as a prediction in H0 is moved
+/// to the world. compose() gives the numbers of Pose2's X_AB * X_BC.
+struct PlanarPose {
+  Vec2 p{0.0, 0.0};  ///< translation [m]
+  double yaw = 0.0;  ///< rotation [rad], as a Pose2 would hold it
+
+  /// The numbers of X.
+  static PlanarPose of(const Pose2& X) { return {X.translation(), X.yaw()}; }
+  /// The Pose2 of these numbers (its trigonometry computed here).
+  Pose2 pose() const { return Pose2(p, yaw); }
+  /// X_AB * this, with the numbers of Pose2::operator*.
+  PlanarPose composedAfter(const Pose2& X_AB) const {
+    return {X_AB * p, wrapAngle(X_AB.yaw() + yaw)};
+  }
+};
+/// boundsAt()'s poses as PlanarPose.
+using PlanarBoundPoses = std::array<PlanarPose, kMaxBoundPoses>;
+
 /// Object poses of one push looked up on demand (the push database's prepared queries).
 class CLUTTERPLAN_API PushPoseSource {
  public:
@@ -30,6 +49,11 @@ class CLUTTERPLAN_API PushPoseSource {
   /// alone is not trusted (the rows a lookup blends, each on its own); returns how many were
   /// written. The default: poseAt() alone.
   virtual int boundsAt(double travel, BoundPoses& out) const;
+  /// poseAt()'s numbers without its trigonometry. The default converts poseAt().
+  virtual PlanarPose planarPoseAt(double travel) const;
+  /// boundsAt()'s numbers without their trigonometry, less its first pose (poseAt()) unless
+  /// `withPose`; returns how many were written. The default converts boundsAt().
+  virtual int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const;
 };
 
 /// A prediction whose trajectory samples are computed only when asked for, with the same numbers
@@ -70,6 +94,12 @@ class CLUTTERPLAN_API LazyPushResult {
   double finalTravel() const { return travel(count_ - 1); }
   /// PushPoseSource::boundsAt of a looked-up result at `travel`; poseAtTravel alone otherwise.
   int boundsAt(double travel, BoundPoses& out) const;
+  /// pose(i)'s numbers, without computing its trigonometry where it is looked up.
+  PlanarPose planarPose(std::size_t i) const {
+    return eager_.empty() ? source_->planarPoseAt(travel(i)) : PlanarPose::of(eager_[i].X_H0O);
+  }
+  /// boundsAt()'s numbers (PushPoseSource::planarBoundsAt), less the first unless `withPose`.
+  int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const;
 
  private:
   std::vector<PushSample> eager_;  ///< the whole trajectory, when not looked up lazily

@@ -151,6 +151,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
  public:
   /// Pose in H0 after `travel` of hand travel.
   Pose2 poseAt(double travel) const override;
+  /// poseAt()'s numbers without its trigonometry.
+  PlanarPose planarPoseAt(double travel) const override;
   /// poseAt() at 0, every sample spacing and `distance` (PushTable::trajectory's samples).
   std::vector<PushSample> trajectory(double distance) const;
   /// The outcome of a push of `distance` (kPushed once the hand reaches the object).
@@ -166,6 +168,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   /// around the query has no contact): where the rows disagree, the object is taken to be within
   /// the hull of these footprints.
   int boundsAt(double travel, BoundPoses& out) const override;
+  /// boundsAt()'s numbers without their trigonometry (less poseAt()'s unless `withPose`).
+  int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const override;
   /// Of the rows boundsAt() names (a row without contact counting as one that never makes it
   /// graspable): how many become graspable within maxTravel, and the latest travel at which one
   /// does. A bound is graspable only where every row is, and "never graspable" is trusted
@@ -198,7 +202,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
     double x, y, yaw;
   };
   Raw fromCorner(const Corner& corner, double contactTravel) const;
-  Pose2 blendAt(double travel, std::array<Raw, 4>* corners) const;
+  PlanarPose blendAt(double travel, std::array<Raw, 4>* corners) const;
 
   const PushTable* table_ = nullptr;
   Pose2 X_HO_;
