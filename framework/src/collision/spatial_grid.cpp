@@ -29,8 +29,10 @@ SpatialGrid::SpatialGrid(double cellSize) : cellSize_(cellSize) {
 }
 
 SpatialGrid::Range SpatialGrid::rangeOf(const Aabb& box) const {
+  // By the reciprocal: cells need only be the same for every box and query, not exact.
+  const double perCell = 1.0 / cellSize_;
   auto cell = [&](double v) {
-    const double c = std::clamp(std::floor(v / cellSize_), -kCellClamp, kCellClamp);
+    const double c = std::clamp(std::floor(v * perCell), -kCellClamp, kCellClamp);
     return static_cast<std::int64_t>(c);
   };
   return {cell(box.min.x()), cell(box.max.x()), cell(box.min.y()), cell(box.max.y())};

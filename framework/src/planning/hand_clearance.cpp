@@ -62,6 +62,21 @@ HandClearance handClearance(const PlanningContext& context, const Pose2& X_WH, d
   return out;
 }
 
+bool handKeepsClearance(const PlanningContext& context, const Pose2& X_WH, double clearance) {
+  std::vector<int> ids;
+  for (const auto& part : context.handOutlines()) {
+    const RoundedConvex region = part.outline.placed(X_WH * part.X_HS);
+    Aabb box = region.bounds();
+    box.min -= Vec2::Constant(clearance);
+    box.max += Vec2::Constant(clearance);
+    context.staticGrid().query(box, ids);
+    for (int id : ids) {
+      if (separation(region, footprintOf(context, id).region) < clearance) return false;
+    }
+  }
+  return true;
+}
+
 bool handOverlaps(const PlanningContext& context, const Pose2& X_WH, double tolerance) {
   std::vector<int> ids;
   for (const auto& part : context.handOutlines()) {

@@ -51,7 +51,7 @@ const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& 
     std::uint64_t block = 0;
     std::array<SampleRecord, pushdb_detail::kBlockSamples> samples{};
   };
-  constexpr int kEntryBits = 6;
+  constexpr int kEntryBits = 8;
   thread_local std::array<Entry, std::size_t{1} << kEntryBits> cache;
   const std::uint64_t block = r.firstBlock + b;
   const std::uint64_t mixed = (block ^ (st.serial << 40)) * 0x9E3779B97F4A7C15ull;

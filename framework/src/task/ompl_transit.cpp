@@ -142,7 +142,7 @@ WorldRect transitBounds(const PlanningContext& context, const std::vector<Pose2>
 bool handIsClear(const PlanningContext& context, const Pose2& X_WH, double clearance,
                  const WorldRect& bounds) {
   if (!bounds.contains(X_WH.translation())) return false;
-  return handClearance(context, X_WH, clearance).distance >= clearance;
+  return handKeepsClearance(context, X_WH, clearance);
 }
 
 Transit planTransit(const PlanningContext& context, const TransitRequest& request) {

@@ -4,11 +4,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/planning/hand_clearance.hpp"
 #include "clutterplan/planning/push_evaluator.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
 #include "clutterplan/task/task_json.hpp"
 #include "clutterplan/task/task_planner.hpp"
 #include "clutterplan/task/transit.hpp"
@@ -60,6 +63,32 @@ void expectClearTransit(const PlanningContext& context, const std::vector<Pose2>
           << "segment " << i << " at t = " << t;
     }
   }
+}
+
+// handKeepsClearance answers what handClearance's distance says, over hand poses all over a
+// dense shelf (most within the clearance of something, many clear).
+TEST(TaskPlanner, KeepingClearanceIsWhatTheClearanceSays) {
+  DenseShelfOptions shelf;
+  shelf.cylinders = 20;
+  const Scene scene = generateDenseShelf(shelf);
+  const PlanningContext context(scene, std::make_shared<DirectPushModel>());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-0.1, 0.7);
+  std::uniform_real_distribution<double> y(-0.2, 0.7);
+  std::uniform_real_distribution<double> yaw(-kPi, kPi);
+  int clear = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Pose2 X_WH(x(rng), y(rng), yaw(rng));
+    for (const double clearance : {0.0, 0.005, 0.02}) {
+      const bool keeps = handClearance(context, X_WH, clearance).distance >= clearance;
+      ASSERT_EQ(handKeepsClearance(context, X_WH, clearance), keeps)
+          << "hand at " << X_WH.x() << ", " << X_WH.y() << ", " << X_WH.yaw() << ", clearance "
+          << clearance;
+      clear += keeps;
+    }
+  }
+  EXPECT_GT(clear, 1000);
+  EXPECT_LT(clear, 11000);
 }
 
 TEST(TaskPlanner, ASceneOneGraspSolvesGetsThatGrasp) {

@@ -27,6 +27,12 @@ CLUTTERPLAN_API HandClearance handClearance(const PlanningContext& context, cons
                                             double upTo,
                                             std::optional<std::size_t> ignored = std::nullopt);
 
+/// Whether the hand at X_WH keeps at least `clearance` [m] from every obstacle and object
+/// sample: handClearance(context, X_WH, clearance).distance >= clearance, answered at the first
+/// footprint that comes closer (a transit's validity check asks this for every state).
+CLUTTERPLAN_API bool handKeepsClearance(const PlanningContext& context, const Pose2& X_WH,
+                                        double clearance);
+
 /// The same for any footprint in the world frame (an object about to be set down).
 CLUTTERPLAN_API HandClearance footprintClearance(const PlanningContext& context,
                                                  const RoundedConvex& region, double upTo,
