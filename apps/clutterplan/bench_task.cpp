@@ -45,6 +45,12 @@ void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options) {
   command.add_option("--node-budget", options.nodeBudget, "Most states expanded per task plan")
       ->check(CLI::Range(1L, 100000L))
       ->capture_default_str();
+  command
+      .add_option("--task-threads", options.threads,
+                  "Threads per task plan, one shelf at a time (the plans are the same for any "
+                  "count; default 1: single-thread timings)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
 }
 
 int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std::string& out,
@@ -71,6 +77,7 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   study.maxActions = o.maxActions;
   study.timeBudgetS = o.timeBudgetS;
   study.nodeBudget = o.nodeBudget;
+  study.threads = o.threads;
   if (checker) {
     const auto parameters = std::make_shared<ParameterSet>(checker->parameters());
     study.check = [checker, parameters, tolerance](const Scene& scene, const TaskPlan& plan) {
@@ -104,6 +111,7 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
     command += fmt::format(" --time-budget {}", o.timeBudgetS);
   if (o.nodeBudget != defaults.nodeBudget)
     command += fmt::format(" --node-budget {}", o.nodeBudget);
+  if (o.threads != defaults.threads) command += fmt::format(" --task-threads {}", o.threads);
   if (seed != 1) command += fmt::format(" --seed {}", seed);
   if (checker) command += " --check";
   const std::filesystem::path dir(out);

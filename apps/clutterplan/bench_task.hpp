@@ -21,6 +21,7 @@ struct TaskBenchOptions {
   int maxActions = 3;
   double timeBudgetS = 10.0;
   long nodeBudget = 200;
+  int threads = 1;  ///< per task plan (TaskRequest::threads); the plans are the same for any count
 };
 
 void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options);

@@ -147,6 +147,35 @@ TEST(BenchCli, TaskComparesTheTaskPlannerWithASingleGraspOnDenseShelves) {
   EXPECT_EQ(bench("--task --differential").exitCode, 2);
 }
 
+// The task planner's threads change its timings, never its plans (docs/task-planner.md,
+// "Budgets"): the shelves' rows are the same but for the time columns.
+TEST(BenchCli, TaskThreadsChangeNoPlan) {
+  const auto dir = testing::scratchDir("cli_bench_task_threads");
+  const std::string common = "--task --task-cylinders 12 --task-scenes 3 --node-budget 40 ";
+  const auto one = bench(common + "--out " + (dir / "one").string());
+  ASSERT_EQ(one.exitCode, 0) << one.output;
+  const auto two = bench(common + "--task-threads 2 --out " + (dir / "two").string());
+  ASSERT_EQ(two.exitCode, 0) << two.output;
+  auto plans = [](const std::string& csv) {  // without single_time_s, task_time_s, first_plan_s
+    std::istringstream in(csv);
+    std::string out;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream cells(line);
+      std::string cell;
+      for (int i = 0; std::getline(cells, cell, ','); ++i) {
+        if (i != 3 && i != 6 && i != 7) out += cell + ",";
+      }
+      out += "\n";
+    }
+    return out;
+  };
+  const std::string csv = read(dir / "one" / "task.csv");
+  EXPECT_THAT(csv, HasSubstr("single_time_s,task_solved,actions,task_time_s,first_plan_s,"));
+  EXPECT_EQ(plans(csv), plans(read(dir / "two" / "task.csv")));
+  EXPECT_THAT(read(dir / "two" / "task.md"), HasSubstr("--node-budget 40 --task-threads 2`"));
+  EXPECT_EQ(bench("--task --task-threads 0").exitCode, 2);
+}
+
 // Sharding (docs/benchmarks.md, "Sharding"): four parts merged, in any order and named by
 // directory or by file, give the single run's counts and checks.
 TEST(BenchCli, FourShardsMergeToTheSingleRun) {
