@@ -36,6 +36,10 @@ endforeach()
 # The trajectory codec is private to the library (hidden symbols): its test compiles it in.
 target_sources(clutterplan_tests_pushdb
                PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/pushdb/trajectory_codec.cpp)
+# So is the transits' motion check, an OMPL adapter.
+target_sources(clutterplan_tests_task
+               PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/task/clearance_motion_validator.cpp)
+target_link_libraries(clutterplan_tests_task PRIVATE clutterplan_deps::ompl)
 
 # Lower layers never include higher ones.
 add_test(NAME architecture.layering

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <mutex>
 
+#include "clearance_motion_validator.hpp"
 #include "clutterplan/planning/hand_clearance.hpp"
 #include "clutterplan/task/transit.hpp"
 
@@ -129,13 +130,7 @@ WorldRect transitBounds(const PlanningContext& context, const std::vector<Pose2>
     }
   }
   for (const Pose2& X : extra) box.extend(Aabb{X.translation(), X.translation()});
-  double reach = 0.0;  // how far the hand's footprint reaches from its origin
-  for (const auto& part : context.handOutlines()) {
-    const Aabb b = part.outline.placed(part.X_HS).bounds();
-    reach = std::max({reach, b.min.norm(), b.max.norm(), Vec2(b.min.x(), b.max.y()).norm(),
-                      Vec2(b.max.x(), b.min.y()).norm()});
-  }
-  const double grow = reach + 0.05;
+  const double grow = detail::handReach(context) + 0.05;
   return WorldRect{box.min - Vec2::Constant(grow), box.max + Vec2::Constant(grow)};
 }
 
@@ -184,6 +179,12 @@ Transit planTransit(const PlanningContext& context, const TransitRequest& reques
   // footprint moves at most about that far, so it keeps at least the clearance less half of it.
   const double extent = space->getMaximumExtent();
   setup.getSpaceInformation()->setStateValidityCheckingResolution(kResolution / extent);
+  // The same answers as OMPL's discrete check, with the states skipped that the clearance
+  // measured at an earlier one already proves clear.
+  setup.getSpaceInformation()->setMotionValidator(
+      std::make_shared<detail::ClearanceMotionValidator>(setup.getSpaceInformation(), context,
+                                                         request.clearance, request.bounds,
+                                                         detail::handReach(context)));
   ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
   setState(start.get(), request.X_WH_from);
   setState(goal.get(), request.X_WH_to);
