@@ -439,15 +439,19 @@ class Search {
   void addSuccessors(const std::shared_ptr<Node>& node, const PlanningContext& context,
                      const WorldRect& bounds, const GoalTest& goal) {
     const Vec2 target = context.samplesOf(context.targetIndex())[0].translation();
+    // Each mover's candidates for this state, made once for all its blockers.
+    std::vector<std::optional<std::vector<ActionCandidate>>> candidates(movers_.size());
     int movable = 0;  // blockers with a successor
     for (std::size_t blocker : rankedBlockers(goal)) {
       if (movable == request_.blockersPerState) break;
       const std::size_t before = open_.size();
       const Vec2 away = context.samplesOf(blocker)[0].translation() - target;
-      for (const auto& primitive : movers_) {
+      for (std::size_t m = 0; m < movers_.size(); ++m) {
+        const auto& primitive = movers_[m];
         if (primitive->capabilities().actsOn != ActsOn::kOtherObject) continue;
+        if (!candidates[m]) candidates[m] = primitive->candidates(context);
         std::vector<ActionCandidate> order;
-        for (const auto& c : primitive->candidates(context)) {
+        for (const auto& c : *candidates[m]) {
           if (c.object == blocker) order.push_back(c);
         }
         order = shuffledCandidates(

@@ -4,7 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 
 #include "test_paths.hpp"
@@ -26,20 +28,23 @@ std::string read(const std::filesystem::path& file) {
   return text.str();
 }
 
-// runs.csv without the two timing columns (time_to_first_s, time_per_evaluation_s).
-std::string countsOf(const std::string& csv) {
+// A CSV without the columns `dropped` (0-based).
+std::string withoutColumns(const std::string& csv, std::initializer_list<int> dropped) {
   std::istringstream in(csv);
   std::string out;
   for (std::string line; std::getline(in, line);) {
     std::istringstream cells(line);
     std::string cell;
     for (int i = 0; std::getline(cells, cell, ','); ++i) {
-      if (i != 5 && i != 6) out += cell + ",";
+      if (std::find(dropped.begin(), dropped.end(), i) == dropped.end()) out += cell + ",";
     }
     out += "\n";
   }
   return out;
 }
+
+// runs.csv without the two timing columns (time_to_first_s, time_per_evaluation_s).
+std::string countsOf(const std::string& csv) { return withoutColumns(csv, {5, 6}); }
 
 TEST(BenchCli, WritesEveryOutputFile) {
   const auto dir = testing::scratchDir("cli_bench");
@@ -156,22 +161,11 @@ TEST(BenchCli, TaskThreadsChangeNoPlan) {
   ASSERT_EQ(one.exitCode, 0) << one.output;
   const auto two = bench(common + "--task-threads 2 --out " + (dir / "two").string());
   ASSERT_EQ(two.exitCode, 0) << two.output;
-  auto plans = [](const std::string& csv) {  // without single_time_s, task_time_s, first_plan_s
-    std::istringstream in(csv);
-    std::string out;
-    for (std::string line; std::getline(in, line);) {
-      std::istringstream cells(line);
-      std::string cell;
-      for (int i = 0; std::getline(cells, cell, ','); ++i) {
-        if (i != 3 && i != 6 && i != 7) out += cell + ",";
-      }
-      out += "\n";
-    }
-    return out;
-  };
   const std::string csv = read(dir / "one" / "task.csv");
   EXPECT_THAT(csv, HasSubstr("single_time_s,task_solved,actions,task_time_s,first_plan_s,"));
-  EXPECT_EQ(plans(csv), plans(read(dir / "two" / "task.csv")));
+  // Without single_time_s, task_time_s and first_plan_s.
+  EXPECT_EQ(withoutColumns(csv, {3, 6, 7}),
+            withoutColumns(read(dir / "two" / "task.csv"), {3, 6, 7}));
   EXPECT_THAT(read(dir / "two" / "task.md"), HasSubstr("--node-budget 40 --task-threads 2`"));
   EXPECT_EQ(bench("--task --task-threads 0").exitCode, 2);
 }
