@@ -50,12 +50,14 @@ TEST(BenchCli, WritesEveryOutputFile) {
   const auto dir = testing::scratchDir("cli_bench");
   const auto r = bench("--scenes 2 --seed 5 --no-progress --out " + dir.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  for (const char* name : {"runs.csv", "summary.md", "bench.log", "grasps_vs_complexity.svg", "time_to_first.svg"}) {
+  for (const char* name :
+       {"runs.csv", "summary.md", "bench.log", "grasps_vs_complexity.svg", "time_to_first.svg"}) {
     EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
   }
   const std::string csv = read(dir / "runs.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 3);
-  EXPECT_THAT(read(dir / "summary.md"), HasSubstr("clutterplan bench --scenes 2 --objects 6 --area 0.4x0.5 --seed 5"));
+  EXPECT_THAT(read(dir / "summary.md"),
+              HasSubstr("clutterplan bench --scenes 2 --objects 6 --area 0.4x0.5 --seed 5"));
   EXPECT_THAT(r.output, HasSubstr("bench: 2 scenes x 3 primitives"));
   EXPECT_THAT(r.output, HasSubstr("clutter_grasp"));
   // No progress bar when stderr is not a terminal.
@@ -72,13 +74,17 @@ TEST(BenchCli, CountsDoNotDependOnTheThreadCount) {
 
 TEST(BenchCli, CheckReplaysEveryPlanInBox2d) {
   const auto dir = testing::scratchDir("cli_bench_check");
-  const auto r = bench("--scenes 2 --primitives clutter_grasp --check --out " + (dir / "out").string());
+  const auto r =
+      bench("--scenes 2 --primitives clutter_grasp --check --out " + (dir / "out").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string runs = read(dir / "out" / "runs.csv");
   EXPECT_THAT(runs, HasSubstr("check_target_grasped,check_agrees"));
-  EXPECT_THAT(read(dir / "out" / "checks.csv"),
-              ::testing::StartsWith("scene,primitive,object,pressure,target,position_error,yaw_error_deg,yaw_checked\n"));
-  EXPECT_THAT(read(dir / "out" / "validation.md"), HasSubstr("| primitive | plans | target grasped | agrees |"));
+  EXPECT_THAT(
+      read(dir / "out" / "checks.csv"),
+      ::testing::StartsWith(
+          "scene,primitive,object,pressure,target,position_error,yaw_error_deg,yaw_checked\n"));
+  EXPECT_THAT(read(dir / "out" / "validation.md"),
+              HasSubstr("| primitive | plans | target grasped | agrees |"));
 }
 
 TEST(BenchCli, DifferentialComparesEveryVerdictWithTheEngine) {
@@ -117,7 +123,8 @@ TEST(BenchCli, DifferentialComparesEveryVerdictWithTheEngine) {
 TEST(BenchCli, ChecksDoNotDependOnTheThreadCount) {
   const auto one = testing::scratchDir("cli_bench_check_one_thread");
   const auto two = testing::scratchDir("cli_bench_check_two_threads");
-  const std::string common = "--scenes 3 --seed 7 --primitives clutter_grasp --check --yaw-tolerance 5 ";
+  const std::string common =
+      "--scenes 3 --seed 7 --primitives clutter_grasp --check --yaw-tolerance 5 ";
   ASSERT_EQ(bench(common + "--threads 1 --out " + one.string()).exitCode, 0);
   ASSERT_EQ(bench(common + "--threads 2 --out " + two.string()).exitCode, 0);
   const std::string checks = read(one / "checks.csv");
