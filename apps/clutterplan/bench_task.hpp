@@ -18,7 +18,7 @@ struct TaskBenchOptions {
   int scenes = 20;
   std::vector<std::string> primitives = {"clutter_grasp", "push"};
   std::string single = "clutter_grasp";
-  int maxActions = 3;
+  int maxActions = 6;  // dense shelves need up to 6 (docs/benchmarks.md)
   double timeBudgetS = 10.0;
   long nodeBudget = 200;
   int threads = 1;  ///< per task plan (TaskRequest::threads); the plans are the same for any count

@@ -38,6 +38,8 @@ constexpr int kGraspRounds = 3;
 // Feasible actions on a blocker found per one kept as a successor: the kept ones are those that
 // take it farthest from the target.
 constexpr int kConsideredPerKept = 3;
+// Feasible actions on a blocker kept as successors of the initial state, at least.
+constexpr int kRootActionsPerBlocker = 3;
 
 Pose2 advanced(const Pose2& X_WH, double s) { return X_WH.translated(s * X_WH.xAxis()); }
 
@@ -52,6 +54,46 @@ std::optional<double> clearBehind(const PlanningContext& context, const Pose2& X
     if (handIsClear(context, X, clearance, bounds)) return s;
   }
   return std::nullopt;
+}
+
+// The objects (scene indices, ascending, the target left out) within `clearance` of the hand
+// swept straight back along its approach from X_WH_start until its origin leaves `bounds`: what
+// lies between the outside and an action's start. nullopt if an obstacle is in that way.
+std::optional<std::vector<std::size_t>> inTheCorridor(const PlanningContext& context,
+                                                      const Pose2& X_WH_start, double clearance,
+                                                      const WorldRect& bounds) {
+  const Vec2 p = X_WH_start.translation();
+  const Vec2 back = -X_WH_start.xAxis();
+  double exit = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 2; ++axis) {
+    if (back[axis] > 1e-12) exit = std::min(exit, (bounds.max[axis] - p[axis]) / back[axis]);
+    if (back[axis] < -1e-12) exit = std::min(exit, (bounds.min[axis] - p[axis]) / back[axis]);
+  }
+  // How far back the origin leaves the bounds.
+  const double length = std::isfinite(exit) ? std::max(0.0, exit) : 0.0;
+  std::vector<RoundedConvex> swept;
+  for (const auto& part : context.handOutlines()) {
+    swept.push_back(
+        RoundedConvex::swept(part.outline.placed(X_WH_start * part.X_HS), length * back));
+  }
+  for (int j = 0; j < context.obstacleCount(); ++j) {
+    for (const RoundedConvex& s : swept) {
+      if (overlapsDeeperThan(s, context.obstacleRegion(static_cast<std::size_t>(j)), 1e-3)) {
+        return std::nullopt;
+      }
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < context.scene().objects.size(); ++i) {
+    if (i == context.targetIndex()) continue;
+    for (const RoundedConvex& s : swept) {
+      if (separation(s, context.objectHull(i)) < clearance) {
+        out.push_back(i);
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 bool samePoses(const std::vector<PoseSample>& a, const std::vector<PoseSample>& b) {
@@ -72,6 +114,8 @@ struct Node {
   double travel = 0.0;    // hand travel so far [m]
   Pose2 X_WH;             // where the hand is
   bool backedOut = true;  // false: the last push's back-out is still to be found (in `state`)
+  /// Objects still to be moved out of the way, estimated (toClear()): orders the search.
+  int toClear = 0;
   /// Grasp candidates (by index) the last action's object was blocking: tried first.
   std::vector<int> tryFirst;
   /// Per grasp primitive, candidates (by index, ascending) rejected for reasons of the target and
@@ -79,17 +123,28 @@ struct Node {
   std::map<std::string, std::vector<int>> settled;
 };
 
-// Fewest actions, then least travel, then first made.
+// Fewest actions with those estimated still to come, then fewest still to come, then least
+// travel, then first made.
 struct Later {
   bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
-    if (a->steps.size() != b->steps.size()) return a->steps.size() > b->steps.size();
+    const auto ea = a->steps.size() + static_cast<std::size_t>(a->toClear);
+    const auto eb = b->steps.size() + static_cast<std::size_t>(b->toClear);
+    if (ea != eb) return ea > eb;
+    if (a->toClear != b->toClear) return a->toClear > b->toClear;
     if (a->travel != b->travel) return a->travel > b->travel;
     return a->id > b->id;
   }
 };
 
+// A grasp of the target tried in a state, with what was in its way.
+struct GraspWay {
+  Pose2 X_WH_start;
+  std::vector<std::size_t> blockers;  // the evaluation's (rejected) or the way's (unreachable)
+};
+
 // What one state's grasp test found.
 struct GoalTest {
+  std::vector<GraspWay> ways;  // the grasps that movable objects block
   std::optional<TaskStep> grasp;
   std::map<std::string, std::vector<int>> settled;  // Node::settled, with this test's
   std::optional<SceneState> predicted;
@@ -140,7 +195,7 @@ class Search {
       }
       auto node = open_.top();
       open_.pop();
-      if (best_ && !mayImprove(*node)) break;
+      if (best_ && !mayImprove(*node)) continue;
       ++result_.nodesExpanded;
       const bool hadPlan = best_.has_value();
       expand(node);
@@ -159,7 +214,8 @@ class Search {
  private:
   // A state of the best plan's depth may still give a plan with less travel.
   bool mayImprove(const Node& node) const {
-    return node.steps.size() + 1 == best_->steps.size() && node.travel < best_->handTravel;
+    return node.steps.size() + 1 < best_->steps.size() ||
+           (node.steps.size() + 1 == best_->steps.size() && node.travel < best_->handTravel);
   }
 
   void expand(const std::shared_ptr<Node>& node) {
@@ -394,7 +450,10 @@ class Search {
     for (auto& outcome : r.evaluations) {
       if (!outcome.feasible) {
         ++goal.rejections[outcome.reasonCode];
-        if (!outcome.blockers.empty()) ++goal.blocked;
+        if (!outcome.blockers.empty()) {
+          ++goal.blocked;
+          goal.ways.push_back({outcome.action.X_WH_start, outcome.blockers});
+        }
         for (std::size_t b : outcome.blockers) {
           goal.blockedBy[b].push_back(outcome.action.candidate.index);
         }
@@ -407,6 +466,15 @@ class Search {
       Reached way = reach(node, context, bounds, primitive, outcome);
       if (!way.outcome) {
         ++goal.noTransit;
+        // What lies between the outside and its start is in its way too.
+        goal.ways.push_back({outcome.action.X_WH_start, {}});
+        if (const auto corridor = inTheCorridor(context, outcome.action.X_WH_start,
+                                                request_.transitClearance, bounds)) {
+          way.blockers.insert(way.blockers.end(), corridor->begin(), corridor->end());
+          std::sort(way.blockers.begin(), way.blockers.end());
+          way.blockers.erase(std::unique(way.blockers.begin(), way.blockers.end()),
+                             way.blockers.end());
+        }
         if (!way.blockers.empty()) ++goal.blocked;
         for (std::size_t b : way.blockers) {
           goal.blockedBy[b].push_back(outcome.action.candidate.index);
@@ -436,85 +504,165 @@ class Search {
     return out;
   }
 
+  // An estimate of the objects still to be moved before a grasp in `state`, reached from the
+  // state whose grasp test is `goal` by moving `moved`: over the grasps movable objects blocked
+  // there, the fewest of those blocking it still (but `moved`) together with those now between
+  // the outside and its start. Orders the search (Later); it decides nothing.
+  int toClear(const SceneState& state, const WorldRect& bounds, const GoalTest& goal,
+              std::size_t moved) const {
+    const PlanningContext context(scene_, state, model_);
+    std::size_t fewest = static_cast<std::size_t>(request_.maxActions);
+    for (const GraspWay& way : goal.ways) {
+      auto in = inTheCorridor(context, way.X_WH_start, request_.transitClearance, bounds);
+      if (!in) continue;
+      for (std::size_t b : way.blockers) {
+        if (b != moved) in->push_back(b);
+      }
+      std::sort(in->begin(), in->end());
+      in->erase(std::unique(in->begin(), in->end()), in->end());
+      fewest = std::min(fewest, in->size());
+    }
+    return static_cast<int>(fewest);
+  }
+
   void addSuccessors(const std::shared_ptr<Node>& node, const PlanningContext& context,
                      const WorldRect& bounds, const GoalTest& goal) {
-    const Vec2 target = context.samplesOf(context.targetIndex())[0].translation();
     // Each mover's candidates for this state, made once for all its blockers.
     std::vector<std::optional<std::vector<ActionCandidate>>> candidates(movers_.size());
+    // What is in the way of the actions on blockers (what a moved blocker would hit, what lies
+    // between the hand and a feasible action's start), with how often.
+    std::map<std::size_t, int> inTheWay;
+    const std::vector<std::size_t> ranked = rankedBlockers(goal);
     int movable = 0;  // blockers with a successor
-    for (std::size_t blocker : rankedBlockers(goal)) {
+    for (std::size_t blocker : ranked) {
       if (movable == request_.blockersPerState) break;
-      const std::size_t before = open_.size();
-      const Vec2 away = context.samplesOf(blocker)[0].translation() - target;
-      for (std::size_t m = 0; m < movers_.size(); ++m) {
-        const auto& primitive = movers_[m];
-        if (primitive->capabilities().actsOn != ActsOn::kOtherObject) continue;
-        if (!candidates[m]) candidates[m] = primitive->candidates(context);
-        std::vector<ActionCandidate> order;
-        for (const auto& c : *candidates[m]) {
-          if (c.object == blocker) order.push_back(c);
-        }
-        order = shuffledCandidates(
-            std::move(order),
-            mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node->id)), blocker));
-        // Pushes away from the target first.
-        std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
-          const double a = c.approachDeg * M_PI / 180.0;
-          return std::cos(a) * away.x() + std::sin(a) * away.y() > 0.0;
-        });
-        PlanResult r = evaluate(*primitive, context, std::move(order),
-                                kConsideredPerKept * request_.actionsPerBlocker);
-        BlockerReport::Tried& tried = reports_[blocker].tried[primitive->name()];
-        record(tried, r);
-        // The ones that take the blocker farthest from the target first.
-        std::vector<const ActionOutcome*> feasible;
-        for (const auto& outcome : r.evaluations) {
-          if (outcome.feasible) feasible.push_back(&outcome);
-        }
-        const SceneObject& moved = scene_.objects[blocker];
-        auto clearing = [&](const ActionOutcome* o) {
-          double least = std::numeric_limits<double>::infinity();
-          for (const auto& p : o->action.predicted) {
-            if (p.name != moved.name) continue;
-            const Pose2 rests = o->action.X_WH_place ? o->action.placedPose(p.final) : p.final;
-            least = std::min(least, (rests.translation() - target).norm());
-          }
-          return least;
-        };
-        std::stable_sort(feasible.begin(), feasible.end(),
-                         [&](const auto* a, const auto* b) { return clearing(a) > clearing(b); });
-        int kept = 0;
-        for (const ActionOutcome* candidate : feasible) {
-          if (kept == request_.actionsPerBlocker) break;
-          const ActionOutcome& outcome = *candidate;
-          Reached way = reach(*node, context, bounds, *primitive, outcome);
-          if (!way.outcome) {
-            ++tried.noTransit;
-            continue;
-          }
-          auto exact = withNextState(*primitive, context, *way.outcome);
-          if (!exact) continue;
-          auto child = std::make_shared<Node>();
-          child->id = nextId_++;
-          const bool targetStays = samePoses(exact->next->objects[context.targetIndex()],
-                                             node->state.objects[context.targetIndex()]);
-          if (targetStays) child->settled = goal.settled;
-          child->state = std::move(*exact->next);
-          child->steps = node->steps;
-          TaskStep step{exact->action, std::move(way.waypoints), 0.0, {}};
-          if (step.action.X_WH_place) step.carry = {*step.action.X_WH_place, request_.X_WH_rest};
-          child->steps.push_back(std::move(step));
-          child->travel = node->travel + child->steps.back().travel();
-          child->X_WH = child->steps.back().X_WH_after();
-          child->backedOut = !child->steps.back().carry.empty();  // a pick needs no back-out
-          child->tryFirst = goal.blockedBy.at(blocker);
-          std::sort(child->tryFirst.begin(), child->tryFirst.end());
-          open_.push(std::move(child));
-          ++kept;
+      if (moveBlocker(*node, context, bounds, goal, blocker, goal.blockedBy.at(blocker), candidates,
+                      inTheWay)) {
+        ++movable;
+      }
+    }
+    if (movable == request_.blockersPerState) return;
+    // Too few blockers could be moved: then what is in their way, most often first, as Dogar
+    // and Srinivasa's search goes back over what blocks each action.
+    std::vector<std::pair<std::size_t, int>> behind;
+    for (const auto& [object, count] : inTheWay) {
+      if (object == context.targetIndex() ||
+          std::find(ranked.begin(), ranked.end(), object) != ranked.end()) {
+        continue;
+      }
+      behind.emplace_back(object, count);
+    }
+    std::stable_sort(behind.begin(), behind.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::map<std::size_t, int> unused;
+    int tried = 0;
+    for (const auto& entry : behind) {
+      if (movable == request_.blockersPerState ||
+          tried++ == kBlockersTriedPerMoved * request_.blockersPerState) {
+        break;
+      }
+      if (moveBlocker(*node, context, bounds, goal, entry.first, {}, candidates, unused)) {
+        ++movable;
+      }
+    }
+  }
+
+  // New states, each after one of the feasible, reachable actions on `blocker` that take it
+  // farthest from the target; true if there is one. `tryFirst`: the grasps it was blocking;
+  // `inTheWay` counts what kept its actions from being feasible or reached.
+  bool moveBlocker(const Node& node, const PlanningContext& context, const WorldRect& bounds,
+                   const GoalTest& goal, std::size_t blocker, const std::vector<int>& tryFirst,
+                   std::vector<std::optional<std::vector<ActionCandidate>>>& candidates,
+                   std::map<std::size_t, int>& inTheWay) {
+    const Vec2 target = context.samplesOf(context.targetIndex())[0].translation();
+    const std::size_t before = open_.size();
+    const Vec2 away = context.samplesOf(blocker)[0].translation() - target;
+    // The first action, which everything after it builds on, gets the widest choice.
+    const int keep = node.steps.empty()
+                         ? std::max(request_.actionsPerBlocker, kRootActionsPerBlocker)
+                         : request_.actionsPerBlocker;
+    auto blockedBy = [&](const std::vector<std::size_t>& objects) {
+      for (std::size_t b : objects) {
+        if (b != blocker) ++inTheWay[b];
+      }
+    };
+    for (std::size_t m = 0; m < movers_.size(); ++m) {
+      const auto& primitive = movers_[m];
+      if (primitive->capabilities().actsOn != ActsOn::kOtherObject) continue;
+      if (!candidates[m]) candidates[m] = primitive->candidates(context);
+      std::vector<ActionCandidate> order;
+      for (const auto& c : *candidates[m]) {
+        if (c.object == blocker) order.push_back(c);
+      }
+      order = shuffledCandidates(
+          std::move(order),
+          mixSeed(mixSeed(request_.seed, static_cast<std::uint64_t>(node.id)), blocker));
+      // Pushes away from the target first.
+      std::stable_partition(order.begin(), order.end(), [&](const ActionCandidate& c) {
+        const double a = c.approachDeg * M_PI / 180.0;
+        return std::cos(a) * away.x() + std::sin(a) * away.y() > 0.0;
+      });
+      PlanResult r = evaluate(*primitive, context, std::move(order), kConsideredPerKept * keep);
+      BlockerReport::Tried& tried = reports_[blocker].tried[primitive->name()];
+      record(tried, r);
+      // The ones that take the blocker farthest from the target first.
+      std::vector<const ActionOutcome*> feasible;
+      for (const auto& outcome : r.evaluations) {
+        if (outcome.feasible) {
+          feasible.push_back(&outcome);
+        } else {
+          blockedBy(outcome.blockers);
         }
       }
-      if (open_.size() > before) ++movable;
+      const SceneObject& moved = scene_.objects[blocker];
+      auto clearing = [&](const ActionOutcome* o) {
+        double least = std::numeric_limits<double>::infinity();
+        for (const auto& p : o->action.predicted) {
+          if (p.name != moved.name) continue;
+          const Pose2 rests = o->action.X_WH_place ? o->action.placedPose(p.final) : p.final;
+          least = std::min(least, (rests.translation() - target).norm());
+        }
+        return least;
+      };
+      std::stable_sort(feasible.begin(), feasible.end(),
+                       [&](const auto* a, const auto* b) { return clearing(a) > clearing(b); });
+      int kept = 0;
+      for (const ActionOutcome* candidate : feasible) {
+        if (kept == keep) break;
+        const ActionOutcome& outcome = *candidate;
+        Reached way = reach(node, context, bounds, *primitive, outcome);
+        if (!way.outcome) {
+          ++tried.noTransit;
+          blockedBy(way.blockers);
+          if (const auto corridor = inTheCorridor(context, outcome.action.X_WH_start,
+                                                  request_.transitClearance, bounds)) {
+            blockedBy(*corridor);
+          }
+          continue;
+        }
+        auto exact = withNextState(*primitive, context, *way.outcome);
+        if (!exact) continue;
+        auto child = std::make_shared<Node>();
+        child->id = nextId_++;
+        const bool targetStays = samePoses(exact->next->objects[context.targetIndex()],
+                                           node.state.objects[context.targetIndex()]);
+        if (targetStays) child->settled = goal.settled;
+        child->state = std::move(*exact->next);
+        child->steps = node.steps;
+        TaskStep step{exact->action, std::move(way.waypoints), 0.0, {}};
+        if (step.action.X_WH_place) step.carry = {*step.action.X_WH_place, request_.X_WH_rest};
+        child->steps.push_back(std::move(step));
+        child->travel = node.travel + child->steps.back().travel();
+        child->X_WH = child->steps.back().X_WH_after();
+        child->backedOut = !child->steps.back().carry.empty();  // a pick needs no back-out
+        child->toClear = toClear(child->state, bounds, goal, blocker);
+        child->tryFirst = tryFirst;
+        std::sort(child->tryFirst.begin(), child->tryFirst.end());
+        open_.push(std::move(child));
+        ++kept;
+      }
     }
+    return open_.size() > before;
   }
 
   static void record(BlockerReport::Tried& tried, const PlanResult& r) {

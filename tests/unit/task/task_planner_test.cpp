@@ -220,6 +220,30 @@ TEST(TaskPlanner, APickClearsWhatNoPushCan) {
   EXPECT_EQ(result.plan->steps[1].action.primitive, "clutter_grasp");
 }
 
+// A 20-cylinder shelf whose target only a lane from the open front reaches: the hand cannot pass
+// between the cylinders, so those in the lane are lifted out, from the outside in, before the
+// grasp. The estimate of what is still in the way leads the search down that lane; breadth first
+// (every state of one action before any of two, as the search went before) the first plan takes
+// 153 states.
+TEST(TaskPlanner, ALaneIsClearedFromTheOutsideIn) {
+  DenseShelfOptions shelf;
+  shelf.cylinders = 20;
+  shelf.seed = 3;
+  const Scene scene = generateDenseShelf(shelf);
+  TaskRequest request = requestFor(scene);
+  request.maxActions = 6;
+  const TaskResult result = planTask(scene, testing::graspPushAndPickPlace(),
+                                     std::make_shared<DirectPushModel>(), request);
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  const auto& steps = result.plan->steps;
+  EXPECT_GE(steps.size(), 4u);
+  EXPECT_LE(result.nodesToFirstPlan, 100);
+  EXPECT_EQ(steps.back().action.primitive, "clutter_grasp");
+  for (std::size_t i = 0; i + 1 < steps.size(); ++i) {
+    EXPECT_NE(steps[i].action.candidate.object, scene.targetIndex()) << "step " << i + 1;
+  }
+}
+
 TEST(TaskPlanner, PlansDependOnTheSeedNotOnTheThreadCount) {
   const Scene scene = bundled("task_fig12a_touching.yaml");
   TaskRequest one = requestFor(scene);

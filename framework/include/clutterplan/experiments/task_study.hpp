@@ -25,7 +25,7 @@ struct TaskStudyOptions {
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
   /// The single-action baseline (set up; grasps the target), planned as `plan` does.
   std::shared_ptr<const ActionPrimitive> single;
-  int maxActions = 3;               ///< TaskRequest::maxActions
+  int maxActions = 6;               ///< TaskRequest::maxActions
   double timeBudgetS = 10.0;        ///< TaskRequest::timeBudgetS [s]
   long nodeBudget = 200;            ///< TaskRequest::nodeBudget
   int threads = 1;                  ///< per plan (one scene at a time: timings are the point)
@@ -38,12 +38,12 @@ struct TaskStudyOptions {
 
 /// One scene's outcome.
 struct TaskStudyRun {
-  int cylinders = 0;          ///< on the shelf, the target included
-  std::uint64_t seed = 0;     ///< DenseShelfOptions::seed of the shelf
-  bool singleSolved = false;  ///< the single primitive found a grasp
-  double singleTimeS = 0.0;   ///< its planning time, wall [s]
-  bool taskSolved = false;    ///< the task planner found a plan
-  int actions = 0;  ///< of the task plan, 0 without
+  int cylinders = 0;            ///< on the shelf, the target included
+  std::uint64_t seed = 0;       ///< DenseShelfOptions::seed of the shelf
+  bool singleSolved = false;    ///< the single primitive found a grasp
+  double singleTimeS = 0.0;     ///< its planning time, wall [s]
+  bool taskSolved = false;      ///< the task planner found a plan
+  int actions = 0;              ///< of the task plan, 0 without
   double taskTimeS = 0.0;       ///< the task planner's time, wall [s]
   double taskFirstPlanS = 0.0;  ///< until its first plan (TaskResult::timeToFirstPlanS)
   long nodesExpanded = 0;       ///< TaskResult::nodesExpanded
@@ -76,8 +76,8 @@ struct TaskStudyResult {
   std::vector<TaskStudyRow> rows;  ///< one per cylinder count
   std::string single;              ///< the baseline's name
   std::vector<std::string> primitives;  ///< the task planner's primitives, by name
-  bool checked = false;  ///< a check ran
-  double seconds = 0.0;  ///< the whole study, wall time [s]
+  bool checked = false;                 ///< a check ran
+  double seconds = 0.0;                 ///< the whole study, wall time [s]
 };
 
 /// Throws InvalidArgument for an empty count list, a count below 1, or missing primitives.

@@ -31,18 +31,19 @@ struct TaskRequest {
   long nodeBudget = 200;
   int threads = 1;         ///< worker threads for evaluating candidates (PlanRequest::threads)
   std::uint64_t seed = 1;  ///< orders the candidates and seeds the transits
-  Pose2 X_WH_rest;                  ///< where the hand starts (defaultRestPose)
+  Pose2 X_WH_rest;         ///< where the hand starts (defaultRestPose)
   double transitClearance = 0.005;  ///< transits keep this far from everything [m]
   /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
   /// take tens; one that fails costs all of them.
   int transitIterations = 500;
   /// Per state: the objects that block the most grasps are moved, at most this many of them.
-  int blockersPerState = 3;
-  /// Per blocking object and primitive: feasible actions kept as successors, at most.
-  int actionsPerBlocker = 3;
+  int blockersPerState = 2;
+  /// Per blocking object and primitive: feasible actions kept as successors, at most (at least 3
+  /// in the initial state, whose first action everything after it builds on).
+  int actionsPerBlocker = 1;
   /// Per state: feasible grasps tried (for a transit, then the least travel), at most.
   int graspsPerState = 3;
-  /// After the first plan, the other states of its depth are tried for less hand travel (within
+  /// After the first plan, the states left are tried for fewer actions or less hand travel (within
   /// the budgets, and expanding at most as many states again as the first plan took).
   bool refineTravel = true;
   TerminationCondition stop;  ///< cuts the search short, as the time budget does
@@ -71,7 +72,7 @@ struct CLUTTERPLAN_API TaskStep {
 /// What one object reports of the search, when no plan was found.
 struct CLUTTERPLAN_API BlockerReport {
   std::size_t object = 0;  ///< index into scene.objects
-  int graspsBlocked = 0;  ///< target grasps of the initial state it is in the way of
+  int graspsBlocked = 0;   ///< target grasps of the initial state it is in the way of
   /// Per primitive, actions on it evaluated, feasible, and transits that could not be planned.
   struct Tried {
     int evaluated = 0;  ///< actions evaluated
@@ -105,10 +106,10 @@ struct CLUTTERPLAN_API TaskPlan {
 
 /// What planTask() returns: the plan (or why there is none) and what the search cost.
 struct CLUTTERPLAN_API TaskResult {
-  std::optional<TaskPlan> plan;  ///< the best plan found; nullopt if none was
-  TaskExplanation explanation;  ///< filled when there is no plan
-  long nodesExpanded = 0;       ///< scene states expanded
-  long evaluations = 0;  ///< candidate evaluations over every primitive
+  std::optional<TaskPlan> plan;   ///< the best plan found; nullopt if none was
+  TaskExplanation explanation;    ///< filled when there is no plan
+  long nodesExpanded = 0;         ///< scene states expanded
+  long evaluations = 0;           ///< candidate evaluations over every primitive
   double planningTimeS = 0.0;     ///< wall clock of the whole search [s]
   double timeToFirstPlanS = 0.0;  ///< until the first plan was found (0 without one)
   long nodesToFirstPlan = 0;      ///< states expanded until then
