@@ -602,6 +602,10 @@ class Search {
         const double a = c.approachDeg * M_PI / 180.0;
         return std::cos(a) * away.x() + std::sin(a) * away.y() > 0.0;
       });
+      // After the initial state, a few dozen: in a dense scene most are rejected, and a state
+      // that costs less leaves the search more states to go deeper with.
+      const auto most = static_cast<std::size_t>(std::max(1, request_.candidatesPerBlocker));
+      if (!node.steps.empty() && order.size() > most) order.resize(most);
       PlanResult r = evaluate(*primitive, context, std::move(order), kConsideredPerKept * keep);
       BlockerReport::Tried& tried = reports_[blocker].tried[primitive->name()];
       record(tried, r);

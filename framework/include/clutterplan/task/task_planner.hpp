@@ -41,6 +41,9 @@ struct TaskRequest {
   /// Per blocking object and primitive: feasible actions kept as successors, at most (at least 3
   /// in the initial state, whose first action everything after it builds on).
   int actionsPerBlocker = 1;
+  /// Per blocking object and primitive, after the initial state: candidates evaluated at most
+  /// (away from the target first, then in the seed's order).
+  int candidatesPerBlocker = 50;
   /// Per state: feasible grasps tried (for a transit, then the least travel), at most.
   int graspsPerState = 3;
   /// After the first plan, the states left are tried for fewer actions or less hand travel (within
