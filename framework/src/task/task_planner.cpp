@@ -212,7 +212,8 @@ class Search {
   }
 
  private:
-  // A state of the best plan's depth may still give a plan with less travel.
+  // A state with fewer actions than the best plan's may still give a plan with fewer actions,
+  // one of its depth a plan with less travel.
   bool mayImprove(const Node& node) const {
     return node.steps.size() + 1 < best_->steps.size() ||
            (node.steps.size() + 1 == best_->steps.size() && node.travel < best_->handTravel);
