@@ -59,8 +59,8 @@ const std::vector<CatalogObject>& householdCatalog() {
 Scene generateScene(const SceneGeneratorOptions& options) {
   if (options.objects < 1) throw InvalidArgument("a scene needs at least one object");
   if (!(options.areaX > 0 && options.areaY > 0)) {
-    throw InvalidArgument(fmt::format("the area must be positive, got {} x {}", options.areaX,
-                                      options.areaY));
+    throw InvalidArgument(
+        fmt::format("the area must be positive, got {} x {}", options.areaX, options.areaY));
   }
   std::mt19937_64 rng(options.seed);
   const auto& catalog = householdCatalog();
@@ -76,7 +76,8 @@ Scene generateScene(const SceneGeneratorOptions& options) {
   const int targetSlot = static_cast<int>(rng() % static_cast<std::uint64_t>(options.objects));
   for (int i = 0; i < options.objects; ++i) {
     const bool target = i == targetSlot;
-    const std::size_t kind = target ? targetKinds[rng() % targetKinds.size()] : rng() % catalog.size();
+    const std::size_t kind =
+        target ? targetKinds[rng() % targetKinds.size()] : rng() % catalog.size();
     const Shape& shape = catalog[kind].shape;
     bool placed = false;
     for (int attempt = 0; attempt < options.maxAttemptsPerObject && !placed; ++attempt) {
@@ -88,13 +89,15 @@ Scene generateScene(const SceneGeneratorOptions& options) {
       const double x = unit(rng) * options.areaX;
       const Pose2 X_WO(x, y, yaw);
       if (!freeOf(scene, shape, X_WO)) continue;
-      scene.objects.push_back({fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}, {}});
+      scene.objects.push_back(
+          {fmt::format("{}_{}", catalog[kind].name, i), shape, X_WO, target, {}, {}, {}});
       placed = true;
     }
     if (!placed) {
-      throw InvalidArgument(fmt::format("could not place object {} of {} without overlap in {} "
-                                        "attempts; use a larger area or fewer objects",
-                                        i + 1, options.objects, options.maxAttemptsPerObject));
+      throw InvalidArgument(
+          fmt::format("could not place object {} of {} without overlap in {} "
+                      "attempts; use a larger area or fewer objects",
+                      i + 1, options.objects, options.maxAttemptsPerObject));
     }
   }
   if (options.uncertainty) {
@@ -115,6 +118,9 @@ Scene generateDenseShelf(const DenseShelfOptions& options) {
   Scene scene;
   scene.name = fmt::format("dense_shelf_{}_cylinders_seed_{}", options.cylinders, options.seed);
   scene.planner.seed = options.seed;
+  // A target at the back may need a lane cleared from the open front, cylinder by cylinder: as
+  // many actions as `bench --task` allows.
+  scene.planner.task.maxActions = 6;
   addShelfWalls(scene, options.width, options.depth);
   const Shape cylinder = Circle(r);
   for (int i = 0; i < options.cylinders; ++i) {
