@@ -72,19 +72,27 @@ std::optional<std::vector<std::size_t>> inTheCorridor(const PlanningContext& con
   // How far back the origin leaves the bounds.
   const double length = std::isfinite(exit) ? std::max(0.0, exit) : 0.0;
   std::vector<RoundedConvex> swept;
+  Aabb box;
   for (const auto& part : context.handOutlines()) {
     swept.push_back(
         RoundedConvex::swept(part.outline.placed(X_WH_start * part.X_HS), length * back));
+    box.extend(swept.back().bounds());
   }
-  for (int j = 0; j < context.obstacleCount(); ++j) {
-    for (const RoundedConvex& s : swept) {
-      if (overlapsDeeperThan(s, context.obstacleRegion(static_cast<std::size_t>(j)), 1e-3)) {
-        return std::nullopt;
-      }
-    }
-  }
+  box.min -= Vec2::Constant(clearance);
+  box.max += Vec2::Constant(clearance);
+  // Obstacles (ids below obstacleCount) and the regions around every object's samples, nearby.
+  std::vector<int> ids;
+  context.objectGrid().query(box, ids);
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < context.scene().objects.size(); ++i) {
+  for (int id : ids) {
+    if (id < context.obstacleCount()) {
+      const RoundedConvex& obstacle = context.obstacleRegion(static_cast<std::size_t>(id));
+      for (const RoundedConvex& s : swept) {
+        if (overlapsDeeperThan(s, obstacle, 1e-3)) return std::nullopt;
+      }
+      continue;
+    }
+    const auto i = static_cast<std::size_t>(id - context.obstacleCount());
     if (i == context.targetIndex()) continue;
     for (const RoundedConvex& s : swept) {
       if (separation(s, context.objectHull(i)) < clearance) {
@@ -94,6 +102,11 @@ std::optional<std::vector<std::size_t>> inTheCorridor(const PlanningContext& con
     }
   }
   return out;
+}
+
+void sortUnique(std::vector<std::size_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
 bool samePoses(const std::vector<PoseSample>& a, const std::vector<PoseSample>& b) {
@@ -318,8 +331,7 @@ class Search {
         out.push_back(*c.nearestObject);
       }
     }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    sortUnique(out);
     return out;
   }
 
@@ -373,8 +385,7 @@ class Search {
     result_.counts += again.counts;
     if (!again.feasible) {
       out.blockers.insert(out.blockers.end(), again.blockers.begin(), again.blockers.end());
-      std::sort(out.blockers.begin(), out.blockers.end());
-      out.blockers.erase(std::unique(out.blockers.begin(), out.blockers.end()), out.blockers.end());
+      sortUnique(out.blockers);
       return out;
     }
     again.action.primitive = primitive.name();
@@ -472,9 +483,7 @@ class Search {
         if (const auto corridor = inTheCorridor(context, outcome.action.X_WH_start,
                                                 request_.transitClearance, bounds)) {
           way.blockers.insert(way.blockers.end(), corridor->begin(), corridor->end());
-          std::sort(way.blockers.begin(), way.blockers.end());
-          way.blockers.erase(std::unique(way.blockers.begin(), way.blockers.end()),
-                             way.blockers.end());
+          sortUnique(way.blockers);
         }
         if (!way.blockers.empty()) ++goal.blocked;
         for (std::size_t b : way.blockers) {
@@ -519,8 +528,7 @@ class Search {
       for (std::size_t b : way.blockers) {
         if (b != moved) in->push_back(b);
       }
-      std::sort(in->begin(), in->end());
-      in->erase(std::unique(in->begin(), in->end()), in->end());
+      sortUnique(*in);
       fewest = std::min(fewest, in->size());
     }
     return static_cast<int>(fewest);
