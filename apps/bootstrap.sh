@@ -91,7 +91,7 @@ case "$mode" in
         -DCLUTTERPLAN_FUZZ=ON -DCLUTTERPLAN_BUILD_BENCHMARKS=OFF -DCLUTTERPLAN_BUILD_PYTHON=OFF >/dev/null
     fi
     cmake --build "$fuzz_dir" --parallel "$jobs" --target fuzz_scene_loader \
-      fuzz_push_file_loader fuzz_plan_file_loaders fuzz_push_table_reader
+      fuzz_push_file_loader fuzz_plan_file_loaders fuzz_push_table_reader fuzz_refined_rows_reader
     ctest --test-dir "$fuzz_dir" --output-on-failure --parallel "$jobs" -L fuzz
     # The suite under the same ASan + UBSan build, but for the groups that run the app's
     # commands end to end (cli, experiments: two thirds of its time under ASan; they run in the

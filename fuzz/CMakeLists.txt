@@ -7,8 +7,11 @@ set(seed_dirs_scene_loader "${PROJECT_SOURCE_DIR}/scenes" "${PROJECT_SOURCE_DIR}
 set(seed_dirs_push_file_loader "${PROJECT_SOURCE_DIR}/scenes/pushes")
 set(seed_dirs_plan_file_loaders "${PROJECT_SOURCE_DIR}/tests/fuzz/seeds/plan_files")
 set(seed_dirs_push_table_reader "${PROJECT_SOURCE_DIR}/tests/fuzz/seeds/push_table")
+# Damage descriptions, as for the push tables (fuzz_targets.hpp, damaged()).
+set(seed_dirs_refined_rows_reader "${PROJECT_SOURCE_DIR}/tests/fuzz/seeds/push_table")
 
-foreach(target scene_loader push_file_loader plan_file_loaders push_table_reader)
+foreach(target scene_loader push_file_loader plan_file_loaders push_table_reader
+               refined_rows_reader)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_${target} PRIVATE clutterplan::clutterplan)

@@ -39,6 +39,10 @@ int info(const std::string& cache) {
     return toInt(ExitCode::kSuccess);
   }
   std::cout << fmt::format("  {}, {}\n", counted(info.tables, "table"), megabytes(info.bytes));
+  if (info.refinedFiles > 0) {
+    std::cout << fmt::format("  refined rows beside {}, {}\n", counted(info.refinedFiles, "table"),
+                             megabytes(info.refinedBytes));
+  }
   if (info.oldestUse) {
     std::cout << fmt::format("  last used: the oldest {}, the newest {}\n", date(*info.oldestUse),
                              date(*info.newestUse));

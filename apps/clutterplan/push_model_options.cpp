@@ -37,12 +37,17 @@ std::shared_ptr<const ObjectPushModel> loadModel(PushDatabase& database, const S
     const auto outcome = item.entry.outcome;
     const bool built = outcome == PushCacheOutcome::kBuilt || outcome == PushCacheOutcome::kRebuilt;
     if (built) {
-      spdlog::info("push database: built '{}' ({}) in {:.2f} s", item.object, toString(item.pressure),
-                   item.entry.seconds);
+      spdlog::info("push database: built '{}' ({}) in {:.2f} s", item.object,
+                   toString(item.pressure), item.entry.seconds);
     } else {
-      spdlog::debug("push database: {} '{}' ({})", toString(outcome), item.object, toString(item.pressure));
+      spdlog::debug("push database: {} '{}' ({})", toString(outcome), item.object,
+                    toString(item.pressure));
     }
     if (!stats) continue;
+    if (std::find(stats->tables.begin(), stats->tables.end(), item.entry.table) ==
+        stats->tables.end()) {
+      stats->tables.push_back(item.entry.table);
+    }
     if (built) {
       ++stats->built;
       stats->buildSeconds += item.entry.seconds;
@@ -59,8 +64,16 @@ std::shared_ptr<const ObjectPushModel> loadModel(PushDatabase& database, const S
 }  // namespace
 
 std::string PushModelStats::describe() const {
-  return fmt::format("{} tables built in {:.2f} s, {} loaded from the cache in {:.2f} s", built,
-                     buildSeconds, loaded, loadSeconds);
+  std::string out = fmt::format("{} tables built in {:.2f} s, {} loaded from the cache in {:.2f} s",
+                                built, buildSeconds, loaded, loadSeconds);
+  std::size_t rows = 0;
+  double seconds = 0.0;
+  for (const auto& table : tables) {
+    rows += table->refinedRowsMade();
+    seconds += table->refinedRowSeconds();
+  }
+  if (rows > 0) out += fmt::format("; {} refined rows simulated in {:.2f} s", rows, seconds);
+  return out;
 }
 
 std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> makePushModelFactory(
@@ -74,7 +87,8 @@ std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> makePushMode
   return [database, stats](const Scene& scene) { return loadModel(*database, scene, stats.get()); };
 }
 
-std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options, const Scene& scene) {
+std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options,
+                                                     const Scene& scene) {
   if (options.noCache) return std::make_shared<DirectPushModel>();
   auto database = openDatabase(options);
   return loadModel(*database, scene, nullptr);

@@ -6,8 +6,10 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "clutterplan/mechanics/scene_push.hpp"
+#include "clutterplan/pushdb/push_table.hpp"
 
 namespace clutterplan::app {
 
@@ -20,12 +22,14 @@ std::shared_ptr<PushModelOptions> addPushModelOptions(CLI::App& command);
 
 /// What loading push tables for many scenes did.
 struct PushModelStats {
-  int built = 0;            // simulated now (the pre-computation)
-  int loaded = 0;           // read from the cache directory
-  int shared = 0;           // already in memory for an earlier scene
+  int built = 0;   // simulated now (the pre-computation)
+  int loaded = 0;  // read from the cache directory
+  int shared = 0;  // already in memory for an earlier scene
   double buildSeconds = 0.0;
   double loadSeconds = 0.0;
-  /// "N tables built in X s, M loaded from the cache in Y s".
+  std::vector<std::shared_ptr<const PushTable>> tables;  // each table once, for its refined rows
+  /// "N tables built in X s, M loaded from the cache in Y s", then the refined rows the lookups
+  /// have simulated so far, if any ("; R refined rows simulated in Z s").
   std::string describe() const;
 };
 
@@ -36,6 +40,7 @@ std::function<std::shared_ptr<const ObjectPushModel>(const Scene&)> makePushMode
 
 /// The push model the options ask for, for `scene`: the database (tables loaded, or built and
 /// cached, for every object and pressure distribution) or the engine.
-std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options, const Scene& scene);
+std::shared_ptr<const ObjectPushModel> makePushModel(const PushModelOptions& options,
+                                                     const Scene& scene);
 
 }  // namespace clutterplan::app

@@ -8,8 +8,21 @@
 
 namespace clutterplan {
 
-CachedPushModel::CachedPushModel(const Scene& scene, PushDatabase& database)
-    : tables_(pushTablesForScene(scene, database)) {
+namespace {
+
+// Rows around a push that stops at graspable which become graspable further apart than this are
+// refined (decide()) [m].
+constexpr double kGraspableSpread = 5e-3;
+
+}  // namespace
+
+CachedPushModel::CachedPushModel(const Scene& scene, PushDatabase& database, int refinement)
+    : tables_(pushTablesForScene(scene, database)), refinement_(refinement) {
+  if (refinement < 0 || refinement > PushTable::kMaxRefinement) {
+    throw InvalidArgument(
+        fmt::format("push lookups: the refinement level must be in [0, {}], got {}",
+                    PushTable::kMaxRefinement, refinement));
+  }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     for (auto pressure : scene.physics.pressure) {
       predictors_.emplace(std::make_pair(i, pressure),
@@ -33,22 +46,45 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
                                                   const Pose2& X_H0O,
                                                   const PushOptions& options) const {
   Decision decision;
-  auto query = std::make_shared<const PushQuery>(predictor.table().query(X_H0O));
+  const PushTable& table = predictor.table();
+  auto query = std::make_shared<const PushQuery>(table.query(X_H0O));
   const PushOutcome outcome = query->outcomeAt(options.distance);
   if (outcome == PushOutcome::kBeyondTable || outcome == PushOutcome::kOverlapping) {
     decision.fallbackReason = toString(outcome);
     return decision;
   }
+  // The doubt a query leaves (its graspable travel's where the push stops there, else its pose's
+  // at the distance), and that distance. Where there is one, the query is made again from a
+  // finer grid (refined rows), down to the deepest level; the doubt of the last is acted on.
   PushLookupDoubt doubt = PushLookupDoubt::kNone;
-  decision.distance = options.distance;
-  decision.graspableTravel = query->graspableTravel(options.distance, doubt);
-  if (options.stopWhenGraspable) {
-    if (decision.graspableTravel) decision.distance = *decision.graspableTravel;
-  } else {
-    // Where the push goes on regardless, the graspable travel is information, not a decision
-    // (the grasp evaluator judges the target by its pose where the fingers close): the rows'
-    // disagreement about it is no reason to ask the engine.
+  auto assess = [&](const PushQuery& q) {
     doubt = PushLookupDoubt::kNone;
+    decision.distance = options.distance;
+    decision.graspableTravel = q.graspableTravel(options.distance, doubt);
+    if (options.stopWhenGraspable) {
+      if (decision.graspableTravel) decision.distance = *decision.graspableTravel;
+    } else {
+      // Where the push goes on regardless, the graspable travel is information, not a decision
+      // (the grasp evaluator judges the target by its pose where the fingers close): the rows'
+      // disagreement about it is no reason to ask the engine.
+      doubt = PushLookupDoubt::kNone;
+    }
+    return doubt != PushLookupDoubt::kNone ? doubt : q.doubtAt(decision.distance);
+  };
+  // A push that stops where the object becomes graspable is refined too where its rows become
+  // graspable more than kGraspableSpread apart: the blend's crossing is then the least sure part
+  // of the answer (a few millimetres off on a coarse grid), and it sets the push's length.
+  auto again = [&](PushLookupDoubt last) {
+    if (last != PushLookupDoubt::kNone) return true;
+    if (!options.stopWhenGraspable || !decision.graspableTravel) return false;
+    const PushQuery::RowGraspability r = query->rowGraspability(options.distance);
+    return r.rows > 0 && r.graspable == r.rows && r.lastTravel - r.firstTravel > kGraspableSpread;
+  };
+  PushLookupDoubt last = assess(*query);
+  for (int level = 1; level <= refinement_ && again(last); ++level) {
+    query = std::make_shared<const PushQuery>(
+        table.query(X_H0O, PushLookupMethod::kBilinearBodyOffset, level));
+    last = assess(*query);
   }
   // What the rows say about graspability matters only to a bounded answer.
   const PushQuery::RowGraspability rows = options.allowBounded
@@ -64,7 +100,7 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
     decision.query = std::move(query);
     return decision;
   }
-  if (doubt == PushLookupDoubt::kNone) doubt = query->doubtAt(decision.distance);
+  doubt = last;
   if (doubt != PushLookupDoubt::kNone) {
     // A doubt about where the rows put the object, not about whether it becomes graspable, can
     // be answered by bounding the object with the rows themselves; where the push stops at

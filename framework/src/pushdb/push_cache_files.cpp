@@ -13,6 +13,11 @@ bool isTable(const std::filesystem::directory_entry& entry) {
   return entry.path().extension() == ".cpdb" && entry.is_regular_file(ec);
 }
 
+bool isRefinedRows(const std::filesystem::directory_entry& entry) {
+  std::error_code ec;
+  return entry.path().extension() == ".cpdr" && entry.is_regular_file(ec);
+}
+
 bool isTemporary(const std::filesystem::path& file) {
   const std::string name = file.filename().string();
   return !name.empty() && name[0] == '.' && name.find(".tmp.") != std::string::npos;
@@ -35,6 +40,11 @@ PushCacheInfo inspectPushCache(const std::filesystem::path& dir) {
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     if (isTemporary(entry.path())) {
       ++info.temporaries;
+      continue;
+    }
+    if (isRefinedRows(entry)) {
+      ++info.refinedFiles;
+      info.refinedBytes += entry.file_size(ec);
       continue;
     }
     if (!isTable(entry)) continue;
@@ -64,6 +74,15 @@ PushCacheCleaning cleanPushCache(const std::filesystem::path& dir, std::chrono::
       ++out.removed;
       out.bytes += size;
     }
+  }
+  // Refined rows go with their table.
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (!isRefinedRows(entry)) continue;
+    std::filesystem::path table = entry.path();
+    table.replace_extension(".cpdb");
+    if (std::filesystem::exists(table, ec)) continue;
+    const auto size = entry.file_size(ec);
+    if (std::filesystem::remove(entry.path(), ec)) out.bytes += size;
   }
   out.temporaries = removeStaleTemporaries(dir);
   return out;

@@ -38,6 +38,12 @@ std::string pushTableFileName(const PushTableInputs& inputs) {
                      pushTableKey(inputs).hex());
 }
 
+std::filesystem::path refinedRowsFile(const std::filesystem::path& tableFile) {
+  std::filesystem::path file = tableFile;
+  file.replace_extension(".cpdr");
+  return file;
+}
+
 const char* toString(PushCacheOutcome outcome) {
   switch (outcome) {
     case PushCacheOutcome::kMemory:
@@ -68,6 +74,34 @@ PushDatabase::PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid,
   }
   // Tables an interrupted run was writing when it died are never read: clear them away.
   if (!cacheDir_.empty()) removeStaleTemporaries(cacheDir_);
+}
+
+PushDatabase::~PushDatabase() {
+  try {
+    saveRefinedRows();
+  } catch (const std::exception& e) {
+    spdlog::warn("push database: refined rows not saved: {}", e.what());
+  } catch (...) {
+    spdlog::warn("push database: refined rows not saved");
+  }
+}
+
+int PushDatabase::saveRefinedRows() {
+  std::lock_guard lock(mutex_);
+  int written = 0;
+  for (auto& [key, refined] : refinedFiles_) {
+    const PushTable& table = *tables_.at(key);
+    const std::size_t held = table.refinedRowsHeld();
+    if (held == refined.savedRows) continue;
+    try {
+      table.saveRefinedRows(refined.file);
+      refined.savedRows = held;
+      ++written;
+    } catch (const std::exception& e) {
+      spdlog::warn("cannot write refined rows '{}': {}", refined.file.string(), e.what());
+    }
+  }
+  return written;
 }
 
 PushCacheEntry PushDatabase::entry(const PushTableInputs& inputs) {
@@ -116,6 +150,13 @@ PushCacheEntry PushDatabase::entry(const PushTableInputs& inputs) {
         out.diagnostic += (out.diagnostic.empty() ? "" : "; ") + message;
       }
     }
+  }
+  if (!cacheDir_.empty()) {
+    // The rows between the table's that earlier runs simulated, if they kept any.
+    RefinedFile refined{refinedRowsFile(out.file), 0};
+    if (auto problem = out.table->loadRefinedRows(refined.file)) spdlog::warn("{}", *problem);
+    refined.savedRows = out.table->refinedRowsHeld();
+    refinedFiles_.emplace(std::make_pair(key.low, key.high), std::move(refined));
   }
   tables_.emplace(std::make_pair(key.low, key.high), out.table);
   out.seconds = secondsSince(start);

@@ -13,6 +13,7 @@
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/pushdb/push_table.hpp"
+#include "pushdb/refined_rows.hpp"
 #include "pushdb/table_storage.hpp"
 #include "pushdb/trajectory_codec.hpp"
 
@@ -41,11 +42,10 @@ bool hasContact(const RowRecord& r) { return (r.flags & pushdb_detail::kRowConta
 
 // The samples of block b of a row, decoded. A sample is decoded from its block's first, and
 // lookups read the same few rows at many travels (a push, its trajectory, the search for the
-// graspable travel), so each thread keeps the blocks it decoded last, keyed by the table's serial
-// (never reused in a process) and the block's index. The pointer is valid until the thread's next
-// call.
-const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& r,
-                                 std::uint64_t b) {
+// graspable travel), so each thread keeps the blocks it decoded last, keyed by the row's serial
+// (its table's, or a refined row's own; never reused in a process) and the block's index. The
+// pointer is valid until the thread's next call.
+const SampleRecord* decodedBlock(const pushdb_detail::RowData& row, std::uint64_t b) {
   struct Entry {
     std::uint64_t serial = 0;  // 0: empty
     std::uint64_t block = 0;
@@ -53,17 +53,17 @@ const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& 
   };
   constexpr int kEntryBits = 8;
   thread_local std::array<Entry, std::size_t{1} << kEntryBits> cache;
+  const RowRecord& r = *row.record;
   const std::uint64_t block = r.firstBlock + b;
-  const std::uint64_t mixed = (block ^ (st.serial << 40)) * 0x9E3779B97F4A7C15ull;
+  const std::uint64_t mixed = (block ^ (row.serial << 40)) * 0x9E3779B97F4A7C15ull;
   Entry& e = cache[static_cast<std::size_t>(mixed >> (64 - kEntryBits))];
-  if (e.serial != st.serial || e.block != block) {
-    const pushdb_detail::BlockRecord& record = st.blocks[block];
+  if (e.serial != row.serial || e.block != block) {
+    const pushdb_detail::BlockRecord& record = row.blocks[block];
     const auto count = static_cast<std::uint32_t>(std::min<std::uint64_t>(
         pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
-    pushdb_detail::decodeTrustedBlock(
-        record, count, reinterpret_cast<const std::uint8_t*>(st.stream) + record.streamOffset,
-        e.samples.data());
-    e.serial = st.serial;
+    pushdb_detail::decodeTrustedBlock(record, count, row.stream + record.streamOffset,
+                                      e.samples.data());
+    e.serial = row.serial;
     e.block = block;
   }
   return e.samples.data();
@@ -71,13 +71,13 @@ const SampleRecord* decodedBlock(const PushTable::Storage& st, const RowRecord& 
 
 // Pose of a row's object after `travel` of hand travel from its contact pose, in the row's H0,
 // as raw numbers (no trigonometry; the yaw is not wrapped).
-SampleRecord rowSample(const PushTable::Storage& st, const RowRecord& r, double travel) {
+SampleRecord rowSample(const pushdb_detail::RowData& row, double spacing, double travel) {
   constexpr std::uint32_t kBlock = pushdb_detail::kBlockSamples;
-  const double spacing = st.header.sampleSpacing;
+  const RowRecord& r = *row.record;
   const std::uint32_t last = r.sampleCount - 1;
   auto sample = [&](std::uint64_t i) -> SampleRecord {
     const std::uint64_t stored = std::min<std::uint64_t>(i, last);
-    const SampleRecord s = decodedBlock(st, r, stored / kBlock)[stored % kBlock];
+    const SampleRecord s = decodedBlock(row, stored / kBlock)[stored % kBlock];
     if (i > last && static_cast<Tail>(r.tail) == Tail::kCarried) {
       return {s.x + static_cast<double>(i - last) * spacing, s.y, s.yaw};
     }
@@ -93,7 +93,7 @@ SampleRecord rowSample(const PushTable::Storage& st, const RowRecord& r, double 
   SampleRecord a{};
   SampleRecord b{};
   if (i + 1 <= last && (i + 1) % kBlock != 0) {  // both stored, in one block
-    const SampleRecord* s = decodedBlock(st, r, i / kBlock);
+    const SampleRecord* s = decodedBlock(row, i / kBlock);
     a = s[i % kBlock];
     b = s[i % kBlock + 1];
   } else {
@@ -175,7 +175,7 @@ const RowRecord* PushTable::rows() const { return storage_->rows; }
 double PushTable::storedSpacing() const { return storage_->header.sampleSpacing; }
 
 Pose2 PushTable::rowPose(int row, double travel) const {
-  const SampleRecord s = rowSample(*storage_, storage_->rows[row], travel);
+  const SampleRecord s = rowSample(storedRow(row), storage_->header.sampleSpacing, travel);
   return Pose2(s.x, s.y, wrapAngle(s.yaw));
 }
 
@@ -192,12 +192,36 @@ bool PushTable::penetratesHand(const Pose2& X_HO, double depth) const {
 // -----------------------------------------------------------------------------------------------
 // Preparing a query.
 
-PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
+pushdb_detail::RowData PushTable::storedRow(int index) const {
+  return {&storage_->rows[index], storage_->blocks,
+          reinterpret_cast<const std::uint8_t*>(storage_->stream), storage_->serial};
+}
+
+pushdb_detail::RowData PushTable::rowAt(int level, int j, int k) const {
+  // A point of even (j, k) is the point (j / 2, k / 2) of the level above.
+  while (level > 0 && j % 2 == 0 && k % 2 == 0) {
+    --level;
+    j /= 2;
+    k /= 2;
+  }
+  if (level == 0) return storedRow(rowIndex(j, k));
+  return refined_->at(level, j, k);
+}
+
+std::size_t PushTable::refinedRowsMade() const { return refined_->made(); }
+double PushTable::refinedRowSeconds() const { return refined_->seconds(); }
+
+PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method, int level) const {
   if (!X_HO.isFinite()) throw InvalidArgument("push lookup: the start pose must be finite");
+  if (level < 0 || level > kMaxRefinement) {
+    throw InvalidArgument(fmt::format(
+        "push lookup: the refinement level must be in [0, {}], got {}", kMaxRefinement, level));
+  }
   PushQuery q;
   q.table_ = this;
   q.X_HO_ = X_HO;
   q.method_ = method;
+  q.level_ = level;
   const double x = X_HO.x();
   const double y = X_HO.y();
   const double yaw = X_HO.yaw();
@@ -215,33 +239,46 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
   q.freeTravel_ = std::max(0.0, x - iv->hi);
   q.pushedFrom_ = q.freeTravel_;
 
-  // The nearest row, and the four around the query (bilinear in y and yaw).
-  const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep_)), 0, yCount_ - 1);
-  int k = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
-  if (k < 0) k += yawCount_;
-  q.row_ = rowIndex(j, k);
-  const RowRecord& nearest = storage_->rows[q.row_];
-  auto corner = [&](int jj, int kk, double weight) {
-    const RowRecord& r = storage_->rows[rowIndex(jj, kk)];
-    return PushQuery::Corner{&r, this->yaw(kk), iv->hi - r.contactX, y - this->y(jj), weight};
-  };
-  if (hasContact(nearest)) q.nearest_ = corner(j, k, 1.0);
+  // The grid of this level: the table's steps halved `level` times.
+  const double scale = 1.0 / static_cast<double>(1 << level);
+  const double yStep = yStep_ * scale;
+  const double yawStep = yawStep_ * scale;
+  const int yCount = (yCount_ - 1) * (1 << level) + 1;
+  const int yawCount = yawCount_ * (1 << level);
 
-  const double fy = std::clamp((y - yMin_) / yStep_, 0.0, static_cast<double>(yCount_ - 1));
-  const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount_ - 2));
+  // The table's nearest row (nearestRow(), at every level); then the level's nearest row and
+  // the four around the query (bilinear in y and yaw).
+  const int jTable =
+      std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep_)), 0, yCount_ - 1);
+  int kTable = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
+  if (kTable < 0) kTable += yawCount_;
+  q.row_ = rowIndex(jTable, kTable);
+  const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep)), 0, yCount - 1);
+  int k = static_cast<int>(std::lround(yaw / yawStep)) % yawCount;
+  if (k < 0) k += yawCount;
+  const pushdb_detail::RowData nearest = rowAt(level, j, k);
+  auto corner = [&](const pushdb_detail::RowData& r, int jj, int kk, double weight) {
+    return PushQuery::Corner{r, kk * yawStep, iv->hi - r.record->contactX, y - (yMin_ + jj * yStep),
+                             weight};
+  };
+  if (hasContact(*nearest.record)) q.nearest_ = corner(nearest, j, k, 1.0);
+
+  const double fy = std::clamp((y - yMin_) / yStep, 0.0, static_cast<double>(yCount - 1));
+  const int j0 = std::max(0, std::min(static_cast<int>(std::floor(fy)), yCount - 2));
   const double ty = fy - j0;
-  const double fk = wrapAngle(yaw) / yawStep_;
+  const double fk = wrapAngle(yaw) / yawStep;
   const int k0 = static_cast<int>(std::floor(fk));
   const double tk = fk - k0;
   // A row may differ from the query's contact pose by a grid step in y and the change a yaw
   // step makes to the contact x of this object.
-  const double offsetLimit = yStep_ + inputs_.object.boundingRadius() * yawStep_ + 1e-9;
+  const double offsetLimit = yStep + inputs_.object.boundingRadius() * yawStep + 1e-9;
   for (int a = 0; a < 2; ++a) {
-    const int jj = std::min(j0 + a, yCount_ - 1);
+    const int jj = std::min(j0 + a, yCount - 1);
     for (int b = 0; b < 2; ++b) {
-      int kk = (k0 + b) % yawCount_;
-      if (kk < 0) kk += yawCount_;
-      const RowRecord& r = storage_->rows[rowIndex(jj, kk)];
+      int kk = (k0 + b) % yawCount;
+      if (kk < 0) kk += yawCount;
+      const pushdb_detail::RowData row = rowAt(level, jj, kk);
+      const RowRecord& r = *row.record;
       PushLookupDoubt doubt = PushLookupDoubt::kNone;
       if (!hasContact(r)) {
         doubt = PushLookupDoubt::kGraze;
@@ -258,10 +295,10 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
         q.stillCorner_ = true;
         continue;
       }
-      q.corners_[static_cast<std::size_t>(q.cornerCount_++)] = corner(jj, kk, w);
+      q.corners_[static_cast<std::size_t>(q.cornerCount_++)] = corner(row, jj, kk, w);
     }
   }
-  if (!hasContact(nearest)) {
+  if (!hasContact(*nearest.record)) {
     q.startDoubt_ = PushLookupDoubt::kGraze;
     q.rowless_ = q.cornerCount_ == 0;  // a graze no row sees: the pose stays put
   }
@@ -275,7 +312,7 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
 // the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the free
 // travel is added along x. One sine and cosine per row.
 PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) const {
-  const SampleRecord P = rowSample(table_->storage(), *c.row, contactTravel);
+  const SampleRecord P = rowSample(c.row, table_->storedSpacing(), contactTravel);
   const double turn = P.yaw - c.yawK;
   const double cs = std::cos(turn);
   const double sn = std::sin(turn);
@@ -287,7 +324,7 @@ PlanarPose PushQuery::blendAt(double s, std::array<Raw, 4>* out) const {
   const double contactTravel = s - freeTravel_;
   if (rowless_) return PlanarPose::of(X_HO_);
   if (method_ == PushLookupMethod::kNearestHandOffset) {
-    const SampleRecord P = rowSample(table_->storage(), *nearest_.row, contactTravel);
+    const SampleRecord P = rowSample(nearest_.row, table_->storedSpacing(), contactTravel);
     return {Vec2(P.x + freeTravel_ + nearest_.dx, P.y + nearest_.dy),
             wrapAngle(P.yaw + wrapAngle(X_HO_.yaw() - nearest_.yawK))};
   }
@@ -363,16 +400,17 @@ std::optional<double> PushQuery::graspableTravel(double maxTravel, PushLookupDou
   double first = std::numeric_limits<double>::infinity();
   double last = 0.0;
   for (int c = 0; c < count; ++c) {
-    const double g = used[static_cast<std::size_t>(c)]->row->graspableTravel;
+    const double g = used[static_cast<std::size_t>(c)]->row.record->graspableTravel;
     if (g < 0.0 || freeTravel_ + g > maxTravel) continue;
     ++graspable;
     first = std::min(first, g);
     last = std::max(last, g);
   }
   if (graspable == 0) return std::nullopt;
-  const double nearestTravel = nearest_.row && nearest_.row->graspableTravel >= 0.0 &&
-                                       freeTravel_ + nearest_.row->graspableTravel <= maxTravel
-                                   ? freeTravel_ + nearest_.row->graspableTravel
+  const RowRecord* nearestRow = nearest_.row.record;
+  const double nearestTravel = nearestRow && nearestRow->graspableTravel >= 0.0 &&
+                                       freeTravel_ + nearestRow->graspableTravel <= maxTravel
+                                   ? freeTravel_ + nearestRow->graspableTravel
                                    : std::numeric_limits<double>::quiet_NaN();
   auto doubted = [&]() -> std::optional<double> {
     doubt = PushLookupDoubt::kGraspability;
@@ -417,6 +455,8 @@ PushLookupDoubt PushQuery::doubtAt(double distance) const {
   std::array<Raw, 4> raw{};
   const PlanarPose X = blendAt(distance, &raw);
   if (method_ == PushLookupMethod::kBilinearBodyOffset && cornerCount_ > 1) {
+    // The limits are the table's grid's at every level: a refined query is trusted where its
+    // rows agree as well as the table's must.
     const double positionLimit = kSpreadSteps * table_->yStep_;
     const double yawLimit = kSpreadSteps * table_->yawStep_;
     const bool judgeYaw = table_->symmetry_ > 0.0;
@@ -438,7 +478,7 @@ PushLookupDoubt PushQuery::doubtAt(double distance) const {
 
 bool PushQuery::boundable() const {
   return !overlapping_ && !rowless_ && method_ == PushLookupMethod::kBilinearBodyOffset &&
-         (cornerCount_ > 0 || nearest_.row != nullptr);
+         (cornerCount_ > 0 || nearest_.row.record != nullptr);
 }
 
 PushQuery::RowGraspability PushQuery::rowGraspability(double maxTravel) const {
@@ -446,10 +486,11 @@ PushQuery::RowGraspability PushQuery::rowGraspability(double maxTravel) const {
   if (!boundable()) return out;
   auto count = [&](const Corner& c) {
     ++out.rows;
-    const double g = c.row->graspableTravel;
+    const double g = c.row.record->graspableTravel;
     if (g < 0.0 || freeTravel_ + g > maxTravel) return;
     ++out.graspable;
     out.lastTravel = std::max(out.lastTravel, freeTravel_ + g);
+    out.firstTravel = std::min(out.firstTravel, freeTravel_ + g);
   };
   if (cornerCount_ == 0) {
     count(nearest_);

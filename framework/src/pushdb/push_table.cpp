@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -25,6 +26,8 @@
 #include "core/parallel_for.hpp"
 #include "pushdb/contact_region.hpp"
 #include "pushdb/hash.hpp"
+#include "pushdb/refined_rows.hpp"
+#include "pushdb/row_simulation.hpp"
 #include "pushdb/table_format.hpp"
 #include "pushdb/table_storage.hpp"
 #include "pushdb/trajectory_codec.hpp"
@@ -106,11 +109,6 @@ GridLayout layoutOf(const PushTableInputs& in, const pushdb_detail::ContactRegio
           in.grid.yStep, in.grid.effectiveYawStep(), reach};
 }
 
-std::uint32_t checkedU32(std::size_t n, const char* what) {
-  CLUTTERPLAN_INVARIANT(n <= std::numeric_limits<std::uint32_t>::max(), what);
-  return static_cast<std::uint32_t>(n);
-}
-
 std::string producerString() {
   return fmt::format("clutterplan {} pushdb engine {}", frameworkVersion(), kPushEngineVersion);
 }
@@ -118,58 +116,6 @@ std::string producerString() {
 std::uint64_t headerChecksumOf(FileHeader header) {
   header.headerChecksum = 0;
   return pushdb_detail::hash64(&header, sizeof header);
-}
-
-// Trims a simulated trajectory: the shortest prefix after which a tail rule, applied to the
-// last kept sample as it is stored (quantised), reproduces every remaining sample within half a
-// quantisation step, as close as a stored sample is.
-struct Trimmed {
-  std::size_t count;
-  Tail tail;
-};
-
-Trimmed trimTrajectory(const std::vector<SampleRecord>& s, double spacing) {
-  const std::size_t n = s.size();
-  if (n <= 1) return {n, Tail::kNone};
-  using pushdb_detail::kPositionQuantum;
-  using pushdb_detail::kYawQuantum;
-  using pushdb_detail::quantised;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  struct Range {
-    double lo = kInf;
-    double hi = -kInf;
-    void add(double v) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    bool within(double anchor, double tolerance) const {
-      return anchor - tolerance <= lo && hi <= anchor + tolerance;
-    }
-  };
-  const double positionTolerance = 0.5 * kPositionQuantum;
-  const double yawTolerance = 0.5 * kYawQuantum;
-  // Ranges of the samples after the anchor a: x, y, yaw, and x − i·spacing (carried).
-  Range x, y, yaw, carriedX;
-  std::size_t rest = n - 1;
-  std::size_t carried = n - 1;
-  for (std::size_t a = n - 1; a-- > 0;) {
-    const SampleRecord& next = s[a + 1];
-    x.add(next.x);
-    y.add(next.y);
-    yaw.add(next.yaw);
-    carriedX.add(next.x - static_cast<double>(a + 1) * spacing);
-    const SampleRecord anchor{quantised(s[a].x, kPositionQuantum),
-                              quantised(s[a].y, kPositionQuantum),
-                              quantised(s[a].yaw, kYawQuantum)};
-    if (!y.within(anchor.y, positionTolerance) || !yaw.within(anchor.yaw, yawTolerance)) continue;
-    if (x.within(anchor.x, positionTolerance)) rest = a;
-    if (carriedX.within(anchor.x - static_cast<double>(a) * spacing, positionTolerance)) {
-      carried = a;
-    }
-  }
-  if (rest == n - 1 && carried == n - 1) return {n, Tail::kNone};
-  if (rest <= carried) return {rest + 1, Tail::kRest};
-  return {carried + 1, Tail::kCarried};
 }
 
 }  // namespace
@@ -311,6 +257,8 @@ PushTable::PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> sto
     handRegions_.push_back(RoundedConvex::fromShape(part.placed.shape, part.placed.X_PS));
   }
   objectOutline_ = ShapeOutline(inputs_.object);
+  refined_ = std::make_unique<pushdb_detail::RefinedRows>(inputs_, storage_->region, yCount_,
+                                                          yawCount_, yMin_, yStep_, yawStep_);
 }
 
 PushTable::~PushTable() = default;
@@ -370,22 +318,12 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
   const std::size_t rowCount = static_cast<std::size_t>(g.yCount) * g.yawCount;
   const double c = limitSurfaceRadius(in.object, in.pressure);
   const auto grasp = graspRegionOf(in.hand);
-  const long samplesPerPush = std::lround(in.grid.distance / in.grid.sampleSpacing) + 1;
-
-  struct Slot {
-    RowRecord record{};
-    pushdb_detail::CodedRow coded;
-  };
+  using Slot = pushdb_detail::BuiltRow;
   std::vector<Slot> slots(rowCount);
   std::atomic<std::size_t> done{0};
   std::atomic<bool> stopped{false};
   std::mutex progressMutex;
   std::size_t reported = 0;
-
-  PushOptions push;
-  push.distance = in.grid.distance;
-  push.step = in.grid.simulationStep;
-  push.sampleSpacing = in.grid.sampleSpacing;
 
   auto work = [&](std::size_t begin, std::size_t end) {
     PushSimulator simulator(in.hand.parts(), grasp, in.object, c, in.friction);
@@ -399,35 +337,7 @@ std::shared_ptr<const PushTable> PushTable::build(const PushTableInputs& in,
       const int k = static_cast<int>(row % g.yawCount);
       const double y = g.yMin + j * g.yStep;
       const double yaw = k * g.yawStep;
-      Slot& slot = slots[row];
-      if (const auto iv = region.at(y, yaw)) {
-        const PushResult result = simulator.push(Pose2(iv->hi, y, yaw), push);
-        CLUTTERPLAN_INVARIANT(static_cast<long>(result.trajectory.size()) == samplesPerPush,
-                              fmt::format("push table: expected {} samples, the engine gave {}",
-                                          samplesPerPush, result.trajectory.size()));
-        std::vector<SampleRecord> samples;
-        samples.reserve(result.trajectory.size());
-        for (const PushSample& s : result.trajectory) {
-          // The yaw unwrapped along the row: its steps are small, so they code short.
-          const double unwrapped =
-              samples.empty() ? s.X_H0O.yaw()
-                              : samples.back().yaw + wrapAngle(s.X_H0O.yaw() - samples.back().yaw);
-          samples.push_back({s.X_H0O.x(), s.X_H0O.y(), unwrapped});
-        }
-        const Trimmed t = trimTrajectory(samples, in.grid.sampleSpacing);
-        samples.resize(t.count);
-        slot.coded = pushdb_detail::encodeRow(samples);
-        slot.record.contactX = iv->hi;
-        slot.record.rearX = iv->lo;
-        slot.record.graspableTravel = result.graspableTravel ? *result.graspableTravel : -1.0;
-        slot.record.sampleCount = checkedU32(samples.size(), "samples per row");
-        slot.record.tail = static_cast<std::uint8_t>(t.tail);
-        slot.record.flags = static_cast<std::uint8_t>(
-            pushdb_detail::kRowContact | (result.moved ? pushdb_detail::kRowMoved : 0));
-        slot.record.firstPart = static_cast<std::uint16_t>(iv->hiPart + 1);
-      } else {
-        slot.record.graspableTravel = -1.0;
-      }
+      slots[row] = pushdb_detail::simulateRow(simulator, region, in, y, yaw);
       const std::size_t now = done.fetch_add(1) + 1;
       if (options.progress) {
         std::lock_guard lock(progressMutex);
@@ -668,6 +578,35 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
   out.problem = LoadProblem::kNone;
   out.table = std::shared_ptr<const PushTable>(new PushTable(inputs, std::move(storage)));
   return out;
+}
+
+// -----------------------------------------------------------------------------------------------
+// Refined rows, kept beside the table.
+
+std::size_t PushTable::refinedRowsHeld() const { return refined_->held(); }
+
+void PushTable::saveRefinedRows(const std::filesystem::path& file) const {
+  writeFileAtomically(file, refined_->serialize(key_.low, key_.high));
+}
+
+std::optional<std::string> PushTable::loadRefinedRows(const std::filesystem::path& file) const {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  auto problem = [&](std::string_view what) {
+    return fmt::format("refined rows '{}' are not used: {}", file.string(), what);
+  };
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return problem(ec.message());
+  if (size > kMaxRefinedFileBytes) {
+    return problem(
+        fmt::format("{} bytes, more than the {} a file may have", size, kMaxRefinedFileBytes));
+  }
+  std::vector<std::byte> bytes(static_cast<std::size_t>(size));
+  std::ifstream in(file, std::ios::binary);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in) return problem("it could not be read whole");
+  if (auto why = refined_->absorb(bytes, key_.low, key_.high)) return problem(*why);
+  return std::nullopt;
 }
 
 }  // namespace clutterplan

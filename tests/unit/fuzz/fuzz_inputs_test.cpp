@@ -25,6 +25,7 @@ const std::map<std::string, Target>& targets() {
       {"push_file_loader", fuzz::pushFileLoader},
       {"plan_file_loaders", fuzz::planFileLoaders},
       {"push_table_reader", fuzz::pushTableReader},
+      {"refined_rows_reader", fuzz::refinedRowsReader},
   };
   return all;
 }
@@ -80,6 +81,7 @@ TEST(FuzzInputs, TheSeedsGoThroughEveryTarget) {
     }
   }
   runEach("push_table_reader", filesIn(root / "tests" / "fuzz" / "seeds" / "push_table"));
+  runEach("refined_rows_reader", filesIn(root / "tests" / "fuzz" / "seeds" / "push_table"));
 }
 
 // The push-table target starts from a valid table: undamaged, it loads.

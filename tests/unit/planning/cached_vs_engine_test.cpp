@@ -3,6 +3,7 @@
 // accepts), and the grasps it misses are counted. docs/benchmarks.md has the larger run.
 #include <gtest/gtest.h>
 
+#include "clutterplan/core/error.hpp"
 #include "clutterplan/planning/action_primitive.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
 #include "clutterplan/pushdb/cached_push_model.hpp"
@@ -55,6 +56,44 @@ TEST(CachedVersusEngine, TheDatabaseAcceptsAlmostNothingTheEngineRejects) {
       << v.acceptedWrongly << " of " << v.databaseFeasible << " accepted grasps the engine rejects";
   // Missed grasps are not wrong, but a planner that solves less is not more faithful.
   EXPECT_LE(v.missed, v.engineFeasible / 50) << v.missed << " of " << v.engineFeasible << " missed";
+}
+
+// Refined rows (docs/pushdb.md) answer most of what the table's own rows leave to the engine,
+// and the verdicts stay the engine's as nearly as before.
+TEST(CachedVersusEngine, RefinedRowsAnswerMostOfWhatTheTableLeftToTheEngine) {
+  PushDatabase database(defaultPushCacheDir(), PushGridSpec{}, PushBuildOptions{2, {}, {}});
+  const ParameterSet parameters(graspParameters());
+  const GraspPolicy policy = graspPolicyFrom(parameters, true, true);
+  PredictionCounts tableOnly;
+  PredictionCounts refined;
+  int differ = 0;
+  int feasible = 0;
+  for (const bool shelf : {false, true}) {
+    SceneGeneratorOptions options;
+    options.seed = 12;
+    options.shelf = shelf;
+    const Scene scene = generateScene(options);
+    const PlanningContext level0(scene, std::make_shared<CachedPushModel>(scene, database, 0));
+    const PlanningContext level2(scene, std::make_shared<CachedPushModel>(scene, database, 2));
+    for (const auto& candidate : gridCandidates(scene)) {
+      const ActionOutcome a = evaluateGrasp(level0, candidate, policy);
+      const ActionOutcome b = evaluateGrasp(level2, candidate, policy);
+      tableOnly += a.counts;
+      refined += b.counts;
+      differ += a.feasible != b.feasible;
+      feasible += b.feasible;
+    }
+  }
+  RecordProperty("share_table_only", std::to_string(tableOnly.fallbackShare()));
+  RecordProperty("share_refined", std::to_string(refined.fallbackShare()));
+  ASSERT_GT(tableOnly.fallbacks, 100);
+  EXPECT_LT(refined.fallbackShare(), 0.6 * tableOnly.fallbackShare())
+      << refined.fallbacks << " of " << refined.predictions << " against " << tableOnly.fallbacks
+      << " of " << tableOnly.predictions;
+  EXPECT_GT(feasible, 50);
+  EXPECT_LE(differ, feasible / 50) << differ << " verdicts changed";
+  EXPECT_THROW(CachedPushModel(generateScene({}), database, PushTable::kMaxRefinement + 1),
+               InvalidArgument);
 }
 
 }  // namespace

@@ -17,8 +17,12 @@ namespace clutterplan {
 class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
  public:
   /// Loads or builds, through `database`, the table of every object × pressure distribution of
-  /// `scene`; predictions are then for that scene's objects (by index).
-  CachedPushModel(const Scene& scene, PushDatabase& database);
+  /// `scene`; predictions are then for that scene's objects (by index). A lookup in doubt is
+  /// asked again of the refined grids down to level `refinement` (0 to
+  /// PushTable::kMaxRefinement; 0: the table's rows only) before the engine is (docs/pushdb.md,
+  /// "Refined rows"). Throws InvalidArgument for a level out of that range.
+  CachedPushModel(const Scene& scene, PushDatabase& database,
+                  int refinement = PushTable::kMaxRefinement);
 
   std::string name() const override { return "pushdb"; }
   /// A lookup. The engine answers instead where the table cannot or should not: pushes longer
@@ -29,7 +33,8 @@ class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
 
   /// predict(), with the trajectory looked up sample by sample when asked for (the engine's
   /// answer is computed whole, as predict() does); fallbackReason says when and why the engine
-  /// answered. With options.allowBounded, a lookup in doubt about the pose only (a graze, rows
+  /// answered. A doubt is first asked of the refined grids, and the last one's doubt is acted
+  /// on. With options.allowBounded, a lookup in doubt about the pose only (a graze, rows
   /// touching different parts or far apart, rows that spread, a blend inside the hand), or about
   /// where it becomes graspable when every row does, is answered with a bound over the rows
   /// instead (LazyPushResult::bounded).
@@ -58,6 +63,7 @@ class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
 
   std::map<std::pair<std::size_t, PressureDistribution>, PushPredictor> predictors_;
   DirectPushModel fallback_;
+  int refinement_;  ///< the deepest level of refined rows asked for
 };
 
 }  // namespace clutterplan

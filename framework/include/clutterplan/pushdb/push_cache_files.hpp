@@ -19,6 +19,8 @@ struct PushCacheInfo {
   int tables = 0;            ///< *.cpdb files
   std::uintmax_t bytes = 0;  ///< their total size
   int temporaries = 0;       ///< unfinished writes (".NAME.tmp.PID.N"), of live writers or not
+  int refinedFiles = 0;      ///< *.cpdr files (refined rows kept beside tables)
+  std::uintmax_t refinedBytes = 0;                                 ///< their total size
   std::optional<std::chrono::system_clock::time_point> oldestUse;  ///< of the tables
   std::optional<std::chrono::system_clock::time_point> newestUse;  ///< of the tables
 };
@@ -29,13 +31,14 @@ CLUTTERPLAN_API PushCacheInfo inspectPushCache(const std::filesystem::path& dir)
 /// What cleanPushCache() did.
 struct PushCacheCleaning {
   int removed = 0;           ///< tables removed
-  std::uintmax_t bytes = 0;  ///< their size
+  std::uintmax_t bytes = 0;  ///< their size, with their refined rows
   int kept = 0;              ///< tables used within the age limit
   int temporaries = 0;       ///< stale temporaries removed (their writer is gone)
 };
 
-/// Removes every table last used more than `olderThan` ago (every table for zero), and the
-/// temporaries of writers that are no longer running. Files that are not the database's are
+/// Removes every table last used more than `olderThan` ago (every table for zero) with its
+/// refined rows, refined rows whose table is gone, and the temporaries of writers that are no
+/// longer running. Files that are not the database's are
 /// left alone. Throws std::filesystem::filesystem_error only if the directory cannot be read.
 CLUTTERPLAN_API PushCacheCleaning cleanPushCache(const std::filesystem::path& dir,
                                                  std::chrono::seconds olderThan);

@@ -21,6 +21,8 @@ CLUTTERPLAN_API std::filesystem::path defaultPushCacheDir();
 
 /// The file name of a table in a cache directory: "<shape>-<pressure>-<key hex>.cpdb".
 CLUTTERPLAN_API std::string pushTableFileName(const PushTableInputs& inputs);
+/// The file beside a table that keeps its refined rows: the table's name with ".cpdr".
+CLUTTERPLAN_API std::filesystem::path refinedRowsFile(const std::filesystem::path& tableFile);
 
 /// A cheap, copyable handle on one table: the predictor planners hold (one per object × pressure).
 class CLUTTERPLAN_API PushPredictor {
@@ -58,13 +60,13 @@ CLUTTERPLAN_API const char* toString(PushCacheOutcome outcome);
 
 /// One table as PushDatabase::entry() obtained it.
 struct PushCacheEntry {
-  std::shared_ptr<const PushTable> table;  ///< null only when outcome is kStopped
+  std::shared_ptr<const PushTable> table;                ///< null only when outcome is kStopped
   PushCacheOutcome outcome = PushCacheOutcome::kMemory;  ///< how the table was obtained
   std::filesystem::path file;  ///< empty when the database has no directory
   /// Why the file was rebuilt or could not be written, or that the build was stopped; else
   /// empty.
   std::string diagnostic;
-  double seconds = 0.0;        ///< wall time of the load or build
+  double seconds = 0.0;  ///< wall time of the load or build
 };
 
 /// A cache of push tables, built when missing: held in memory, and kept as files in a cache
@@ -75,6 +77,15 @@ class CLUTTERPLAN_API PushDatabase {
   /// Throws InvalidArgument for an invalid grid or fewer than one build thread.
   explicit PushDatabase(std::filesystem::path cacheDir, PushGridSpec grid = {},
                         PushBuildOptions build = {});
+  /// Saves the refined rows (saveRefinedRows()); a failure is a warning.
+  ~PushDatabase();
+  PushDatabase(const PushDatabase&) = delete;
+  PushDatabase& operator=(const PushDatabase&) = delete;
+  /// Writes, beside each table held, the refined rows its lookups have simulated since it was
+  /// loaded or built, with those read then (refinedRowsFile(); atomically, so another process
+  /// writing the same file leaves one whole version). A table with nothing new is left alone.
+  /// Returns the files written; a file that cannot be written is a warning. Thread-safe.
+  int saveRefinedRows();
 
   /// The table for these inputs: held, loaded, or built (and written). Thread-safe: one lock
   /// covers the whole load or build, so concurrent callers (for this entry or another) wait for
@@ -100,6 +111,11 @@ class CLUTTERPLAN_API PushDatabase {
   PushBuildOptions build_;
   std::mutex mutex_;
   std::map<std::pair<std::uint64_t, std::uint64_t>, std::shared_ptr<const PushTable>> tables_;
+  struct RefinedFile {
+    std::filesystem::path file;
+    std::size_t savedRows = 0;  // rows held when it was last read or written
+  };
+  std::map<std::pair<std::uint64_t, std::uint64_t>, RefinedFile> refinedFiles_;
 };
 
 /// Every table a scene needs: each object × each listed pressure distribution, with the object's

@@ -142,7 +142,18 @@ struct PushPrediction {
 class PushTable;
 namespace pushdb_detail {
 struct RowRecord;
-}
+struct BlockRecord;
+class RefinedRows;
+/// What a lookup reads of one grid row (private to pushdb): its record and where its coded
+/// samples are; `serial` keys the lookups' decoded-block cache (one per table for its stored
+/// rows, one per refined row).
+struct RowData {
+  const RowRecord* record = nullptr;
+  const BlockRecord* blocks = nullptr;  ///< block b of the row is blocks[record->firstBlock + b]
+  const std::uint8_t* stream = nullptr;
+  std::uint64_t serial = 0;
+};
+}  // namespace pushdb_detail
 
 /// One start pose prepared for lookups at many travels: its contact interval, the grid rows
 /// around it and their offsets are worked out once. Poses at every travel are the same numbers
@@ -178,6 +189,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
     int rows = 0;             ///< rows counted
     int graspable = 0;        ///< of them, those graspable within maxTravel
     double lastTravel = 0.0;  ///< the latest travel at which one becomes graspable [m]
+    /// The earliest travel at which one becomes graspable [m] (∞ if none does).
+    double firstTravel = std::numeric_limits<double>::infinity();
   };
   /// Counts the rows of boundsAt() that become graspable within maxTravel; all zero unless
   /// boundable().
@@ -188,11 +201,13 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   /// Index of the nearest grid row (PushTable::rowIndex), −1 if the hand never touches the
   /// object or overlaps it.
   int nearestRow() const { return row_; }
+  /// The refinement level its rows come from (PushTable::query).
+  int level() const { return level_; }
 
  private:
   friend class PushTable;
   struct Corner {
-    const pushdb_detail::RowRecord* row = nullptr;
+    pushdb_detail::RowData row;
     double yawK = 0.0;  ///< the row's yaw
     double dx = 0.0;    ///< query contact pose minus the row's, in the hand frame
     double dy = 0.0;
@@ -217,6 +232,7 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   bool stillCorner_ = false;  ///< a bilinear corner with weight > 0 has no contact
   Corner nearest_;
   int row_ = -1;
+  int level_ = 0;  ///< the refinement level whose grid the corners come from
   PushLookupDoubt startDoubt_ = PushLookupDoubt::kNone;
 };
 
@@ -232,8 +248,10 @@ struct PushBuildOptions {
   std::function<bool()> shouldStop;
 };
 
-/// One object's table. Immutable after construction; every const method is thread-safe and
-/// allocation-free unless it returns a vector.
+/// One object's table. Its stored rows are immutable after construction; the rows between them
+/// that refined queries read are simulated once, when first read, and kept with the table. Every
+/// const method is thread-safe, and allocation-free unless it returns a vector or makes a
+/// refined row.
 class CLUTTERPLAN_API PushTable {
  public:
   ~PushTable();
@@ -274,7 +292,27 @@ class CLUTTERPLAN_API PushTable {
 
   /// A start pose prepared for lookups at many travels.
   PushQuery query(const Pose2& X_HO,
-                  PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
+                  PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset,
+                  int level = 0) const;
+  /// The deepest refinement level a query may ask for (`query`'s `level`): level L answers from
+  /// the grid with the table's steps halved L times, whose rows between the stored ones are
+  /// simulated when first read and kept with the table (docs/pushdb.md, "Refined rows").
+  static constexpr int kMaxRefinement = 2;
+  /// Rows between the stored ones simulated so far, every level.
+  std::size_t refinedRowsMade() const;
+  /// The time the simulations of refinedRowsMade() took, summed over threads [s].
+  double refinedRowSeconds() const;
+  /// Refined rows held: simulated, or read with loadRefinedRows().
+  std::size_t refinedRowsHeld() const;
+  /// Writes every refined row held to `file` (a refined-rows file, docs/pushdb.md), atomically.
+  /// Throws std::system_error.
+  void saveRefinedRows(const std::filesystem::path& file) const;
+  /// Reads a refined-rows file into the table. nullopt when its rows were taken or there is no
+  /// such file; else one sentence naming the file and why none was taken (not one, for another
+  /// table, truncated, corrupt, over kMaxRefinedFileBytes). Never throws for a bad file.
+  std::optional<std::string> loadRefinedRows(const std::filesystem::path& file) const;
+  /// The largest refined-rows file read [bytes].
+  static constexpr std::uintmax_t kMaxRefinedFileBytes = std::uintmax_t{256} << 20;
   /// Predicted pose after the hand travels `distance` from the start, with the object at X_HO,
   /// with its graspable travel and its doubt.
   PushPrediction predict(const Pose2& X_HO, double distance,
@@ -317,6 +355,9 @@ class CLUTTERPLAN_API PushTable {
   PushTable(const PushTableInputs& inputs, std::unique_ptr<Storage> storage);
   Pose2 rowPose(int row, double travel) const;
   const pushdb_detail::RowRecord* rows() const;
+  pushdb_detail::RowData storedRow(int index) const;
+  /// Row (j, k) of refinement level `level`'s grid: stored, or simulated on first use.
+  pushdb_detail::RowData rowAt(int level, int j, int k) const;
   const Storage& storage() const { return *storage_; }
   double storedSpacing() const;
   /// True if the object at X_HO (hand frame at the current travel) is deeper than `depth`
@@ -336,6 +377,7 @@ class CLUTTERPLAN_API PushTable {
   double symmetry_ = 2.0 * kPi;  ///< the object's rotational symmetry (Shape::rotationalSymmetry)
   std::vector<RoundedConvex> handRegions_;  ///< the hand's parts in H, for penetration checks
   ShapeOutline objectOutline_;
+  std::unique_ptr<pushdb_detail::RefinedRows> refined_;  ///< its rows are made lazily (mutable)
 };
 
 /// The problem as LoadResult::message words it ("push table 'FILE' is …"): "valid",

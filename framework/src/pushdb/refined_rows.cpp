@@ -1,0 +1,263 @@
+#include "pushdb/refined_rows.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <tuple>
+
+#include "clutterplan/core/error.hpp"
+#include "clutterplan/mechanics/limit_surface.hpp"
+#include "pushdb/hash.hpp"
+#include "pushdb/table_storage.hpp"
+
+namespace clutterplan::pushdb_detail {
+
+namespace {
+
+int levelYCount(int yCount, int level) { return (yCount - 1) * (1 << level) + 1; }
+int levelYawCount(int yawCount, int level) { return yawCount * (1 << level); }
+
+}  // namespace
+
+RefinedRows::RefinedRows(const PushTableInputs& inputs, const ContactRegion& region, int yCount,
+                         int yawCount, double yMin, double yStep, double yawStep)
+    : inputs_(inputs),
+      region_(region),
+      yCount_(yCount),
+      yawCount_(yawCount),
+      yMin_(yMin),
+      yStep_(yStep),
+      yawStep_(yawStep),
+      c_(limitSurfaceRadius(inputs.object, inputs.pressure)),
+      grasp_(graspRegionOf(inputs.hand)) {}
+
+RefinedRows::~RefinedRows() {
+  for (int level = 1; level <= kMaxLevel; ++level) {
+    std::atomic<Row*>* rows = levels_[static_cast<std::size_t>(level)].load();
+    if (rows == nullptr) continue;
+    const std::size_t n = static_cast<std::size_t>(levelYCount(yCount_, level)) *
+                          static_cast<std::size_t>(levelYawCount(yawCount_, level));
+    for (std::size_t i = 0; i < n; ++i) delete rows[i].load();
+    delete[] rows;
+  }
+}
+
+std::atomic<RefinedRows::Row*>* RefinedRows::slots(int level) const {
+  auto& slot = levels_[static_cast<std::size_t>(level)];
+  std::atomic<Row*>* rows = slot.load(std::memory_order_acquire);
+  if (rows != nullptr) return rows;
+  const std::size_t n = static_cast<std::size_t>(levelYCount(yCount_, level)) *
+                        static_cast<std::size_t>(levelYawCount(yawCount_, level));
+  auto* made = new std::atomic<Row*>[n];
+  for (std::size_t i = 0; i < n; ++i) made[i].store(nullptr, std::memory_order_relaxed);
+  if (slot.compare_exchange_strong(rows, made, std::memory_order_acq_rel)) return made;
+  delete[] made;  // another thread's array won
+  return rows;
+}
+
+RefinedRows::Row* RefinedRows::install(std::atomic<Row*>& slot, std::unique_ptr<Row> row) const {
+  Row* held = nullptr;
+  if (slot.compare_exchange_strong(held, row.get(), std::memory_order_acq_rel)) {
+    held_.fetch_add(1, std::memory_order_relaxed);
+    return row.release();
+  }
+  return held;  // another thread's copy of the same row came first
+}
+
+RowData RefinedRows::at(int level, int j, int k) const {
+  CLUTTERPLAN_INVARIANT(
+      level >= 1 && level <= kMaxLevel && j >= 0 && j < levelYCount(yCount_, level) && k >= 0 &&
+          k < levelYawCount(yawCount_, level),
+      fmt::format("refined row ({}, {}) of level {} is off the grid", j, k, level));
+  std::atomic<Row*>& slot =
+      slots(level)[static_cast<std::size_t>(j) * levelYawCount(yawCount_, level) + k];
+  Row* row = slot.load(std::memory_order_acquire);
+  if (row == nullptr) {
+    const auto start = std::chrono::steady_clock::now();
+    const double scale = 1.0 / static_cast<double>(1 << level);
+    PushSimulator simulator(inputs_.hand.parts(), grasp_, inputs_.object, c_, inputs_.friction);
+    auto made = std::make_unique<Row>(Row{
+        simulateRow(simulator, region_, inputs_, yMin_ + j * yStep_ * scale, k * yawStep_ * scale),
+        PushTable::Storage::nextSerial()});
+    row = install(slot, std::move(made));
+    made_.fetch_add(1, std::memory_order_relaxed);
+    nanoseconds_.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                               std::chrono::steady_clock::now() - start)
+                               .count());
+  }
+  return {&row->built.record, row->built.coded.blocks.data(), row->built.coded.stream.data(),
+          row->serial};
+}
+
+// -----------------------------------------------------------------------------------------------
+// The refined-rows file (docs/pushdb.md, "Refined rows"): a header, then one record per row in
+// level, j, k order, each its place, its RowRecord, its blocks and its residual bytes, padded to
+// 8 bytes. Native byte order, like the tables.
+
+namespace {
+
+constexpr char kRefinedMagic[8] = {'C', 'L', 'P', 'R', 'E', 'F', 'R', 'W'};
+constexpr std::uint32_t kRefinedFormatVersion = 1;
+
+struct RefinedHeader {
+  char magic[8];
+  std::uint32_t formatVersion;
+  std::uint32_t endianProbe;
+  std::uint64_t keyLow;
+  std::uint64_t keyHigh;
+  std::uint64_t rowCount;
+  std::uint64_t payloadSize;      // bytes after the header
+  std::uint64_t payloadChecksum;  // XXH3-64 of them
+  std::uint64_t headerChecksum;   // XXH3-64 of the header with this field zero
+};
+static_assert(sizeof(RefinedHeader) == 64);
+
+struct RefinedPlace {
+  std::uint32_t level;
+  std::uint32_t j;
+  std::uint32_t k;
+  std::uint32_t blockCount;
+  std::uint32_t streamSize;
+  std::uint32_t reserved;
+};
+static_assert(sizeof(RefinedPlace) == 24);
+
+std::uint64_t headerChecksum(RefinedHeader h) {
+  h.headerChecksum = 0;
+  return hash64(&h, sizeof h);
+}
+
+template <typename T>
+void append(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+
+void padTo8(std::string& out) { out.append((8 - out.size() % 8) % 8, '\0'); }
+
+}  // namespace
+
+std::string RefinedRows::serialize(std::uint64_t keyLow, std::uint64_t keyHigh) const {
+  std::string payload;
+  std::uint64_t rows = 0;
+  for (int level = 1; level <= kMaxLevel; ++level) {
+    const std::atomic<Row*>* slots = levels_[static_cast<std::size_t>(level)].load();
+    if (slots == nullptr) continue;
+    const int yaws = levelYawCount(yawCount_, level);
+    const std::size_t n = static_cast<std::size_t>(levelYCount(yCount_, level)) * yaws;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Row* row = slots[i].load(std::memory_order_acquire);
+      if (row == nullptr) continue;
+      const CodedRow& coded = row->built.coded;
+      append(payload,
+             RefinedPlace{static_cast<std::uint32_t>(level), static_cast<std::uint32_t>(i / yaws),
+                          static_cast<std::uint32_t>(i % yaws),
+                          static_cast<std::uint32_t>(coded.blocks.size()),
+                          static_cast<std::uint32_t>(coded.stream.size()), 0});
+      append(payload, row->built.record);
+      payload.append(reinterpret_cast<const char*>(coded.blocks.data()),
+                     coded.blocks.size() * sizeof(BlockRecord));
+      payload.append(reinterpret_cast<const char*>(coded.stream.data()), coded.stream.size());
+      padTo8(payload);
+      ++rows;
+    }
+  }
+  RefinedHeader h{};
+  std::memcpy(h.magic, kRefinedMagic, sizeof h.magic);
+  h.formatVersion = kRefinedFormatVersion;
+  h.endianProbe = kEndianProbe;
+  h.keyLow = keyLow;
+  h.keyHigh = keyHigh;
+  h.rowCount = rows;
+  h.payloadSize = payload.size();
+  h.payloadChecksum = hash64(payload.data(), payload.size());
+  h.headerChecksum = headerChecksum(h);
+  std::string out;
+  out.reserve(sizeof h + payload.size());
+  append(out, h);
+  out += payload;
+  return out;
+}
+
+std::optional<std::string> RefinedRows::absorb(std::span<const std::byte> bytes,
+                                               std::uint64_t keyLow, std::uint64_t keyHigh) const {
+  RefinedHeader h{};
+  if (bytes.size() < sizeof h) return "shorter than its header";
+  std::memcpy(&h, bytes.data(), sizeof h);
+  if (std::memcmp(h.magic, kRefinedMagic, sizeof h.magic) != 0) return "not a refined-rows file";
+  if (h.endianProbe != kEndianProbe) return "written on a machine of the other byte order";
+  if (h.formatVersion != kRefinedFormatVersion) {
+    return fmt::format("format {}, this build reads {}", h.formatVersion, kRefinedFormatVersion);
+  }
+  if (h.headerChecksum != headerChecksum(h)) return "header checksum mismatch";
+  if (h.keyLow != keyLow || h.keyHigh != keyHigh) return "for another table";
+  if (h.payloadSize != bytes.size() - sizeof h) {
+    return fmt::format("{} bytes, the header says {}", bytes.size(), sizeof h + h.payloadSize);
+  }
+  const std::byte* payload = bytes.data() + sizeof h;
+  if (hash64(payload, h.payloadSize) != h.payloadChecksum) return "payload checksum mismatch";
+  // Every record is checked before any row is taken: a row read is as trusted as a stored one.
+  const auto maxSamples = static_cast<std::uint64_t>(
+      std::lround(inputs_.grid.distance / inputs_.grid.sampleSpacing) + 1);
+  std::vector<std::tuple<int, std::size_t, std::unique_ptr<Row>>> rows;
+  std::size_t at = 0;
+  std::array<SampleRecord, kBlockSamples> decoded{};
+  for (std::uint64_t r = 0; r < h.rowCount; ++r) {
+    const auto bad = [r](const char* what) { return fmt::format("row {}: {}", r, what); };
+    RefinedPlace place{};
+    auto row = std::make_unique<Row>();
+    RowRecord& record = row->built.record;
+    if (h.payloadSize - at < sizeof place + sizeof record) return bad("truncated");
+    std::memcpy(&place, payload + at, sizeof place);
+    std::memcpy(&record, payload + at + sizeof place, sizeof record);
+    at += sizeof place + sizeof record;
+    const int level = static_cast<int>(std::min<std::uint32_t>(place.level, 1u << 30));
+    if (level < 1 || level > kMaxLevel) return bad("level out of range");
+    if (place.j >= static_cast<std::uint32_t>(levelYCount(yCount_, level)) ||
+        place.k >= static_cast<std::uint32_t>(levelYawCount(yawCount_, level)) ||
+        (place.j % 2 == 0 && place.k % 2 == 0)) {
+      return bad("not a refined point of its level");
+    }
+    const bool contact = (record.flags & kRowContact) != 0;
+    const std::uint64_t blocks =
+        (std::uint64_t{record.sampleCount} + kBlockSamples - 1) / kBlockSamples;
+    if (record.firstBlock != 0 || blocks != place.blockCount || record.sampleCount > maxSamples ||
+        contact != (record.sampleCount > 0) || record.tail > 2 ||
+        (contact && (record.firstPart == 0 || record.firstPart > inputs_.hand.parts().size()))) {
+      return bad("inconsistent record");
+    }
+    const std::uint64_t size = blocks * sizeof(BlockRecord) + place.streamSize;
+    if (h.payloadSize - at < size) return bad("truncated");
+    CodedRow& coded = row->built.coded;
+    coded.blocks.resize(blocks);
+    std::memcpy(coded.blocks.data(), payload + at, blocks * sizeof(BlockRecord));
+    const auto* stream =
+        reinterpret_cast<const std::uint8_t*>(payload + at + blocks * sizeof(BlockRecord));
+    coded.stream.assign(stream, stream + place.streamSize);
+    at += size;
+    at += (8 - at % 8) % 8;
+    if (at > h.payloadSize) return bad("truncated");
+    std::size_t next = 0;
+    for (std::uint64_t b = 0; b < blocks; ++b) {
+      const auto count = static_cast<std::uint32_t>(
+          std::min<std::uint64_t>(kBlockSamples, record.sampleCount - b * kBlockSamples));
+      if (coded.blocks[b].streamOffset != next) return bad("blocks out of order");
+      const std::size_t used = decodeBlock(coded.blocks[b], count, coded.stream.data() + next,
+                                           coded.stream.size() - next, decoded.data());
+      if (used == 0 && count > 1) return bad("samples that do not decode");
+      next += used;
+    }
+    if (next != coded.stream.size()) return bad("residual bytes that no block uses");
+    row->serial = PushTable::Storage::nextSerial();
+    const std::size_t index =
+        static_cast<std::size_t>(place.j) * levelYawCount(yawCount_, level) + place.k;
+    rows.emplace_back(level, index, std::move(row));
+  }
+  if (at != h.payloadSize) return "bytes after the last row";
+  for (auto& [level, index, row] : rows) install(slots(level)[index], std::move(row));
+  return std::nullopt;
+}
+
+}  // namespace clutterplan::pushdb_detail
