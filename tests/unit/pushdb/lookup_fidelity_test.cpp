@@ -69,6 +69,43 @@ TEST(LookupFidelity, TrustedLookupsStayOutOfTheHandAndAreGraspableWhereTheySay) 
   }
 }
 
+// Where the table's rows are in doubt, the refined grids (docs/pushdb.md, "Refined rows") answer
+// many of those lookups, under the same rule: a refined lookup without a doubt stays out of the
+// hand too.
+TEST(LookupFidelity, RefinedLookupsWithoutADoubtStayOutOfTheHand) {
+  const Hand hand = Hand::pr2();
+  for (const Shape& shape : shapes()) {
+    for (auto pressure : {PressureDistribution::kCenter, PressureDistribution::kPeriphery}) {
+      const auto table = paperTable(shape, pressure);
+      RandomPushQueries queries(table, 11, 0.0, 0.3);
+      int doubted = 0;
+      int settled = 0;
+      for (int i = 0; i < 10000 && doubted < 1500; ++i) {
+        const auto query = queries.next();
+        if (!query) continue;
+        const PushPrediction p = table->predict(query->X_HO, query->distance);
+        if (p.outcome != PushOutcome::kPushed || p.doubt == PushLookupDoubt::kNone) continue;
+        ++doubted;
+        for (int level = 1; level <= PushTable::kMaxRefinement; ++level) {
+          const PushQuery q =
+              table->query(query->X_HO, PushLookupMethod::kBilinearBodyOffset, level);
+          if (q.doubtAt(query->distance) != PushLookupDoubt::kNone) continue;
+          ++settled;
+          const Pose2 X = q.poseAt(query->distance);
+          const Pose2 X_HdO(X.x() - query->distance, X.y(), X.yaw());
+          ASSERT_LE(deepestPenetration(hand, shape, X_HdO), kLookupPenetrationLimit)
+              << toString(shape.type()) << " " << toString(pressure) << " level " << level;
+          break;
+        }
+      }
+      EXPECT_GT(doubted, 300);
+      EXPECT_GT(settled, doubted / 4) << "the refined grids should settle many doubts";
+      RecordProperty(std::string(toString(shape.type())) + "_" + toString(pressure) + "_settled",
+                     std::to_string(settled) + "/" + std::to_string(doubted));
+    }
+  }
+}
+
 TEST(LookupFidelity, GrazesAreDoubtedOrRight) {
   // A 60 × 88 mm box clipped by 1.5 mm of a finger's outer edge: the engine turns it a lot, a
   // row 5 mm further out never touches it.
