@@ -89,6 +89,8 @@ PushDatabase::~PushDatabase() {
 int PushDatabase::saveRefinedRows() {
   std::lock_guard lock(mutex_);
   int written = 0;
+  int failed = 0;
+  std::string firstFailure;
   for (auto& [key, refined] : refinedFiles_) {
     const PushTable& table = *tables_.at(key);
     const std::size_t held = table.refinedRowsHeld();
@@ -98,8 +100,15 @@ int PushDatabase::saveRefinedRows() {
       refined.savedRows = held;
       ++written;
     } catch (const std::exception& e) {
-      spdlog::warn("cannot write refined rows '{}': {}", refined.file.string(), e.what());
+      if (failed++ == 0) firstFailure = fmt::format("'{}': {}", refined.file.string(), e.what());
     }
+  }
+  // One warning for all of them: a read-only cache would otherwise warn once per table per run.
+  if (failed > 0) {
+    spdlog::warn(
+        "cannot write the refined rows of {} table{} ({}{}); they are simulated again when "
+        "needed",
+        failed, failed == 1 ? "" : "s", firstFailure, failed > 1 ? ", …" : "");
   }
   return written;
 }
