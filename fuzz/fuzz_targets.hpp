@@ -136,7 +136,8 @@ inline void refinedRowsReader(const std::uint8_t* data, std::size_t size) {
   static const auto valid = [] {
     const auto table = PushTable::build(inputs);
     table->save(tableFile.path());
-    for (double y = -0.06; y <= 0.06; y += 0.0037) {
+    // Out to where the hand stops touching it, so that some rows have no contact.
+    for (double y = -0.1; y <= 0.1; y += 0.0037) {
       for (double yaw = -3.0; yaw <= 3.0; yaw += 0.41) {
         if (const auto x = table->contactX(y, yaw)) {
           (void)table->query(Pose2(*x, y, yaw), PushLookupMethod::kBilinearBodyOffset,

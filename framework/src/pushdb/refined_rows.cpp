@@ -157,9 +157,11 @@ std::string RefinedRows::serialize(std::uint64_t keyLow, std::uint64_t keyHigh) 
                           static_cast<std::uint32_t>(coded.blocks.size()),
                           static_cast<std::uint32_t>(coded.stream.size()), 0});
       append(payload, row->built.record);
-      payload.append(reinterpret_cast<const char*>(coded.blocks.data()),
-                     coded.blocks.size() * sizeof(BlockRecord));
-      payload.append(reinterpret_cast<const char*>(coded.stream.data()), coded.stream.size());
+      if (!coded.blocks.empty()) {  // a row without contact has no samples
+        payload.append(reinterpret_cast<const char*>(coded.blocks.data()),
+                       coded.blocks.size() * sizeof(BlockRecord));
+        payload.append(reinterpret_cast<const char*>(coded.stream.data()), coded.stream.size());
+      }
       padTo8(payload);
       ++rows;
     }
@@ -232,7 +234,7 @@ std::optional<std::string> RefinedRows::absorb(std::span<const std::byte> bytes,
     if (h.payloadSize - at < size) return bad("truncated");
     CodedRow& coded = row->built.coded;
     coded.blocks.resize(blocks);
-    std::memcpy(coded.blocks.data(), payload + at, blocks * sizeof(BlockRecord));
+    if (blocks > 0) std::memcpy(coded.blocks.data(), payload + at, blocks * sizeof(BlockRecord));
     const auto* stream =
         reinterpret_cast<const std::uint8_t*>(payload + at + blocks * sizeof(BlockRecord));
     coded.stream.assign(stream, stream + place.streamSize);
