@@ -16,6 +16,9 @@ constexpr double kGraspableSpread = 5e-3;
 
 }  // namespace
 
+CachedPushModel::CachedPushModel(const Scene& scene, PushDatabase& database)
+    : CachedPushModel(scene, database, PushTable::kMaxRefinement) {}
+
 CachedPushModel::CachedPushModel(const Scene& scene, PushDatabase& database, int refinement)
     : tables_(pushTablesForScene(scene, database)), refinement_(refinement) {
   if (refinement < 0 || refinement > PushTable::kMaxRefinement) {

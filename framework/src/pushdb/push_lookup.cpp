@@ -211,6 +211,10 @@ pushdb_detail::RowData PushTable::rowAt(int level, int j, int k) const {
 std::size_t PushTable::refinedRowsMade() const { return refined_->made(); }
 double PushTable::refinedRowSeconds() const { return refined_->seconds(); }
 
+PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method) const {
+  return query(X_HO, method, 0);
+}
+
 PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method, int level) const {
   if (!X_HO.isFinite()) throw InvalidArgument("push lookup: the start pose must be finite");
   if (level < 0 || level > kMaxRefinement) {

@@ -21,8 +21,9 @@ class CLUTTERPLAN_API CachedPushModel final : public ObjectPushModel {
   /// asked again of the refined grids down to level `refinement` (0 to
   /// PushTable::kMaxRefinement; 0: the table's rows only) before the engine is (docs/pushdb.md,
   /// "Refined rows"). Throws InvalidArgument for a level out of that range.
-  CachedPushModel(const Scene& scene, PushDatabase& database,
-                  int refinement = PushTable::kMaxRefinement);
+  CachedPushModel(const Scene& scene, PushDatabase& database, int refinement);
+  /// The same with every refinement level (PushTable::kMaxRefinement).
+  CachedPushModel(const Scene& scene, PushDatabase& database);
 
   std::string name() const override { return "pushdb"; }
   /// A lookup. The engine answers instead where the table cannot or should not: pushes longer

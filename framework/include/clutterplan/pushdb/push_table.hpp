@@ -290,13 +290,15 @@ class CLUTTERPLAN_API PushTable {
   /// The file image: header and payload, identical to what save() writes.
   std::span<const std::byte> bytes() const;
 
-  /// A start pose prepared for lookups at many travels.
+  /// A start pose prepared for lookups at many travels, from the table's own rows.
   PushQuery query(const Pose2& X_HO,
-                  PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset,
-                  int level = 0) const;
-  /// The deepest refinement level a query may ask for (`query`'s `level`): level L answers from
-  /// the grid with the table's steps halved L times, whose rows between the stored ones are
-  /// simulated when first read and kept with the table (docs/pushdb.md, "Refined rows").
+                  PushLookupMethod method = PushLookupMethod::kBilinearBodyOffset) const;
+  /// The same from refinement level `level`'s grid (0 to kMaxRefinement; 0 is the table's own).
+  /// Throws InvalidArgument for a level out of that range.
+  PushQuery query(const Pose2& X_HO, PushLookupMethod method, int level) const;
+  /// The deepest refinement level a query may ask for: level L answers from the grid with the
+  /// table's steps halved L times, whose rows between the stored ones are simulated when first
+  /// read and kept with the table (docs/pushdb.md, "Refined rows").
   static constexpr int kMaxRefinement = 2;
   /// Rows between the stored ones simulated so far, every level.
   std::size_t refinedRowsMade() const;
