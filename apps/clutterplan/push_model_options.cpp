@@ -72,7 +72,9 @@ std::string PushModelStats::describe() const {
     rows += table->refinedRowsMade();
     seconds += table->refinedRowSeconds();
   }
-  if (rows > 0) out += fmt::format("; {} refined rows simulated in {:.2f} s", rows, seconds);
+  if (rows > 0) {
+    out += fmt::format("; {} refined rows simulated by the lookups in {:.2f} s", rows, seconds);
+  }
   return out;
 }
 

@@ -29,7 +29,7 @@ struct PushModelStats {
   double loadSeconds = 0.0;
   std::vector<std::shared_ptr<const PushTable>> tables;  // each table once, for its refined rows
   /// "N tables built in X s, M loaded from the cache in Y s", then the refined rows the lookups
-  /// have simulated so far, if any ("; R refined rows simulated in Z s").
+  /// have simulated so far, if any ("; R refined rows simulated by the lookups in Z s").
   std::string describe() const;
 };
 
