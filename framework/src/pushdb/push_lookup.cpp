@@ -250,16 +250,21 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method, int level
   const int yCount = (yCount_ - 1) * (1 << level) + 1;
   const int yawCount = yawCount_ * (1 << level);
 
-  // The table's nearest row (nearestRow(), at every level); then the level's nearest row and
-  // the four around the query (bilinear in y and yaw).
-  const int jTable =
-      std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep_)), 0, yCount_ - 1);
-  int kTable = static_cast<int>(std::lround(yaw / yawStep_)) % yawCount_;
-  if (kTable < 0) kTable += yawCount_;
-  q.row_ = rowIndex(jTable, kTable);
-  const int j = std::clamp(static_cast<int>(std::lround((y - yMin_) / yStep)), 0, yCount - 1);
-  int k = static_cast<int>(std::lround(yaw / yawStep)) % yawCount;
-  if (k < 0) k += yawCount;
+  // The nearest row of a grid, and of this level's; nearestRow() is the table's at every level.
+  auto nearestOf = [&](double ys, double yaws, int ny, int nyaw) {
+    const int jj = std::clamp(static_cast<int>(std::lround((y - yMin_) / ys)), 0, ny - 1);
+    int kk = static_cast<int>(std::lround(yaw / yaws)) % nyaw;
+    if (kk < 0) kk += nyaw;
+    return std::pair{jj, kk};
+  };
+  const auto [j, k] = nearestOf(yStep, yawStep, yCount, yawCount);
+  if (level == 0) {
+    q.row_ = rowIndex(j, k);
+  } else {
+    const auto [jTable, kTable] = nearestOf(yStep_, yawStep_, yCount_, yawCount_);
+    q.row_ = rowIndex(jTable, kTable);
+  }
+  // The level's nearest row, and the four around the query (bilinear in y and yaw).
   const pushdb_detail::RowData nearest = rowAt(level, j, k);
   auto corner = [&](const pushdb_detail::RowData& r, int jj, int kk, double weight) {
     return PushQuery::Corner{r, kk * yawStep, iv->hi - r.record->contactX, y - (yMin_ + jj * yStep),
