@@ -12,6 +12,7 @@
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/exit_codes.hpp"
 #include "clutterplan/experiments/task_study.hpp"
+#include "clutterplan/io/scene_limits.hpp"
 #include "clutterplan/task/task_check.hpp"
 #include "progress_bar.hpp"
 
@@ -51,6 +52,12 @@ void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options) {
                   "count; default 1: single-thread timings)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
+  command
+      .add_option("--task-push-clearance", options.pushClearance,
+                  "Metres pushed objects keep from what they did not start that close to, in "
+                  "every action a later one builds on (planner.task.push_clearance)")
+      ->check(CLI::Range(0.0, limits::kMaxPushClearance))
+      ->capture_default_str();
 }
 
 int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std::string& out,
@@ -78,6 +85,7 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   study.timeBudgetS = o.timeBudgetS;
   study.nodeBudget = o.nodeBudget;
   study.threads = o.threads;
+  study.pushClearance = o.pushClearance;
   if (checker) {
     const auto parameters = std::make_shared<ParameterSet>(checker->parameters());
     study.check = [checker, parameters, tolerance](const Scene& scene, const TaskPlan& plan) {
@@ -112,6 +120,8 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
   if (o.nodeBudget != defaults.nodeBudget)
     command += fmt::format(" --node-budget {}", o.nodeBudget);
   if (o.threads != defaults.threads) command += fmt::format(" --task-threads {}", o.threads);
+  if (o.pushClearance != defaults.pushClearance)
+    command += fmt::format(" --task-push-clearance {}", o.pushClearance);
   if (seed != 1) command += fmt::format(" --seed {}", seed);
   if (checker) command += " --check";
   const std::filesystem::path dir(out);

@@ -22,6 +22,7 @@ struct TaskBenchOptions {
   double timeBudgetS = 10.0;
   long nodeBudget = 200;
   int threads = 1;  ///< per task plan (TaskRequest::threads); the plans are the same for any count
+  double pushClearance = TaskSettings{}.pushClearance;  ///< TaskRequest::pushClearance [m]
 };
 
 void addTaskBenchOptions(CLI::App& command, TaskBenchOptions& options);

@@ -267,7 +267,9 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   const bool polygons = a.size() >= 3 && b.size() >= 3;
   if (polygons) {
     const double sat = satDepth(a, b);
-    if (rounding == 0.0) return sat < -tolerance;
+    // Without rounding, a positive gap is the distance's lower bound only: a negative tolerance
+    // (closer than −tolerance) needs the closest features below.
+    if (rounding == 0.0 && tolerance >= 0.0) return sat < -tolerance;
     // The cores' gap along an edge normal is a lower bound on their distance, so a gap of at
     // least the rounding less the tolerance settles it without the closest features.
     if (sat >= rounding - tolerance) return false;

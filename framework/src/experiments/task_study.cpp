@@ -43,6 +43,7 @@ TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t se
   request.seed = scene.planner.seed;
   request.X_WH_rest = defaultRestPose(scene);
   request.transitClearance = scene.planner.task.transitClearance;
+  request.pushClearance = o.pushClearance;
   t0 = std::chrono::steady_clock::now();
   const TaskResult task = planTask(scene, o.primitives, model, request);
   run.taskTimeS = secondsSince(t0);

@@ -93,7 +93,8 @@ std::optional<Shape> readPolygon(YamlContext& context, MappingReader& reader, do
   return shape;
 }
 
-std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node, const std::string& path) {
+std::optional<Hand> readHand(YamlContext& context, const YAML::Node& node,
+                             const std::string& path) {
   if (node.IsScalar()) {
     auto name = readString(context, node, path);
     if (!name) return std::nullopt;
@@ -321,6 +322,12 @@ std::optional<TaskSettings> readTask(YamlContext& context, const YAML::Node& nod
                    NumberRule::between(0.0, limits::kMaxTransitClearance, kMetresHint));
     ok = ok && clearance.has_value();
     if (clearance) task.transitClearance = *clearance;
+  }
+  if (auto value = reader.optional("push_clearance")) {
+    auto clearance = readNumber(context, *value, reader.childPath("push_clearance"),
+                                NumberRule::between(0.0, limits::kMaxPushClearance, kMetresHint));
+    ok = ok && clearance.has_value();
+    if (clearance) task.pushClearance = *clearance;
   }
   if (auto value = reader.optional("place_region")) {
     task.placeRegion = readRect(context, *value, reader.childPath("place_region"));
@@ -672,7 +679,8 @@ std::optional<Scene> readSceneBody(YamlContext& context, MappingReader& root,
           all;
     return all;
   };
-  if (auto objects = root.required("objects", "a list of movable objects, one of them the target")) {
+  if (auto objects =
+          root.required("objects", "a list of movable objects, one of them the target")) {
     ok = readList(*objects, "objects", limits::kMaxObjects, readObject, scene.objects) && ok;
   } else {
     ok = false;

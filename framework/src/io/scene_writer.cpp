@@ -15,10 +15,13 @@ void emitNumbers(YAML::Emitter& out, std::initializer_list<double> values) {
   out << YAML::EndSeq;
 }
 
-void emitPose(YAML::Emitter& out, const Pose2& X) { emitNumbers(out, {X.x(), X.y(), X.yawDegrees()}); }
+void emitPose(YAML::Emitter& out, const Pose2& X) {
+  emitNumbers(out, {X.x(), X.y(), X.yawDegrees()});
+}
 
 void emitShape(YAML::Emitter& out, const Shape& shape) {
-  out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << toString(shape.type());
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+      << toString(shape.type());
   if (const auto* box = shape.asBox()) {
     out << YAML::Key << "size" << YAML::Value;
     emitNumbers(out, {box->size().x(), box->size().y()});
@@ -74,7 +77,8 @@ void emitTask(YAML::Emitter& out, const TaskSettings& task) {
   const bool isDefault = task.maxActions == defaults.maxActions &&
                          task.timeBudgetS == defaults.timeBudgetS &&
                          task.primitives == defaults.primitives && !task.restPose &&
-                         task.transitClearance == defaults.transitClearance && !task.placeRegion;
+                         task.transitClearance == defaults.transitClearance &&
+                         task.pushClearance == defaults.pushClearance && !task.placeRegion;
   if (isDefault) return;
   out << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "max_actions" << YAML::Value << task.maxActions;
@@ -85,6 +89,7 @@ void emitTask(YAML::Emitter& out, const TaskSettings& task) {
     emitPose(out, *task.restPose);
   }
   out << YAML::Key << "transit_clearance" << YAML::Value << number(task.transitClearance);
+  out << YAML::Key << "push_clearance" << YAML::Value << number(task.pushClearance);
   if (const auto& r = task.placeRegion) {
     out << YAML::Key << "place_region" << YAML::Value;
     emitRect(out, *r);
@@ -125,8 +130,8 @@ std::string sceneToYaml(const Scene& scene) {
     if (o.target) out << YAML::Key << "target" << YAML::Value << true;
     if (o.uncertainty) {
       out << YAML::Key << "uncertainty" << YAML::Value;
-      emitNumbers(out, {o.uncertainty->sigmaX, o.uncertainty->sigmaY,
-                        radToDeg(o.uncertainty->sigmaYaw)});
+      emitNumbers(
+          out, {o.uncertainty->sigmaX, o.uncertainty->sigmaY, radToDeg(o.uncertainty->sigmaYaw)});
     }
     if (o.friction) out << YAML::Key << "friction" << YAML::Value << number(*o.friction);
     out << YAML::EndMap;

@@ -66,8 +66,8 @@ class HandAtYaw {
  private:
   struct Part {
     const ShapeOutline* outline;
-    Vec2 offset;     // R_WH · p_HS
-    Pose2 rotation;  // yaw of X_WS
+    Vec2 offset;                  // R_WH · p_HS
+    Pose2 rotation;               // yaw of X_WS
     std::vector<int> candidates;  // what the part's broad phase finds along the stretch
   };
   const PlanningContext& context_;
@@ -102,7 +102,8 @@ std::vector<ParameterDecl> graspParameters() {
                                  "engine only where the bound cannot decide")};
 }
 
-GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove, bool othersMayMove) {
+GraspPolicy graspPolicyFrom(const ParameterSet& parameters, bool targetMayMove,
+                            bool othersMayMove) {
   GraspPolicy policy;
   policy.targetMayMove = targetMayMove;
   policy.othersMayMove = othersMayMove;
@@ -181,6 +182,7 @@ ActionOutcome evaluateGraspOf(const PlanningContext& context, const ActionCandid
   // A state is built on: its poses must be predictions the model stands by alone.
   GraspPolicy policy = requested;
   if (request.predictNextState) policy.boundedLookups = false;
+  policy.pushClearance = std::max(policy.pushClearance, request.pushClearance);
   ActionOutcome e;
   e.action.candidate = candidate;
   if (stop()) return budgetExhausted(std::move(e));

@@ -21,6 +21,14 @@ struct SweepHit {
   std::optional<std::size_t> otherObject;  // `other` is this standing object (scene index)
   double travel = 0.0;
   bool offSupport = false;  // instead: mover m's centre of mass leaves the support
+  bool touches = true;      // false: they come within the push clearance only
+};
+
+// Where a check first meets something in a stretch, and whether the footprints touch there or
+// only come within the push clearance.
+struct SegmentHit {
+  double travel = 0.0;
+  bool touches = true;
 };
 
 // The continuous search of step 4c over the movers' predicted trajectories. Each object's
@@ -33,10 +41,15 @@ struct SweepHit {
 // checked with the region its footprints sweep (WorldTrack::sweep; boxed first, hulled only where
 // the box meets something), and where that region meets something, segment by segment between
 // trajectory samples (where the prediction moves linearly), so nothing slips between two checks.
+//
+// With a push clearance c (EvaluationRequest::pushClearance), every moving footprint is grown by
+// c, so a mover must keep c from what stands and from other movers. Two footprints that start
+// within c of each other (objects touching before the push) are held to touching only: the push
+// did not bring them that close.
 class MoverSweep {
  public:
   MoverSweep(const PlanningContext& context, const std::vector<MovingSample>& moving, double d,
-             double step, std::vector<int>& ids)
+             double step, double clearance, std::vector<int>& ids)
       : context_(context),
         scene_(context.scene()),
         moving_(moving),
@@ -44,8 +57,10 @@ class MoverSweep {
         d_(d),
         step_(step),
         steps_(static_cast<int>(std::ceil(d / step - 1e-9))),
+        clearance_(clearance),
         ids_(ids),
         pairChecked_(moving.size() * moving.size(), 0),
+        pairTolerance_(pairChecked_.size(), kPredictionOverlapTolerance),
         boxes_(moving.size() * pressureCount_),
         sweeps_(boxes_.size()),
         swept_(boxes_.size(), 0),
@@ -70,13 +85,17 @@ class MoverSweep {
     }
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
     // prediction.
+    // Both footprints of a pair of movers are grown by the clearance.
     for (std::size_t m = 0; m < moving.size(); ++m) {
       for (std::size_t n = m + 1; n < moving.size(); ++n) {
-        pairChecked_[m * moving.size() + n] =
-            moving[n].object != moving[m].object &&
-            !overlapsDeeperThan(context.objectRegion(moving[m].object, moving[m].sample),
-                                context.objectRegion(moving[n].object, moving[n].sample),
-                                kPredictionOverlapTolerance);
+        const RoundedConvex& a = context.objectRegion(moving[m].object, moving[m].sample);
+        const RoundedConvex& b = context.objectRegion(moving[n].object, moving[n].sample);
+        const std::size_t pair = m * moving.size() + n;
+        pairChecked_[pair] = moving[n].object != moving[m].object &&
+                             !overlapsDeeperThan(a, b, kPredictionOverlapTolerance);
+        if (pairChecked_[pair] && clearance_ > 0.0) {
+          pairTolerance_[pair] += clearance_ * (startsNear(a, b) ? 2.0 : 1.0);
+        }
       }
     }
   }
@@ -91,6 +110,11 @@ class MoverSweep {
           const std::size_t i = m * pressureCount_ + p;
           swept_[i] = moving_[m].trajectories[p].reachBox(
               from_, s_, context_.objectOutline(moving_[m].object), boxes_[i], sweeps_[i]);
+          if (clearance_ > 0.0) {
+            boxes_[i].min -= Vec2::Constant(clearance_);
+            boxes_[i].max += Vec2::Constant(clearance_);
+            if (swept_[i]) sweeps_[i].grow(clearance_);
+          }
           hulls_[i].reset();
         }
         moverBoxes_[m] = Aabb{};
@@ -130,7 +154,7 @@ class MoverSweep {
       if (!mover.moved[p]) continue;
       if (scene_.support.extent) {
         if (auto at = mover.trajectories[p].leaves(*scene_.support.extent, from_, s_)) {
-          return SweepHit{m, p, std::nullopt, {}, std::nullopt, *at, true};
+          return SweepHit{m, p, std::nullopt, {}, std::nullopt, *at, true, true};
         }
       }
       if (!objectNear_[mover.object]) continue;
@@ -144,13 +168,20 @@ class MoverSweep {
           if (sweptBounds(i).overlaps(obstacle.bounds()) &&
               sweeps_[i].diagonals.overlaps(standingDiagonals(static_cast<std::size_t>(id))) &&
               overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
-            if (auto at = segmentHit(mover.trajectories[p], outline, obstacle)) {
+            const double tolerance = standingTolerance(mover, obstacle);
+            if (tolerance > kPredictionOverlapTolerance &&
+                !overlapsDeeperThan(hullOf(i), obstacle, tolerance)) {
+              continue;
+            }
+            if (auto at = segmentHit(mover.trajectories[p], outline, obstacle, tolerance)) {
               return SweepHit{m,
                               p,
                               std::nullopt,
                               scene_.obstacles[static_cast<std::size_t>(id)].name,
                               std::nullopt,
-                              *at};
+                              at->travel,
+                              false,
+                              at->touches};
             }
           }
           continue;
@@ -175,8 +206,14 @@ class MoverSweep {
                                  kPredictionOverlapTolerance)) {
             continue;
           }
-          if (auto at = segmentHit(mover.trajectories[p], outline, other)) {
-            return SweepHit{m, p, std::nullopt, scene_.objects[object].name, object, *at};
+          const double tolerance = standingTolerance(mover, other);
+          if (tolerance > kPredictionOverlapTolerance &&
+              !overlapsDeeperThan(hullOf(i), other, tolerance)) {
+            continue;
+          }
+          if (auto at = segmentHit(mover.trajectories[p], outline, other, tolerance)) {
+            return SweepHit{m,      p,          std::nullopt, scene_.objects[object].name,
+                            object, at->travel, false,        at->touches};
           }
         }
       }
@@ -215,14 +252,16 @@ class MoverSweep {
           if (!mover.admitted[p] || !moving_[n].admitted[q]) continue;
           const std::size_t a = m * pressureCount_ + p;
           const std::size_t b = n * pressureCount_ + q;
+          const double tolerance = pairTolerance_[m * moving_.size() + n];
           if (!boxes_[a].overlaps(boxes_[b]) || !sweptBounds(a).overlaps(sweptBounds(b)) ||
               !sweeps_[a].diagonals.overlaps(sweeps_[b].diagonals) ||
-              !overlapsDeeperThan(hullOf(a), hullOf(b), kPredictionOverlapTolerance)) {
+              !overlapsDeeperThan(hullOf(a), hullOf(b), tolerance)) {
             continue;
           }
           if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving_[n].trajectories[q],
-                                       context_.objectOutline(moving_[n].object))) {
-            return SweepHit{m, p, std::make_pair(n, q), {}, std::nullopt, *at};
+                                       context_.objectOutline(moving_[n].object), tolerance)) {
+            return SweepHit{m,          p,     std::make_pair(n, q), {}, std::nullopt,
+                            at->travel, false, at->touches};
           }
         }
       }
@@ -238,6 +277,7 @@ class MoverSweep {
       const MovingSample& mover = moving_[i / pressureCount_];
       mover.trajectories[i % pressureCount_].sweep(from_, s_, context_.objectOutline(mover.object),
                                                    sweeps_[i]);
+      sweeps_[i].grow(clearance_);
       swept_[i] = 1;
     }
     return sweeps_[i].bounds;
@@ -285,26 +325,46 @@ class MoverSweep {
     return *hulls_[i];
   }
 
+  // Whether two footprints at the start come within the clearance of each other.
+  bool startsNear(const RoundedConvex& a, const RoundedConvex& b) const {
+    return clearance_ > 0.0 && overlapsDeeperThan(a, b, -clearance_);
+  }
+
+  // The overlap a mover's grown footprints may have with a standing region: the tolerance, so
+  // that the clearance is kept, or the clearance more where they start within it.
+  double standingTolerance(const MovingSample& mover, const RoundedConvex& other) const {
+    const bool near = startsNear(context_.objectRegion(mover.object, mover.sample), other);
+    return kPredictionOverlapTolerance + (near ? clearance_ : 0.0);
+  }
+
+  // Whether regions grown by the clearance (`grown` of the two) touch without it.
+  bool touchesUngrown(const RoundedConvex& a, const RoundedConvex& b, int grown) const {
+    return clearance_ == 0.0 ||
+           overlapsDeeperThan(a, b, kPredictionOverlapTolerance + grown * clearance_);
+  }
+
   // Where in this stretch `track` first meets `other`, segment by segment.
-  std::optional<double> segmentHit(const WorldTrack& track, const ShapeOutline& outline,
-                                   const RoundedConvex& other) const {
+  std::optional<SegmentHit> segmentHit(const WorldTrack& track, const ShapeOutline& outline,
+                                       const RoundedConvex& other, double tolerance) const {
     std::vector<double> travels;
     track.travelsIn(from_, s_, travels);
     WorldTrack::Sweep segment;
     for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
       track.sweep(&travels[i], 2, outline, segment);
-      if (segment.bounds.overlaps(other.bounds()) &&
-          overlapsDeeperThan(segment.region(), other, kPredictionOverlapTolerance)) {
-        return travels[i + 1];
+      segment.grow(clearance_);
+      if (!segment.bounds.overlaps(other.bounds())) continue;
+      const RoundedConvex region = segment.region();
+      if (overlapsDeeperThan(region, other, tolerance)) {
+        return SegmentHit{travels[i + 1], touchesUngrown(region, other, 1)};
       }
     }
     return std::nullopt;
   }
 
   // Where in this stretch two tracks first meet, over the samples of both.
-  std::optional<double> pairSegmentHit(const WorldTrack& one, const ShapeOutline& oneOutline,
-                                       const WorldTrack& two,
-                                       const ShapeOutline& twoOutline) const {
+  std::optional<SegmentHit> pairSegmentHit(const WorldTrack& one, const ShapeOutline& oneOutline,
+                                           const WorldTrack& two, const ShapeOutline& twoOutline,
+                                           double tolerance) const {
     std::vector<double> travels;
     std::vector<double> more;
     one.travelsIn(from_, s_, travels);
@@ -317,9 +377,13 @@ class MoverSweep {
     for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
       one.sweep(&travels[i], 2, oneOutline, first);
       two.sweep(&travels[i], 2, twoOutline, second);
-      if (first.bounds.overlaps(second.bounds) &&
-          overlapsDeeperThan(first.region(), second.region(), kPredictionOverlapTolerance)) {
-        return travels[i + 1];
+      first.grow(clearance_);
+      second.grow(clearance_);
+      if (!first.bounds.overlaps(second.bounds)) continue;
+      const RoundedConvex a = first.region();
+      const RoundedConvex b = second.region();
+      if (overlapsDeeperThan(a, b, tolerance)) {
+        return SegmentHit{travels[i + 1], touchesUngrown(a, b, 2)};
       }
     }
     return std::nullopt;
@@ -332,8 +396,12 @@ class MoverSweep {
   const double d_;
   const double step_;
   const int steps_;
+  const double clearance_;
   std::vector<int>& ids_;
   std::vector<char> pairChecked_;
+  // Per pair of movers [m · M + n]: the overlap their grown footprints may have (the clearance
+  // once, twice where they start within it of each other; the tolerance without one).
+  std::vector<double> pairTolerance_;
   // Per mover and pressure [m · P + p], for one stretch: the broad-phase box, and the sweep and
   // its hull, made only where the box meets something.
   std::vector<Aabb> boxes_;
@@ -442,7 +510,7 @@ bool GraspEvaluation::refine(std::size_t m, std::size_t p) {
 }
 
 bool GraspEvaluation::pushedObjectsCollide() {
-  MoverSweep sweep(context_, moving_, d_, policy_.trajectoryStep, ids_);
+  MoverSweep sweep(context_, moving_, d_, policy_.trajectoryStep, policy_.pushClearance, ids_);
   while (const auto hit = sweep.firstHit()) {
     const MovingSample& mover = moving_[hit->m];
     const bool moverBounded = mover.trajectories[hit->p].bounded();
@@ -464,10 +532,15 @@ bool GraspEvaluation::pushedObjectsCollide() {
                       name, hit->travel, toString(pressures_[hit->p]), sampleSuffix(mover.sample)),
           {mover.object});
     }
+    // Within the clearance only: a state that later actions build on would be one where a
+    // prediction's error makes them touch.
+    const std::string hits =
+        hit->touches ? std::string("hits")
+                     : fmt::format("comes within {:.1f} mm of", policy_.pushClearance * 1e3);
     if (!hit->mover) {
       return reject(reason::kPushedObjectCollides,
-                    fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})", name,
-                                hit->other, hit->travel, toString(pressures_[hit->p]),
+                    fmt::format("pushed object '{}' {} '{}' after {:.3f} m (pressure {}{})", name,
+                                hits, hit->other, hit->travel, toString(pressures_[hit->p]),
                                 sampleSuffix(mover.sample)),
                     {mover.object, hit->otherObject.value_or(mover.object)});
     }
@@ -482,8 +555,8 @@ bool GraspEvaluation::pushedObjectsCollide() {
             : fmt::format("{} for '{}', {} for '{}'", toString(pressures_[p]), name,
                           toString(pressures_[q]), scene_.objects[moving_[n].object].name);
     return reject(reason::kPushedObjectCollides,
-                  fmt::format("pushed object '{}' hits '{}' after {:.3f} m (pressure {}{})",
-                              scene_.objects[first.object].name,
+                  fmt::format("pushed object '{}' {} '{}' after {:.3f} m (pressure {}{})",
+                              scene_.objects[first.object].name, hits,
                               scene_.objects[(aMoved ? moving_[n] : mover).object].name,
                               hit->travel, pressureText, sampleSuffix(first.sample)),
                   {mover.object, moving_[n].object});

@@ -104,7 +104,7 @@ ActionOutcome evaluatePickPlace(const PlanningContext& context, const ActionCand
         "a pick-and-place acts on an object other than the target, not on object {}", held));
   }
   // Where the object is set down rests on the pick's predictions: always exact ones.
-  const EvaluationRequest exact{request.stop, true};
+  const EvaluationRequest exact{request.stop, true, request.pushClearance};
   ActionOutcome e = detail::evaluateGraspOf(context, candidate, policy.grasp, exact,
                                             detail::ActionKind::kPickUp, held);
   if (!e.feasible) {

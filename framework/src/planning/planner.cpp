@@ -66,7 +66,8 @@ PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningCon
   auto seconds = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
-  const EvaluationRequest evaluationRequest{request.stop, request.predictNextStates};
+  const EvaluationRequest evaluationRequest{request.stop, request.predictNextStates,
+                                            request.pushClearance};
   auto enough = [&] {
     return !request.evaluateAll && result.feasibleCount >= request.feasibleLimit;
   };
@@ -79,7 +80,8 @@ PlanResult runPlannerInOrder(const ActionPrimitive& primitive, const PlanningCon
       result.terminated = true;
       break;
     }
-    const std::size_t end = request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
+    const std::size_t end =
+        request.evaluateAll ? order.size() : std::min(order.size(), done + batch);
     std::vector<ActionOutcome> evaluations(end - done);
     std::vector<double> durations(end - done, 0.0);
     std::vector<double> finishedAt(end - done, 0.0);  // seconds since t0

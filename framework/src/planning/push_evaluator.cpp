@@ -98,6 +98,7 @@ ActionOutcome evaluatePush(const PlanningContext& context, const ActionCandidate
   checks.maxPushDistance = policy.maxBackup;
   checks.trajectoryStep = policy.trajectoryStep;
   checks.boundedLookups = policy.boundedLookups && !request.predictNextState;
+  checks.pushClearance = request.pushClearance;
   std::vector<std::optional<LazyPushResult>> travels;
   const detail::PassLookups lookups{checks.boundedLookups, false, &travels};
   const GraspRegion none{0.0, 0.0};  // a push never asks where the fingers would hold

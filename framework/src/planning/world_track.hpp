@@ -60,6 +60,11 @@ struct DiagonalSpan {
   bool overlaps(const DiagonalSpan& o) const {
     return lo.x() <= o.hi.x() && o.lo.x() <= hi.x() && lo.y() <= o.hi.y() && o.lo.y() <= hi.y();
   }
+  /// The span of the region grown by `radius` all round.
+  void grow(double radius) {
+    lo -= Vec2::Constant(radius);
+    hi += Vec2::Constant(radius);
+  }
 
  private:
   void add(const Vec2& p) {
@@ -67,10 +72,6 @@ struct DiagonalSpan {
     const Vec2 d(k * (p.x() + p.y()), k * (p.x() - p.y()));
     lo = lo.cwiseMin(d);
     hi = hi.cwiseMax(d);
-  }
-  void grow(double radius) {
-    lo -= Vec2::Constant(radius);
-    hi += Vec2::Constant(radius);
   }
 };
 
@@ -213,6 +214,13 @@ class WorldTrack {
     Aabb bounds;
     DiagonalSpan diagonals;  ///< of the hull of span.points grown by radius
     RoundedConvex region() const { return RoundedConvex::hullOfPoints(span.points, radius); }
+    /// The same region grown by `c` all round (its box and diagonals too).
+    void grow(double c) {
+      radius += c;
+      bounds.min -= Vec2::Constant(c);
+      bounds.max += Vec2::Constant(c);
+      diagonals.grow(c);
+    }
   };
   void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
     travelsIn(a, b, scratch_);

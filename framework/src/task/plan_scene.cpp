@@ -162,6 +162,7 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
   task.seed = request.seed.value_or(scene.planner.seed);
   task.X_WH_rest = settings.restPose.value_or(defaultRestPose(scene));
   task.transitClearance = settings.transitClearance;
+  task.pushClearance = settings.pushClearance;
   task.stop = request.stop;
   out.task = planTask(scene, primitives, request.pushModel(scene), task);
   if (checker && out.task->plan) {

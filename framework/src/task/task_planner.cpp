@@ -380,7 +380,8 @@ class Search {
     if (!backOff) return out;
     ActionCandidate farther = outcome.action.candidate;
     farther.backOff = *backOff;
-    ActionOutcome again = primitive.evaluate(context, farther, {stop_, false});
+    ActionOutcome again =
+        primitive.evaluate(context, farther, {stop_, false, pushClearance(node, primitive)});
     ++result_.evaluations;
     result_.counts += again.counts;
     if (!again.feasible) {
@@ -397,10 +398,20 @@ class Search {
     return out;
   }
 
-  PlanResult evaluate(const ActionPrimitive& primitive, const PlanningContext& context,
-                      std::vector<ActionCandidate> order, int feasibleLimit) {
+  // The push clearance an action in `node`'s state keeps (TaskRequest::pushClearance): every
+  // action's but a grasp's in the initial state, whose predictions no later action builds on (so
+  // a scene that one grasp solves gets the grasp a single plan finds).
+  double pushClearance(const Node& node, const ActionPrimitive& primitive) const {
+    return node.steps.empty() && primitive.capabilities().graspsTarget ? 0.0
+                                                                       : request_.pushClearance;
+  }
+
+  PlanResult evaluate(const Node& node, const ActionPrimitive& primitive,
+                      const PlanningContext& context, std::vector<ActionCandidate> order,
+                      int feasibleLimit) {
     PlanRequest plan;
     plan.feasibleLimit = feasibleLimit;
+    plan.pushClearance = pushClearance(node, primitive);
     plan.threads = request_.threads;
     plan.stop = stop_;
     PlanResult r = runPlannerInOrder(primitive, context, std::move(order), plan);
@@ -413,10 +424,11 @@ class Search {
   // A feasible outcome evaluated again for the state after it (from predictions the model
   // stands by alone, which the search's bounded verdicts may not be); nullopt if that verdict
   // differs.
-  std::optional<ActionOutcome> withNextState(const ActionPrimitive& primitive,
+  std::optional<ActionOutcome> withNextState(const Node& node, const ActionPrimitive& primitive,
                                              const PlanningContext& context,
                                              const ActionOutcome& outcome) {
-    ActionOutcome exact = primitive.evaluate(context, outcome.action.candidate, {stop_, true});
+    ActionOutcome exact = primitive.evaluate(context, outcome.action.candidate,
+                                             {stop_, true, pushClearance(node, primitive)});
     ++result_.evaluations;
     result_.counts += exact.counts;
     if (!exact.feasible || !exact.next) return std::nullopt;
@@ -445,7 +457,8 @@ class Search {
       for (std::size_t from = 0;
            from < order.size() && !goal.grasp && !stop_() && rounds++ < kGraspRounds;) {
         std::vector<ActionCandidate> round(order.begin() + static_cast<long>(from), order.end());
-        PlanResult r = evaluate(*primitive, context, std::move(round), request_.graspsPerState);
+        PlanResult r =
+            evaluate(node, *primitive, context, std::move(round), request_.graspsPerState);
         from += r.evaluations.size();
         if (r.terminated) break;
         testGrasps(node, context, bounds, *primitive, r, goal, settled);
@@ -493,7 +506,7 @@ class Search {
       }
       TaskStep step{way.outcome->action, std::move(way.waypoints), 0.0, {}};
       if (goal.grasp && step.travel() >= goal.grasp->travel()) continue;
-      auto exact = withNextState(primitive, context, *way.outcome);
+      auto exact = withNextState(node, primitive, context, *way.outcome);
       if (!exact) continue;
       step.action = exact->action;
       goal.grasp = std::move(step);
@@ -615,7 +628,8 @@ class Search {
       // that costs less leaves the search more states to go deeper with.
       const auto most = static_cast<std::size_t>(std::max(1, request_.candidatesPerBlocker));
       if (!node.steps.empty() && order.size() > most) order.resize(most);
-      PlanResult r = evaluate(*primitive, context, std::move(order), kConsideredPerKept * keep);
+      PlanResult r =
+          evaluate(node, *primitive, context, std::move(order), kConsideredPerKept * keep);
       BlockerReport::Tried& tried = reports_[blocker].tried[primitive->name()];
       record(tried, r);
       // The ones that take the blocker farthest from the target first.
@@ -653,7 +667,7 @@ class Search {
           }
           continue;
         }
-        auto exact = withNextState(*primitive, context, *way.outcome);
+        auto exact = withNextState(node, *primitive, context, *way.outcome);
         if (!exact) continue;
         auto child = std::make_shared<Node>();
         child->id = nextId_++;

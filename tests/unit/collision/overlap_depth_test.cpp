@@ -98,7 +98,8 @@ RoundedConvex randomRegion(std::mt19937_64& rng, const Vec2& centre) {
 TEST(OverlapDepth, AgreesWithItsDefinition) {
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> shift(-0.1, 0.1);
-  const double tolerances[] = {0.0, 1e-4, 2e-3};
+  // Negative: closer than that (the planner's push clearance).
+  const double tolerances[] = {-2e-3, -1e-4, 0.0, 1e-4, 2e-3};
   int cases[2] = {0, 0};
   for (int i = 0; i < 30000; ++i) {
     const RoundedConvex a = randomRegion(rng, Vec2::Zero());

@@ -34,6 +34,7 @@ objects:
   EXPECT_THAT(task.primitives, ElementsAre("clutter_grasp", "push"));
   EXPECT_FALSE(task.restPose.has_value());
   EXPECT_EQ(task.transitClearance, 0.005);
+  EXPECT_EQ(task.pushClearance, 0.001);
   // A scene without planner.task is written without it.
   EXPECT_THAT(sceneToYaml(*result.scene), ::testing::Not(HasSubstr("task:")));
 }
@@ -44,6 +45,7 @@ TEST(TaskSettings, ReadsEveryKeyAndWritesThemBack) {
     primitives: [push, clutter_grasp]
     rest_pose: [-0.3, 0.1, 90]
     transit_clearance: 0.01
+    push_clearance: 0.002
 )"),
                                       "s.yaml");
   ASSERT_TRUE(result.scene.has_value()) << result.diagnostics.format();
@@ -54,6 +56,7 @@ TEST(TaskSettings, ReadsEveryKeyAndWritesThemBack) {
   ASSERT_TRUE(task.restPose.has_value());
   EXPECT_NEAR(task.restPose->yawDegrees(), 90.0, 1e-12);
   EXPECT_EQ(task.transitClearance, 0.01);
+  EXPECT_EQ(task.pushClearance, 0.002);
 
   const auto again = loadSceneString(sceneToYaml(*result.scene), "again.yaml");
   ASSERT_TRUE(again.scene.has_value()) << again.diagnostics.format();
@@ -64,6 +67,7 @@ TEST(TaskSettings, ReadsEveryKeyAndWritesThemBack) {
   ASSERT_TRUE(back.restPose.has_value());
   EXPECT_NEAR(back.restPose->y(), 0.1, 1e-12);
   EXPECT_EQ(back.transitClearance, 0.01);
+  EXPECT_EQ(back.pushClearance, 0.002);
 }
 
 TEST(TaskSettings, EveryMistakeIsLocatedAtOnce) {
@@ -71,18 +75,20 @@ TEST(TaskSettings, EveryMistakeIsLocatedAtOnce) {
     time_budget_s: -1
     primitives: [push, push]
     transit_clearance: 0.5
+    push_clearance: -0.001
     rest_pos: [0, 0, 0]
 )"),
                                       "s.yaml");
   EXPECT_FALSE(result.scene.has_value());
   std::vector<std::string> messages;
   for (const auto& d : result.diagnostics.items()) messages.push_back(d.format());
-  ASSERT_EQ(messages.size(), 5u) << result.diagnostics.format();
+  ASSERT_EQ(messages.size(), 6u) << result.diagnostics.format();
   EXPECT_THAT(messages[0], HasSubstr("s.yaml:6:18: error: planner.task.max_actions"));
   EXPECT_THAT(messages[1], HasSubstr("s.yaml:7:20: error: planner.task.time_budget_s"));
   EXPECT_THAT(messages[2], HasSubstr("planner.task.primitives[1]: 'push' is listed twice"));
   EXPECT_THAT(messages[3], HasSubstr("planner.task.transit_clearance"));
-  EXPECT_THAT(messages[4], HasSubstr("rest_pos"));
+  EXPECT_THAT(messages[4], HasSubstr("s.yaml:10:21: error: planner.task.push_clearance"));
+  EXPECT_THAT(messages[5], HasSubstr("rest_pos"));
 }
 
 TEST(TaskSettings, AnEmptyPrimitiveListIsRefused) {

@@ -75,6 +75,51 @@ TEST(PushEvaluation, RejectionsSayWhy) {
   EXPECT_EQ(miss.reason, "the hand does not touch 'can' within 0.100 m");
 }
 
+// With a push clearance, what the push moves keeps it from what it did not start that close to:
+// a mug 0.5 mm beyond where the can stops passes without one and is too close with 1 mm.
+TEST(PushEvaluation, APushClearanceKeepsWhatItMovesThatFarFromTheRest) {
+  EvaluationRequest predict;
+  predict.predictNextState = true;
+  const ActionOutcome free = push(table(), 0.0, 0.0, 0.10, predict);
+  ASSERT_TRUE(free.feasible) << free.reason;
+  double front = 0.0;
+  for (const auto pressure : table().physics.pressure) {
+    const ObjectOutcome& can = outcomeOf(free, "can", pressure);
+    EXPECT_NEAR(can.final.y(), 0.40, 1e-3);  // straight on: the mug stays on its line
+    front = std::max(front, can.final.x() + 0.03);
+  }
+  Scene mug = table();
+  mug.objects.push_back(
+      {"mug", Circle(0.015), Pose2(front + 0.0005 + 0.015, 0.40, 0.0), false, {}, {}});
+  EXPECT_TRUE(push(mug, 0.0, 0.0, 0.10).feasible);
+  EvaluationRequest clear;
+  clear.pushClearance = 0.001;
+  const ActionOutcome tooClose = push(mug, 0.0, 0.0, 0.10, clear);
+  EXPECT_EQ(tooClose.reasonCode, reason::kPushedObjectCollides);
+  EXPECT_THAT(tooClose.reason, HasSubstr("pushed object 'can' comes within 1.0 mm of 'mug'"));
+}
+
+// Objects that touch before the push are held to touching only: two small cans side by side,
+// both between the fingers, pushed together by the palm stay as close as they were.
+TEST(PushEvaluation, APushClearanceHoldsObjectsThatTouchBeforeThePushToTouchingOnly) {
+  Scene pair = table();
+  pair.objects[1].shape = Circle(0.02);
+  pair.objects[1].X_WO = Pose2(0.30, 0.38, 0.0);
+  pair.objects.push_back({"cup", Circle(0.02), Pose2(0.30, 0.42, 0.0), false, {}, {}});
+  EvaluationRequest clear;
+  clear.pushClearance = 0.001;
+  clear.predictNextState = true;
+  const ActionOutcome e = push(pair, 0.0, 0.02, 0.10, clear);
+  ASSERT_TRUE(e.feasible) << e.reason;
+  for (const auto pressure : pair.physics.pressure) {
+    EXPECT_GT(outcomeOf(e, "can", pressure).final.x(), 0.35);
+    EXPECT_GT(outcomeOf(e, "cup", pressure).final.x(), 0.35);
+  }
+  // Half the clearance apart before the push, they are held to touching too.
+  pair.objects.back().X_WO = Pose2(0.30, 0.4205, 0.0);
+  EXPECT_TRUE(push(pair, 0.0, 0.02, 0.10, clear).feasible);
+}
+
 TEST(PushEvaluation, CandidatesAreEveryOtherObjectTimesTheGridTimesTheDistances) {
   Scene scene = table();
   scene.objects.push_back({"mug", Circle(0.03), Pose2(0.50, 0.40, 0.0), false, {}, {}});

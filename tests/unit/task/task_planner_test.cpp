@@ -108,6 +108,72 @@ TEST(TaskPlanner, ASceneOneGraspSolvesGetsThatGrasp) {
             1e-12);
 }
 
+// The smallest gap the actions of `plan` leave between what they push and an obstacle or
+// another object that were at least `clearance` apart before (each object under each of its
+// distributions; a pushed object along its path where the other stands still, where both move
+// where they end; the object a pick lifts left out). The grasp of a one-step plan is left out.
+double closestNewGap(const Scene& scene, const TaskPlan& plan, double clearance) {
+  double closest = std::numeric_limits<double>::infinity();
+  auto footprint = [&](const ObjectOutcome& o, const Pose2& X_WO) {
+    return RoundedConvex::fromShape(scene.findObject(o.name)->shape, X_WO);
+  };
+  for (std::size_t i = 0; i < plan.steps.size() && plan.steps.size() > 1; ++i) {
+    const PlannedAction& action = plan.steps[i].action;
+    const std::string lifted =
+        action.X_WH_place ? scene.objects[action.candidate.object].name : std::string();
+    for (const ObjectOutcome& a : action.predicted) {
+      if (!a.moved || a.name == lifted) continue;
+      auto consider = [&](const RoundedConvex& before, const std::vector<RoundedConvex>& after,
+                          bool alongThePath) {
+        if (separation(footprint(a, a.initial), before) < clearance) return;
+        for (const RoundedConvex& other : after) {
+          closest = std::min(closest, separation(footprint(a, a.final), other));
+          if (!alongThePath) continue;
+          for (const Pose2& X_WO : a.path) {
+            closest = std::min(closest, separation(footprint(a, X_WO), other));
+          }
+        }
+      };
+      for (const Obstacle& obstacle : scene.obstacles) {
+        const RoundedConvex region = RoundedConvex::fromShape(obstacle.shape, obstacle.X_WO);
+        consider(region, {region}, true);
+      }
+      for (const ObjectOutcome& b : action.predicted) {
+        if (b.name == a.name || b.name == lifted) continue;
+        consider(footprint(b, b.initial), {footprint(b, b.final)}, !b.moved);
+      }
+    }
+  }
+  return closest;
+}
+
+// Every action a later one builds on leaves what it pushed the push clearance from everything
+// it did not start that close to; without the clearance, plans on the same shelves leave gaps
+// of less than it.
+TEST(TaskPlanner, ActionsThatLaterOnesBuildOnLeaveThePushClearance) {
+  double withClearance = std::numeric_limits<double>::infinity();
+  double without = std::numeric_limits<double>::infinity();
+  int plans = 0;
+  for (std::uint64_t seed : {3u, 17u}) {
+    DenseShelfOptions shelf;
+    shelf.cylinders = 15;
+    shelf.seed = seed;
+    const Scene scene = generateDenseShelf(shelf);
+    TaskRequest request = requestFor(scene);
+    request.maxActions = 6;
+    ASSERT_EQ(request.pushClearance, 0.001);
+    const TaskResult a = plan(scene, request);
+    request.pushClearance = 0.0;
+    const TaskResult b = plan(scene, request);
+    if (a.plan) withClearance = std::min(withClearance, closestNewGap(scene, *a.plan, 0.001));
+    if (b.plan) without = std::min(without, closestNewGap(scene, *b.plan, 0.001));
+    plans += a.plan && a.plan->steps.size() > 1 ? 1 : 0;
+  }
+  EXPECT_GE(plans, 2);
+  EXPECT_GE(withClearance, 0.001 - kPredictionOverlapTolerance - 1e-9);
+  EXPECT_LT(without, 0.001);
+}
+
 TEST(TaskPlanner, Fig12aTouchingObjectsArePushedApartFirst) {
   const Scene scene = bundled("task_fig12a_touching.yaml");
   const TaskResult result = plan(scene, requestFor(scene));

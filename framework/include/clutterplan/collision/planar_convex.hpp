@@ -117,6 +117,7 @@ CLUTTERPLAN_API double separation(const RoundedConvex& a, const RoundedConvex& b
 
 /// True if the regions overlap by more than `tolerance`: their cores come closer than
 /// ra + rb − tolerance, or (polygon cores) intersect with penetration deeper than `tolerance`.
+/// A negative tolerance asks whether they come closer than −tolerance.
 CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b,
                                         double tolerance);
 

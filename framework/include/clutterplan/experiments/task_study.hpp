@@ -25,11 +25,12 @@ struct TaskStudyOptions {
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
   /// The single-action baseline (set up; grasps the target), planned as `plan` does.
   std::shared_ptr<const ActionPrimitive> single;
-  int maxActions = 6;               ///< TaskRequest::maxActions
-  double timeBudgetS = 10.0;        ///< TaskRequest::timeBudgetS [s]
-  long nodeBudget = 200;            ///< TaskRequest::nodeBudget
-  int threads = 1;                  ///< per plan (one scene at a time: timings are the point)
-  BenchPushModelFactory pushModel;  ///< empty: the engine
+  int maxActions = 6;         ///< TaskRequest::maxActions
+  double timeBudgetS = 10.0;  ///< TaskRequest::timeBudgetS [s]
+  long nodeBudget = 200;      ///< TaskRequest::nodeBudget
+  int threads = 1;            ///< per plan (one scene at a time: timings are the point)
+  double pushClearance = TaskSettings{}.pushClearance;  ///< TaskRequest::pushClearance [m]
+  BenchPushModelFactory pushModel;                      ///< empty: the engine
   /// Replays a found plan with a cross-checker (checkTaskPlan) and says whether it agrees;
   /// empty: no check column.
   std::function<bool(const Scene&, const TaskPlan&)> check;

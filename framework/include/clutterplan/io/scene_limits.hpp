@@ -44,5 +44,7 @@ inline constexpr int kMaxTaskActions = 8;
 inline constexpr double kMaxTaskTimeBudgetS = 3600.0;
 /// Largest clearance transits keep (planner.task.transit_clearance) [m].
 inline constexpr double kMaxTransitClearance = 0.05;
+/// Largest clearance pushed objects keep (planner.task.push_clearance) [m].
+inline constexpr double kMaxPushClearance = 0.01;
 
 }  // namespace clutterplan::limits

@@ -25,6 +25,11 @@ struct EvaluationRequest {
   /// Also predict the state after the action (ActionOutcome::next) when it is feasible, from
   /// predictions the model stands by alone (no bounded lookups).
   bool predictNextState = false;
+  /// Objects the action pushes must keep at least this far from every obstacle and every other
+  /// object [m], except from those they start within it of (objects touching before the push
+  /// are held to touching only). A task planner asks for it where later actions build on the
+  /// predicted state: a prediction's error then does not make objects it leaves apart touch.
+  double pushClearance = 0.0;
 };
 
 /// Which object a primitive's actions are aimed at.
@@ -51,8 +56,8 @@ struct PrimitiveCapabilities {
 /// the class: the constructor passes it to ActionPrimitive and CLUTTERPLAN_PRIMITIVE_PLUGIN
 /// reads it.
 struct PrimitiveInfo {
-  const char* name;         ///< unique, used in scene files and on the command line
-  const char* description;  ///< one sentence for `clutterplan plugins`
+  const char* name;                    ///< unique, used in scene files and on the command line
+  const char* description;             ///< one sentence for `clutterplan plugins`
   PrimitiveCapabilities capabilities;  ///< what its actions may do
 };
 

@@ -25,6 +25,9 @@ struct GraspPolicy {
   /// rows (PushOptions::allowBounded), and evaluate again with the engine answering those
   /// lookups only where the bound cannot decide (docs/primitives.md, "Bounded lookups").
   bool boundedLookups = true;
+  /// Pushed objects keep at least this far from everything they did not start within it of
+  /// [m]; evaluations take the larger of this and EvaluationRequest::pushClearance.
+  double pushClearance = 0.0;
 };
 
 /// The region a bounded prediction allows (LazyPushResult::bounded): the hull of the outline

@@ -12,7 +12,7 @@
 
 #include "clutterplan/core/version_config.hpp"
 
-#define CLUTTERPLAN_PLUGIN_ABI_VERSION 9u
+#define CLUTTERPLAN_PLUGIN_ABI_VERSION 10u
 #define CLUTTERPLAN_PLUGIN_ENTRY_SYMBOL "clutterplan_plugin_info"
 #define CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE "primitive"
 #define CLUTTERPLAN_PLUGIN_KIND_CHECKER "checker"
@@ -35,22 +35,22 @@ typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();
 }
 
 // Shared body of the plugin-defining macros below.
-#define CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(Base, Class, kindName, pluginName, pluginDescription)   \
-  static_assert(std::is_base_of_v<Base, Class>,                                               \
-                "clutterplan plugin: " #Class " must derive from " #Base);                    \
-  static_assert(std::is_default_constructible_v<Class>,                                       \
-                "clutterplan plugin: " #Class " must be default constructible");              \
-  extern "C" __attribute__((visibility("default"))) const ClutterplanPluginInfo*              \
-  clutterplan_plugin_info() {                                                                 \
-    static const ClutterplanPluginInfo info = {                                               \
-        CLUTTERPLAN_PLUGIN_ABI_VERSION,                                                       \
-        kindName,                                                                             \
-        pluginName,                                                                           \
-        pluginDescription,                                                                    \
-        CLUTTERPLAN_FRAMEWORK_VERSION,                                                        \
-        []() -> void* { return static_cast<Base*>(new Class()); },                            \
-        [](void* p) { delete static_cast<Base*>(p); }};                                       \
-    return &info;                                                                             \
+#define CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(Base, Class, kindName, pluginName, pluginDescription) \
+  static_assert(std::is_base_of_v<Base, Class>,                                                \
+                "clutterplan plugin: " #Class " must derive from " #Base);                     \
+  static_assert(std::is_default_constructible_v<Class>,                                        \
+                "clutterplan plugin: " #Class " must be default constructible");               \
+  extern "C" __attribute__((visibility("default"))) const ClutterplanPluginInfo*               \
+  clutterplan_plugin_info() {                                                                  \
+    static const ClutterplanPluginInfo info = {                                                \
+        CLUTTERPLAN_PLUGIN_ABI_VERSION,                                                        \
+        kindName,                                                                              \
+        pluginName,                                                                            \
+        pluginDescription,                                                                     \
+        CLUTTERPLAN_FRAMEWORK_VERSION,                                                         \
+        []() -> void* { return static_cast<Base*>(new Class()); },                             \
+        [](void* p) { delete static_cast<Base*>(p); }};                                        \
+    return &info;                                                                              \
   }
 
 /// Defines the entry point of a plugin providing one action primitive `Class`: default
@@ -64,6 +64,6 @@ typedef const ClutterplanPluginInfo* (*ClutterplanPluginEntry)();
 
 /// Defines the entry point of a plugin providing one cross-checker `Class` (default
 /// constructible, derived from clutterplan::PlanChecker, whose name() returns `pluginName`).
-#define CLUTTERPLAN_CHECKER_PLUGIN(Class, pluginName, pluginDescription)                    \
-  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::PlanChecker, Class,                       \
+#define CLUTTERPLAN_CHECKER_PLUGIN(Class, pluginName, pluginDescription) \
+  CLUTTERPLAN_DEFINE_PLUGIN_ENTRY_(::clutterplan::PlanChecker, Class,    \
                                    CLUTTERPLAN_PLUGIN_KIND_CHECKER, pluginName, pluginDescription)

@@ -36,9 +36,9 @@ struct PoseUncertainty {
 
 /// A movable object: its footprint, its pose, and how well that pose is known.
 struct CLUTTERPLAN_API SceneObject {
-  std::string name;  ///< unique among the scene's objects and obstacles
-  Shape shape;       ///< footprint in the object frame, as the planner takes it (see givenShape)
-  Pose2 X_WO;  ///< pose of the object frame (origin at the COM) in the world
+  std::string name;     ///< unique among the scene's objects and obstacles
+  Shape shape;          ///< footprint in the object frame, as the planner takes it (see givenShape)
+  Pose2 X_WO;           ///< pose of the object frame (origin at the COM) in the world
   bool target = false;  ///< the object to grasp; exactly one per valid scene
   /// Standard deviations of the pose estimate; none for a pose taken as exact. Planned for only
   /// when planner.uncertaintySamples is above 0.
@@ -132,6 +132,9 @@ struct CLUTTERPLAN_API TaskSettings {
   /// Where the hand waits before the first action (X_WH); default: defaultRestPose(scene).
   std::optional<Pose2> restPose;
   double transitClearance = 0.005;  ///< distance transits keep from everything [m]
+  /// Distance pushed objects keep from everything they did not start within it of, in every
+  /// action a later one builds on (TaskRequest::pushClearance) [m].
+  double pushClearance = 0.001;
   /// Where a primitive that lifts an object may set it down (`pick_place`); default:
   /// defaultPlaceRegion(scene) (task_defaults.hpp).
   std::optional<WorldRect> placeRegion;
@@ -139,11 +142,11 @@ struct CLUTTERPLAN_API TaskSettings {
 
 /// The planner's search space and settings, the scene's `planner` section.
 struct CLUTTERPLAN_API PlannerParams {
-  SampleRange approachDeg{0.0, 350.0, 10.0};       ///< approach directions in the world frame [deg]
-  SampleRange lateralOffset{-0.06, 0.06, 0.01};    ///< relative to the target's COM [m]
-  int uncertaintySamples = 0;                      ///< pose samples per uncertain object
-  std::uint64_t seed = 1;                          ///< every random choice flows from it
-  std::string primitive = "clutter_grasp";         ///< what `clutterplan plan` runs by default
+  SampleRange approachDeg{0.0, 350.0, 10.0};     ///< approach directions in the world frame [deg]
+  SampleRange lateralOffset{-0.06, 0.06, 0.01};  ///< relative to the target's COM [m]
+  int uncertaintySamples = 0;                    ///< pose samples per uncertain object
+  std::uint64_t seed = 1;                        ///< every random choice flows from it
+  std::string primitive = "clutter_grasp";       ///< what `clutterplan plan` runs by default
   /// Per-primitive parameter values: primitive name → parameter name → value as written.
   std::map<std::string, std::map<std::string, RawParameter>> params;
   TaskSettings task;  ///< `planner.task`, for the task planner
@@ -183,10 +186,10 @@ CLUTTERPLAN_API std::optional<PlannedFootprint> plannedFootprint(const Shape& gi
 
 /// What simplifyFootprints did to one footprint.
 struct FootprintSimplification {
-  std::string path;  ///< "objects[2]" or "obstacles[0]"
+  std::string path;                 ///< "objects[2]" or "obstacles[0]"
   std::size_t givenVertices = 0;    ///< vertices of the polygon as given
   std::size_t plannedVertices = 0;  ///< vertices of its simplification
-  double error = 0.0;  ///< [m]
+  double error = 0.0;               ///< [m]
 };
 
 /// Gives every object and obstacle whose polygon has more vertices than the planner takes its

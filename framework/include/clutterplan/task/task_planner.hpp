@@ -33,6 +33,10 @@ struct TaskRequest {
   std::uint64_t seed = 1;  ///< orders the candidates and seeds the transits
   Pose2 X_WH_rest;         ///< where the hand starts (defaultRestPose)
   double transitClearance = 0.005;  ///< transits keep this far from everything [m]
+  /// Objects an action pushes keep this far from everything they did not start within it of
+  /// (EvaluationRequest::pushClearance), in every action but a grasp of the initial state: the
+  /// next action then starts from a state a prediction's error does not change into contact [m].
+  double pushClearance = 0.001;
   /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
   /// take tens; one that fails costs all of them.
   int transitIterations = 500;
