@@ -84,8 +84,7 @@ class MoverSweep {
       moversOf_[m.object].push_back(i);
     }
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
-    // prediction.
-    // Both footprints of a pair of movers are grown by the clearance.
+    // prediction. Both footprints of a pair that is checked are grown by the clearance.
     for (std::size_t m = 0; m < moving.size(); ++m) {
       for (std::size_t n = m + 1; n < moving.size(); ++n) {
         const RoundedConvex& a = context.objectRegion(moving[m].object, moving[m].sample);
