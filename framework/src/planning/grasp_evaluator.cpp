@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <utility>
 
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
@@ -19,12 +21,14 @@ using detail::advanced;
 // The hand's parts at one yaw, to be placed at many translations along the approach (the
 // back-up search): each part's rotation and offset are composed once, with the numbers that
 // composing X_WH * X_HS at every step would give. What a part can meet anywhere along the
-// searched stretch is gathered from the broad phase once, so each step tests only those.
+// searched stretch is gathered from the broad phase once, each with the translations of the hand
+// (from the stretch's start) at which the part's box can meet its box, so each step places and
+// tests only the parts and footprints that may meet there.
 class HandAtYaw {
  public:
   /// The parts along p_WH from `from` to `to` (the back-up search's two ends).
   HandAtYaw(const PlanningContext& context, const Pose2& X_WH, const Vec2& from, const Vec2& to)
-      : context_(context) {
+      : context_(context), from_(from) {
     std::vector<int> ids;
     RoundedConvex region;
     for (const auto& part : context.handOutlines()) {
@@ -34,28 +38,39 @@ class HandAtYaw {
            Pose2(0.0, 0.0, wrapAngle(X_WH.yaw() + part.X_HS.yaw())),
            {}};
       Aabb stretch;
+      Aabb atFrom;
       for (const Vec2& end : {from, to}) {
         p.outline->placeInto(p.rotation, p.offset + end, region);
         stretch.extend(region.bounds());
+        if (end == from) atFrom = region.bounds();
       }
       context.staticGrid().query(stretch, ids);
-      p.candidates = ids;
+      for (int id : ids) {
+        // The part's box moved by δ from `from` meets the other's for δ in this box (grown by
+        // far more than rounding moves a placed vertex, so that it never leaves a meeting out).
+        const Aabb& other = regionOf(id).bounds();
+        constexpr double kSlack = 1e-9;
+        Aabb shifts{other.min - atFrom.max - Vec2::Constant(kSlack),
+                    other.max - atFrom.min + Vec2::Constant(kSlack)};
+        p.candidates.push_back({shifts, id});
+      }
     }
   }
 
-  /// True if some part with the hand at p_WH overlaps an obstacle or an object sample.
+  /// True if some part with the hand at p_WH overlaps an obstacle or an object sample. The last
+  /// meeting found is tried first: the search steps through poses that overlap the same thing.
   bool overlapsAnything(const Vec2& p_WH) const {
-    RoundedConvex region;
+    const Vec2 shift = p_WH - from_;
+    placedPart_ = nullptr;
+    if (last_ &&
+        meets(parts_[last_->first], parts_[last_->first].candidates[last_->second], p_WH, shift)) {
+      return true;
+    }
     for (int p = 0; p < count_; ++p) {
       const Part& part = parts_[static_cast<std::size_t>(p)];
-      part.outline->placeInto(part.rotation, part.offset + p_WH, region);
-      for (int id : part.candidates) {
-        const RoundedConvex& other = id < context_.obstacleCount()
-                                         ? context_.obstacleRegion(static_cast<std::size_t>(id))
-                                         : context_.objectRegion(context_.sampleOfId(id).object,
-                                                                 context_.sampleOfId(id).sample);
-        if (region.bounds().overlaps(other.bounds()) &&
-            overlapsDeeperThan(region, other, kContactTolerance)) {
+      for (std::size_t c = 0; c < part.candidates.size(); ++c) {
+        if (meets(part, part.candidates[c], p_WH, shift)) {
+          last_ = {static_cast<std::size_t>(p), c};
           return true;
         }
       }
@@ -64,15 +79,46 @@ class HandAtYaw {
   }
 
  private:
+  struct Candidate {
+    Aabb shifts;  // translations of the hand from `from` at which the boxes can meet
+    int id;       // staticGrid() id
+  };
   struct Part {
     const ShapeOutline* outline;
-    Vec2 offset;                  // R_WH · p_HS
-    Pose2 rotation;               // yaw of X_WS
-    std::vector<int> candidates;  // what the part's broad phase finds along the stretch
+    Vec2 offset;                        // R_WH · p_HS
+    Pose2 rotation;                     // yaw of X_WS
+    std::vector<Candidate> candidates;  // what the part's broad phase finds along the stretch
   };
+
+  const RoundedConvex& regionOf(int id) const {
+    return id < context_.obstacleCount() ? context_.obstacleRegion(static_cast<std::size_t>(id))
+                                         : context_.objectRegion(context_.sampleOfId(id).object,
+                                                                 context_.sampleOfId(id).sample);
+  }
+
+  // Whether `part` with the hand at p_WH overlaps candidate `c`; the part is placed on first
+  // need (placedPart_ is reset for each p_WH by the caller).
+  bool meets(const Part& part, const Candidate& c, const Vec2& p_WH, const Vec2& shift) const {
+    if (shift.x() < c.shifts.min.x() || shift.x() > c.shifts.max.x() ||
+        shift.y() < c.shifts.min.y() || shift.y() > c.shifts.max.y()) {
+      return false;
+    }
+    if (&part != placedPart_) {
+      part.outline->placeInto(part.rotation, part.offset + p_WH, region_);
+      placedPart_ = &part;
+    }
+    const RoundedConvex& other = regionOf(c.id);
+    return region_.bounds().overlaps(other.bounds()) &&
+           overlapsDeeperThan(region_, other, kContactTolerance);
+  }
+
   const PlanningContext& context_;
+  Vec2 from_;
   std::array<Part, kMaxHandParts> parts_{};
   int count_ = 0;
+  mutable std::optional<std::pair<std::size_t, std::size_t>> last_;  // (part, candidate)
+  mutable RoundedConvex region_;              // placedPart_ at the pose being tested
+  mutable const Part* placedPart_ = nullptr;  // the part region_ holds, if any
 };
 
 }  // namespace
