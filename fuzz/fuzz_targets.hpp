@@ -133,6 +133,7 @@ inline void refinedRowsReader(const std::uint8_t* data, std::size_t size) {
   static const PushTableInputs inputs = fuzzTableInputs();
   static const ScratchFile tableFile("refined_table.cpdb");
   static const ScratchFile rowsFile("refined_rows.cpdr");
+  static const ScratchFile copyFile("refined_rows_copy.cpdr");
   static const auto valid = [] {
     const auto table = PushTable::build(inputs);
     table->save(tableFile.path());
@@ -160,6 +161,8 @@ inline void refinedRowsReader(const std::uint8_t* data, std::size_t size) {
           .poseAt(0.04);
     }
   }
+  // The rows not needed are written back as they were read.
+  table->saveRefinedRows(copyFile.path());
 }
 
 }  // namespace clutterplan::fuzz

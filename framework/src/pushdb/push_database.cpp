@@ -93,11 +93,13 @@ int PushDatabase::saveRefinedRows() {
   std::string firstFailure;
   for (auto& [key, refined] : refinedFiles_) {
     const PushTable& table = *tables_.at(key);
-    const std::size_t held = table.refinedRowsHeld();
-    if (held == refined.savedRows) continue;
+    // Rows simulated since the file was read or written: new ones, or ones that replace a row
+    // of the file that did not decode.
+    const std::size_t made = table.refinedRowsMade();
+    if (made == refined.savedRows) continue;
     try {
       table.saveRefinedRows(refined.file);
-      refined.savedRows = held;
+      refined.savedRows = made;
       ++written;
     } catch (const std::exception& e) {
       if (failed++ == 0) firstFailure = fmt::format("'{}': {}", refined.file.string(), e.what());
@@ -164,7 +166,7 @@ PushCacheEntry PushDatabase::entry(const PushTableInputs& inputs) {
     // The rows between the table's that earlier runs simulated, if they kept any.
     RefinedFile refined{refinedRowsFile(out.file), 0};
     if (auto problem = out.table->loadRefinedRows(refined.file)) spdlog::warn("{}", *problem);
-    refined.savedRows = out.table->refinedRowsHeld();
+    refined.savedRows = out.table->refinedRowsMade();
     refinedFiles_.emplace(std::make_pair(key.low, key.high), std::move(refined));
   }
   tables_.emplace(std::make_pair(key.low, key.high), out.table);

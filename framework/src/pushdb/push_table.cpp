@@ -601,11 +601,15 @@ std::optional<std::string> PushTable::loadRefinedRows(const std::filesystem::pat
     return problem(
         fmt::format("{} bytes, more than the {} a file may have", size, kMaxRefinedFileBytes));
   }
-  std::vector<std::byte> bytes(static_cast<std::size_t>(size));
+  // Kept by the rows, which are decoded from it when first needed; not zeroed first.
+  std::shared_ptr<std::byte[]> bytes(new std::byte[static_cast<std::size_t>(size)]);
   std::ifstream in(file, std::ios::binary);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  in.read(reinterpret_cast<char*>(bytes.get()), static_cast<std::streamsize>(size));
   if (!in) return problem("it could not be read whole");
-  if (auto why = refined_->absorb(bytes, key_.low, key_.high)) return problem(*why);
+  if (auto why = refined_->absorb(std::move(bytes), static_cast<std::size_t>(size), key_.low,
+                                  key_.high, file.string())) {
+    return problem(*why);
+  }
   return std::nullopt;
 }
 

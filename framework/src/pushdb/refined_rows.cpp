@@ -1,6 +1,7 @@
 #include "pushdb/refined_rows.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <array>
 #include <chrono>
@@ -58,10 +59,11 @@ std::atomic<RefinedRows::Row*>* RefinedRows::slots(int level) const {
   return rows;
 }
 
-RefinedRows::Row* RefinedRows::install(std::atomic<Row*>& slot, std::unique_ptr<Row> row) const {
+RefinedRows::Row* RefinedRows::install(std::atomic<Row*>& slot, std::unique_ptr<Row> row,
+                                       bool count) const {
   Row* held = nullptr;
   if (slot.compare_exchange_strong(held, row.get(), std::memory_order_acq_rel)) {
-    held_.fetch_add(1, std::memory_order_relaxed);
+    if (count) held_.fetch_add(1, std::memory_order_relaxed);
     return row.release();
   }
   return held;  // another thread's copy of the same row came first
@@ -72,9 +74,23 @@ RowData RefinedRows::at(int level, int j, int k) const {
       level >= 1 && level <= kMaxLevel && j >= 0 && j < levelYCount(yCount_, level) && k >= 0 &&
           k < levelYawCount(yawCount_, level),
       fmt::format("refined row ({}, {}) of level {} is off the grid", j, k, level));
-  std::atomic<Row*>& slot =
-      slots(level)[static_cast<std::size_t>(j) * levelYawCount(yawCount_, level) + k];
+  const std::size_t index = static_cast<std::size_t>(j) * levelYawCount(yawCount_, level) + k;
+  std::atomic<Row*>& slot = slots(level)[index];
   Row* row = slot.load(std::memory_order_acquire);
+  if (row == nullptr) {
+    // A row read from a file is checked the first time it is needed; one that does not decode
+    // is made again.
+    if (const std::byte* stored = storedRow(level, index)) {
+      if (auto read = rowFromFile(stored)) {
+        row = install(slot, std::move(read), false);
+      } else if (!warnedBadRow_.exchange(true)) {
+        spdlog::warn(
+            "refined rows '{}': row ({}, {}) of level {} does not decode; it is simulated "
+            "again, and a push database writes the file again",
+            source_, j, k, level);
+      }
+    }
+  }
   if (row == nullptr) {
     const auto start = std::chrono::steady_clock::now();
     const double scale = 1.0 / static_cast<double>(1 << level);
@@ -82,7 +98,7 @@ RowData RefinedRows::at(int level, int j, int k) const {
     auto made = std::make_unique<Row>(Row{
         simulateRow(simulator, region_, inputs_, yMin_ + j * yStep_ * scale, k * yawStep_ * scale),
         PushTable::Storage::nextSerial()});
-    row = install(slot, std::move(made));
+    row = install(slot, std::move(made), storedRow(level, index) == nullptr);
     made_.fetch_add(1, std::memory_order_relaxed);
     nanoseconds_.fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(
                                std::chrono::steady_clock::now() - start)
@@ -144,12 +160,21 @@ std::string RefinedRows::serialize(std::uint64_t keyLow, std::uint64_t keyHigh) 
   std::uint64_t rows = 0;
   for (int level = 1; level <= kMaxLevel; ++level) {
     const std::atomic<Row*>* slots = levels_[static_cast<std::size_t>(level)].load();
-    if (slots == nullptr) continue;
+    const auto& stored = stored_[static_cast<std::size_t>(level)];
+    if (slots == nullptr && stored.empty()) continue;
     const int yaws = levelYawCount(yawCount_, level);
     const std::size_t n = static_cast<std::size_t>(levelYCount(yCount_, level)) * yaws;
     for (std::size_t i = 0; i < n; ++i) {
-      const Row* row = slots[i].load(std::memory_order_acquire);
-      if (row == nullptr) continue;
+      const Row* row = slots != nullptr ? slots[i].load(std::memory_order_acquire) : nullptr;
+      if (row == nullptr) {
+        // Read from a file and not needed since: its bytes as they were (checked when read).
+        if (const std::byte* bytes = storedRow(level, i)) {
+          payload.append(reinterpret_cast<const char*>(bytes), storedSize(bytes));
+          padTo8(payload);
+          ++rows;
+        }
+        continue;
+      }
       const CodedRow& coded = row->built.coded;
       append(payload,
              RefinedPlace{static_cast<std::uint32_t>(level), static_cast<std::uint32_t>(i / yaws),
@@ -183,11 +208,13 @@ std::string RefinedRows::serialize(std::uint64_t keyLow, std::uint64_t keyHigh) 
   return out;
 }
 
-std::optional<std::string> RefinedRows::absorb(std::span<const std::byte> bytes,
-                                               std::uint64_t keyLow, std::uint64_t keyHigh) const {
+std::optional<std::string> RefinedRows::absorb(std::shared_ptr<const std::byte[]> file,
+                                               std::size_t size, std::uint64_t keyLow,
+                                               std::uint64_t keyHigh, std::string source) const {
+  const std::byte* bytes = file.get();
   RefinedHeader h{};
-  if (bytes.size() < sizeof h) return "shorter than its header";
-  std::memcpy(&h, bytes.data(), sizeof h);
+  if (size < sizeof h) return "shorter than its header";
+  std::memcpy(&h, bytes, sizeof h);
   if (std::memcmp(h.magic, kRefinedMagic, sizeof h.magic) != 0) return "not a refined-rows file";
   if (h.endianProbe != kEndianProbe) return "written on a machine of the other byte order";
   if (h.formatVersion != kRefinedFormatVersion) {
@@ -195,25 +222,26 @@ std::optional<std::string> RefinedRows::absorb(std::span<const std::byte> bytes,
   }
   if (h.headerChecksum != headerChecksum(h)) return "header checksum mismatch";
   if (h.keyLow != keyLow || h.keyHigh != keyHigh) return "for another table";
-  if (h.payloadSize != bytes.size() - sizeof h) {
-    return fmt::format("{} bytes, the header says {}", bytes.size(), sizeof h + h.payloadSize);
+  if (h.payloadSize != size - sizeof h) {
+    return fmt::format("{} bytes, the header says {}", size, sizeof h + h.payloadSize);
   }
-  const std::byte* payload = bytes.data() + sizeof h;
+  const std::byte* payload = bytes + sizeof h;
   if (hash64(payload, h.payloadSize) != h.payloadChecksum) return "payload checksum mismatch";
-  // Every record is checked before any row is taken: a row read is as trusted as a stored one.
+  // Every record's place and sizes are checked before any row is taken; its samples are
+  // decoded the first time a lookup needs the row (rowFromFile), as most rows of a file are
+  // not needed in one run.
   const auto maxSamples = static_cast<std::uint64_t>(
       std::lround(inputs_.grid.distance / inputs_.grid.sampleSpacing) + 1);
-  std::vector<std::tuple<int, std::size_t, std::unique_ptr<Row>>> rows;
+  std::vector<std::tuple<int, std::size_t, const std::byte*>> rows;
   std::size_t at = 0;
-  std::array<SampleRecord, kBlockSamples> decoded{};
   for (std::uint64_t r = 0; r < h.rowCount; ++r) {
     const auto bad = [r](const char* what) { return fmt::format("row {}: {}", r, what); };
     RefinedPlace place{};
-    auto row = std::make_unique<Row>();
-    RowRecord& record = row->built.record;
+    RowRecord record{};
     if (h.payloadSize - at < sizeof place + sizeof record) return bad("truncated");
-    std::memcpy(&place, payload + at, sizeof place);
-    std::memcpy(&record, payload + at + sizeof place, sizeof record);
+    const std::byte* start = payload + at;
+    std::memcpy(&place, start, sizeof place);
+    std::memcpy(&record, start + sizeof place, sizeof record);
     at += sizeof place + sizeof record;
     const int level = static_cast<int>(std::min<std::uint32_t>(place.level, 1u << 30));
     if (level < 1 || level > kMaxLevel) return bad("level out of range");
@@ -230,36 +258,70 @@ std::optional<std::string> RefinedRows::absorb(std::span<const std::byte> bytes,
         (contact && (record.firstPart == 0 || record.firstPart > inputs_.hand.parts().size()))) {
       return bad("inconsistent record");
     }
-    const std::uint64_t size = blocks * sizeof(BlockRecord) + place.streamSize;
-    if (h.payloadSize - at < size) return bad("truncated");
-    CodedRow& coded = row->built.coded;
-    coded.blocks.resize(blocks);
-    if (blocks > 0) std::memcpy(coded.blocks.data(), payload + at, blocks * sizeof(BlockRecord));
-    const auto* stream =
-        reinterpret_cast<const std::uint8_t*>(payload + at + blocks * sizeof(BlockRecord));
-    coded.stream.assign(stream, stream + place.streamSize);
-    at += size;
+    const std::uint64_t rest = blocks * sizeof(BlockRecord) + place.streamSize;
+    if (h.payloadSize - at < rest) return bad("truncated");
+    at += rest;
     at += (8 - at % 8) % 8;
     if (at > h.payloadSize) return bad("truncated");
-    std::size_t next = 0;
-    for (std::uint64_t b = 0; b < blocks; ++b) {
-      const auto count = static_cast<std::uint32_t>(
-          std::min<std::uint64_t>(kBlockSamples, record.sampleCount - b * kBlockSamples));
-      if (coded.blocks[b].streamOffset != next) return bad("blocks out of order");
-      const std::size_t used = decodeBlock(coded.blocks[b], count, coded.stream.data() + next,
-                                           coded.stream.size() - next, decoded.data());
-      if (used == 0 && count > 1) return bad("samples that do not decode");
-      next += used;
-    }
-    if (next != coded.stream.size()) return bad("residual bytes that no block uses");
-    row->serial = PushTable::Storage::nextSerial();
     const std::size_t index =
         static_cast<std::size_t>(place.j) * levelYawCount(yawCount_, level) + place.k;
-    rows.emplace_back(level, index, std::move(row));
+    rows.emplace_back(level, index, start);
   }
   if (at != h.payloadSize) return "bytes after the last row";
-  for (auto& [level, index, row] : rows) install(slots(level)[index], std::move(row));
+  for (const auto& [level, index, start] : rows) {
+    auto& stored = stored_[static_cast<std::size_t>(level)];
+    const std::atomic<Row*>* made = levels_[static_cast<std::size_t>(level)].load();
+    if (made != nullptr && made[index].load(std::memory_order_acquire) != nullptr) continue;
+    if (stored.empty()) {
+      stored.assign(static_cast<std::size_t>(levelYCount(yCount_, level)) *
+                        static_cast<std::size_t>(levelYawCount(yawCount_, level)),
+                    nullptr);
+    }
+    if (stored[index] != nullptr) continue;  // rows already held are kept
+    stored[index] = start;
+    held_.fetch_add(1, std::memory_order_relaxed);
+  }
+  files_.push_back(std::move(file));
+  source_ = std::move(source);
   return std::nullopt;
+}
+
+std::size_t RefinedRows::storedSize(const std::byte* bytes) {
+  RefinedPlace place{};
+  std::memcpy(&place, bytes, sizeof place);
+  return sizeof place + sizeof(RowRecord) + place.blockCount * sizeof(BlockRecord) +
+         place.streamSize;
+}
+
+std::unique_ptr<RefinedRows::Row> RefinedRows::rowFromFile(const std::byte* bytes) const {
+  RefinedPlace place{};
+  auto row = std::make_unique<Row>();
+  RowRecord& record = row->built.record;
+  std::memcpy(&place, bytes, sizeof place);
+  std::memcpy(&record, bytes + sizeof place, sizeof record);
+  CodedRow& coded = row->built.coded;
+  coded.blocks.resize(place.blockCount);
+  const std::byte* blocks = bytes + sizeof place + sizeof record;
+  if (place.blockCount > 0) {
+    std::memcpy(coded.blocks.data(), blocks, place.blockCount * sizeof(BlockRecord));
+  }
+  const auto* stream =
+      reinterpret_cast<const std::uint8_t*>(blocks + place.blockCount * sizeof(BlockRecord));
+  coded.stream.assign(stream, stream + place.streamSize);
+  std::array<SampleRecord, kBlockSamples> decoded{};
+  std::size_t next = 0;
+  for (std::uint64_t b = 0; b < place.blockCount; ++b) {
+    const auto count = static_cast<std::uint32_t>(
+        std::min<std::uint64_t>(kBlockSamples, record.sampleCount - b * kBlockSamples));
+    if (coded.blocks[b].streamOffset != next) return nullptr;  // blocks out of order
+    const std::size_t used = decodeBlock(coded.blocks[b], count, coded.stream.data() + next,
+                                         coded.stream.size() - next, decoded.data());
+    if (used == 0 && count > 1) return nullptr;  // samples that do not decode
+    next += used;
+  }
+  if (next != coded.stream.size()) return nullptr;  // residual bytes that no block uses
+  row->serial = PushTable::Storage::nextSerial();
+  return row;
 }
 
 }  // namespace clutterplan::pushdb_detail

@@ -41,10 +41,15 @@ class RefinedRows {
   /// Every row held (made or read), as the bytes of a refined-rows file for the table with this
   /// key (docs/pushdb.md, "Refined rows"). Safe while other threads make rows.
   std::string serialize(std::uint64_t keyLow, std::uint64_t keyHigh) const;
-  /// Takes the rows of a refined-rows file's bytes: all of them, or none and why not (the file is
-  /// not one, is for another table, is truncated or corrupt). Rows already held are kept.
-  std::optional<std::string> absorb(std::span<const std::byte> bytes, std::uint64_t keyLow,
-                                    std::uint64_t keyHigh) const;
+  /// Takes the rows of a refined-rows file's bytes (`size` of them, kept while the rows are
+  /// held): all of them, or none and why not (the file is not one, is for another table, is
+  /// truncated or corrupt, a record's place or sizes do not fit). A row's samples are decoded
+  /// the first time at() needs it; one that does not decode is simulated instead, with one
+  /// warning naming `source`. Rows already held are kept. Not concurrent with at() or
+  /// serialize() (a table takes its file when it is loaded).
+  std::optional<std::string> absorb(std::shared_ptr<const std::byte[]> file, std::size_t size,
+                                    std::uint64_t keyLow, std::uint64_t keyHigh,
+                                    std::string source) const;
   /// Rows held, made or read.
   std::size_t held() const { return held_.load(std::memory_order_relaxed); }
   /// Rows simulated so far (every level), and the time their simulations took (summed over
@@ -58,6 +63,15 @@ class RefinedRows {
     std::uint64_t serial;
   };
   std::atomic<Row*>* slots(int level) const;
+  // The record of row `index` of `level` in a file taken by absorb(), or null.
+  const std::byte* storedRow(int level, std::size_t index) const {
+    const auto& stored = stored_[static_cast<std::size_t>(level)];
+    return stored.empty() ? nullptr : stored[index];
+  }
+  // The bytes of a file's record without its padding.
+  static std::size_t storedSize(const std::byte* record);
+  // The row of a file's record, or null if its samples do not decode.
+  std::unique_ptr<Row> rowFromFile(const std::byte* record) const;
 
   const PushTableInputs& inputs_;
   const ContactRegion& region_;
@@ -69,8 +83,15 @@ class RefinedRows {
   double c_;  // the limit surface's radius
   std::optional<GraspRegion> grasp_;
   mutable std::array<std::atomic<std::atomic<Row*>*>, kMaxLevel + 1> levels_{};
-  // Installs a row in its slot unless one is there; returns the row held.
-  Row* install(std::atomic<Row*>& slot, std::unique_ptr<Row> row) const;
+  // Installs a row in its slot unless one is there; returns the row held. `count`: a row not
+  // counted as held yet (not read from a file).
+  Row* install(std::atomic<Row*>& slot, std::unique_ptr<Row> row, bool count) const;
+  // Per level: the records of the files absorb() took, per row (empty until one is), and the
+  // files' bytes they point into.
+  mutable std::array<std::vector<const std::byte*>, kMaxLevel + 1> stored_{};
+  mutable std::vector<std::shared_ptr<const std::byte[]>> files_;
+  mutable std::string source_;  // the last file taken, for the warning below
+  mutable std::atomic<bool> warnedBadRow_{false};
 
   mutable std::atomic<std::size_t> made_{0};
   mutable std::atomic<std::size_t> held_{0};

@@ -1,10 +1,15 @@
 // Refined rows (docs/pushdb.md, "Refined rows"): the rows between a table's, simulated when a
 // lookup first needs them, are the rows of the grid with halved steps; they are kept beside the
-// table and read back to the same answers; a bad file is refused whole; concurrent lookups make
-// each row once and answer as one thread does.
+// table and read back to the same answers; a bad file is refused whole, and a row of a good one
+// that does not decode is made again when first needed; concurrent lookups make each row once
+// and answer as one thread does.
 #include <gtest/gtest.h>
+// Header-only, as the push database uses it: the test makes checksums fit a file it changes.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -198,6 +203,77 @@ TEST(RefinedRows, ABadFileIsRefusedWholeAndNamed) {
   EXPECT_FALSE(fresh->loadRefinedRows(dir / "missing.cpdr"));
   EXPECT_FALSE(fresh->loadRefinedRows(good));
   EXPECT_EQ(fresh->refinedRowsHeld(), table->refinedRowsHeld());
+}
+
+std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream f(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+// A file's rows are decoded when first needed. Rows never needed are written back as they were
+// read; a row whose samples do not decode (a file whose checksums were made to fit) is simulated
+// again when needed, to the same answers, and only that one.
+TEST(RefinedRows, RowsAreCheckedWhenFirstNeededAndOneThatDoesNotDecodeIsMadeAgain) {
+  const auto dir = testing::scratchDir("RefinedRowsLazy");
+  const PushTableInputs in = coarseInputs();
+  const auto table = PushTable::build(in);
+  const auto starts = randomStarts(*table, 60, 5);
+  for (const Pose2& X : starts) {
+    (void)table->query(X, PushLookupMethod::kBilinearBodyOffset, 2).poseAt(0.1);
+  }
+  const auto good = dir / "good.cpdr";
+  table->saveRefinedRows(good);
+  const std::string bytes = fileBytes(good);
+
+  const auto untouched = PushTable::build(in);
+  ASSERT_FALSE(untouched->loadRefinedRows(good));
+  untouched->saveRefinedRows(dir / "again.cpdr");
+  EXPECT_EQ(fileBytes(dir / "again.cpdr"), bytes);
+  EXPECT_EQ(untouched->refinedRowsHeld(), table->refinedRowsHeld());
+
+  // The first row with samples gets a block whose residuals start one byte late.
+  constexpr std::size_t kHeader = 64;
+  constexpr std::size_t kPlace = 24;
+  std::string bad = bytes;
+  std::size_t at = kHeader;
+  bool corrupted = false;
+  while (at < bad.size() && !corrupted) {
+    std::uint32_t place[6];
+    std::memcpy(place, bad.data() + at, sizeof place);
+    const std::size_t blocks = place[3];
+    const std::size_t stream = place[4];
+    const std::size_t blocksAt = at + kPlace + sizeof(pushdb_detail::RowRecord);
+    if (blocks > 1) {
+      pushdb_detail::BlockRecord second;
+      std::memcpy(&second, bad.data() + blocksAt + sizeof second, sizeof second);
+      ++second.streamOffset;
+      std::memcpy(bad.data() + blocksAt + sizeof second, &second, sizeof second);
+      corrupted = true;
+    }
+    at = blocksAt + blocks * sizeof(pushdb_detail::BlockRecord) + stream;
+    at += (8 - at % 8) % 8;
+  }
+  ASSERT_TRUE(corrupted);
+  // Checksums that fit: the payload's, then the header's (with its own field zero).
+  const std::uint64_t payload = XXH3_64bits(bad.data() + kHeader, bad.size() - kHeader);
+  std::memcpy(bad.data() + 48, &payload, sizeof payload);
+  std::uint64_t header = 0;
+  std::memcpy(bad.data() + 56, &header, sizeof header);
+  header = XXH3_64bits(bad.data(), kHeader);
+  std::memcpy(bad.data() + 56, &header, sizeof header);
+  const auto badFile = dir / "bad.cpdr";
+  std::ofstream(badFile, std::ios::binary)
+      .write(bad.data(), static_cast<std::streamsize>(bad.size()));
+
+  const auto loaded = PushTable::build(in);
+  ASSERT_FALSE(loaded->loadRefinedRows(badFile)) << "its places and sizes are all right";
+  EXPECT_EQ(loaded->refinedRowsHeld(), table->refinedRowsHeld());
+  for (const Pose2& X : starts) {
+    expectSameAnswers(loaded->query(X, PushLookupMethod::kBilinearBodyOffset, 2),
+                      table->query(X, PushLookupMethod::kBilinearBodyOffset, 2), 0.1);
+  }
+  EXPECT_EQ(loaded->refinedRowsMade(), 1u);
+  EXPECT_EQ(loaded->refinedRowsHeld(), table->refinedRowsHeld());
 }
 
 TEST(RefinedRows, ConcurrentLookupsAnswerAsOneThreadDoes) {

@@ -113,7 +113,7 @@ class CLUTTERPLAN_API PushDatabase {
   std::map<std::pair<std::uint64_t, std::uint64_t>, std::shared_ptr<const PushTable>> tables_;
   struct RefinedFile {
     std::filesystem::path file;
-    std::size_t savedRows = 0;  // rows held when it was last read or written
+    std::size_t savedRows = 0;  // the table's refinedRowsMade() when it was last read or written
   };
   std::map<std::pair<std::uint64_t, std::uint64_t>, RefinedFile> refinedFiles_;
 };

@@ -311,7 +311,10 @@ class CLUTTERPLAN_API PushTable {
   void saveRefinedRows(const std::filesystem::path& file) const;
   /// Reads a refined-rows file into the table. nullopt when its rows were taken or there is no
   /// such file; else one sentence naming the file and why none was taken (not one, for another
-  /// table, truncated, corrupt, over kMaxRefinedFileBytes). Never throws for a bad file.
+  /// table, truncated, corrupt, over kMaxRefinedFileBytes). Never throws for a bad file. A row's
+  /// samples are decoded when a lookup first needs it: one that does not decode is simulated
+  /// instead (one warning naming the file; it counts in refinedRowsMade(), so a database writes
+  /// the file again). Not concurrent with lookups.
   std::optional<std::string> loadRefinedRows(const std::filesystem::path& file) const;
   /// The largest refined-rows file read [bytes].
   static constexpr std::uintmax_t kMaxRefinedFileBytes = std::uintmax_t{256} << 20;
