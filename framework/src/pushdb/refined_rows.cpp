@@ -104,6 +104,9 @@ RowData RefinedRows::at(int level, int j, int k) const {
                                std::chrono::steady_clock::now() - start)
                                .count());
   }
+  if (row->fileRecord != nullptr) {
+    return {&row->built.record, row->fileBlocks, row->fileStream, row->serial};
+  }
   return {&row->built.record, row->built.coded.blocks.data(), row->built.coded.stream.data(),
           row->serial};
 }
@@ -173,6 +176,12 @@ std::string RefinedRows::serialize(std::uint64_t keyLow, std::uint64_t keyHigh) 
           padTo8(payload);
           ++rows;
         }
+        continue;
+      }
+      if (row->fileRecord != nullptr) {  // read from a file: its bytes as they were
+        payload.append(reinterpret_cast<const char*>(row->fileRecord), storedSize(row->fileRecord));
+        padTo8(payload);
+        ++rows;
         continue;
       }
       const CodedRow& coded = row->built.coded;
@@ -294,33 +303,35 @@ std::size_t RefinedRows::storedSize(const std::byte* bytes) {
 }
 
 std::unique_ptr<RefinedRows::Row> RefinedRows::rowFromFile(const std::byte* bytes) const {
+  // The samples stay in the file's bytes (records are 8-byte aligned there, and a record's blocks
+  // follow its 24-byte place and 40-byte RowRecord); only the record is copied.
+  static_assert((sizeof(RefinedPlace) + sizeof(RowRecord)) % alignof(BlockRecord) == 0);
   RefinedPlace place{};
   auto row = std::make_unique<Row>();
   RowRecord& record = row->built.record;
   std::memcpy(&place, bytes, sizeof place);
   std::memcpy(&record, bytes + sizeof place, sizeof record);
-  CodedRow& coded = row->built.coded;
-  coded.blocks.resize(place.blockCount);
   const std::byte* blocks = bytes + sizeof place + sizeof record;
-  if (place.blockCount > 0) {
-    std::memcpy(coded.blocks.data(), blocks, place.blockCount * sizeof(BlockRecord));
-  }
   const auto* stream =
       reinterpret_cast<const std::uint8_t*>(blocks + place.blockCount * sizeof(BlockRecord));
-  coded.stream.assign(stream, stream + place.streamSize);
   std::array<SampleRecord, kBlockSamples> decoded{};
   std::size_t next = 0;
   for (std::uint64_t b = 0; b < place.blockCount; ++b) {
+    BlockRecord block{};
+    std::memcpy(&block, blocks + b * sizeof block, sizeof block);
     const auto count = static_cast<std::uint32_t>(
         std::min<std::uint64_t>(kBlockSamples, record.sampleCount - b * kBlockSamples));
-    if (coded.blocks[b].streamOffset != next) return nullptr;  // blocks out of order
-    const std::size_t used = decodeBlock(coded.blocks[b], count, coded.stream.data() + next,
-                                         coded.stream.size() - next, decoded.data());
+    if (block.streamOffset != next) return nullptr;  // blocks out of order
+    const std::size_t used =
+        decodeBlock(block, count, stream + next, place.streamSize - next, decoded.data());
     if (used == 0 && count > 1) return nullptr;  // samples that do not decode
     next += used;
   }
-  if (next != coded.stream.size()) return nullptr;  // residual bytes that no block uses
+  if (next != place.streamSize) return nullptr;  // residual bytes that no block uses
   row->serial = PushTable::Storage::nextSerial();
+  row->fileRecord = bytes;
+  row->fileBlocks = reinterpret_cast<const BlockRecord*>(blocks);
+  row->fileStream = stream;
   return row;
 }
 

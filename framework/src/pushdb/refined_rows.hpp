@@ -59,8 +59,11 @@ class RefinedRows {
 
  private:
   struct Row {
-    BuiltRow built;
+    BuiltRow built;  // a row read from a file: its record only (the rest stays in the file)
     std::uint64_t serial;
+    const std::byte* fileRecord = nullptr;  // its record in a file absorb() took, if read
+    const BlockRecord* fileBlocks = nullptr;
+    const std::uint8_t* fileStream = nullptr;
   };
   std::atomic<Row*>* slots(int level) const;
   // The record of row `index` of `level` in a file taken by absorb(), or null.
