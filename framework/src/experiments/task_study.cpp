@@ -35,14 +35,11 @@ TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t se
   run.singleTimeS = secondsSince(t0);
   run.singleSolved = alone.plan() != nullptr;
 
-  TaskRequest request;
+  TaskRequest request = taskRequestFor(scene);
   request.maxActions = o.maxActions;
   request.timeBudgetS = o.timeBudgetS;
   request.nodeBudget = o.nodeBudget;
   request.threads = o.threads;
-  request.seed = scene.planner.seed;
-  request.X_WH_rest = defaultRestPose(scene);
-  request.transitClearance = scene.planner.task.transitClearance;
   request.pushClearance = o.pushClearance;
   t0 = std::chrono::steady_clock::now();
   const TaskResult task = planTask(scene, o.primitives, model, request);

@@ -154,15 +154,12 @@ ScenePlan planTaskScene(const Scene& scene, const std::string& sceneFile,
     return out;
   }
   warnUnclaimedParameters(scene, sceneFile, registry, out.diagnostics);
-  TaskRequest task;
-  task.maxActions = request.task->maxActions.value_or(settings.maxActions);
-  task.timeBudgetS = request.task->timeBudgetS.value_or(settings.timeBudgetS);
+  TaskRequest task = taskRequestFor(scene);
+  task.maxActions = request.task->maxActions.value_or(task.maxActions);
+  task.timeBudgetS = request.task->timeBudgetS.value_or(task.timeBudgetS);
   task.nodeBudget = request.task->nodeBudget;
   task.threads = request.threads;
-  task.seed = request.seed.value_or(scene.planner.seed);
-  task.X_WH_rest = settings.restPose.value_or(defaultRestPose(scene));
-  task.transitClearance = settings.transitClearance;
-  task.pushClearance = settings.pushClearance;
+  task.seed = request.seed.value_or(task.seed);
   task.stop = request.stop;
   out.task = planTask(scene, primitives, request.pushModel(scene), task);
   if (checker && out.task->plan) {

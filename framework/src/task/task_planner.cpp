@@ -785,6 +785,18 @@ double TaskStep::travel() const {
   return total;
 }
 
+TaskRequest taskRequestFor(const Scene& scene) {
+  const TaskSettings& settings = scene.planner.task;
+  TaskRequest request;
+  request.maxActions = settings.maxActions;
+  request.timeBudgetS = settings.timeBudgetS;
+  request.seed = scene.planner.seed;
+  request.X_WH_rest = settings.restPose.value_or(defaultRestPose(scene));
+  request.transitClearance = settings.transitClearance;
+  request.pushClearance = settings.pushClearance;
+  return request;
+}
+
 TaskResult planTask(const Scene& scene,
                     const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
                     std::shared_ptr<const ObjectPushModel> model, const TaskRequest& request) {

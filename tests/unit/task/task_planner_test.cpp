@@ -33,10 +33,7 @@ Scene bundled(const std::string& name) {
 }
 
 TaskRequest requestFor(const Scene& scene) {
-  TaskRequest request;
-  request.maxActions = scene.planner.task.maxActions;
-  request.seed = scene.planner.seed;
-  request.X_WH_rest = scene.planner.task.restPose.value_or(defaultRestPose(scene));
+  TaskRequest request = taskRequestFor(scene);
   request.timeBudgetS = 600.0;  // the node budget cuts, so results do not depend on the machine
   return request;
 }

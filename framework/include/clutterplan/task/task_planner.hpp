@@ -124,6 +124,11 @@ struct CLUTTERPLAN_API TaskResult {
   PredictionCounts counts;        ///< how the push model answered every prediction of the search
 };
 
+/// The request the scene's `planner.task` describes: its max_actions, time_budget_s, rest_pose
+/// (else defaultRestPose), transit_clearance and push_clearance, with the scene's seed; the other
+/// fields keep their defaults.
+CLUTTERPLAN_API TaskRequest taskRequestFor(const Scene& scene);
+
 /// Plans with `primitives` (set up; at least one grasps the target).
 CLUTTERPLAN_API TaskResult
 planTask(const Scene& scene, const std::vector<std::shared_ptr<const ActionPrimitive>>& primitives,
