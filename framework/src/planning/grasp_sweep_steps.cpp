@@ -274,9 +274,8 @@ class MoverSweep {
   const Aabb& sweptBounds(std::size_t i) {
     if (!swept_[i]) {
       const MovingSample& mover = moving_[i / pressureCount_];
-      mover.trajectories[i % pressureCount_].sweep(from_, s_, context_.objectOutline(mover.object),
-                                                   sweeps_[i]);
-      sweeps_[i].grow(clearance_);
+      grownSweep(mover.trajectories[i % pressureCount_], context_.objectOutline(mover.object),
+                 sweeps_[i]);
       swept_[i] = 1;
     }
     return sweeps_[i].bounds;
@@ -324,6 +323,20 @@ class MoverSweep {
     return *hulls_[i];
   }
 
+  // The region `track`'s footprints sweep over `travels`, grown by the clearance: every sweep
+  // step 4c tests is made here (or, for a bounded prediction, by reachBox and grown where it is).
+  void grownSweep(const WorldTrack& track, const double* travels, int count,
+                  const ShapeOutline& outline, WorldTrack::Sweep& out) const {
+    track.sweep(travels, count, outline, out);
+    out.grow(clearance_);
+  }
+  // The same over this stretch.
+  void grownSweep(const WorldTrack& track, const ShapeOutline& outline,
+                  WorldTrack::Sweep& out) const {
+    track.sweep(from_, s_, outline, out);
+    out.grow(clearance_);
+  }
+
   // Whether two footprints at the start come within the clearance of each other.
   bool startsNear(const RoundedConvex& a, const RoundedConvex& b) const {
     return clearance_ > 0.0 && overlapsDeeperThan(a, b, -clearance_);
@@ -349,8 +362,7 @@ class MoverSweep {
     track.travelsIn(from_, s_, travels);
     WorldTrack::Sweep segment;
     for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
-      track.sweep(&travels[i], 2, outline, segment);
-      segment.grow(clearance_);
+      grownSweep(track, &travels[i], 2, outline, segment);
       if (!segment.bounds.overlaps(other.bounds())) continue;
       const RoundedConvex region = segment.region();
       if (overlapsDeeperThan(region, other, tolerance)) {
@@ -374,10 +386,8 @@ class MoverSweep {
     WorldTrack::Sweep first;
     WorldTrack::Sweep second;
     for (std::size_t i = 0; i + 1 < travels.size(); ++i) {
-      one.sweep(&travels[i], 2, oneOutline, first);
-      two.sweep(&travels[i], 2, twoOutline, second);
-      first.grow(clearance_);
-      second.grow(clearance_);
+      grownSweep(one, &travels[i], 2, oneOutline, first);
+      grownSweep(two, &travels[i], 2, twoOutline, second);
       if (!first.bounds.overlaps(second.bounds)) continue;
       const RoundedConvex a = first.region();
       const RoundedConvex b = second.region();
