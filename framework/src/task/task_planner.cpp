@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <tuple>
 
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/seed.hpp"
@@ -238,9 +239,10 @@ class Search {
     if (!node->backedOut && !backOut(*node, context, bounds)) return;
     GoalTest goal = testGoal(*node, context, bounds);
     spdlog::debug(
-        "task: state {} after {} action{}, travel {:.3f} m: {}, {} grasps blocked by {} "
-        "object{}",
-        node->id, node->steps.size(), node->steps.size() == 1 ? "" : "s", node->travel,
+        "task: state {} after {} action{} ({} more estimated), travel {:.3f} m: {}, {} grasps "
+        "blocked by {} object{}",
+        node->id, node->steps.size(), node->steps.size() == 1 ? "" : "s", node->toClear,
+        node->travel,
         goal.grasp ? "a grasp" : fmt::format("no grasp ({} unreachable)", goal.noTransit),
         goal.blocked, goal.blockedBy.size(), goal.blockedBy.size() == 1 ? "" : "s");
     if (node->steps.empty()) root_ = goal;
@@ -514,13 +516,42 @@ class Search {
     }
   }
 
-  // The objects blocking the most grasps, most first (then in scene order).
-  std::vector<std::size_t> rankedBlockers(const GoalTest& goal) const {
+  // The blockers to move first. A grasp's lane is what its evaluation named together with what
+  // lies in its corridor (between the outside and its start). Those in the lane with the fewest
+  // objects come first, the one nearest the outside first, since the hand can reach it; then the
+  // objects blocking the most grasps, most first (then in scene order).
+  std::vector<std::size_t> rankedBlockers(const GoalTest& goal, const PlanningContext& context,
+                                          const WorldRect& bounds) const {
+    // Per object, its best lane: (objects in it, its place from the outside there).
+    constexpr auto kNone = std::numeric_limits<std::size_t>::max();
+    std::map<std::size_t, std::pair<std::size_t, std::size_t>> lanes;
+    for (const GraspWay& way : goal.ways) {
+      std::vector<std::size_t> lane = way.blockers;
+      if (const auto corridor =
+              inTheCorridor(context, way.X_WH_start, request_.transitClearance, bounds)) {
+        lane.insert(lane.end(), corridor->begin(), corridor->end());
+      }
+      sortUnique(lane);
+      const Vec2 back = -way.X_WH_start.xAxis();
+      auto behind = [&](std::size_t i) {
+        return (context.samplesOf(i)[0].translation() - way.X_WH_start.translation()).dot(back);
+      };
+      std::stable_sort(lane.begin(), lane.end(),
+                       [&](std::size_t a, std::size_t b) { return behind(a) > behind(b); });
+      for (std::size_t k = 0; k < lane.size(); ++k) {
+        const auto [it, added] = lanes.try_emplace(lane[k], lane.size(), k);
+        if (!added) it->second = std::min(it->second, std::pair{lane.size(), k});
+      }
+    }
+    auto key = [&](std::size_t i) {
+      const auto it = lanes.find(i);
+      const auto lane = it == lanes.end() ? std::pair{kNone, kNone} : it->second;
+      return std::tuple{lane.first, lane.second, -static_cast<long>(goal.blockedBy.at(i).size())};
+    };
     std::vector<std::size_t> out;
     for (const auto& entry : goal.blockedBy) out.push_back(entry.first);
-    std::stable_sort(out.begin(), out.end(), [&](std::size_t a, std::size_t b) {
-      return goal.blockedBy.at(a).size() > goal.blockedBy.at(b).size();
-    });
+    std::stable_sort(out.begin(), out.end(),
+                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
     if (static_cast<int>(out.size()) > kBlockersTriedPerMoved * request_.blockersPerState) {
       out.resize(static_cast<std::size_t>(kBlockersTriedPerMoved * request_.blockersPerState));
     }
@@ -547,6 +578,23 @@ class Search {
     return static_cast<int>(fewest);
   }
 
+  // The objects of `inTheWay` (each with how often it was), most often first, but the target
+  // and those in `but`.
+  static std::vector<std::size_t> mostOftenFirst(const std::map<std::size_t, int>& inTheWay,
+                                                 std::size_t target,
+                                                 const std::vector<std::size_t>& but) {
+    std::vector<std::pair<std::size_t, int>> ranked;
+    for (const auto& [object, count] : inTheWay) {
+      if (object == target || std::find(but.begin(), but.end(), object) != but.end()) continue;
+      ranked.emplace_back(object, count);
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    std::vector<std::size_t> out;
+    for (const auto& entry : ranked) out.push_back(entry.first);
+    return out;
+  }
+
   void addSuccessors(const std::shared_ptr<Node>& node, const PlanningContext& context,
                      const WorldRect& bounds, const GoalTest& goal) {
     // Each mover's candidates for this state, made once for all its blockers.
@@ -554,38 +602,42 @@ class Search {
     // What is in the way of the actions on blockers (what a moved blocker would hit, what lies
     // between the hand and a feasible action's start), with how often.
     std::map<std::size_t, int> inTheWay;
-    const std::vector<std::size_t> ranked = rankedBlockers(goal);
-    int movable = 0;  // blockers with a successor
+    const std::vector<std::size_t> ranked = rankedBlockers(goal, context, bounds);
+    int movable = 0;                  // blockers with a successor
+    std::vector<std::size_t> tried;   // objects moveBlocker() was asked to move
+    std::map<std::size_t, int> none;  // what is in the way of those that are not blockers
     for (std::size_t blocker : ranked) {
       if (movable == request_.blockersPerState) break;
+      if (std::find(tried.begin(), tried.end(), blocker) != tried.end()) continue;
+      tried.push_back(blocker);
+      std::map<std::size_t, int> itsWay;
       if (moveBlocker(*node, context, bounds, goal, blocker, goal.blockedBy.at(blocker), candidates,
-                      inTheWay)) {
+                      itsWay)) {
         ++movable;
+      } else if (blocker == ranked.front()) {
+        // The first of the best lane cannot be moved: what keeps it from being moved, next
+        // (most often in its way first, at most kBlockersTriedPerMoved of them).
+        int behind = 0;
+        for (std::size_t object : mostOftenFirst(itsWay, context.targetIndex(), tried)) {
+          if (movable == request_.blockersPerState || behind++ == kBlockersTriedPerMoved) break;
+          tried.push_back(object);
+          if (moveBlocker(*node, context, bounds, goal, object, {}, candidates, none)) ++movable;
+        }
       }
+      for (const auto& [object, count] : itsWay) inTheWay[object] += count;
     }
     if (movable == request_.blockersPerState) return;
     // Too few blockers could be moved: then what is in their way, most often first, as Dogar
     // and Srinivasa's search goes back over what blocks each action.
-    std::vector<std::pair<std::size_t, int>> behind;
-    for (const auto& [object, count] : inTheWay) {
-      if (object == context.targetIndex() ||
-          std::find(ranked.begin(), ranked.end(), object) != ranked.end()) {
-        continue;
-      }
-      behind.emplace_back(object, count);
-    }
-    std::stable_sort(behind.begin(), behind.end(),
-                     [](const auto& a, const auto& b) { return a.second > b.second; });
-    std::map<std::size_t, int> unused;
-    int tried = 0;
-    for (const auto& entry : behind) {
+    std::vector<std::size_t> but = tried;
+    but.insert(but.end(), ranked.begin(), ranked.end());
+    int more = 0;
+    for (std::size_t object : mostOftenFirst(inTheWay, context.targetIndex(), but)) {
       if (movable == request_.blockersPerState ||
-          tried++ == kBlockersTriedPerMoved * request_.blockersPerState) {
+          more++ == kBlockersTriedPerMoved * request_.blockersPerState) {
         break;
       }
-      if (moveBlocker(*node, context, bounds, goal, entry.first, {}, candidates, unused)) {
-        ++movable;
-      }
+      if (moveBlocker(*node, context, bounds, goal, object, {}, candidates, none)) ++movable;
     }
   }
 
@@ -653,6 +705,8 @@ class Search {
       };
       std::stable_sort(feasible.begin(), feasible.end(),
                        [&](const auto* a, const auto* b) { return clearing(a) > clearing(b); });
+      spdlog::trace("task:   state {}: {} '{}': {} evaluated, {} feasible", node.id,
+                    primitive->name(), moved.name, r.evaluations.size(), feasible.size());
       int kept = 0;
       for (const ActionOutcome* candidate : feasible) {
         if (kept == keep) break;
