@@ -1,16 +1,19 @@
 #include "clutterplan/collision/collision.hpp"
 
+#include <optional>
 #include <stdexcept>
 
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/geometry/convex_hull.hpp"
 #include "collision/fcl_adapter.hpp"
 
 namespace clutterplan {
 namespace {
 
-// Signed distance by FCL. GJK/EPA may throw std::logic_error at exactly touching contact (FCL
-// issues #390, #495): a throw is treated as touching.
-double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+// Signed distance by FCL; nullopt where GJK/EPA throws std::logic_error, as it may at exactly
+// touching contact (FCL issues #390, #495).
+std::optional<double> fclSignedDistanceOrNone(const fcl::CollisionObjectd& a,
+                                              const fcl::CollisionObjectd& b) {
   fcl::DistanceRequestd request;
   request.enable_signed_distance = true;
   request.gjk_solver_type = fcl::GST_LIBCCD;
@@ -18,9 +21,41 @@ double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObj
   try {
     fcl::distance(&a, &b, request, result);
   } catch (const std::logic_error&) {
-    return 0.0;
+    return std::nullopt;
   }
   return result.min_distance;
+}
+
+// The same, a throw taken as touching (for the tests that only ask "within the tolerance").
+double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  return fclSignedDistanceOrNone(a, b).value_or(0.0);
+}
+
+// FCL's answers for shapes that touch or overlap come from EPA, which is not to be trusted: for
+// two cylinders 1.5 mm deep it answers +1e-17 in one order of the pair and 0.5 µm off in the
+// other. Below this distance the planner's own kernel answers instead.
+constexpr double kEpaDistance = 1e-6;
+
+// The planner's own kernel (exact for discs and polygons): apart, the distance; overlapping, the
+// depth, the largest tolerance they still overlap deeper than (overlapsDeeperThan is monotone in
+// it), bisected. nullopt for a shape it cannot hold (a polygon of more than
+// RoundedConvex::kMaxOutlineVertices vertices).
+std::optional<double> kernelSignedDistance(const Shape& a, const Pose2& X_WA, const Shape& b,
+                                           const Pose2& X_WB) {
+  if (a.vertices().size() > static_cast<std::size_t>(RoundedConvex::kMaxOutlineVertices) ||
+      b.vertices().size() > static_cast<std::size_t>(RoundedConvex::kMaxOutlineVertices)) {
+    return std::nullopt;
+  }
+  const RoundedConvex ra = RoundedConvex::fromShape(a, X_WA);
+  const RoundedConvex rb = RoundedConvex::fromShape(b, X_WB);
+  if (!overlapsDeeperThan(ra, rb, 0.0)) return separation(ra, rb);
+  double lo = 0.0;
+  double hi = 2.0 * (a.boundingRadius() + b.boundingRadius());
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (overlapsDeeperThan(ra, rb, mid) ? lo : hi) = mid;
+  }
+  return -lo;
 }
 
 // The region swept by shape a translating by `displacement` from X_WA, as an FCL object: the
@@ -64,7 +99,9 @@ constexpr int kBisectionSteps = 40;
 double signedDistance(const Shape& a, const Pose2& X_WA, const Shape& b, const Pose2& X_WB) {
   const fcl::CollisionObjectd objectA(detail::toFclGeometry(a), detail::toFclTransform(X_WA));
   const fcl::CollisionObjectd objectB(detail::toFclGeometry(b), detail::toFclTransform(X_WB));
-  return fclSignedDistance(objectA, objectB);
+  const auto d = fclSignedDistanceOrNone(objectA, objectB);
+  if (d && *d > kEpaDistance) return *d;
+  return kernelSignedDistance(a, X_WA, b, X_WB).value_or(d.value_or(0.0));
 }
 
 bool overlaps(const Shape& a, const Pose2& X_WA, const Shape& b, const Pose2& X_WB,

@@ -34,6 +34,20 @@ TEST(SignedDistance, PolygonPrism) {
   EXPECT_NEAR(signedDistance(kDiamond, Pose2(0, 0, 0), kDiamond, Pose2(0, 1.5, 0)), 0.5, 1e-9);
 }
 
+// Two cylinders of a dense shelf 1.5 mm deep: FCL's EPA answers +1e-17 for them in one order of
+// the pair (and 0.5 µm off in the other), so the generator placed them so and scene validation
+// let it pass. Touching or overlapping shapes are measured by the planner's kernel instead.
+TEST(SignedDistance, OverlapsWhereFclGivesUpAreMeasured) {
+  const Shape cylinder = Circle(0.03);
+  const Pose2 a(0.5229860779498221, 0.30894675687288886, 0);
+  const Pose2 b(0.532959492010922, 0.25132009436398506, 0);
+  const double depth = (a.translation() - b.translation()).norm() - 0.06;
+  ASSERT_LT(depth, -1e-3);
+  EXPECT_NEAR(signedDistance(cylinder, a, cylinder, b), depth, 1e-9);
+  EXPECT_NEAR(signedDistance(cylinder, b, cylinder, a), depth, 1e-9);
+  EXPECT_TRUE(overlaps(cylinder, b, cylinder, a));
+}
+
 TEST(Overlaps, TouchingIsNotOverlapping) {
   EXPECT_FALSE(overlaps(kUnitBox, Pose2(0, 0, 0), kUnitBox, Pose2(1.0, 0, 0)));
   EXPECT_TRUE(overlaps(kUnitBox, Pose2(0, 0, 0), kUnitBox, Pose2(0.99, 0, 0)));

@@ -33,6 +33,28 @@ TEST(DenseShelf, CylindersInsideTheWallsTheTargetAtTheBack) {
   }
 }
 
+// No two cylinders of a shelf overlap, measured from their centres (not through the collision
+// library the generator places them with).
+TEST(DenseShelf, NoTwoCylindersOverlap) {
+  for (int cylinders : {20, 25}) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      DenseShelfOptions options;
+      options.cylinders = cylinders;
+      options.seed = seed;
+      const Scene scene = generateDenseShelf(options);
+      for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          const double gap =
+              (scene.objects[i].X_WO.translation() - scene.objects[j].X_WO.translation()).norm() -
+              2 * options.radius;
+          ASSERT_GE(gap, -1e-9) << cylinders << " cylinders, seed " << seed << ": "
+                                << scene.objects[i].name << " and " << scene.objects[j].name;
+        }
+      }
+    }
+  }
+}
+
 TEST(DenseShelf, TheSameSeedGivesTheSameShelf) {
   DenseShelfOptions options;
   options.cylinders = 15;

@@ -31,6 +31,18 @@ TEST(ValidateScene, NamesTheOverlappingPair) {
   EXPECT_EQ(problems[0].message, "footprint overlaps 'a' (penetration 10.0 mm)");
 }
 
+// Two cylinders 1.5 mm deep, for which FCL's EPA answers "touching" in this order of the pair.
+TEST(ValidateScene, CylindersFclTakesForTouchingOverlap) {
+  Scene scene;
+  scene.objects.push_back(
+      {"a", Circle(0.03), Pose2(0.5229860779498221, 0.30894675687288886, 0), true, {}, {}, {}});
+  scene.objects.push_back(
+      {"b", Circle(0.03), Pose2(0.532959492010922, 0.25132009436398506, 0), false, {}, {}, {}});
+  const auto problems = validateScene(scene);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].message, "footprint overlaps 'a' (penetration 1.5 mm)");
+}
+
 TEST(ValidateScene, ObjectInsideObstacle) {
   Scene scene = twoObjects(Pose2(0.5, 0, 0));
   scene.obstacles.push_back({"wall", Box(Vec2(0.02, 1.0)), Pose2(0.05, 0, 0)});  // 1 cm deep
