@@ -26,7 +26,8 @@ std::optional<double> fclSignedDistanceOrNone(const fcl::CollisionObjectd& a,
   return result.min_distance;
 }
 
-// The same, a throw taken as touching (for the tests that only ask "within the tolerance").
+// The same, a throw taken as touching: for the swept tests, which only ask "within the
+// tolerance?".
 double fclSignedDistance(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   return fclSignedDistanceOrNone(a, b).value_or(0.0);
 }
