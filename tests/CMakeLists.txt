@@ -36,9 +36,10 @@ endforeach()
 # The trajectory codec is private to the library (hidden symbols): its test compiles it in.
 target_sources(clutterplan_tests_pushdb
                PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/pushdb/trajectory_codec.cpp)
-# So is the transits' motion check, an OMPL adapter.
+# So are the transits' motion check, an OMPL adapter, and the order blockers are tried in.
 target_sources(clutterplan_tests_task
-               PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/task/clearance_motion_validator.cpp)
+               PRIVATE ${PROJECT_SOURCE_DIR}/framework/src/task/clearance_motion_validator.cpp
+                       ${PROJECT_SOURCE_DIR}/framework/src/task/blocker_order.cpp)
 target_link_libraries(clutterplan_tests_task PRIVATE clutterplan_deps::ompl)
 
 # Lower layers never include higher ones.

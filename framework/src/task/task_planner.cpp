@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <tuple>
 
+#include "blocker_order.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/core/seed.hpp"
 #include "clutterplan/planning/hand_clearance.hpp"
@@ -516,17 +516,15 @@ class Search {
     }
   }
 
-  // The blockers to move first. A grasp's lane is what its evaluation named together with what
-  // lies in its corridor (between the outside and its start). Those in the lane with the fewest
-  // objects come first, the one nearest the outside first, since the hand can reach it; then the
-  // objects blocking the most grasps, most first (then in scene order).
+  // The blockers to move first (laneOrder): those of the lane with the fewest objects, the one
+  // nearest the outside first, since the hand can reach it. A grasp's lane is what its
+  // evaluation named together with what lies in its corridor (between the outside and its
+  // start), ordered back along its approach.
   std::vector<std::size_t> rankedBlockers(const GoalTest& goal, const PlanningContext& context,
                                           const WorldRect& bounds) const {
-    // Per object, its best lane: (objects in it, its place from the outside there).
-    constexpr auto kNone = std::numeric_limits<std::size_t>::max();
-    std::map<std::size_t, std::pair<std::size_t, std::size_t>> lanes;
+    std::vector<detail::Lane> lanes;
     for (const GraspWay& way : goal.ways) {
-      std::vector<std::size_t> lane = way.blockers;
+      detail::Lane lane = way.blockers;
       if (const auto corridor =
               inTheCorridor(context, way.X_WH_start, request_.transitClearance, bounds)) {
         lane.insert(lane.end(), corridor->begin(), corridor->end());
@@ -538,20 +536,9 @@ class Search {
       };
       std::stable_sort(lane.begin(), lane.end(),
                        [&](std::size_t a, std::size_t b) { return behind(a) > behind(b); });
-      for (std::size_t k = 0; k < lane.size(); ++k) {
-        const auto [it, added] = lanes.try_emplace(lane[k], lane.size(), k);
-        if (!added) it->second = std::min(it->second, std::pair{lane.size(), k});
-      }
+      lanes.push_back(std::move(lane));
     }
-    auto key = [&](std::size_t i) {
-      const auto it = lanes.find(i);
-      const auto lane = it == lanes.end() ? std::pair{kNone, kNone} : it->second;
-      return std::tuple{lane.first, lane.second, -static_cast<long>(goal.blockedBy.at(i).size())};
-    };
-    std::vector<std::size_t> out;
-    for (const auto& entry : goal.blockedBy) out.push_back(entry.first);
-    std::stable_sort(out.begin(), out.end(),
-                     [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+    std::vector<std::size_t> out = detail::laneOrder(lanes, goal.blockedBy);
     if (static_cast<int>(out.size()) > kBlockersTriedPerMoved * request_.blockersPerState) {
       out.resize(static_cast<std::size_t>(kBlockersTriedPerMoved * request_.blockersPerState));
     }
