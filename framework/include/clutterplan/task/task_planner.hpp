@@ -40,7 +40,8 @@ struct TaskRequest {
   /// RRTConnect iterations per transit (TransitRequest::maxIterations): most transits in clutter
   /// take tens; one that fails costs all of them.
   int transitIterations = 500;
-  /// Per state: the objects that block the most grasps are moved, at most this many of them.
+  /// Per state: blockers moved, at most (those of the lane with the fewest objects first,
+  /// docs/task-planner.md "The search").
   int blockersPerState = 2;
   /// Per blocking object and primitive: feasible actions kept as successors, at most (at least 3
   /// in the initial state, whose first action everything after it builds on).
