@@ -72,10 +72,10 @@ fcl::CollisionObjectd sweptObject(const Shape& a, const Pose2& X_WA, const Vec2&
     fcl::Transform3d transform = fcl::Transform3d::Identity();
     const Vec2 mid = X_WA.translation() + 0.5 * displacement;
     transform.translation() = fcl::Vector3d(mid.x(), mid.y(), 0.0);
-    transform.linear() = Eigen::Quaterniond::FromTwoVectors(
-                             fcl::Vector3d::UnitZ(),
-                             fcl::Vector3d(displacement.x(), displacement.y(), 0.0))
-                             .toRotationMatrix();
+    transform.linear() =
+        Eigen::Quaterniond::FromTwoVectors(fcl::Vector3d::UnitZ(),
+                                           fcl::Vector3d(displacement.x(), displacement.y(), 0.0))
+            .toRotationMatrix();
     return fcl::CollisionObjectd(capsule, transform);
   }
   std::vector<Vec2> points;

@@ -76,9 +76,9 @@ TEST(FirstContact, MissReturnsNothing) {
   EXPECT_FALSE(firstContactAlongTranslation(kUnitBox, Pose2(0, 0, 0), Vec2(3.0, 0.0), kUnitBox,
                                             Pose2(2.0, 1.5, 0))
                    .has_value());
-  EXPECT_FALSE(firstContactAlongTranslation(kDisc, Pose2(0, 0, 0), Vec2(3.0, 0.0), kDisc,
-                                            Pose2(2.0, 1.2, 0))
-                   .has_value());
+  EXPECT_FALSE(
+      firstContactAlongTranslation(kDisc, Pose2(0, 0, 0), Vec2(3.0, 0.0), kDisc, Pose2(2.0, 1.2, 0))
+          .has_value());
 }
 
 TEST(FirstContact, AlreadyOverlappingIsZero) {
