@@ -592,7 +592,7 @@ class Search {
     const std::vector<std::size_t> ranked = rankedBlockers(goal, context, bounds);
     int movable = 0;                  // blockers with a successor
     std::vector<std::size_t> tried;   // objects moveBlocker() was asked to move
-    std::map<std::size_t, int> none;  // what is in the way of those that are not blockers
+    std::map<std::size_t, int> none;  // discarded: what blocks the objects tried next
     for (std::size_t blocker : ranked) {
       if (movable == request_.blockersPerState) break;
       if (std::find(tried.begin(), tried.end(), blocker) != tried.end()) continue;
