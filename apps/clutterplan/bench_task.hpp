@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "clutterplan/experiments/task_study.hpp"
 #include "clutterplan/planning/grasp_check.hpp"
 #include "plugin_options.hpp"
 #include "push_model_options.hpp"
@@ -18,7 +19,7 @@ struct TaskBenchOptions {
   int scenes = 20;
   std::vector<std::string> primitives = {"clutter_grasp", "push"};
   std::string single = "clutter_grasp";
-  int maxActions = 6;  // dense shelves need up to 6 (docs/benchmarks.md)
+  int maxActions = TaskStudyOptions{}.maxActions;
   double timeBudgetS = 10.0;
   long nodeBudget = 200;
   int threads = 1;  ///< per task plan (TaskRequest::threads); the plans are the same for any count

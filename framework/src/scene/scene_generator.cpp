@@ -118,9 +118,7 @@ Scene generateDenseShelf(const DenseShelfOptions& options) {
   Scene scene;
   scene.name = fmt::format("dense_shelf_{}_cylinders_seed_{}", options.cylinders, options.seed);
   scene.planner.seed = options.seed;
-  // A target at the back may need a lane cleared from the open front, cylinder by cylinder: as
-  // many actions as `bench --task` allows.
-  scene.planner.task.maxActions = 6;
+  scene.planner.task.maxActions = options.maxActions;
   addShelfWalls(scene, options.width, options.depth);
   const Shape cylinder = Circle(r);
   for (int i = 0; i < options.cylinders; ++i) {

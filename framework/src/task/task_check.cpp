@@ -10,11 +10,10 @@
 namespace clutterplan {
 namespace {
 
-// Hand motions between the replayed pushes are checked every millimetre; the last this far of
-// an approach into a start pose (which touches what it pushes) and the first of a back-out
+// Hand motions between the replayed pushes are checked every millimetre; the last kTouchingEnd
+// of an approach into a start pose (which touches what it pushes) and the first of a back-out
 // (which leaves it) are not.
 constexpr double kMotionStep = 1e-3;
-constexpr double kTouchingEnd = 3e-3;
 
 // What the hand touches moving straight from a to b (translation and the shorter turn), the
 // first `skipStart` and last `skipEnd` metres left out; empty if nothing.

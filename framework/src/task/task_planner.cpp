@@ -20,8 +20,8 @@
 namespace clutterplan {
 namespace {
 
-// The hand may sink this far into a predicted footprint while it approaches an action's start
-// or backs out of a push (predictions and start poses touch within about a tenth of this).
+// The hand may sink this far into a predicted footprint within kTouchingEnd of an action's start
+// or of a push's end (predictions and start poses touch within about a tenth of this).
 constexpr double kSinkTolerance = 1e-3;
 constexpr double kStraightStep = 0.002;  // the straight approach and back-out, checked every [m]
 constexpr double kMaxApproach = 0.15;    // longest straight approach to a start pose [m]
@@ -45,13 +45,16 @@ constexpr int kRootActionsPerBlocker = 3;
 Pose2 advanced(const Pose2& X_WH, double s) { return X_WH.translated(s * X_WH.xAxis()); }
 
 // The first distance s ∈ (0, longest] behind X_WH (along its −x) where the hand keeps the
-// clearance, with the hand sinking into nothing on the way; nullopt if there is none.
+// clearance, with the hand overlapping nothing on the way (but kSinkTolerance within
+// kTouchingEnd of X_WH, as the replay checks it); nullopt if there is none.
 std::optional<double> clearBehind(const PlanningContext& context, const Pose2& X_WH,
                                   double clearance, const WorldRect& bounds, double longest) {
   for (int i = 1; i * kStraightStep <= longest + 1e-12; ++i) {
     const double s = i * kStraightStep;
     const Pose2 X = advanced(X_WH, -s);
-    if (handOverlaps(context, X, kSinkTolerance)) return std::nullopt;
+    if (handOverlaps(context, X, s <= kTouchingEnd + 1e-12 ? kSinkTolerance : 0.0)) {
+      return std::nullopt;
+    }
     if (handIsClear(context, X, clearance, bounds)) return s;
   }
   return std::nullopt;
@@ -137,14 +140,12 @@ struct Node {
   std::map<std::string, std::vector<int>> settled;
 };
 
-// Fewest actions with those estimated still to come, then fewest still to come, then least
-// travel, then first made.
+// Fewest objects estimated still to be moved first (greedy on the estimate: the search follows
+// one lane down to its grasp), then fewest actions, then least travel, then first made.
 struct Later {
   bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
-    const auto ea = a->steps.size() + static_cast<std::size_t>(a->toClear);
-    const auto eb = b->steps.size() + static_cast<std::size_t>(b->toClear);
-    if (ea != eb) return ea > eb;
     if (a->toClear != b->toClear) return a->toClear > b->toClear;
+    if (a->steps.size() != b->steps.size()) return a->steps.size() > b->steps.size();
     if (a->travel != b->travel) return a->travel > b->travel;
     return a->id > b->id;
   }
@@ -252,7 +253,10 @@ class Search {
       plan.steps.push_back(std::move(*goal.grasp));
       plan.handTravel = node->travel + plan.steps.back().travel();
       plan.predicted = std::move(*goal.predicted);
-      if (!best_ || plan.handTravel < best_->handTravel) best_ = std::move(plan);
+      if (!best_ || plan.steps.size() < best_->steps.size() ||
+          (plan.steps.size() == best_->steps.size() && plan.handTravel < best_->handTravel)) {
+        best_ = std::move(plan);
+      }
       return;
     }
     if (!node->steps.empty() &&

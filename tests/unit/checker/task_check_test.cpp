@@ -8,6 +8,7 @@
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_primitive.hpp"
 #include "clutterplan/planning/push_evaluator.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
 #include "clutterplan/task/task_check.hpp"
 #include "task_primitives.hpp"
 #include "test_paths.hpp"
@@ -78,6 +79,27 @@ TEST(TaskCheck, AMultiStepPlanComesTrueInBox2d) {
       EXPECT_EQ(r.steps.size(), p.plan.steps.size());
     }
     EXPECT_TRUE(c.agrees()) << name;
+  }
+}
+
+// bench --task's 15-cylinder shelf 1: its plan's approach into a start pose ran along a cylinder
+// that no action moves, sunk in it by less than a millimetre, which the replay counts as a touch.
+// The approach now touches nothing but within kTouchingEnd of the start, as the replay checks.
+TEST(TaskCheck, AnApproachAlongACylinderKeepsOffItAsTheReplayChecks) {
+  DenseShelfOptions shelf;
+  shelf.cylinders = 15;
+  shelf.seed = 1;
+  const Scene scene = generateDenseShelf(shelf);
+  TaskRequest request = taskRequestFor(scene);
+  request.timeBudgetS = 600.0;
+  const TaskResult result = planTask(scene, testing::graspPushAndPickPlace(),
+                                     std::make_shared<DirectPushModel>(), request);
+  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
+  ASSERT_GE(result.plan->steps.size(), 2u);
+  const TaskPlanCheck c = check({scene, *result.plan});
+  ASSERT_FALSE(c.replays.empty());
+  for (const auto& r : c.replays) {
+    EXPECT_TRUE(r.agrees) << (r.disagreements.empty() ? "" : r.disagreements[0]);
   }
 }
 

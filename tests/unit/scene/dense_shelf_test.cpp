@@ -29,7 +29,7 @@ TEST(DenseShelf, CylindersInsideTheWallsTheTargetAtTheBack) {
     }
     EXPECT_EQ(scene.planner.approachDeg.from, 30.0);
     EXPECT_EQ(scene.planner.approachDeg.to, 150.0);
-    EXPECT_EQ(scene.planner.task.maxActions, 6);  // as bench --task plans it
+    EXPECT_EQ(scene.planner.task.maxActions, 8);  // the most the scene format allows
   }
 }
 

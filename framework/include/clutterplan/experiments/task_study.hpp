@@ -11,6 +11,7 @@
 
 #include "clutterplan/core/export.hpp"
 #include "clutterplan/experiments/bench_runner.hpp"
+#include "clutterplan/scene/scene_generator.hpp"
 #include "clutterplan/task/task_planner.hpp"
 
 namespace clutterplan {
@@ -25,7 +26,8 @@ struct TaskStudyOptions {
   std::vector<std::shared_ptr<const ActionPrimitive>> primitives;
   /// The single-action baseline (set up; grasps the target), planned as `plan` does.
   std::shared_ptr<const ActionPrimitive> single;
-  int maxActions = 6;         ///< TaskRequest::maxActions
+  /// TaskRequest::maxActions, as the shelves' planner.task.max_actions.
+  int maxActions = DenseShelfOptions{}.maxActions;
   double timeBudgetS = 10.0;  ///< TaskRequest::timeBudgetS [s]
   long nodeBudget = 200;      ///< TaskRequest::nodeBudget
   int threads = 1;            ///< per plan (one scene at a time: timings are the point)

@@ -57,6 +57,11 @@ struct TaskRequest {
   TerminationCondition stop;  ///< cuts the search short, as the time budget does
 };
 
+/// On the straight legs into an action's start (the end of its transit) and out of a push (its
+/// back-out), the hand may touch what it pushes only within this far of the start or of the
+/// push's end [m]; elsewhere it touches nothing, which the replay checks (checkTaskPlan).
+inline constexpr double kTouchingEnd = 3e-3;
+
 /// One step of a task plan: move the hand along `transit`, perform the action, and (after a
 /// push) back out along the approach by `backOut`, or (after a pick) carry the object above the
 /// scene along `carry`.
