@@ -136,10 +136,10 @@ int runTaskBenchCommand(const TaskBenchOptions& o, std::uint64_t seed, const std
                            result.seconds, stats->describe());
   for (const auto& r : result.rows) {
     std::cout << fmt::format(
-        "  {:>3} cylinders: {} alone {:>3}/{}, task planner {:>3}/{}, median {:.3f} s, 90th pct. "
-        "{:.3f} s, first plan {:.3f} s, {:.2f} actions{}\n",
-        r.cylinders, result.single, r.singleSolved, r.scenes, r.taskSolved, r.scenes,
-        r.medianTaskTimeS, r.p90TaskTimeS, r.medianFirstPlanS, r.meanActions,
+        "  {:>3} cylinders: {} alone {:>3}/{} ({} reached), task planner {:>3}/{}, median "
+        "{:.3f} s, 90th pct. {:.3f} s, first plan {:.3f} s, {:.2f} actions{}\n",
+        r.cylinders, result.single, r.singleSolved, r.scenes, r.singleReached, r.taskSolved,
+        r.scenes, r.medianTaskTimeS, r.p90TaskTimeS, r.medianFirstPlanS, r.meanActions,
         checker ? fmt::format(", {}/{} agree in the replay", r.agreed, r.checked) : "");
   }
   return toInt(ExitCode::kSuccess);

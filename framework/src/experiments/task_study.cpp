@@ -36,11 +36,15 @@ TaskStudyRun runScene(const TaskStudyOptions& o, int cylinders, std::uint64_t se
   run.singleSolved = alone.plan() != nullptr;
 
   TaskRequest request = taskRequestFor(scene);
-  request.maxActions = o.maxActions;
   request.timeBudgetS = o.timeBudgetS;
   request.nodeBudget = o.nodeBudget;
   request.threads = o.threads;
   request.pushClearance = o.pushClearance;
+  // The same grasp, but the hand must get to its start: the paper's planner puts it there.
+  request.maxActions = 1;
+  run.singleReached = planTask(scene, {o.single}, model, request).plan.has_value();
+
+  request.maxActions = o.maxActions;
   t0 = std::chrono::steady_clock::now();
   const TaskResult task = planTask(scene, o.primitives, model, request);
   run.taskTimeS = secondsSince(t0);
@@ -82,6 +86,7 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
       const TaskStudyRun run = runScene(o, n, o.seed + static_cast<std::uint64_t>(k));
       ++row.scenes;
       row.singleSolved += run.singleSolved;
+      row.singleReached += run.singleReached;
       row.taskSolved += run.taskSolved;
       row.terminated += run.terminated;
       row.checked += run.agrees.has_value();
@@ -104,14 +109,14 @@ TaskStudyResult runTaskStudy(const TaskStudyOptions& o) {
 
 std::string taskStudyCsv(const TaskStudyResult& result) {
   std::string out =
-      "cylinders,seed,single_solved,single_time_s,task_solved,actions,task_time_s,first_plan_s,"
-      "nodes_expanded,terminated,hand_travel_m,fallback_share,agrees\n";
+      "cylinders,seed,single_solved,single_time_s,single_reached,task_solved,actions,task_time_s,"
+      "first_plan_s,nodes_expanded,terminated,hand_travel_m,fallback_share,agrees\n";
   for (const auto& r : result.runs) {
-    out +=
-        fmt::format("{},{},{},{:.6f},{},{},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{}\n", r.cylinders,
-                    r.seed, r.singleSolved ? 1 : 0, r.singleTimeS, r.taskSolved ? 1 : 0, r.actions,
-                    r.taskTimeS, r.taskFirstPlanS, r.nodesExpanded, r.terminated ? 1 : 0,
-                    r.handTravel, r.fallbackShare, r.agrees ? (*r.agrees ? "1" : "0") : "");
+    out += fmt::format("{},{},{},{:.6f},{},{},{},{:.6f},{:.6f},{},{},{:.4f},{:.4f},{}\n",
+                       r.cylinders, r.seed, r.singleSolved ? 1 : 0, r.singleTimeS,
+                       r.singleReached ? 1 : 0, r.taskSolved ? 1 : 0, r.actions, r.taskTimeS,
+                       r.taskFirstPlanS, r.nodesExpanded, r.terminated ? 1 : 0, r.handTravel,
+                       r.fallbackShare, r.agrees ? (*r.agrees ? "1" : "0") : "");
   }
   return out;
 }
@@ -119,20 +124,22 @@ std::string taskStudyCsv(const TaskStudyResult& result) {
 std::string taskStudyMarkdown(const TaskStudyResult& result, const std::string& command) {
   std::string out = fmt::format(
       "# The task planner on dense shelves\n\n`{}` ({:.0f} s). Task planner: {}; baseline: {} "
-      "alone.\n\n| cylinders | scenes | {} alone | task planner | median time [s] | 90th pct. "
-      "[s] | first plan, median of solved [s] | actions per plan | budget cut |{}\n"
-      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|{}\n",
+      "alone, its hand put at its start as in the paper, and reached from the rest pose as the "
+      "task planner's must be.\n\n| cylinders | scenes | {} alone | of them reached | task "
+      "planner | median time [s] | 90th pct. [s] | first plan, median of solved [s] | actions "
+      "per plan | budget cut |{}\n"
+      "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|{}\n",
       command, result.seconds, fmt::join(result.primitives, " + "), result.single, result.single,
       result.checked ? " agree in the replay |" : "", result.checked ? "---:|" : "");
   auto share = [](int k, int n) {
     return fmt::format("{} ({:.0f} %)", k, 100.0 * k / std::max(1, n));
   };
   for (const auto& r : result.rows) {
-    out += fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {} |{}\n",
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {:.2f} | {} |{}\n",
                        r.cylinders, r.scenes, share(r.singleSolved, r.scenes),
-                       share(r.taskSolved, r.scenes), r.medianTaskTimeS, r.p90TaskTimeS,
-                       r.medianFirstPlanS, r.meanActions, r.terminated,
-                       result.checked ? " " + share(r.agreed, r.checked) + " |" : "");
+                       share(r.singleReached, r.scenes), share(r.taskSolved, r.scenes),
+                       r.medianTaskTimeS, r.p90TaskTimeS, r.medianFirstPlanS, r.meanActions,
+                       r.terminated, result.checked ? " " + share(r.agreed, r.checked) + " |" : "");
   }
   return out;
 }

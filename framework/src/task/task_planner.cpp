@@ -21,7 +21,8 @@ namespace clutterplan {
 namespace {
 
 // The hand may sink this far into a predicted footprint within kTouchingEnd of an action's start
-// or of a push's end (predictions and start poses touch within about a tenth of this).
+// and while it backs out of a push (predictions and start poses touch within about a tenth of
+// this).
 constexpr double kSinkTolerance = 1e-3;
 constexpr double kStraightStep = 0.002;  // the straight approach and back-out, checked every [m]
 constexpr double kMaxApproach = 0.15;    // longest straight approach to a start pose [m]
@@ -45,14 +46,15 @@ constexpr int kRootActionsPerBlocker = 3;
 Pose2 advanced(const Pose2& X_WH, double s) { return X_WH.translated(s * X_WH.xAxis()); }
 
 // The first distance s ∈ (0, longest] behind X_WH (along its −x) where the hand keeps the
-// clearance, with the hand overlapping nothing on the way (but kSinkTolerance within
-// kTouchingEnd of X_WH, as the replay checks it); nullopt if there is none.
+// clearance, with the hand overlapping nothing on the way but by kSinkTolerance within `sinking`
+// of X_WH; nullopt if there is none.
 std::optional<double> clearBehind(const PlanningContext& context, const Pose2& X_WH,
-                                  double clearance, const WorldRect& bounds, double longest) {
+                                  double clearance, const WorldRect& bounds, double longest,
+                                  double sinking) {
   for (int i = 1; i * kStraightStep <= longest + 1e-12; ++i) {
     const double s = i * kStraightStep;
     const Pose2 X = advanced(X_WH, -s);
-    if (handOverlaps(context, X, s <= kTouchingEnd + 1e-12 ? kSinkTolerance : 0.0)) {
+    if (handOverlaps(context, X, s <= sinking + 1e-12 ? kSinkTolerance : 0.0)) {
       return std::nullopt;
     }
     if (handIsClear(context, X, clearance, bounds)) return s;
@@ -273,7 +275,7 @@ class Search {
   bool backOut(Node& node, const PlanningContext& context, const WorldRect& bounds) {
     TaskStep& last = node.steps.back();
     const auto s = clearBehind(context, last.action.X_WH_end(), request_.transitClearance, bounds,
-                               kMaxBackOut);
+                               kMaxBackOut, kMaxBackOut);
     if (!s) {
       ++reports_[last.action.candidate.object].tried[last.action.primitive].noTransit;
       return false;
@@ -295,8 +297,8 @@ class Search {
   Way wayTo(const Node& node, const PlanningContext& context, const WorldRect& bounds,
             const Pose2& X_WH_start) {
     Way out;
-    const auto approach =
-        clearBehind(context, X_WH_start, request_.transitClearance, bounds, kMaxApproach);
+    const auto approach = clearBehind(context, X_WH_start, request_.transitClearance, bounds,
+                                      kMaxApproach, kTouchingEnd);
     const Pose2 X_WH_goal = advanced(X_WH_start, -approach.value_or(0.0));
     if (approach) {
       TransitRequest transit;

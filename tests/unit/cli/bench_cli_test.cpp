@@ -148,11 +148,12 @@ TEST(BenchCli, TaskComparesTheTaskPlannerWithASingleGraspOnDenseShelves) {
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const std::string csv = read(dir / "task.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);  // header and two shelves
-  EXPECT_THAT(csv, HasSubstr("cylinders,seed,single_solved"));
+  EXPECT_THAT(csv, HasSubstr("cylinders,seed,single_solved,single_time_s,single_reached,"));
   const std::string md = read(dir / "task.md");
   EXPECT_THAT(md, HasSubstr("`clutterplan bench --task --task-cylinders 8 --task-scenes 2 "
                             "--time-budget 5 --check`"));
   EXPECT_THAT(md, HasSubstr("agree in the replay"));
+  EXPECT_THAT(md, HasSubstr("| clutter_grasp alone | of them reached |"));
   EXPECT_THAT(md, HasSubstr("| 8 | 2 |"));
   EXPECT_THAT(r.output, HasSubstr("8 cylinders: clutter_grasp alone"));
   EXPECT_EQ(bench("--task --scaling").exitCode, 2);
@@ -169,10 +170,11 @@ TEST(BenchCli, TaskThreadsChangeNoPlan) {
   const auto two = bench(common + "--task-threads 2 --out " + (dir / "two").string());
   ASSERT_EQ(two.exitCode, 0) << two.output;
   const std::string csv = read(dir / "one" / "task.csv");
-  EXPECT_THAT(csv, HasSubstr("single_time_s,task_solved,actions,task_time_s,first_plan_s,"));
+  EXPECT_THAT(csv, HasSubstr("single_time_s,single_reached,task_solved,actions,task_time_s,"
+                             "first_plan_s,"));
   // Without single_time_s, task_time_s and first_plan_s.
-  EXPECT_EQ(withoutColumns(csv, {3, 6, 7}),
-            withoutColumns(read(dir / "two" / "task.csv"), {3, 6, 7}));
+  EXPECT_EQ(withoutColumns(csv, {3, 7, 8}),
+            withoutColumns(read(dir / "two" / "task.csv"), {3, 7, 8}));
   EXPECT_THAT(read(dir / "two" / "task.md"), HasSubstr("--node-budget 40 --task-threads 2`"));
   EXPECT_EQ(bench("--task --task-threads 0").exitCode, 2);
 }

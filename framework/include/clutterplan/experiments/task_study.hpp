@@ -41,10 +41,13 @@ struct TaskStudyOptions {
 
 /// One scene's outcome.
 struct TaskStudyRun {
-  int cylinders = 0;            ///< on the shelf, the target included
-  std::uint64_t seed = 0;       ///< DenseShelfOptions::seed of the shelf
-  bool singleSolved = false;    ///< the single primitive found a grasp
-  double singleTimeS = 0.0;     ///< its planning time, wall [s]
+  int cylinders = 0;          ///< on the shelf, the target included
+  std::uint64_t seed = 0;     ///< DenseShelfOptions::seed of the shelf
+  bool singleSolved = false;  ///< the single primitive found a grasp
+  double singleTimeS = 0.0;   ///< its planning time, wall [s]
+  /// The single primitive found a grasp the hand reaches from its rest pose: the task planner
+  /// with it alone and one action.
+  bool singleReached = false;
   bool taskSolved = false;      ///< the task planner found a plan
   int actions = 0;              ///< of the task plan, 0 without
   double taskTimeS = 0.0;       ///< the task planner's time, wall [s]
@@ -63,6 +66,7 @@ struct TaskStudyRow {
   int cylinders = 0;              ///< per shelf, the target included
   int scenes = 0;                 ///< shelves planned
   int singleSolved = 0;           ///< of them, solved by the single primitive
+  int singleReached = 0;          ///< of them, by the single primitive with a reachable start
   int taskSolved = 0;             ///< of them, solved by the task planner
   double medianTaskTimeS = 0.0;   ///< over every scene, solved or not [s]
   double p90TaskTimeS = 0.0;      ///< 90th percentile of the same [s]

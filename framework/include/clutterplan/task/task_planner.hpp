@@ -57,9 +57,9 @@ struct TaskRequest {
   TerminationCondition stop;  ///< cuts the search short, as the time budget does
 };
 
-/// On the straight legs into an action's start (the end of its transit) and out of a push (its
-/// back-out), the hand may touch what it pushes only within this far of the start or of the
-/// push's end [m]; elsewhere it touches nothing, which the replay checks (checkTaskPlan).
+/// The replay (checkTaskPlan) lets the hand touch what it pushes only within this far of an
+/// action's start, at the end of the transit's straight approach, and of a push's end, at the
+/// start of its back-out [m]. The planner's approach overlaps nothing before it either.
 inline constexpr double kTouchingEnd = 3e-3;
 
 /// One step of a task plan: move the hand along `transit`, perform the action, and (after a
