@@ -29,9 +29,6 @@ struct SceneGeneratorOptions {
   std::uint64_t seed = 1;        ///< the same seed gives the same scene on every platform
   bool shelf = false;            ///< walls on the left, right and back of the area
   int maxAttemptsPerObject = 10000;  ///< redraws before giving up (InvalidArgument)
-  /// planner.task.max_actions: a target at the back of 25 cylinders may need a lane cleared from
-  /// the open front, six or seven cylinders one by one (docs/benchmarks.md).
-  int maxActions = 8;
   /// Every object's pose estimate uncertain by these standard deviations, planned with
   /// `uncertaintySamples` samples (scene.planner.uncertaintySamples). Placement does not depend
   /// on them: the same seed gives the same poses with or without.
