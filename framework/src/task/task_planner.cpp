@@ -16,6 +16,7 @@
 #include "clutterplan/planning/hand_clearance.hpp"
 #include "clutterplan/planning/planner.hpp"
 #include "clutterplan/task/transit.hpp"
+#include "search_order.hpp"
 
 namespace clutterplan {
 namespace {
@@ -142,14 +143,13 @@ struct Node {
   std::map<std::string, std::vector<int>> settled;
 };
 
-// Fewest objects estimated still to be moved first (greedy on the estimate: the search follows
-// one lane down to its grasp), then fewest actions, then least travel, then first made.
+// The open states' order (detail::expandedAfter).
 struct Later {
+  static detail::StateRank rank(const Node& n) {
+    return {n.toClear, n.steps.size(), n.travel, n.id};
+  }
   bool operator()(const std::shared_ptr<Node>& a, const std::shared_ptr<Node>& b) const {
-    if (a->toClear != b->toClear) return a->toClear > b->toClear;
-    if (a->steps.size() != b->steps.size()) return a->steps.size() > b->steps.size();
-    if (a->travel != b->travel) return a->travel > b->travel;
-    return a->id > b->id;
+    return detail::expandedAfter(rank(*a), rank(*b));
   }
 };
 

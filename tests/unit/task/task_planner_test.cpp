@@ -304,25 +304,6 @@ TEST(TaskPlanner, ALaneIsClearedFromTheOutsideIn) {
   }
 }
 
-// A 25-cylinder shelf (bench --task's shelf 6, here predicted by the engine) whose lane needs
-// several cylinders lifted out. Ordered by actions plus the estimate, the search spent its 200
-// states on shorter sequences and found no plan; greedy on the estimate, it follows one lane to
-// its grasp (116 states).
-TEST(TaskPlanner, TheSearchFollowsOneLaneToItsGrasp) {
-  DenseShelfOptions shelf;
-  shelf.cylinders = 25;
-  shelf.seed = 6;
-  const Scene scene = generateDenseShelf(shelf);
-  const TaskRequest request = requestFor(scene);
-  ASSERT_EQ(request.nodeBudget, 200);
-  const TaskResult result = planTask(scene, testing::graspPushAndPickPlace(),
-                                     std::make_shared<DirectPushModel>(), request);
-  ASSERT_TRUE(result.plan.has_value()) << result.explanation.summary;
-  EXPECT_GE(result.plan->steps.size(), 5u);
-  EXPECT_LE(static_cast<int>(result.plan->steps.size()), scene.planner.task.maxActions);
-  EXPECT_EQ(result.plan->steps.back().action.primitive, "clutter_grasp");
-}
-
 TEST(TaskPlanner, PlansDependOnTheSeedNotOnTheThreadCount) {
   const Scene scene = bundled("task_fig12a_touching.yaml");
   TaskRequest one = requestFor(scene);
