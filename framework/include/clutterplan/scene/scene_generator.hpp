@@ -23,11 +23,11 @@ CLUTTERPLAN_API const std::vector<CatalogObject>& householdCatalog();
 
 /// What generateScene draws: how many objects, in what area, from which seed.
 struct SceneGeneratorOptions {
-  int objects = 6;               ///< how many objects (the paper: 6)
-  double areaX = 0.4;            ///< placement area, x extent [m] (the paper: 0.4)
-  double areaY = 0.5;            ///< placement area, y extent [m] (the paper: 0.5)
-  std::uint64_t seed = 1;        ///< the same seed gives the same scene on every platform
-  bool shelf = false;            ///< walls on the left, right and back of the area
+  int objects = 6;                   ///< how many objects (the paper: 6)
+  double areaX = 0.4;                ///< placement area, x extent [m] (the paper: 0.4)
+  double areaY = 0.5;                ///< placement area, y extent [m] (the paper: 0.5)
+  std::uint64_t seed = 1;            ///< the same seed gives the same scene on every platform
+  bool shelf = false;                ///< walls on the left, right and back of the area
   int maxAttemptsPerObject = 10000;  ///< redraws before giving up (InvalidArgument)
   /// Every object's pose estimate uncertain by these standard deviations, planned with
   /// `uncertaintySamples` samples (scene.planner.uncertaintySamples). Placement does not depend
@@ -43,11 +43,12 @@ CLUTTERPLAN_API Scene generateScene(const SceneGeneratorOptions& options);
 /// Dense shelves in the style of Papallas & Dogar (2020): N cylinders of one radius in a shelf
 /// walled on the left, right and back, the target among them at the back.
 struct DenseShelfOptions {
-  int cylinders = 10;        ///< the target included
-  double radius = 0.03;      ///< [m]
-  double width = 0.59;       ///< inner extent along x [m]
-  double depth = 0.60;       ///< inner extent along y, from the open front at y = 0 [m]
-  double targetBand = 0.15;  ///< the target's centre lies this close to the back wall, or closer [m]
+  int cylinders = 10;    ///< the target included
+  double radius = 0.03;  ///< [m]
+  double width = 0.59;   ///< inner extent along x [m]
+  double depth = 0.60;   ///< inner extent along y, from the open front at y = 0 [m]
+  double targetBand =
+      0.15;  ///< the target's centre lies this close to the back wall, or closer [m]
   /// The same seed gives the same scene; it is also the scene's planner seed.
   std::uint64_t seed = 1;
   int maxAttemptsPerObject = 10000;  ///< redraws before giving up (InvalidArgument)
