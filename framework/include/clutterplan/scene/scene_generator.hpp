@@ -47,8 +47,8 @@ struct DenseShelfOptions {
   double radius = 0.03;  ///< [m]
   double width = 0.59;   ///< inner extent along x [m]
   double depth = 0.60;   ///< inner extent along y, from the open front at y = 0 [m]
-  double targetBand =
-      0.15;  ///< the target's centre lies this close to the back wall, or closer [m]
+  /// The target's centre lies this close to the back wall, or closer [m].
+  double targetBand = 0.15;
   /// The same seed gives the same scene; it is also the scene's planner seed.
   std::uint64_t seed = 1;
   int maxAttemptsPerObject = 10000;  ///< redraws before giving up (InvalidArgument)
