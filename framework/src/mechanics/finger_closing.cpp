@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -16,13 +17,26 @@ namespace {
 // The footprint's outline at X_HO as a polygon (a disc as a 64-gon, within 0.1 % of its
 // radius), clipped to the strip the fingers sweep as they close, 0 ≤ x ≤ fingerLength: only that
 // part can touch them (what lies beyond the fingertips they close past).
+constexpr int kDiscSides = 64;
+// The unit 64-gon's vertices, computed once (a closing tests a disc's outline many times).
+const std::array<Vec2, kDiscSides>& unitDiscPolygon() {
+  static const std::array<Vec2, kDiscSides> vertices = [] {
+    std::array<Vec2, kDiscSides> out;
+    for (int i = 0; i < kDiscSides; ++i) {
+      const double a = 2.0 * kPi * i / kDiscSides;
+      out[static_cast<std::size_t>(i)] = Vec2(std::cos(a), std::sin(a));
+    }
+    return out;
+  }();
+  return vertices;
+}
+
 std::vector<Vec2> touchPoints(const Shape& shape, const Pose2& X_HO, double fingerLength) {
   std::vector<Vec2> polygon;
   if (const auto* circle = shape.asCircle()) {
-    constexpr int kSides = 64;
-    for (int i = 0; i < kSides; ++i) {
-      const double a = 2.0 * kPi * i / kSides;
-      polygon.push_back(X_HO.translation() + circle->radius() * Vec2(std::cos(a), std::sin(a)));
+    polygon.reserve(kDiscSides);
+    for (const Vec2& u : unitDiscPolygon()) {
+      polygon.push_back(X_HO.translation() + circle->radius() * u);
     }
   } else {
     for (const Vec2& v : shape.vertices()) polygon.push_back(X_HO * v);
@@ -30,6 +44,7 @@ std::vector<Vec2> touchPoints(const Shape& shape, const Pose2& X_HO, double fing
   // Sutherland–Hodgman against x ≥ 0 and x ≤ fingerLength.
   auto clip = [](const std::vector<Vec2>& in, double bound, double sign) {
     std::vector<Vec2> out;
+    out.reserve(in.size() + 2);
     for (std::size_t i = 0; i < in.size(); ++i) {
       const Vec2& a = in[i];
       const Vec2& b = in[(i + 1) % in.size()];

@@ -59,6 +59,20 @@ int PushPoseSource::planarBoundsAt(double travel, PlanarBoundPoses& out, bool wi
   return n - skip;
 }
 
+bool PushPoseSource::positionBounds(double /*from*/, double /*to*/, Aabb& /*out*/) const {
+  return false;
+}
+
+bool LazyPushResult::positionBounds(std::size_t first, std::size_t last, Aabb& out) const {
+  if (source_) return source_->positionBounds(travel(first), travel(last), out);
+  out = Aabb{};
+  for (std::size_t i = first; i <= last; ++i) {
+    const Vec2 p = eager_[i].X_H0O.translation();
+    out.extend(Aabb{p, p});
+  }
+  return true;
+}
+
 int LazyPushResult::planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const {
   if (source_) return source_->planarBoundsAt(travel, out, withPose);
   if (!withPose) return 0;

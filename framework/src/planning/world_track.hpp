@@ -192,11 +192,13 @@ class WorldTrack {
       box = made.bounds;
       return true;
     }
-    travelsIn(a, b, scratch_);
-    box = Aabb{};
-    for (double t : scratch_) {
-      const Vec2 p = positionAt(t);
-      box.extend(Aabb{p, p});
+    if (!samplesBox(a, b, box)) {
+      travelsIn(a, b, scratch_);
+      box = Aabb{};
+      for (double t : scratch_) {
+        const Vec2 p = positionAt(t);
+        box.extend(Aabb{p, p});
+      }
     }
     const double reach = outline.coreRadius() + outline.rounding();
     box.min -= Vec2::Constant(reach);
@@ -267,6 +269,27 @@ class WorldTrack {
           bound[static_cast<std::size_t>(j)].composedAfter(X_WH0_).pose();
     }
     return count;
+  }
+
+  // A box in the world holding positionAt(t) for every t in [a, b], from the prediction's own
+  // bound on the samples that make those positions (none computed); false if it has none.
+  bool samplesBox(double a, double b, Aabb& out) const {
+    const std::size_t n = result_.size();
+    const std::size_t above = firstAtOrAbove(a);
+    const std::size_t first = above == 0 ? 0 : std::min(above, n) - 1;
+    const std::size_t last = std::min(firstAtOrAbove(b), n - 1);
+    Aabb inH0;
+    if (!result_.positionBounds(first, last, inH0)) return false;
+    // The box moved to the world: its centre placed, its half-extents through |R|.
+    const Vec2 centre = X_WH0_ * (0.5 * (inH0.min + inH0.max));
+    const Vec2 half = 0.5 * (inH0.max - inH0.min);
+    const double c = std::abs(X_WH0_.xAxis().x());
+    const double s = std::abs(X_WH0_.xAxis().y());
+    const Vec2 extent(c * half.x() + s * half.y(), s * half.x() + c * half.y());
+    constexpr double kRounding = 1e-9;  // the placement's rounding
+    out = Aabb{centre - extent - Vec2::Constant(kRounding),
+               centre + extent + Vec2::Constant(kRounding)};
+    return true;
   }
 
   // The first sample with travel ≥ s (std::lower_bound's answer).

@@ -103,6 +103,65 @@ SampleRecord rowSample(const pushdb_detail::RowData& row, double spacing, double
   return {a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.yaw + f * (b.yaw - a.yaw)};
 }
 
+// Bounds on rowSample(row, spacing, t) over every t in [from, to]: a box around its positions and
+// the range of its yaws. Interpolation there reads the stored samples from floor(from) to
+// ceil(to) (in samples), and past the last one its tail (carried on along x, or standing).
+struct RowSampleBounds {
+  Aabb box;
+  double yawLo = std::numeric_limits<double>::infinity();
+  double yawHi = -std::numeric_limits<double>::infinity();
+  void add(double x, double y, double yaw) {
+    box.extend(Aabb{Vec2(x, y), Vec2(x, y)});
+    yawLo = std::min(yawLo, yaw);
+    yawHi = std::max(yawHi, yaw);
+  }
+};
+RowSampleBounds rowSampleBounds(const pushdb_detail::RowData& row, double spacing, double from,
+                                double to) {
+  constexpr std::uint32_t kBlock = pushdb_detail::kBlockSamples;
+  const RowRecord& r = *row.record;
+  const std::uint64_t last = r.sampleCount - 1;
+  const auto first = static_cast<std::uint64_t>(std::floor(std::max(0.0, from / spacing)));
+  const auto end = static_cast<std::uint64_t>(std::ceil(std::max(0.0, to / spacing)));
+  RowSampleBounds out;
+  const std::uint64_t stop = std::min(end, last);
+  for (std::uint64_t i = first; i <= stop;) {
+    const SampleRecord* block = decodedBlock(row, i / kBlock);
+    const std::uint64_t blockEnd = std::min(stop, (i / kBlock + 1) * kBlock - 1);
+    for (; i <= blockEnd; ++i) {
+      const SampleRecord& sample = block[i % kBlock];
+      out.add(sample.x, sample.y, sample.yaw);
+    }
+  }
+  if (end > last) {
+    const SampleRecord s = decodedBlock(row, last / kBlock)[last % kBlock];
+    if (static_cast<Tail>(r.tail) == Tail::kCarried) {
+      out.add(s.x + static_cast<double>(std::max(first, last + 1) - last) * spacing, s.y, s.yaw);
+      out.add(s.x + static_cast<double>(end - last) * spacing, s.y, s.yaw);
+    } else {
+      out.add(s.x, s.y, s.yaw);
+    }
+  }
+  return out;
+}
+
+// A box around R(θ)·d for every θ in [lo, hi]: the arc's chord grown by its sagitta
+// r(1 − cos(Δ/2)) ≤ rΔ²/8; any direction (±r) for arcs of half a turn or more.
+Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
+  const double r = std::hypot(dx, dy);
+  const double arc = hi - lo;
+  if (!(arc < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
+  auto turned = [&](double angle) {
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
+    return Vec2(c * dx - s * dy, s * dx + c * dy);
+  };
+  const Vec2 a = turned(lo);
+  const Vec2 b = turned(hi);
+  const double sagitta = 0.125 * r * arc * arc;
+  return Aabb{a.cwiseMin(b) - Vec2::Constant(sagitta), a.cwiseMax(b) + Vec2::Constant(sagitta)};
+}
+
 // Callers often prepare the same pose again (a push and then its trajectory): the contact
 // interval, the costly part of a query, is remembered for each thread's last (table, y, yaw).
 // The key identifies the inputs, hence the region.
@@ -381,6 +440,45 @@ PlanarPose PushQuery::planarPoseAt(double s) const {
     return PlanarPose::of(X_HO_);
   }
   return blendAt(s, nullptr);
+}
+
+bool PushQuery::positionBounds(double from, double to, Aabb& out) const {
+  out = Aabb{};
+  const Vec2 start = X_HO_.translation();
+  // planarPoseAt()'s cases: the start pose before contact, beyond the table and where no row
+  // answers; the blend between.
+  const double end = table_->inputs().grid.distance + 1e-12;
+  if (rowless_ || !(to > pushedFrom_) || from > end) {
+    out.extend(Aabb{start, start});
+    return true;
+  }
+  if (!(from > pushedFrom_) || to > end) out.extend(Aabb{start, start});
+  const double spacing = table_->storedSpacing();
+  const double a = std::max(from, pushedFrom_) - freeTravel_;
+  const double b = std::min(to, end) - freeTravel_;
+  // fromCorner() moves a row's sample by its offset turned by the sample's turn from the row's
+  // yaw, and by the free travel; a bilinear blend is a weighted mean of its corners, so it lies
+  // in the box around theirs.
+  auto addCorner = [&](const Corner& c) {
+    const RowSampleBounds row = rowSampleBounds(c.row, spacing, a, b);
+    const Aabb turned = turnedOffsetBounds(c.dx, c.dy, row.yawLo - c.yawK, row.yawHi - c.yawK);
+    const Vec2 shift(freeTravel_, 0.0);
+    out.extend(Aabb{row.box.min + turned.min + shift, row.box.max + turned.max + shift});
+  };
+  if (method_ == PushLookupMethod::kNearestHandOffset) {
+    const Aabb box = rowSampleBounds(nearest_.row, spacing, a, b).box;
+    const Vec2 shift(freeTravel_ + nearest_.dx, nearest_.dy);
+    out.extend(Aabb{box.min + shift, box.max + shift});
+  } else if (cornerCount_ == 0) {
+    addCorner(nearest_);
+  } else {
+    for (int c = 0; c < cornerCount_; ++c) addCorner(corners_[static_cast<std::size_t>(c)]);
+  }
+  // The blend's own rounding, well below anything a broad phase resolves.
+  constexpr double kRounding = 1e-9;
+  out.min -= Vec2::Constant(kRounding);
+  out.max += Vec2::Constant(kRounding);
+  return true;
 }
 
 PushOutcome PushQuery::outcomeAt(double distance) const {

@@ -199,5 +199,53 @@ TEST(LookupFidelity, PlanarAnswersAreThePosesNumbers) {
   }
 }
 
+// The broad phase's box over a stretch of travel (PushQuery::positionBounds) holds the position
+// planarPoseAt() gives at every travel in it, for both lookup methods and a refined level, and
+// stays close to them: within the rows' offsets, not the whole push.
+TEST(LookupFidelity, PositionBoundsHoldEveryPositionOfTheirStretch) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> startOf(0.0, 0.5);
+  std::uniform_real_distribution<double> lengthOf(0.0, 0.02);
+  for (const Shape& shape : shapes()) {
+    const auto table = paperTable(shape, PressureDistribution::kCenter);
+    RandomPushQueries queries(table, 31, 0.0, 0.3);
+    int moving = 0;
+    for (int i = 0; i < 1500; ++i) {
+      const auto draw = queries.next();
+      if (!draw) continue;
+      for (const auto& [method, level] : {std::pair{PushLookupMethod::kBilinearBodyOffset, 0},
+                                          std::pair{PushLookupMethod::kNearestHandOffset, 0},
+                                          std::pair{PushLookupMethod::kBilinearBodyOffset, 1}}) {
+        const PushQuery query = table->query(draw->X_HO, method, level);
+        const double from = i % 7 == 0 ? 0.0 : startOf(rng);
+        const double to = i % 11 == 0 ? 0.6 : from + lengthOf(rng);
+        Aabb box;
+        ASSERT_TRUE(query.positionBounds(from, to, box));
+        Aabb seen;
+        for (int k = 0; k <= 200; ++k) {
+          const double t = from + (to - from) * k / 200.0;
+          const Vec2 p = query.planarPoseAt(t).p;
+          seen.extend(Aabb{p, p});
+          ASSERT_TRUE(p.x() >= box.min.x() && p.x() <= box.max.x() && p.y() >= box.min.y() &&
+                      p.y() <= box.max.y())
+              << toString(shape.type()) << " travel " << t << " in [" << from << ", " << to
+              << "], method " << static_cast<int>(method) << ", level " << level;
+        }
+        // Where the lookup is trusted, loose by little more than the rows' spread (kSpreadSteps
+        // grid steps; the samples just outside the stretch and the turn's sagitta besides).
+        if (query.doubtAt(to) == PushLookupDoubt::kNone && to > query.contactTravel()) {
+          const double slack = 2.0 * 0.011;
+          EXPECT_LE(box.max.x() - box.min.x(), seen.max.x() - seen.min.x() + slack)
+              << from << " " << to << " box " << box.min.transpose() << " / " << box.max.transpose()
+              << " seen " << seen.min.transpose() << " / " << seen.max.transpose();
+          EXPECT_LE(box.max.y() - box.min.y(), seen.max.y() - seen.min.y() + slack);
+        }
+        moving += seen.max.x() - seen.min.x() > 1e-3;
+      }
+    }
+    EXPECT_GT(moving, 200) << toString(shape.type());
+  }
+}
+
 }  // namespace
 }  // namespace clutterplan

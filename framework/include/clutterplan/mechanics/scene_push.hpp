@@ -54,6 +54,10 @@ class CLUTTERPLAN_API PushPoseSource {
   /// boundsAt()'s numbers without their trigonometry, less its first pose (poseAt()) unless
   /// `withPose`; returns how many were written. The default converts boundsAt().
   virtual int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const;
+  /// A box in H0 holding planarPoseAt(t)'s position for every t in [from, to], found without
+  /// computing those poses (for a broad phase); false if the source knows none. The default:
+  /// false.
+  virtual bool positionBounds(double from, double to, Aabb& out) const;
 };
 
 /// A prediction whose trajectory samples are computed only when asked for, with the same numbers
@@ -100,6 +104,10 @@ class CLUTTERPLAN_API LazyPushResult {
   }
   /// boundsAt()'s numbers (PushPoseSource::planarBoundsAt), less the first unless `withPose`.
   int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const;
+  /// A box in H0 holding the positions of samples first to last (first ≤ last < size()), from
+  /// the source's PushPoseSource::positionBounds where it is looked up (false if it knows none),
+  /// from the samples themselves otherwise.
+  bool positionBounds(std::size_t first, std::size_t last, Aabb& out) const;
 
  private:
   std::vector<PushSample> eager_;  ///< the whole trajectory, when not looked up lazily
@@ -142,7 +150,7 @@ class CLUTTERPLAN_API DirectPushModel final : public ObjectPushModel {
 struct ObjectPushPrediction {
   std::size_t objectIndex = 0;                                     ///< index into scene.objects
   PressureDistribution pressure = PressureDistribution::kUniform;  ///< assumed for this object
-  PushResult result;                     ///< in the hand's start frame H0
+  PushResult result;                                               ///< in the hand's start frame H0
   std::vector<PushSample> trajectory_W;  ///< the same samples, poses in the world (X_WO)
 };
 
