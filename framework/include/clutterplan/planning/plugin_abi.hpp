@@ -12,7 +12,7 @@
 
 #include "clutterplan/core/version_config.hpp"
 
-#define CLUTTERPLAN_PLUGIN_ABI_VERSION 10u
+#define CLUTTERPLAN_PLUGIN_ABI_VERSION 11u
 #define CLUTTERPLAN_PLUGIN_ENTRY_SYMBOL "clutterplan_plugin_info"
 #define CLUTTERPLAN_PLUGIN_KIND_PRIMITIVE "primitive"
 #define CLUTTERPLAN_PLUGIN_KIND_CHECKER "checker"
