@@ -14,9 +14,6 @@
 namespace clutterplan {
 namespace {
 
-// The footprint's outline at X_HO as a polygon (a disc as a 64-gon, within 0.1 % of its
-// radius), clipped to the strip the fingers sweep as they close, 0 ≤ x ≤ fingerLength: only that
-// part can touch them (what lies beyond the fingertips they close past).
 constexpr int kDiscSides = 64;
 // The unit 64-gon's vertices, computed once (a closing tests a disc's outline many times).
 const std::array<Vec2, kDiscSides>& unitDiscPolygon() {
@@ -31,6 +28,9 @@ const std::array<Vec2, kDiscSides>& unitDiscPolygon() {
   return vertices;
 }
 
+// The footprint's outline at X_HO as a polygon (a disc as a 64-gon, within 0.1 % of its
+// radius), clipped to the strip the fingers sweep as they close, 0 ≤ x ≤ fingerLength: only that
+// part can touch them (what lies beyond the fingertips they close past).
 std::vector<Vec2> touchPoints(const Shape& shape, const Pose2& X_HO, double fingerLength) {
   std::vector<Vec2> polygon;
   if (const auto* circle = shape.asCircle()) {

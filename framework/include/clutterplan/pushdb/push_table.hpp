@@ -181,8 +181,8 @@ class CLUTTERPLAN_API PushQuery final : public PushPoseSource {
   int boundsAt(double travel, BoundPoses& out) const override;
   /// boundsAt()'s numbers without their trigonometry (less poseAt()'s unless `withPose`).
   int planarBoundsAt(double travel, PlanarBoundPoses& out, bool withPose) const override;
-  /// A box holding planarPoseAt()'s positions over [from, to]: the rows' stored samples there
-  /// (no blend, no trigonometry), each moved by its offset's length in any direction.
+  /// A box holding planarPoseAt()'s positions over [from, to]: the blended rows' stored samples
+  /// there (no blend), each moved by its offset turned through the samples' yaws (docs/pushdb.md).
   bool positionBounds(double from, double to, Aabb& out) const override;
   /// Of the rows boundsAt() names (a row without contact counting as one that never makes it
   /// graspable): how many become graspable within maxTravel, and the latest travel at which one
