@@ -486,6 +486,7 @@ void GraspEvaluation::predictTouched(
     const std::vector<std::pair<std::size_t, std::size_t>>& touched) {
   touchedToD_.distance = std::max(d_, 1e-6);
   touchedToD_.allowBounded = lookups_.bounded;
+  touchedToD_.findGraspableTravel = false;  // step 4c reads their footprints alone
   for (const auto& [object, sample] : touched) {
     MovingSample m{object, sample, {}, {}, {}};
     for (std::size_t p = 0; p < pressures_.size(); ++p) {

@@ -187,6 +187,7 @@ bool GraspEvaluation::pushDistanceToGrasp() {
   }
   toD_.distance = std::max(d_, 1e-6);
   toD_.allowBounded = lookups_.bounded;
+  toD_.findGraspableTravel = false;  // the fingers close at d: the pose there is what counts
   for (std::size_t k = 0; k < sampleCount; ++k) {
     MovingSample m{targetIndex_, k, {}, {}, {}};
     for (std::size_t p = 0; p < pressureCount; ++p) {

@@ -63,7 +63,9 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
   auto assess = [&](const PushQuery& q) {
     doubt = PushLookupDoubt::kNone;
     decision.distance = options.distance;
-    decision.graspableTravel = q.graspableTravel(options.distance, doubt);
+    decision.graspableTravel = options.stopWhenGraspable || options.findGraspableTravel
+                                   ? q.graspableTravel(options.distance, doubt)
+                                   : std::nullopt;
     if (options.stopWhenGraspable) {
       if (decision.graspableTravel) decision.distance = *decision.graspableTravel;
     } else {
@@ -77,17 +79,25 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
   // A push that stops where the object becomes graspable is refined too where its rows become
   // graspable more than kGraspableSpread apart: the blend's crossing is then the least sure part
   // of the answer (a few millimetres off on a coarse grid), and it sets the push's length.
-  auto again = [&](PushLookupDoubt last) {
-    if (last != PushLookupDoubt::kNone) return true;
-    if (!options.stopWhenGraspable || !decision.graspableTravel) return false;
+  auto spread = [&] {
+    if (!options.stopWhenGraspable) return false;
     const PushQuery::RowGraspability r = query->rowGraspability(options.distance);
     return r.rows > 0 && r.graspable == r.rows && r.lastTravel - r.firstTravel > kGraspableSpread;
   };
-  PushLookupDoubt last = assess(*query);
+  auto again = [&](PushLookupDoubt last) {
+    return last != PushLookupDoubt::kNone || (decision.graspableTravel && spread());
+  };
+  // Where the rows spread so, again() holds whatever a level's own answer is (a crossing, or a
+  // doubt about it), so a level with a finer one below it is not assessed: that one's answer
+  // replaces it. kGraspability stands for the answer not worked out.
+  auto assessOrSkip = [&](int level) {
+    return level < refinement_ && spread() ? PushLookupDoubt::kGraspability : assess(*query);
+  };
+  PushLookupDoubt last = assessOrSkip(0);
   for (int level = 1; level <= refinement_ && again(last); ++level) {
     query = std::make_shared<const PushQuery>(
         table.query(X_H0O, PushLookupMethod::kBilinearBodyOffset, level));
-    last = assess(*query);
+    last = assessOrSkip(level);
   }
   // What the rows say about graspability matters only to a bounded answer.
   const PushQuery::RowGraspability rows = options.allowBounded

@@ -1,7 +1,7 @@
 // Regression guard for optimisations of the grasp evaluator (docs/benchmarks.md): the verdict
 // counts of clutter_grasp over every candidate of the shelf scenes, recorded before the hot path
 // was reworked, with the engine and with the push database; and the push database's lazily read
-// trajectories against the whole ones.
+// trajectories against the whole ones, with and without a graspable travel asked for.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -102,6 +102,54 @@ TEST(GraspVerdictRegression, LazyTrajectoriesEqualWholeOnes) {
       }
     }
   }
+}
+
+// A push that does not stop where the object becomes graspable, asked for no graspable travel
+// (PushOptions::findGraspableTravel, as the grasp evaluator asks for the pushes to d): the same
+// trajectory bit for bit, and no graspable travel where a lookup answers. A push that stops there
+// finds it regardless.
+TEST(GraspVerdictRegression, APushAskedForNoGraspableTravelIsTheSameTrajectory) {
+  PushDatabase database(defaultPushCacheDir());
+  const Scene shelf = scene("shelf.yaml");
+  const CachedPushModel model(shelf, database);
+  int lookedUp = 0;
+  int leftOut = 0;
+  for (std::size_t object = 0; object < shelf.objects.size(); ++object) {
+    for (const Pose2& X_H0O : {Pose2(0.08, 0.0, 0.0), Pose2(0.1, 0.02, 0.3),
+                               Pose2(0.07, -0.03, -1.0), Pose2(0.09, 0.01, 2.0)}) {
+      for (const double distance : {0.0375, 0.1234, 0.3}) {
+        for (const bool stop : {false, true}) {
+          PushOptions asked;
+          asked.distance = distance;
+          asked.stopWhenGraspable = stop;
+          PushOptions notAsked = asked;
+          notAsked.findGraspableTravel = false;
+          const LazyPushResult with =
+              model.predictLazy(shelf, object, PressureDistribution::kCenter, X_H0O, asked);
+          const LazyPushResult without =
+              model.predictLazy(shelf, object, PressureDistribution::kCenter, X_H0O, notAsked);
+          ASSERT_EQ(without.size(), with.size());
+          EXPECT_EQ(without.moved, with.moved);
+          EXPECT_EQ(without.fallbackReason == nullptr, with.fallbackReason == nullptr);
+          for (std::size_t i = 0; i < with.size(); ++i) {
+            EXPECT_EQ(without.travel(i), with.travel(i));
+            EXPECT_EQ(without.pose(i).x(), with.pose(i).x());
+            EXPECT_EQ(without.pose(i).y(), with.pose(i).y());
+            EXPECT_EQ(without.pose(i).yaw(), with.pose(i).yaw());
+          }
+          if (stop || with.fallbackReason != nullptr) {
+            EXPECT_EQ(without.graspableTravel, with.graspableTravel);
+          } else {
+            ++lookedUp;
+            EXPECT_FALSE(without.graspableTravel.has_value());
+            leftOut += with.graspableTravel.has_value();
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(lookedUp, 20);
+  EXPECT_GT(leftOut, 5);  // the search it spares finds a travel in these
 }
 
 }  // namespace

@@ -37,6 +37,10 @@ struct PushOptions {
   /// Models that answer by lookup: where a lookup is in doubt about the pose only, answer with a
   /// bound (LazyPushResult::bounded) instead of running the engine. The engine ignores it.
   bool allowBounded = false;
+  /// Models that answer by lookup: false says the caller reads no graspable travel of a push that
+  /// does not stop there, so none is searched for (PushResult::graspableTravel stays empty where
+  /// a lookup answers). The engine ignores it.
+  bool findGraspableTravel = true;
   /// End the integration once nothing can change any more (docs/physics.md, "Steady states"):
   /// the object rides with the hand at a fixed pose in H, or rests where the hand can never
   /// touch it again. The remaining samples follow from that state; off only to check it.
