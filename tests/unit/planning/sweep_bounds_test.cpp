@@ -1,6 +1,8 @@
 // The eight-sided bounds step 4c compares before hulls (world_track.hpp, DiagonalSpan): a bound
 // holds its region, so where two bounds are apart the regions cannot overlap, and the bound of a
-// sweep's points is the bound of their hull.
+// sweep's points is the bound of their hull. And the broad phase's box of a stretch
+// (WorldTrack::reachBox), made from the table's rows without a lookup, holds every footprint of
+// the stretch.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -8,6 +10,7 @@
 
 #include "clutterplan/collision/planar_convex.hpp"
 #include "planning/world_track.hpp"
+#include "random_push_queries.hpp"
 
 namespace clutterplan::detail {
 namespace {
@@ -60,6 +63,45 @@ TEST(SweepBounds, RegionsWhoseBoundsAreApartDoNotOverlap) {
   // Both kinds occur, so the property is exercised.
   EXPECT_GT(apart, 1000);
   EXPECT_GT(overlapping, 1000);
+}
+
+TEST(SweepBounds, AReachBoxHoldsEveryFootprintOfItsStretch) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> place(-0.5, 0.5);
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  int stretches = 0;
+  for (const Shape& shape : testing::propertyShapes()) {
+    const ShapeOutline outline(shape);
+    const auto table = testing::paperTable(shape, PressureDistribution::kCenter);
+    testing::RandomPushQueries queries(table, 43, 0.05, 0.3);
+    for (int i = 0; i < 150; ++i) {
+      const auto draw = queries.next();
+      if (!draw) continue;
+      const Pose2 X_WH0(place(rng), place(rng), turn(rng));
+      auto query = std::make_shared<const PushQuery>(table->query(draw->X_HO));
+      // A looked-up prediction, and the same poses as a whole trajectory (the engine's kind).
+      const LazyPushResult lookedUp(query, draw->distance, 1e-3);
+      PushResult whole;
+      whole.trajectory = query->trajectory(draw->distance);
+      for (const LazyPushResult& result : {lookedUp, LazyPushResult(whole)}) {
+        const WorldTrack track(X_WH0, result);
+        for (double a = 0.0; a < draw->distance; a += 5e-3) {
+          const double b = std::min(draw->distance, a + 5e-3);
+          Aabb box;
+          WorldTrack::Sweep unused;
+          ASSERT_FALSE(track.reachBox(a, b, outline, box, unused));
+          ++stretches;
+          for (int k = 0; k <= 20; ++k) {
+            const Aabb footprint = outline.placed(track.at(a + (b - a) * k / 20.0)).bounds();
+            ASSERT_TRUE(box.min.x() <= footprint.min.x() && box.min.y() <= footprint.min.y() &&
+                        box.max.x() >= footprint.max.x() && box.max.y() >= footprint.max.y())
+                << toString(shape.type()) << " stretch [" << a << ", " << b << "], draw " << i;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(stretches, 10000);
 }
 
 }  // namespace
