@@ -84,20 +84,22 @@ CachedPushModel::Decision CachedPushModel::decide(const PushPredictor& predictor
     const PushQuery::RowGraspability r = query->rowGraspability(options.distance);
     return r.rows > 0 && r.graspable == r.rows && r.lastTravel - r.firstTravel > kGraspableSpread;
   };
-  auto again = [&](PushLookupDoubt last) {
-    return last != PushLookupDoubt::kNone || (decision.graspableTravel && spread());
+  // Assesses the current level and says whether a finer one is asked next: where its doubt or
+  // its rows' spread call for it. Where the rows spread so and a finer level is left, that one is
+  // asked whatever this one's answer would be (a crossing, or a doubt about it), so this one is
+  // not worked out: the finer level's answer replaces it.
+  PushLookupDoubt last = PushLookupDoubt::kNone;
+  auto assessLevel = [&](int level) {
+    const bool spreads = spread();
+    if (level < refinement_ && spreads) return true;
+    last = assess(*query);
+    return last != PushLookupDoubt::kNone || (decision.graspableTravel && spreads);
   };
-  // Where the rows spread so, again() holds whatever a level's own answer is (a crossing, or a
-  // doubt about it), so a level with a finer one below it is not assessed: that one's answer
-  // replaces it. kGraspability stands for the answer not worked out.
-  auto assessOrSkip = [&](int level) {
-    return level < refinement_ && spread() ? PushLookupDoubt::kGraspability : assess(*query);
-  };
-  PushLookupDoubt last = assessOrSkip(0);
-  for (int level = 1; level <= refinement_ && again(last); ++level) {
+  bool finer = assessLevel(0);
+  for (int level = 1; level <= refinement_ && finer; ++level) {
     query = std::make_shared<const PushQuery>(
         table.query(X_H0O, PushLookupMethod::kBilinearBodyOffset, level));
-    last = assessOrSkip(level);
+    finer = assessLevel(level);
   }
   // What the rows say about graspability matters only to a bounded answer.
   const PushQuery::RowGraspability rows = options.allowBounded
