@@ -261,6 +261,19 @@ double separation(const RoundedConvex& a, const RoundedConvex& b) {
   return std::max(0.0, coreDistance(a, b) - a.radius() - b.radius());
 }
 
+double overlapDepth(const RoundedConvex& a, const RoundedConvex& b) {
+  const double rounding = a.radius() + b.radius();
+  // Polygon cores that cross overlap by their separating-axis depth, the least over the edge
+  // normals (for convex polygons, their penetration depth); the rounding adds to every axis.
+  if (a.size() >= 3 && b.size() >= 3) {
+    const double sat = satDepth(a, b);
+    if (sat <= 0.0) return rounding - sat;
+  }
+  // Cores apart overlap by the rounding less their distance; a point or segment core inside the
+  // other by at least the rounding (coreDistance is 0 there).
+  return rounding - coreDistance(a, b);
+}
+
 bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance) {
   if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
   const double rounding = a.radius() + b.radius();

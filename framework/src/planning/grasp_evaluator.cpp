@@ -59,19 +59,22 @@ class HandAtYaw {
 
   /// True if some part with the hand at p_WH overlaps an obstacle or an object sample. The last
   /// meeting found is tried first: the search steps through poses that overlap the same thing.
+  /// A hand within the depth of the last meeting found (less the tolerance) of where it was
+  /// found still overlaps it (overlapDepth), so is answered without a test.
   bool overlapsAnything(const Vec2& p_WH) const {
+    if ((p_WH - metAt_).norm() < metReach_) return true;
     const Vec2 shift = p_WH - from_;
     placedPart_ = nullptr;
     if (last_ &&
         meets(parts_[last_->first], parts_[last_->first].candidates[last_->second], p_WH, shift)) {
-      return true;
+      return remember(p_WH);
     }
     for (int p = 0; p < count_; ++p) {
       const Part& part = parts_[static_cast<std::size_t>(p)];
       for (std::size_t c = 0; c < part.candidates.size(); ++c) {
         if (meets(part, part.candidates[c], p_WH, shift)) {
           last_ = {static_cast<std::size_t>(p), c};
-          return true;
+          return remember(p_WH);
         }
       }
     }
@@ -89,6 +92,17 @@ class HandAtYaw {
     Pose2 rotation;                     // yaw of X_WS
     std::vector<Candidate> candidates;  // what the part's broad phase finds along the stretch
   };
+
+  // The meeting just found (last_, with region_ placed at p_WH): how far the hand may move from
+  // there and still overlap it deeper than the tolerance. Returns true.
+  bool remember(const Vec2& p_WH) const {
+    // Far more than rounding moves a placed vertex, so that no pose answered so overlaps less.
+    constexpr double kSlack = 1e-9;
+    const RoundedConvex& other = regionOf(parts_[last_->first].candidates[last_->second].id);
+    metAt_ = p_WH;
+    metReach_ = overlapDepth(region_, other) - kContactTolerance - kSlack;
+    return true;
+  }
 
   const RoundedConvex& regionOf(int id) const {
     return id < context_.obstacleCount() ? context_.obstacleRegion(static_cast<std::size_t>(id))
@@ -117,6 +131,8 @@ class HandAtYaw {
   std::array<Part, kMaxHandParts> parts_{};
   int count_ = 0;
   mutable std::optional<std::pair<std::size_t, std::size_t>> last_;  // (part, candidate)
+  mutable Vec2 metAt_ = Vec2::Zero();         // where the hand was when last_ was found to overlap
+  mutable double metReach_ = 0.0;             // how far from metAt_ it still overlaps (remember())
   mutable RoundedConvex region_;              // placedPart_ at the pose being tested
   mutable const Part* placedPart_ = nullptr;  // the part region_ holds, if any
 };

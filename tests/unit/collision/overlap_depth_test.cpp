@@ -116,5 +116,46 @@ TEST(OverlapDepth, AgreesWithItsDefinition) {
   EXPECT_GT(cases[1], 10000);
 }
 
+// overlapDepth is exact for polygon cores and for cores apart, a lower bound otherwise; moved
+// by less than it less a tolerance, in any direction, two regions still overlap deeper than the
+// tolerance (the start-pose search skips its steps on this).
+TEST(OverlapDepth, IsTheDepthAndMovesWithinItKeepTheOverlap) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> shift(-0.06, 0.06);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlapping = 0;
+  int exact = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const RoundedConvex a = randomRegion(rng, Vec2::Zero());
+    RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)));
+    const double depth = overlapDepth(a, b);
+    const auto ca = core(a);
+    const auto cb = core(b);
+    const double rounding = a.radius() + b.radius();
+    const double d = distance(ca, cb);
+    if (d > 0.0) {
+      ASSERT_NEAR(depth, rounding - d, 1e-12) << "case " << i;
+    } else if (ca.size() >= 3 && cb.size() >= 3) {
+      ASSERT_NEAR(depth, penetration(ca, cb) + rounding, 1e-12) << "case " << i;
+      ++exact;
+    } else {
+      ASSERT_GE(depth, rounding - 1e-12) << "case " << i;
+    }
+    const double tolerance = 1e-4;
+    if (depth <= tolerance) continue;
+    ++overlapping;
+    // Moved by nearly the whole allowance, in a random direction: still overlapping.
+    const double angle = 2.0 * kPi * unit(rng);
+    const double length = (depth - tolerance) * (1.0 - 1e-6) * std::sqrt(unit(rng));
+    std::vector<Vec2> moved = cb;
+    for (Vec2& v : moved) v += length * Vec2(std::cos(angle), std::sin(angle));
+    b = RoundedConvex::hullOfPoints(moved, b.radius());
+    ASSERT_TRUE(overlapsDeeperThan(a, b, tolerance))
+        << "case " << i << ": moved " << length << " of a depth " << depth;
+  }
+  EXPECT_GT(overlapping, 5000);
+  EXPECT_GT(exact, 2000);
+}
+
 }  // namespace
 }  // namespace clutterplan

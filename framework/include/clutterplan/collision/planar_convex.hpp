@@ -121,4 +121,10 @@ CLUTTERPLAN_API double separation(const RoundedConvex& a, const RoundedConvex& b
 CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b,
                                         double tolerance);
 
+/// How deep the regions overlap: a lower bound on the shortest translation of one that leaves
+/// them no longer overlapping (their penetration depth), exact where both cores are polygons;
+/// where they are apart, minus their separation. Moved by less than overlapDepth − tolerance in
+/// any direction, two regions still overlap deeper than `tolerance` (overlapsDeeperThan).
+CLUTTERPLAN_API double overlapDepth(const RoundedConvex& a, const RoundedConvex& b);
+
 }  // namespace clutterplan
