@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <boost/container/small_vector.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "clutterplan/core/error.hpp"
@@ -28,36 +31,54 @@ const std::array<Vec2, kDiscSides>& unitDiscPolygon() {
   return vertices;
 }
 
-// The footprint's outline at X_HO as a polygon (a disc as a 64-gon, within 0.1 % of its
-// radius), clipped to the strip the fingers sweep as they close, 0 ≤ x ≤ fingerLength: only that
-// part can touch them (what lies beyond the fingertips they close past).
-std::vector<Vec2> touchPoints(const Shape& shape, const Pose2& X_HO, double fingerLength) {
-  std::vector<Vec2> polygon;
-  if (const auto* circle = shape.asCircle()) {
-    polygon.reserve(kDiscSides);
+// Points of an outline, on the stack for a disc's 64-gon or a box (a closing tests the outline
+// at every step of the finger's push).
+using Points = boost::container::small_vector<Vec2, kDiscSides + 8>;
+
+// A footprint's outline in its own frame, made once per closing: a box's or polygon's vertices,
+// or a disc's radius (its outline the unit 64-gon scaled, within 0.1 % of the radius).
+struct LocalOutline {
+  explicit LocalOutline(const Shape& shape) {
+    if (const auto* circle = shape.asCircle()) {
+      radius = circle->radius();
+    } else {
+      const std::vector<Vec2> v = shape.vertices();
+      vertices.assign(v.begin(), v.end());
+    }
+  }
+  std::optional<double> radius;  // a disc's
+  Points vertices;               // a box's or polygon's
+};
+
+// The footprint's outline at X_HO as a polygon, clipped to the strip the fingers sweep as they
+// close, 0 ≤ x ≤ fingerLength: only that part can touch them (what lies beyond the fingertips
+// they close past).
+void touchPoints(const LocalOutline& outline, const Pose2& X_HO, double fingerLength, Points& out) {
+  Points polygon;
+  if (outline.radius) {
     for (const Vec2& u : unitDiscPolygon()) {
-      polygon.push_back(X_HO.translation() + circle->radius() * u);
+      polygon.push_back(X_HO.translation() + *outline.radius * u);
     }
   } else {
-    for (const Vec2& v : shape.vertices()) polygon.push_back(X_HO * v);
+    for (const Vec2& v : outline.vertices) polygon.push_back(X_HO * v);
   }
   // Sutherland–Hodgman against x ≥ 0 and x ≤ fingerLength.
-  auto clip = [](const std::vector<Vec2>& in, double bound, double sign) {
-    std::vector<Vec2> out;
-    out.reserve(in.size() + 2);
-    for (std::size_t i = 0; i < in.size(); ++i) {
+  auto clip = [](const Points& in, double bound, double sign, Points& clipped) {
+    clipped.clear();
+    const std::size_t n = in.size();
+    for (std::size_t i = 0; i < n; ++i) {
       const Vec2& a = in[i];
-      const Vec2& b = in[(i + 1) % in.size()];
+      const Vec2& b = in[i + 1 < n ? i + 1 : 0];
       const double da = sign * (bound - a.x());  // ≥ 0: inside
       const double db = sign * (bound - b.x());
-      if (da >= 0.0) out.push_back(a);
-      if ((da >= 0.0) != (db >= 0.0)) out.push_back(a + (b - a) * (da / (da - db)));
+      if (da >= 0.0) clipped.push_back(a);
+      if ((da >= 0.0) != (db >= 0.0)) clipped.push_back(a + (b - a) * (da / (da - db)));
     }
-    return out;
   };
-  polygon = clip(polygon, fingerLength, 1.0);
-  if (!polygon.empty()) polygon = clip(polygon, 0.0, -1.0);
-  return polygon;
+  clip(polygon, fingerLength, 1.0, out);
+  if (out.empty()) return;
+  polygon.swap(out);
+  clip(polygon, 0.0, -1.0, out);
 }
 
 struct Extent {
@@ -65,7 +86,7 @@ struct Extent {
   double high = -std::numeric_limits<double>::infinity();
 };
 
-Extent yExtent(const std::vector<Vec2>& points) {
+Extent yExtent(const Points& points) {
   Extent e;
   for (const Vec2& p : points) {
     e.low = std::min(e.low, p.y());
@@ -76,7 +97,7 @@ Extent yExtent(const std::vector<Vec2>& points) {
 
 // The x-interval of the points within kFingerContactBand of the face at y = face (where a finger
 // pressing on that face touches).
-Extent contactSpan(const std::vector<Vec2>& points, double face) {
+Extent contactSpan(const Points& points, double face) {
   Extent span{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   for (const Vec2& p : points) {
     if (std::abs(p.y() - face) <= kFingerContactBand) {
@@ -94,10 +115,12 @@ struct TipContacts {
   bool left = false;
   bool right = false;
 };
-TipContacts tipContacts(const Shape& object, const Pose2& X_HO, const std::vector<Vec2>& points,
+TipContacts tipContacts(const LocalOutline& object, const Pose2& X_HO, const Points& points,
                         const Extent& y, double fingerLength) {
   const double tips = fingerLength - 1e-9;
-  const Extent whole = yExtent(touchPoints(object, X_HO, std::numeric_limits<double>::infinity()));
+  Points all;
+  touchPoints(object, X_HO, std::numeric_limits<double>::infinity(), all);
+  const Extent whole = yExtent(all);
   return {contactSpan(points, y.high).low >= tips && whole.high > y.high + kFingerContactBand,
           contactSpan(points, y.low).low >= tips && whole.low < y.low - kFingerContactBand};
 }
@@ -114,10 +137,11 @@ bool pointSymmetric(const Shape& shape) {
 }
 
 // Whether the object at X_HO, touched by both fingers, is held (see the header).
-FingerClosing judge(const GripperGeometry& g, const Shape& object, const Pose2& X_HO) {
+FingerClosing judge(const GripperGeometry& g, const LocalOutline& object, const Pose2& X_HO) {
   FingerClosing out;
   out.X_HO = X_HO;
-  const std::vector<Vec2> points = touchPoints(object, X_HO, g.fingerLength);
+  Points points;
+  touchPoints(object, X_HO, g.fingerLength, points);
   if (points.empty()) {
     out.why = "no part of it lies along the fingers";
     return out;
@@ -145,7 +169,9 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
   const GripperGeometry* g = hand.gripper();
   if (g == nullptr) throw InvalidArgument("closing the fingers needs a gripper");
   const double half = 0.5 * g->opening;
-  const std::vector<Vec2> along = touchPoints(object, X_HO, g->fingerLength);
+  const LocalOutline outline(object);
+  Points along;
+  touchPoints(outline, X_HO, g->fingerLength, along);
   if (along.empty()) {
     FingerClosing out;
     out.X_HO = X_HO;
@@ -172,14 +198,14 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
     // A disc pushed by a flat finger only translates (the contact normal passes through its
     // centre) and stays as wide: it ends centred between the fingers.
     const double shift = leftFirst ? -0.5 * rest : 0.5 * rest;
-    return judge(*g, object, X_HO.translated(Vec2(0.0, shift)));
+    return judge(*g, outline, X_HO.translated(Vec2(0.0, shift)));
   }
   // A finger that first meets it with its tip's corner, where it widens on beyond the
   // fingertips, pushes on an edge that slopes away. A footprint symmetric about its centre of
   // mass turns flat against the finger (the other finger then meets the opposite face); one that
   // is not can be turned about the corner and out of the fingers (the Box2D checker's cheese
   // wedges), so it is not counted as held.
-  const TipContacts tips = tipContacts(object, X_HO, along, y, g->fingerLength);
+  const TipContacts tips = tipContacts(outline, X_HO, along, y, g->fingerLength);
   if ((leftFirst ? tips.left : tips.right) && !pointSymmetric(object)) {
     FingerClosing out;
     out.X_HO = X_HO;
@@ -207,15 +233,16 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
   options.sampleSpacing = 2.5e-4;
   const PushResult pushed = simulator.push(X_FH * X_HO, options);
   // The other finger's face after the first has pushed `t`: it has closed by first + t.
+  Points points;
   for (const PushSample& sample : pushed.trajectory) {
     const Pose2 X_HOt = X_HF * sample.X_H0O;
-    const std::vector<Vec2> points = touchPoints(object, X_HOt, g->fingerLength);
+    touchPoints(outline, X_HOt, g->fingerLength, points);
     if (points.empty()) continue;
     const Extent e = yExtent(points);
     const bool meets =
         leftFirst ? e.low <= -half + first + sample.travel : e.high >= half - first - sample.travel;
     if (meets) {
-      FingerClosing out = judge(*g, object, X_HOt);
+      FingerClosing out = judge(*g, outline, X_HOt);
       out.pushed = sample.travel;
       return out;
     }
