@@ -123,18 +123,13 @@ class WorldTrack {
         world_(result_.size()),
         known_(result_.size(), 0) {}
 
-  /// poseAtTravel() of the world trajectory.
+  /// poseAtTravel() of the world trajectory. The last answer is kept: consecutive sweeps share
+  /// the travel where one ends and the next begins.
   Pose2 at(double s) const {
-    const std::size_t n = result_.size();
-    if (s <= result_.travel(0)) return sample(0).pose();
-    if (s >= result_.travel(n - 1)) return sample(n - 1).pose();
-    const std::size_t upper = firstAtOrAbove(s);
-    const std::size_t lower = upper - 1;
-    const double span = result_.travel(upper) - result_.travel(lower);
-    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
-    const PlanarPose& a = sample(lower);
-    const PlanarPose& b = sample(upper);
-    return Pose2((1 - w) * a.p + w * b.p, a.yaw + w * wrapAngle(b.yaw - a.yaw));
+    if (lastAt_ && *lastAt_ == s) return lastPose_;
+    lastPose_ = interpolatedAt(s);
+    lastAt_ = s;
+    return lastPose_;
   }
 
   /// at(s).translation(), without the rotation.
@@ -292,8 +287,35 @@ class WorldTrack {
     return true;
   }
 
-  // The first sample with travel ≥ s (std::lower_bound's answer).
+  Pose2 interpolatedAt(double s) const {
+    const std::size_t n = result_.size();
+    if (s <= result_.travel(0)) return sample(0).pose();
+    if (s >= result_.travel(n - 1)) return sample(n - 1).pose();
+    const std::size_t upper = firstAtOrAbove(s);
+    const std::size_t lower = upper - 1;
+    const double span = result_.travel(upper) - result_.travel(lower);
+    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
+    const PlanarPose& a = sample(lower);
+    const PlanarPose& b = sample(upper);
+    return Pose2((1 - w) * a.p + w * b.p, a.yaw + w * wrapAngle(b.yaw - a.yaw));
+  }
+
+  // The first sample with travel ≥ s (std::lower_bound's answer). The checks read travels in
+  // order, a stretch or less apart, so the search steps on from the last answer first.
   std::size_t firstAtOrAbove(double s) const {
+    const std::size_t n = result_.size();
+    std::size_t i = lastAbove_;
+    if (i == 0 || result_.travel(i - 1) < s) {
+      for (const std::size_t end = std::min(i + 8, n); i < end && result_.travel(i) < s;) ++i;
+      if (i == n || !(result_.travel(i) < s)) {
+        lastAbove_ = i;
+        return i;
+      }
+    }
+    lastAbove_ = lowerBound(s);
+    return lastAbove_;
+  }
+  std::size_t lowerBound(double s) const {
     std::size_t lo = 0;
     std::size_t count = result_.size();
     while (count > 0) {
@@ -322,7 +344,10 @@ class WorldTrack {
   LazyPushResult result_;
   mutable std::vector<PlanarPose> world_;
   mutable std::vector<char> known_;
-  mutable std::vector<double> scratch_;  // travelsIn's answer for one check (no allocation each)
+  mutable std::vector<double> scratch_;   // travelsIn's answer for one check (no allocation each)
+  mutable std::optional<double> lastAt_;  // the travel of the last at(), whose pose is lastPose_
+  mutable Pose2 lastPose_;
+  mutable std::size_t lastAbove_ = 0;  // firstAtOrAbove()'s last answer
 };
 
 }  // namespace clutterplan::detail
