@@ -75,10 +75,19 @@ void touchPoints(const LocalOutline& outline, const Pose2& X_HO, double fingerLe
       if ((da >= 0.0) != (db >= 0.0)) clipped.push_back(a + (b - a) * (da / (da - db)));
     }
   };
-  clip(polygon, fingerLength, 1.0, out);
-  if (out.empty()) return;
-  polygon.swap(out);
-  clip(polygon, 0.0, -1.0, out);
+  // A side every vertex lies within is left as it is: clipping there gives back each vertex, in
+  // order, and no crossing.
+  if (std::any_of(polygon.begin(), polygon.end(),
+                  [&](const Vec2& v) { return !(v.x() <= fingerLength); })) {
+    clip(polygon, fingerLength, 1.0, out);
+    if (out.empty()) return;
+    polygon.swap(out);
+  }
+  if (std::any_of(polygon.begin(), polygon.end(), [](const Vec2& v) { return !(v.x() >= 0.0); })) {
+    clip(polygon, 0.0, -1.0, out);
+  } else {
+    out.swap(polygon);
+  }
 }
 
 struct Extent {
