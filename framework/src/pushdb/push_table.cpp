@@ -549,7 +549,6 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
   const auto* stream = reinterpret_cast<const std::uint8_t*>(storage->stream);
   std::uint64_t nextBlock = 0;
   std::uint64_t nextByte = 0;
-  std::array<SampleRecord, pushdb_detail::kBlockSamples> decoded{};
   for (std::uint64_t i = 0; i < h.rowCount; ++i) {
     const RowRecord& r = storage->rows[i];
     const bool contact = (r.flags & pushdb_detail::kRowContact) != 0;
@@ -564,8 +563,8 @@ PushTable::LoadResult PushTable::load(const std::filesystem::path& file,
           pushdb_detail::kBlockSamples, r.sampleCount - b * pushdb_detail::kBlockSamples));
       ok = block.streamOffset == nextByte;
       if (!ok) break;
-      const std::size_t used = pushdb_detail::decodeBlock(block, count, stream + nextByte,
-                                                          h.streamSize - nextByte, decoded.data());
+      const std::size_t used =
+          pushdb_detail::checkBlock(block, count, stream + nextByte, h.streamSize - nextByte);
       ok = used > 0 || count == 1;
       nextByte += used;
     }

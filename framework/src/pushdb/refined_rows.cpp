@@ -314,7 +314,6 @@ std::unique_ptr<RefinedRows::Row> RefinedRows::rowFromFile(const std::byte* byte
   const std::byte* blocks = bytes + sizeof place + sizeof record;
   const auto* stream =
       reinterpret_cast<const std::uint8_t*>(blocks + place.blockCount * sizeof(BlockRecord));
-  std::array<SampleRecord, kBlockSamples> decoded{};
   std::size_t next = 0;
   for (std::uint64_t b = 0; b < place.blockCount; ++b) {
     BlockRecord block{};
@@ -322,8 +321,7 @@ std::unique_ptr<RefinedRows::Row> RefinedRows::rowFromFile(const std::byte* byte
     const auto count = static_cast<std::uint32_t>(
         std::min<std::uint64_t>(kBlockSamples, record.sampleCount - b * kBlockSamples));
     if (block.streamOffset != next) return nullptr;  // blocks out of order
-    const std::size_t used =
-        decodeBlock(block, count, stream + next, place.streamSize - next, decoded.data());
+    const std::size_t used = checkBlock(block, count, stream + next, place.streamSize - next);
     if (used == 0 && count > 1) return nullptr;  // samples that do not decode
     next += used;
   }

@@ -119,14 +119,15 @@ SampleRecord dequantise(const std::array<std::int64_t, 3>& q) {
           static_cast<double>(q[1]) * kPositionQuantum, static_cast<double>(q[2]) * kYawQuantum};
 }
 
-// The decoder of both: returns the bytes used, or 0 when checked and the bytes are not a block.
-template <bool kChecked>
+// The decoder of all three: returns the bytes used, or 0 when checked and the bytes are not a
+// block; without kWrite it only reads them (a check, whose samples nobody keeps).
+template <bool kChecked, bool kWrite = true>
 std::size_t decode(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                    std::size_t available, SampleRecord* out) {
   std::array<std::int64_t, 3> before{};
   std::array<std::int64_t, 3> last{};
   for (std::size_t c = 0; c < 3; ++c) before[c] = last[c] = block.first[c];
-  out[0] = dequantise(last);
+  if constexpr (kWrite) out[0] = dequantise(last);
   NibbleReader<kChecked> reader(bytes, available);
   for (std::uint32_t i = 1; i < count; ++i) {
     std::array<std::int64_t, 3> q{};
@@ -136,7 +137,7 @@ std::size_t decode(const BlockRecord& block, std::uint32_t count, const std::uin
       q[c] = (i == 1 ? last[c] : 2 * last[c] - before[c]) + r;
       if (kChecked && (q[c] > kMaxQuantised || q[c] < -kMaxQuantised)) return 0;
     }
-    out[i] = dequantise(q);
+    if constexpr (kWrite) out[i] = dequantise(q);
     before = last;
     last = q;
   }
@@ -180,6 +181,12 @@ std::size_t decodeBlock(const BlockRecord& block, std::uint32_t count, const std
                         std::size_t available, SampleRecord* out) {
   if (count == 0 || count > kBlockSamples) return 0;
   return decode<true>(block, count, bytes, available, out);
+}
+
+std::size_t checkBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                       std::size_t available) {
+  if (count == 0 || count > kBlockSamples) return 0;
+  return decode<true, false>(block, count, bytes, available, nullptr);
 }
 
 void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,

@@ -43,6 +43,10 @@ CodedRow encodeRow(std::span<const SampleRecord> samples);
 std::size_t decodeBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                         std::size_t available, SampleRecord* out);
 
+/// decodeBlock's answer without the samples: how a load checks a block it does not keep decoded.
+std::size_t checkBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                       std::size_t available);
+
 /// decodeBlock for lookups: the block must have decoded with decodeBlock before (a load checks
 /// every block; a build codes them itself), so nothing is checked again.
 void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,

@@ -135,19 +135,28 @@ TEST(TrajectoryCodec, DamagedResidualsAreDetectedWithinTheirBytes) {
   for (std::size_t n = 0; n < coded.stream.size(); ++n) {
     const std::vector<std::uint8_t> cut(coded.stream.begin(), coded.stream.begin() + n);
     EXPECT_EQ(decodeBlock(coded.blocks[0], 32, cut.data(), cut.size(), out.data()), 0u) << n;
+    EXPECT_EQ(checkBlock(coded.blocks[0], 32, cut.data(), cut.size()), 0u) << n;
   }
+  // A load's check answers as the decoder does, for the whole stream and for garbage.
+  EXPECT_EQ(checkBlock(coded.blocks[0], 32, coded.stream.data(), coded.stream.size()),
+            coded.stream.size());
   // Garbage decodes to something or fails, never beyond its bytes.
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 2000; ++trial) {
     std::vector<std::uint8_t> bytes(1 + rng() % 200);
     for (auto& b : bytes) b = static_cast<std::uint8_t>(rng());
-    EXPECT_LE(decodeBlock(coded.blocks[0], 1 + rng() % 32, bytes.data(), bytes.size(), out.data()),
-              bytes.size());
+    const auto count = static_cast<std::uint32_t>(1 + rng() % 32);
+    const std::size_t used =
+        decodeBlock(coded.blocks[0], count, bytes.data(), bytes.size(), out.data());
+    EXPECT_LE(used, bytes.size());
+    EXPECT_EQ(checkBlock(coded.blocks[0], count, bytes.data(), bytes.size()), used);
   }
   EXPECT_EQ(decodeBlock(coded.blocks[0], 0, coded.stream.data(), coded.stream.size(), out.data()),
             0u);
   EXPECT_EQ(decodeBlock(coded.blocks[0], 33, coded.stream.data(), coded.stream.size(), out.data()),
             0u);
+  EXPECT_EQ(checkBlock(coded.blocks[0], 0, coded.stream.data(), coded.stream.size()), 0u);
+  EXPECT_EQ(checkBlock(coded.blocks[0], 33, coded.stream.data(), coded.stream.size()), 0u);
 }
 
 // The size target (docs/pushdb.md): the paper grid's table of every object the scene generator
