@@ -127,11 +127,14 @@ struct TipContacts {
 TipContacts tipContacts(const LocalOutline& object, const Pose2& X_HO, const Points& points,
                         const Extent& y, double fingerLength) {
   const double tips = fingerLength - 1e-9;
+  const bool leftAtTips = contactSpan(points, y.high).low >= tips;
+  const bool rightAtTips = contactSpan(points, y.low).low >= tips;
+  if (!leftAtTips && !rightAtTips) return {};  // the whole outline need not be placed
   Points all;
   touchPoints(object, X_HO, std::numeric_limits<double>::infinity(), all);
   const Extent whole = yExtent(all);
-  return {contactSpan(points, y.high).low >= tips && whole.high > y.high + kFingerContactBand,
-          contactSpan(points, y.low).low >= tips && whole.low < y.low - kFingerContactBand};
+  return {leftAtTips && whole.high > y.high + kFingerContactBand,
+          rightAtTips && whole.low < y.low - kFingerContactBand};
 }
 
 // True if the footprint is symmetric about its frame's origin (its centre of mass): a disc, a
