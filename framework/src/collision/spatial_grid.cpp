@@ -118,25 +118,27 @@ void SpatialGrid::query(const Aabb& box, std::vector<int>& out) const {
     const Range q = rangeOf(box);
     const std::int64_t qx0 = q.x0 - originX_;
     const std::int64_t qy0 = q.y0 - originY_;
-    std::int64_t x0 = std::max<std::int64_t>(qx0, 0);
+    const std::int64_t x0 = std::max<std::int64_t>(qx0, 0);
     const std::int64_t x1 = std::min<std::int64_t>(q.x1 - originX_, width_ - 1);
     const std::int64_t y0 = std::max<std::int64_t>(qy0, 0);
     const std::int64_t y1 = std::min<std::int64_t>(q.y1 - originY_, height_ - 1);
-    if (x0 <= x1 && y0 <= y1 &&
-        (x1 - x0 + 1) * (y1 - y0 + 1) > static_cast<std::int64_t>(entries_.size())) {
-      // More cells than boxes: every box that overlaps the query shares a cell with it, so
-      // testing each box gives the same answer for less.
+    const bool moreCellsThanBoxes =
+        x0 <= x1 && y0 <= y1 &&
+        (x1 - x0 + 1) * (y1 - y0 + 1) > static_cast<std::int64_t>(entries_.size());
+    if (moreCellsThanBoxes) {
+      // Every box that overlaps the query shares a cell with it, so testing each box gives the
+      // same answer for less.
       for (const Entry& e : entries_) {
         if (e.box.overlaps(box)) out.push_back(e.id);
       }
-      x0 = x1 + 1;  // no cells left to visit
-    }
-    for (std::int64_t y = y0; y <= y1; ++y) {
-      for (std::int64_t x = x0; x <= x1; ++x) {
-        for (const Entry& e : cells_[static_cast<std::size_t>(y * width_ + x)]) {
-          if (std::max<std::int64_t>(e.cellX, qx0) == x &&
-              std::max<std::int64_t>(e.cellY, qy0) == y && e.box.overlaps(box)) {
-            out.push_back(e.id);
+    } else {
+      for (std::int64_t y = y0; y <= y1; ++y) {
+        for (std::int64_t x = x0; x <= x1; ++x) {
+          for (const Entry& e : cells_[static_cast<std::size_t>(y * width_ + x)]) {
+            if (std::max<std::int64_t>(e.cellX, qx0) == x &&
+                std::max<std::int64_t>(e.cellY, qy0) == y && e.box.overlaps(box)) {
+              out.push_back(e.id);
+            }
           }
         }
       }
