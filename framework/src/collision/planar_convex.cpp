@@ -30,43 +30,20 @@ bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
 }
 
 // The largest gap of q's vertices beyond an edge line of polygon p (over p's outward edge
-// normals), or `best` if that is larger (a gap already found on other axes). Where positive, q's
-// core lies at least that far from p's: a lower bound on their distance. The scan stops once the
-// gap reaches `enough` (returning a gap that does, not necessarily the largest): a caller asking
-// only whether it reaches a value gets the same answer sooner.
-double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
-                     double best = -std::numeric_limits<double>::infinity(),
-                     double enough = std::numeric_limits<double>::infinity()) {
-  // A polygon of many edges is scanned from the one that ends at its vertex farthest toward q,
-  // the likeliest to separate them (finding it costs a projection per vertex, which pays only
-  // there): the order changes no answer, only how soon a scan stops.
-  constexpr int kOrderedScan = 8;
-  const int n = p.size();
-  const int m = q.size();
-  int i = 0;
-  if (n >= kOrderedScan && enough < std::numeric_limits<double>::infinity()) {
-    const Vec2 toward = q.bounds().min + q.bounds().max - p.bounds().min - p.bounds().max;
-    double farthest = -std::numeric_limits<double>::infinity();
-    for (int k = 0; k < n; ++k) {
-      const double along = toward.dot(p.vertex(k));
-      if (along > farthest) {
-        farthest = along;
-        i = k;
-      }
-    }
-    i = i == 0 ? n - 1 : i - 1;
-  }
-  for (int e = 0; e < n && best < enough; ++e, i = i + 1 == n ? 0 : i + 1) {
+// normals). Where positive, q's core lies at least that far from p's: a lower bound on their
+// distance.
+double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q) {
+  double best = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < p.size(); ++i) {
     const Vec2& v0 = p.vertex(i);
-    const Vec2& v1 = p.vertex(i + 1 == n ? 0 : i + 1);
+    const Vec2& v1 = p.vertex((i + 1) % p.size());
     const Vec2 edge = v1 - v0;
     const double length = edge.norm();
     if (length == 0) continue;
     const Vec2 normal(edge.y() / length, -edge.x() / length);  // outward for CCW
     double minProjection = std::numeric_limits<double>::infinity();
-    for (int j = 0; j < m; ++j) {
+    for (int j = 0; j < q.size(); ++j) {
       minProjection = std::min(minProjection, normal.dot(q.vertex(j) - v0));
-      if (minProjection <= best) break;  // this axis cannot raise the gap
     }
     best = std::max(best, minProjection);
   }
@@ -75,16 +52,10 @@ double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
 
 // Separating-axis depth of polygon cores: the largest gap over both polygons' edge normals;
 // negative means the cores overlap by at least −depth along every edge axis (the penetration).
-// Cores with fewer than 3 vertices have no area and use edge-based distance instead. As
-// edgeNormalGap, it stops once the depth reaches `enough`.
-double satDepth(const RoundedConvex& a, const RoundedConvex& b,
-                double enough = std::numeric_limits<double>::infinity()) {
-  const double gap = edgeNormalGap(a, b, -std::numeric_limits<double>::infinity(), enough);
-  return edgeNormalGap(b, a, gap, enough);
+// Cores with fewer than 3 vertices have no area and use edge-based distance instead.
+double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
+  return std::max(edgeNormalGap(a, b), edgeNormalGap(b, a));
 }
-
-// The smallest positive gap: reaching it means a gap above zero.
-constexpr double kAboveZero = std::numeric_limits<double>::denorm_min();
 
 // The distance between two cores past the separating-axis test: 0 if one holds a vertex of the
 // other or their edges cross, else the closest vertex–edge distance.
@@ -118,7 +89,7 @@ double featureDistance(const RoundedConvex& a, const RoundedConvex& b) {
 
 // Distance between the cores as point sets (0 if they intersect).
 double coreDistance(const RoundedConvex& a, const RoundedConvex& b) {
-  if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b, kAboveZero) <= 0) return 0.0;
+  if (a.size() >= 3 && b.size() >= 3 && satDepth(a, b) <= 0) return 0.0;
   return featureDistance(a, b);
 }
 
@@ -295,7 +266,7 @@ double overlapDepth(const RoundedConvex& a, const RoundedConvex& b) {
   // Polygon cores that cross overlap by their separating-axis depth, the least over the edge
   // normals (for convex polygons, their penetration depth); the rounding adds to every axis.
   if (a.size() >= 3 && b.size() >= 3) {
-    const double sat = satDepth(a, b, kAboveZero);
+    const double sat = satDepth(a, b);
     if (sat <= 0.0) return rounding - sat;
   }
   // Cores apart overlap by the rounding less their distance; a point or segment core inside the
@@ -308,12 +279,10 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   const double rounding = a.radius() + b.radius();
   const bool polygons = a.size() >= 3 && b.size() >= 3;
   if (polygons) {
+    const double sat = satDepth(a, b);
     // Without rounding, a positive gap is the distance's lower bound only: a negative tolerance
-    // (closer than −tolerance) needs the closest features below. The depth is worked out only
-    // as far as the first answer below needs (satDepth's `enough`).
-    const bool coresOnly = rounding == 0.0 && tolerance >= 0.0;
-    const double sat = satDepth(a, b, coresOnly ? -tolerance : rounding - tolerance);
-    if (coresOnly) return sat < -tolerance;
+    // (closer than −tolerance) needs the closest features below.
+    if (rounding == 0.0 && tolerance >= 0.0) return sat < -tolerance;
     // The cores' gap along an edge normal is a lower bound on their distance, so a gap of at
     // least the rounding less the tolerance settles it without the closest features.
     if (sat >= rounding - tolerance) return false;
@@ -324,10 +293,9 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   // grown by a hair), were answered above by the cores' own penetration plus the rounding.
   // A point or segment core against a polygon: the polygon's edge normals may already show the
   // cores apart by the rounding less the tolerance.
-  const double enough = std::max(rounding - tolerance, kAboveZero);
   double gap = -std::numeric_limits<double>::infinity();
-  if (a.size() >= 3) gap = edgeNormalGap(a, b, gap, enough);
-  if (b.size() >= 3) gap = edgeNormalGap(b, a, gap, enough);
+  if (a.size() >= 3) gap = edgeNormalGap(a, b);
+  if (b.size() >= 3) gap = std::max(gap, edgeNormalGap(b, a));
   if (gap > 0.0 && gap >= rounding - tolerance) return false;
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
