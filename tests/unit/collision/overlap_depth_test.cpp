@@ -85,8 +85,8 @@ bool reference(const RoundedConvex& a, const RoundedConvex& b, double tolerance)
   return true;
 }
 
-RoundedConvex randomRegion(std::mt19937_64& rng, const Vec2& centre) {
-  std::uniform_int_distribution<int> count(1, 9);
+RoundedConvex randomRegion(std::mt19937_64& rng, const Vec2& centre, int most = 9) {
+  std::uniform_int_distribution<int> count(1, most);
   std::uniform_real_distribution<double> offset(-0.04, 0.04);
   std::uniform_real_distribution<double> radius(0.0, 0.006);
   std::vector<Vec2> points(static_cast<std::size_t>(count(rng)));
@@ -112,6 +112,31 @@ TEST(OverlapDepth, AgreesWithItsDefinition) {
       ++cases[expected ? 1 : 0];
     }
   }
+  EXPECT_GT(cases[0], 10000);
+  EXPECT_GT(cases[1], 10000);
+}
+
+// The same on hulls of many edges (a sweep's, of footprints at several poses, which the regions
+// above rarely have), pairs near touching included.
+TEST(OverlapDepth, AgreesWithItsDefinitionForHullsOfManyEdges) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> shift(-0.09, 0.09);
+  const double tolerances[] = {-2e-3, -1e-4, 0.0, 1e-4, 2e-3};
+  int cases[2] = {0, 0};
+  int manyEdges = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const RoundedConvex a = randomRegion(rng, Vec2::Zero(), 60);
+    const RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)), 60);
+    if (a.size() >= 8 || b.size() >= 8) ++manyEdges;
+    for (double tolerance : tolerances) {
+      const bool expected = reference(a, b, tolerance);
+      ASSERT_EQ(overlapsDeeperThan(a, b, tolerance), expected)
+          << "case " << i << ", cores of " << a.size() << " and " << b.size()
+          << " vertices, tolerance " << tolerance;
+      ++cases[expected ? 1 : 0];
+    }
+  }
+  EXPECT_GT(manyEdges, 10000);
   EXPECT_GT(cases[0], 10000);
   EXPECT_GT(cases[1], 10000);
 }
