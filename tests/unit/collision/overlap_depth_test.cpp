@@ -95,22 +95,32 @@ RoundedConvex randomRegion(std::mt19937_64& rng, const Vec2& centre, int most = 
   return RoundedConvex::hullOfPoints(points, count(rng) <= 2 ? 0.0 : radius(rng));
 }
 
+// Negative: closer than that (the planner's push clearance).
+constexpr double kTolerances[] = {-2e-3, -1e-4, 0.0, 1e-4, 2e-3};
+
+// overlapsDeeperThan(a, b) agrees with the reference at every tolerance; cases[1] counts the
+// overlapping answers, cases[0] the others.
+::testing::AssertionResult agreesAtEveryTolerance(const RoundedConvex& a, const RoundedConvex& b,
+                                                  int (&cases)[2]) {
+  for (double tolerance : kTolerances) {
+    const bool expected = reference(a, b, tolerance);
+    if (overlapsDeeperThan(a, b, tolerance) != expected) {
+      return ::testing::AssertionFailure() << "cores of " << a.size() << " and " << b.size()
+                                           << " vertices, tolerance " << tolerance;
+    }
+    ++cases[expected ? 1 : 0];
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(OverlapDepth, AgreesWithItsDefinition) {
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> shift(-0.1, 0.1);
-  // Negative: closer than that (the planner's push clearance).
-  const double tolerances[] = {-2e-3, -1e-4, 0.0, 1e-4, 2e-3};
   int cases[2] = {0, 0};
   for (int i = 0; i < 30000; ++i) {
     const RoundedConvex a = randomRegion(rng, Vec2::Zero());
     const RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)));
-    for (double tolerance : tolerances) {
-      const bool expected = reference(a, b, tolerance);
-      ASSERT_EQ(overlapsDeeperThan(a, b, tolerance), expected)
-          << "case " << i << ", cores of " << a.size() << " and " << b.size()
-          << " vertices, tolerance " << tolerance;
-      ++cases[expected ? 1 : 0];
-    }
+    ASSERT_TRUE(agreesAtEveryTolerance(a, b, cases)) << "case " << i;
   }
   EXPECT_GT(cases[0], 10000);
   EXPECT_GT(cases[1], 10000);
@@ -121,20 +131,13 @@ TEST(OverlapDepth, AgreesWithItsDefinition) {
 TEST(OverlapDepth, AgreesWithItsDefinitionForHullsOfManyEdges) {
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> shift(-0.09, 0.09);
-  const double tolerances[] = {-2e-3, -1e-4, 0.0, 1e-4, 2e-3};
   int cases[2] = {0, 0};
   int manyEdges = 0;
   for (int i = 0; i < 20000; ++i) {
     const RoundedConvex a = randomRegion(rng, Vec2::Zero(), 60);
     const RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)), 60);
     if (a.size() >= 8 || b.size() >= 8) ++manyEdges;
-    for (double tolerance : tolerances) {
-      const bool expected = reference(a, b, tolerance);
-      ASSERT_EQ(overlapsDeeperThan(a, b, tolerance), expected)
-          << "case " << i << ", cores of " << a.size() << " and " << b.size()
-          << " vertices, tolerance " << tolerance;
-      ++cases[expected ? 1 : 0];
-    }
+    ASSERT_TRUE(agreesAtEveryTolerance(a, b, cases)) << "case " << i;
   }
   EXPECT_GT(manyEdges, 10000);
   EXPECT_GT(cases[0], 10000);
