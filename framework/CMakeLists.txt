@@ -31,6 +31,12 @@ endif()
 target_compile_features(clutterplan PUBLIC cxx_std_20)
 target_compile_definitions(clutterplan PRIVATE CLUTTERPLAN_BUILDING_FRAMEWORK)
 target_compile_options(clutterplan PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+# The library's hot loops at -O3 in a Release build (the bootstrap builds the rest at -O2 to keep
+# a cold build short); calls between its own exported functions bound inside it (interposing
+# them is not supported), so they can be inlined; no errno from the maths functions. None of it
+# changes a result (docs/benchmarks.md, "Compiler options").
+target_compile_options(clutterplan PRIVATE $<$<CONFIG:Release>:-O3> -fno-semantic-interposition
+                                           -fno-math-errno)
 option(CLUTTERPLAN_WERROR "Treat the library's compiler warnings as errors (CI turns it on)" OFF)
 if(CLUTTERPLAN_WERROR)
   target_compile_options(clutterplan PRIVATE -Werror)

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "clutterplan/core/error.hpp"
@@ -42,8 +42,8 @@ ScalingResult runScalingStudy(const ScalingOptions& options) {
   ScalingResult result;
   result.primitive = options.primitive->name();
   result.uncertainty = options.uncertainty;
-  const std::size_t total =
-      options.objects.size() * options.samples.size() * static_cast<std::size_t>(options.scenesPerCell);
+  const std::size_t total = options.objects.size() * options.samples.size() *
+                            static_cast<std::size_t>(options.scenesPerCell);
   std::size_t done = 0;
   for (int objects : options.objects) {
     // The same scenes for every sample count: only the uncertainty differs along a row.
@@ -61,7 +61,8 @@ ScalingResult runScalingStudy(const ScalingOptions& options) {
                                          : std::make_shared<DirectPushModel>());
     }
     for (int samples : options.samples) {
-      ScalingCell cell{objects, samples, areaX, areaY, options.scenesPerCell, 0, 0, 0.0, 0.0, "", 0.0};
+      ScalingCell cell{objects, samples, areaX, areaY, options.scenesPerCell, 0, 0,
+                       0.0,     0.0,     "",    0.0};
       std::vector<double> perScene;
       double seconds = 0.0;
       std::map<std::string, int> rejections;
@@ -116,7 +117,8 @@ namespace {
 std::vector<int> distinctSamples(const ScalingResult& result) {
   std::vector<int> samples;
   for (const auto& c : result.cells) {
-    if (std::find(samples.begin(), samples.end(), c.samples) == samples.end()) samples.push_back(c.samples);
+    if (std::find(samples.begin(), samples.end(), c.samples) == samples.end())
+      samples.push_back(c.samples);
   }
   return samples;
 }
@@ -124,7 +126,8 @@ std::vector<int> distinctSamples(const ScalingResult& result) {
 std::vector<int> distinctObjects(const ScalingResult& result) {
   std::vector<int> objects;
   for (const auto& c : result.cells) {
-    if (std::find(objects.begin(), objects.end(), c.objects) == objects.end()) objects.push_back(c.objects);
+    if (std::find(objects.begin(), objects.end(), c.objects) == objects.end())
+      objects.push_back(c.objects);
   }
   return objects;
 }
@@ -137,7 +140,8 @@ const ScalingCell* cellAt(const ScalingResult& result, int objects, int samples)
 }
 
 // One markdown table over objects × samples of `value(cell)`.
-std::string table(const ScalingResult& result, const std::function<std::string(const ScalingCell&)>& value) {
+std::string table(const ScalingResult& result,
+                  const std::function<std::string(const ScalingCell&)>& value) {
   const auto samples = distinctSamples(result);
   std::string out = "| objects (area) |";
   for (int n : samples) out += fmt::format(" N = {} |", n);
@@ -149,7 +153,7 @@ std::string table(const ScalingResult& result, const std::function<std::string(c
     out += fmt::format("| {} ({:.2f} m × {:.2f} m) |", o, first->areaX, first->areaY);
     for (int n : samples) {
       const ScalingCell* c = cellAt(result, o, n);
-      out += " " + (c ? value(*c) : std::string("–")) + " |";
+      out += fmt::format(" {} |", c ? value(*c) : std::string("–"));
     }
     out += "\n";
   }
@@ -167,15 +171,20 @@ std::string scalingMarkdown(const ScalingResult& result, const std::string& comm
       result.primitive, command, result.uncertainty.sigmaX * 1e3, result.uncertainty.sigmaY * 1e3,
       result.uncertainty.sigmaYaw * 180.0 / 3.141592653589793, result.seconds);
   out += "## Median time per evaluation (µs)\n\n";
-  out += table(result, [](const ScalingCell& c) { return fmt::format("{:.1f}", c.medianTimePerEvaluationS * 1e6); });
-  out += "## Per object sample: median µs / (O × (N + 1))\n\nFlat along rows and columns when "
-         "growth is linear in objects × samples.\n\n";
   out += table(result, [](const ScalingCell& c) {
-    return fmt::format("{:.3f}", c.medianTimePerEvaluationS * 1e6 / (c.objects * (c.samples + 1.0)));
+    return fmt::format("{:.1f}", c.medianTimePerEvaluationS * 1e6);
+  });
+  out +=
+      "## Per object sample: median µs / (O × (N + 1))\n\nFlat along rows and columns when "
+      "growth is linear in objects × samples.\n\n";
+  out += table(result, [](const ScalingCell& c) {
+    return fmt::format("{:.3f}",
+                       c.medianTimePerEvaluationS * 1e6 / (c.objects * (c.samples + 1.0)));
   });
   out += "## Feasible candidates, and the commonest rejection\n\n";
   out += table(result, [](const ScalingCell& c) {
-    return fmt::format("{:.0f} % feasible; {} {:.0f} %", 100.0 * c.feasible / std::max(1, c.evaluations),
+    return fmt::format("{:.0f} % feasible; {} {:.0f} %",
+                       100.0 * c.feasible / std::max(1, c.evaluations),
                        c.commonestRejection.empty() ? "–" : c.commonestRejection,
                        100.0 * c.commonestRejectionShare);
   });
