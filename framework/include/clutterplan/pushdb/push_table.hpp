@@ -302,7 +302,7 @@ class CLUTTERPLAN_API PushTable {
   /// The deepest refinement level a query may ask for: level L answers from the grid with the
   /// table's steps halved L times, whose rows between the stored ones are simulated when first
   /// read and kept with the table (docs/pushdb.md, "Refined rows").
-  static constexpr int kMaxRefinement = 2;
+  static constexpr int kMaxRefinement = 3;
   /// Rows between the stored ones simulated so far, every level.
   std::size_t refinedRowsMade() const;
   /// The time the simulations of refinedRowsMade() took, summed over threads [s].
