@@ -2,8 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 #include "clutterplan/core/error.hpp"
 
@@ -144,6 +148,75 @@ std::size_t decode(const BlockRecord& block, std::uint32_t count, const std::uin
   return count == 1 ? 0 : reader.bytesUsed();
 }
 
+// The nibble at nibble position `at` (low first).
+std::uint32_t nibbleAt(const std::uint8_t* bytes, std::size_t at) {
+  return (bytes[at >> 1] >> ((at & 1u) << 2)) & 0xFu;
+}
+
+constexpr std::size_t kUnsettled = ~std::size_t{0};
+
+// checkBlock's answer where a scan of the nibbles settles it (count ≥ 2), else kUnsettled. The
+// scan takes the short residuals up to the next escape sixteen at a time (a word has a nibble 8
+// where its xor with 0x88…8 has a zero nibble, and the borrow of subtracting 0x11…1 marks the
+// lowest exactly), reads each long one, and keeps the largest magnitude R. Every second
+// difference of a channel is a residual, so by sample i it has moved at most R·i·(i + 1)/2 steps
+// from the block's first sample: where that keeps it within ±kMaxQuantised, the decoder's
+// bounds hold and its answer is the bytes the scan took. Where the nibbles run out, it is 0.
+std::size_t scanBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
+                      std::size_t available) {
+  constexpr std::uint64_t kEights = 0x8888888888888888ull;
+  constexpr std::uint64_t kOnes = 0x1111111111111111ull;
+  const std::size_t limit = 2 * available;  // nibbles
+  std::size_t residuals = 3 * std::size_t{count - 1};
+  std::size_t at = 0;
+  std::uint64_t largest = kShortLimit;
+  while (residuals > 0) {
+    if ((at >> 1) + sizeof(std::uint64_t) <= available) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, bytes + (at >> 1), sizeof word);
+      const std::size_t skip = at & 1u;
+      word >>= 4 * skip;  // the nibble shifted in on top is 0, not an escape
+      const std::uint64_t x = word ^ kEights;
+      const std::uint64_t escapes = (x - kOnes) & ~x & kEights;
+      const std::size_t valid = 16 - skip;
+      const std::size_t run =
+          std::min<std::size_t>(escapes == 0 ? 16 : std::countr_zero(escapes) / 4, valid);
+      if (run >= residuals) {
+        at += residuals;
+        break;
+      }
+      at += run;
+      residuals -= run;
+      if (run == valid) continue;  // no escape among them
+    } else {
+      if (at >= limit) return 0;
+      if (nibbleAt(bytes, at) != kEscape) {
+        ++at;
+        --residuals;
+        continue;
+      }
+    }
+    // A long residual: the escape, L − 1, then L nibbles.
+    if (++at >= limit) return 0;
+    const std::uint32_t length = nibbleAt(bytes, at++);
+    if (at + length + 1 > limit) return 0;
+    std::uint64_t z = 0;
+    for (std::uint32_t i = 0; i <= length; ++i)
+      z |= std::uint64_t{nibbleAt(bytes, at++)} << (4 * i);
+    const std::int64_t r = unzigzag(z);
+    const std::uint64_t magnitude =
+        r < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
+    largest = std::max(largest, magnitude);
+    --residuals;
+  }
+  if (largest > static_cast<std::uint64_t>(kMaxQuantised)) return kUnsettled;
+  const auto drift = static_cast<std::int64_t>(largest) * (count - 1) * count / 2;
+  for (std::int32_t first : block.first) {
+    if (std::abs(std::int64_t{first}) + drift > kMaxQuantised) return kUnsettled;
+  }
+  return (at + 1) / 2;
+}
+
 }  // namespace
 
 double quantised(double value, double quantum) {
@@ -186,6 +259,11 @@ std::size_t decodeBlock(const BlockRecord& block, std::uint32_t count, const std
 std::size_t checkBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                        std::size_t available) {
   if (count == 0 || count > kBlockSamples) return 0;
+  if (count > 1) {
+    if (const std::size_t used = scanBlock(block, count, bytes, available); used != kUnsettled) {
+      return used;
+    }
+  }
   return decode<true, false>(block, count, bytes, available, nullptr);
 }
 

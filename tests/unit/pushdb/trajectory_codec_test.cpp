@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -157,6 +159,64 @@ TEST(TrajectoryCodec, DamagedResidualsAreDetectedWithinTheirBytes) {
             0u);
   EXPECT_EQ(checkBlock(coded.blocks[0], 0, coded.stream.data(), coded.stream.size()), 0u);
   EXPECT_EQ(checkBlock(coded.blocks[0], 33, coded.stream.data(), coded.stream.size()), 0u);
+}
+
+// A check settles most blocks by scanning their nibbles and bounding how far the largest
+// residual can move a channel; it must answer as the decoder does wherever it settles. Coded
+// blocks of short and long residuals; blocks whose residuals are all one value R, so that they
+// move exactly as far as the bound says, with first samples within two steps of where that
+// reaches a limit; blocks cut short, and blocks with a bit changed.
+TEST(TrajectoryCodec, ChecksAnswerAsTheDecoderOnCodedBlocks) {
+  std::mt19937_64 rng(5);
+  std::vector<SampleRecord> out(kBlockSamples);
+  const double quanta[3] = {kPositionQuantum, kPositionQuantum, kYawQuantum};
+  int decoded = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const auto count = static_cast<std::uint32_t>(2 + rng() % (kBlockSamples - 1));
+    // One trial in three: every residual R (short or long, either sign). Else mostly short
+    // residuals with a long one (up to 2^20 steps) here and there.
+    const bool oneWay = rng() % 3 == 0;
+    const std::int64_t sign = rng() % 2 == 0 ? 1 : -1;
+    const std::int64_t R =
+        sign * (rng() % 2 == 0 ? 7 : 8 + static_cast<std::int64_t>(rng() % (1 << 20)));
+    std::vector<SampleRecord> samples(count);
+    std::int64_t q[3] = {0, 0, 0};
+    std::int64_t step[3] = {0, 0, 0};
+    for (std::uint32_t i = 0; i < count; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        if (i == 0) continue;
+        std::int64_t r = static_cast<std::int64_t>(rng() % 15) - 7;
+        if (rng() % 12 == 0) r = static_cast<std::int64_t>(rng() % (1 << (1 + rng() % 20)));
+        step[c] += oneWay ? R : r;
+        q[c] += step[c];
+      }
+      samples[i] = {q[0] * quanta[0], q[1] * quanta[1], q[2] * quanta[2]};
+    }
+    const CodedRow coded = encodeRow(samples);
+    ASSERT_EQ(coded.blocks.size(), 1u);
+    BlockRecord block = coded.blocks[0];
+    const std::int64_t drift = (R < 0 ? -R : R) * (count - 1) * count / 2;
+    for (auto& first : block.first) {
+      if (rng() % 2 == 0) continue;
+      const std::int64_t delta = static_cast<std::int64_t>(rng() % 5) - 2;
+      // Where the drift ends within two steps of the limit it runs to; else anywhere near one.
+      const std::int64_t inside =
+          oneWay ? drift - delta : static_cast<std::int64_t>(rng() % (std::int64_t{1} << 30));
+      const std::int64_t towards = oneWay ? sign : (rng() % 2 == 0 ? 1 : -1);
+      first = static_cast<std::int32_t>(
+          std::clamp<std::int64_t>(towards * (kMaxQuantised - inside), INT32_MIN, INT32_MAX));
+    }
+    std::vector<std::uint8_t> bytes = coded.stream;
+    if (!bytes.empty() && rng() % 8 == 0) {
+      bytes[rng() % bytes.size()] ^= static_cast<std::uint8_t>(1u << (rng() % 8));
+    }
+    const std::size_t available = rng() % 4 == 0 ? rng() % (bytes.size() + 1) : bytes.size();
+    const std::size_t used = decodeBlock(block, count, bytes.data(), available, out.data());
+    EXPECT_EQ(checkBlock(block, count, bytes.data(), available), used)
+        << "trial " << trial << ", " << count << " samples";
+    decoded += used > 0;
+  }
+  EXPECT_GT(decoded, 5000);  // most trials are blocks, not garbage
 }
 
 // The size target (docs/pushdb.md): the paper grid's table of every object the scene generator
