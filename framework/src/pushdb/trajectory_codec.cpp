@@ -269,7 +269,39 @@ std::size_t checkBlock(const BlockRecord& block, std::uint32_t count, const std:
 
 void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                         SampleRecord* out) {
-  (void)decode<false>(block, count, bytes, 0, out);
+  // The linear prediction as running sums: q[i] − q[i − 1] = (q[i − 1] − q[i − 2]) + r, and
+  // q[1] − q[0] = r, the same integers as decode()'s; the three channels in registers.
+  std::size_t at = 0;
+  auto residual = [&]() -> std::int64_t {
+    const std::uint32_t n = nibbleAt(bytes, at++);
+    if (n != kEscape) {
+      return static_cast<std::int64_t>(n) - static_cast<std::int64_t>((n & 8u) << 1);
+    }
+    const std::uint32_t length = nibbleAt(bytes, at++);
+    std::uint64_t z = 0;
+    for (std::uint32_t k = 0; k <= length; ++k) {
+      z |= std::uint64_t{nibbleAt(bytes, at++)} << (4 * k);
+    }
+    return unzigzag(z);
+  };
+  std::int64_t x = block.first[0];
+  std::int64_t y = block.first[1];
+  std::int64_t yaw = block.first[2];
+  std::int64_t dx = 0;
+  std::int64_t dy = 0;
+  std::int64_t dyaw = 0;
+  out[0] = {static_cast<double>(x) * kPositionQuantum, static_cast<double>(y) * kPositionQuantum,
+            static_cast<double>(yaw) * kYawQuantum};
+  for (std::uint32_t i = 1; i < count; ++i) {
+    dx += residual();
+    dy += residual();
+    dyaw += residual();
+    x += dx;
+    y += dy;
+    yaw += dyaw;
+    out[i] = {static_cast<double>(x) * kPositionQuantum, static_cast<double>(y) * kPositionQuantum,
+              static_cast<double>(yaw) * kYawQuantum};
+  }
 }
 
 }  // namespace clutterplan::pushdb_detail

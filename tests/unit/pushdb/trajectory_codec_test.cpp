@@ -214,7 +214,16 @@ TEST(TrajectoryCodec, ChecksAnswerAsTheDecoderOnCodedBlocks) {
     const std::size_t used = decodeBlock(block, count, bytes.data(), available, out.data());
     EXPECT_EQ(checkBlock(block, count, bytes.data(), available), used)
         << "trial " << trial << ", " << count << " samples";
-    decoded += used > 0;
+    if (used == 0) continue;
+    ++decoded;
+    // The lookups' decoder reads the same samples from a block that decodes, bit for bit.
+    std::vector<SampleRecord> trusted(count);
+    decodeTrustedBlock(block, count, bytes.data(), trusted.data());
+    for (std::uint32_t i = 0; i < count; ++i) {
+      ASSERT_EQ(trusted[i].x, out[i].x) << "trial " << trial << ", sample " << i;
+      ASSERT_EQ(trusted[i].y, out[i].y) << "trial " << trial << ", sample " << i;
+      ASSERT_EQ(trusted[i].yaw, out[i].yaw) << "trial " << trial << ", sample " << i;
+    }
   }
   EXPECT_GT(decoded, 5000);  // most trials are blocks, not garbage
 }
