@@ -84,7 +84,7 @@ SampleRecord rowSample(const pushdb_detail::RowData& row, double spacing, double
     return s;
   };
   const double t = std::max(0.0, travel / spacing);
-  const double nearest = std::round(t);
+  const double nearest = static_cast<double>(pushdb_detail::roundHalfAway(t));  // std::round
   if (std::abs(t - nearest) <= 1e-9 * std::max(1.0, t)) {
     return sample(static_cast<std::uint64_t>(nearest));
   }

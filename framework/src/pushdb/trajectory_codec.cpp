@@ -27,15 +27,6 @@ std::int64_t unzigzag(std::uint64_t z) {
   return static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1u);
 }
 
-// std::llround's answer (halves away from zero), inline: a build rounds every sample it codes.
-// The truncation and the remainder are exact for any |x| below 2^62; beyond, the library rounds.
-std::int64_t roundHalfAway(double x) {
-  if (!(std::abs(x) < 0x1p62)) return std::llround(x);
-  const auto truncated = static_cast<std::int64_t>(x);
-  const double rest = x - static_cast<double>(truncated);
-  return truncated + (rest >= 0.5 ? 1 : 0) - (rest <= -0.5 ? 1 : 0);
-}
-
 std::array<std::int64_t, 3> quantise(const SampleRecord& s) {
   const std::array<double, 3> v = {s.x, s.y, s.yaw};
   std::array<std::int64_t, 3> q{};

@@ -9,6 +9,7 @@
 // one nibble; any other is nibble 8, then L − 1, then the L nibbles of its zigzag code (low
 // first). A block's nibbles start on a byte and end padded with a zero nibble. Decoding is exact
 // integer arithmetic from the block's first sample: no error accumulates along a row.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,6 +22,16 @@ namespace clutterplan::pushdb_detail {
 /// Quantised values beyond this are refused (the first sample of a block is an int32; residuals
 /// and decoded values are bounded well below the doubles' exact integers).
 inline constexpr std::int64_t kMaxQuantised = std::int64_t{1} << 31;
+
+/// std::llround's answer (halves away from zero), inline: a build rounds every sample it codes,
+/// and a lookup every travel it reads. The truncation and the remainder are exact for any |x|
+/// below 2^62; beyond, the library rounds.
+inline std::int64_t roundHalfAway(double x) {
+  if (!(std::abs(x) < 0x1p62)) return std::llround(x);
+  const auto truncated = static_cast<std::int64_t>(x);
+  const double rest = x - static_cast<double>(truncated);
+  return truncated + (rest >= 0.5 ? 1 : 0) - (rest <= -0.5 ? 1 : 0);
+}
 
 /// The value a stored sample decodes to: `value` rounded to a multiple of `quantum`.
 double quantised(double value, double quantum);

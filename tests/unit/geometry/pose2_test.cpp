@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <ios>
 #include <random>
+#include <vector>
 
 namespace clutterplan {
 namespace {
@@ -50,6 +53,32 @@ TEST(WrapAngle, MapsIntoHalfOpenInterval) {
   EXPECT_NEAR(wrapAngle(2 * kPi + 0.25), 0.25, 1e-12);
   EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);
   EXPECT_GT(wrapAngle(-kPi), 0.0);
+}
+
+// std::remainder's answer, bit for bit, wherever wrapAngle takes a shorter way to it.
+TEST(WrapAngle, IsTheRemainderOfTwoPiBitForBit) {
+  auto byRemainder = [](double angle) {
+    if (angle > -kPi && angle <= kPi) return angle;
+    double wrapped = std::remainder(angle, 2.0 * kPi);
+    if (wrapped <= -kPi) wrapped += 2.0 * kPi;
+    return wrapped;
+  };
+  std::vector<double> angles;
+  for (double edge : {kPi, 9.0, 3.0 * kPi, 2.0 * kPi, 5.0 * kPi, 1e3}) {
+    for (double sign : {1.0, -1.0}) {
+      double a = sign * edge;
+      for (int k = 0; k < 4; ++k) a = std::nextafter(a, 0.0);
+      for (int k = 0; k < 9; ++k, a = std::nextafter(a, sign * 1e9)) angles.push_back(a);
+    }
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> any(-20.0, 20.0);
+  for (int i = 0; i < 200000; ++i) angles.push_back(any(rng));
+  for (double a : angles) {
+    const double w = wrapAngle(a);
+    ASSERT_EQ(w, byRemainder(a)) << std::hexfloat << a;
+    ASSERT_TRUE(w > -kPi && w <= kPi) << std::hexfloat << a;
+  }
 }
 
 TEST(Cross, IsTwoDimensionalCrossProduct) {

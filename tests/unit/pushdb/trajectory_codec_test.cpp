@@ -87,8 +87,9 @@ TEST(TrajectoryCodec, AnyResidualRoundTrips) {
 }
 
 TEST(TrajectoryCodec, RoundsAsTheLibraryDoes) {
-  // The coder rounds without std::llround; halves go away from zero as llround's do, so the
-  // bytes of a table do not depend on which of the two rounded.
+  // The coder (and a lookup, for the travels it reads) rounds without std::llround; halves go
+  // away from zero as llround's do, so the bytes of a table do not depend on which of the two
+  // rounded.
   std::vector<double> values = {0.0,
                                 -0.0,
                                 0.5,
@@ -112,6 +113,7 @@ TEST(TrajectoryCodec, RoundsAsTheLibraryDoes) {
     values.push_back(std::round(any(rng)) + (i % 2 == 0 ? 0.5 : -0.5));
   }
   for (double v : values) {
+    EXPECT_EQ(roundHalfAway(v), std::llround(v)) << v;
     EXPECT_EQ(quantised(v, 1.0), static_cast<double>(std::llround(v))) << v;
     EXPECT_EQ(quantised(v * kYawQuantum, kYawQuantum),
               static_cast<double>(std::llround(v * kYawQuantum / kYawQuantum)) * kYawQuantum)
