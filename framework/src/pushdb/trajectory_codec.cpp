@@ -102,6 +102,8 @@ class NibbleReader {
     return !kChecked || (r <= 4 * kMaxQuantised && r >= -4 * kMaxQuantised);
   }
   std::size_t bytesUsed() const { return (at_ + 1) / 2; }
+  std::size_t position() const { return at_; }  // in nibbles
+  void skip(std::size_t nibbles) { at_ += nibbles; }
 
  private:
   const std::uint8_t* bytes_;
@@ -139,62 +141,45 @@ std::size_t decode(const BlockRecord& block, std::uint32_t count, const std::uin
   return count == 1 ? 0 : reader.bytesUsed();
 }
 
-// The nibble at nibble position `at` (low first).
-std::uint32_t nibbleAt(const std::uint8_t* bytes, std::size_t at) {
-  return (bytes[at >> 1] >> ((at & 1u) << 2)) & 0xFu;
-}
-
 constexpr std::size_t kUnsettled = ~std::size_t{0};
 
 // checkBlock's answer where a scan of the nibbles settles it (count ≥ 2), else kUnsettled. The
-// scan takes the short residuals up to the next escape sixteen at a time (a word has a nibble 8
+// scan skips the short residuals up to the next escape sixteen at a time (a word has a nibble 8
 // where its xor with 0x88…8 has a zero nibble, and the borrow of subtracting 0x11…1 marks the
-// lowest exactly), reads each long one, and keeps the largest magnitude R. Every second
-// difference of a channel is a residual, so by sample i it has moved at most R·i·(i + 1)/2 steps
-// from the block's first sample: where that keeps it within ±kMaxQuantised, the decoder's
-// bounds hold and its answer is the bytes the scan took. Where the nibbles run out, it is 0.
+// lowest exactly), reads the others as the decoder does, and keeps the largest magnitude R.
+// Every second difference of a channel is a residual, so by sample i it has moved at most
+// R·i·(i + 1)/2 steps from the block's first sample: where that keeps it within ±kMaxQuantised,
+// the decoder's bounds hold and its answer is the bytes the scan took. A residual that does not
+// read (the nibbles run out, or it is out of bounds) fails the decoder too: 0.
 std::size_t scanBlock(const BlockRecord& block, std::uint32_t count, const std::uint8_t* bytes,
                       std::size_t available) {
   constexpr std::uint64_t kEights = 0x8888888888888888ull;
   constexpr std::uint64_t kOnes = 0x1111111111111111ull;
-  const std::size_t limit = 2 * available;  // nibbles
+  NibbleReader<true> reader(bytes, available);
   std::size_t residuals = 3 * std::size_t{count - 1};
-  std::size_t at = 0;
   std::uint64_t largest = kShortLimit;
   while (residuals > 0) {
+    const std::size_t at = reader.position();
     if ((at >> 1) + sizeof(std::uint64_t) <= available) {
       std::uint64_t word = 0;
       std::memcpy(&word, bytes + (at >> 1), sizeof word);
-      const std::size_t skip = at & 1u;
-      word >>= 4 * skip;  // the nibble shifted in on top is 0, not an escape
+      const std::size_t odd = at & 1u;
+      word >>= 4 * odd;  // the nibble shifted in on top is 0, not an escape
       const std::uint64_t x = word ^ kEights;
       const std::uint64_t escapes = (x - kOnes) & ~x & kEights;
-      const std::size_t valid = 16 - skip;
+      const std::size_t valid = 16 - odd;
       const std::size_t run =
           std::min<std::size_t>(escapes == 0 ? 16 : std::countr_zero(escapes) / 4, valid);
       if (run >= residuals) {
-        at += residuals;
+        reader.skip(residuals);
         break;
       }
-      at += run;
+      reader.skip(run);
       residuals -= run;
       if (run == valid) continue;  // no escape among them
-    } else {
-      if (at >= limit) return 0;
-      if (nibbleAt(bytes, at) != kEscape) {
-        ++at;
-        --residuals;
-        continue;
-      }
     }
-    // A long residual: the escape, L − 1, then L nibbles.
-    if (++at >= limit) return 0;
-    const std::uint32_t length = nibbleAt(bytes, at++);
-    if (at + length + 1 > limit) return 0;
-    std::uint64_t z = 0;
-    for (std::uint32_t i = 0; i <= length; ++i)
-      z |= std::uint64_t{nibbleAt(bytes, at++)} << (4 * i);
-    const std::int64_t r = unzigzag(z);
+    std::int64_t r = 0;
+    if (!reader.residual(r)) return 0;
     const std::uint64_t magnitude =
         r < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(r) : static_cast<std::uint64_t>(r);
     largest = std::max(largest, magnitude);
@@ -205,7 +190,7 @@ std::size_t scanBlock(const BlockRecord& block, std::uint32_t count, const std::
   for (std::int32_t first : block.first) {
     if (std::abs(std::int64_t{first}) + drift > kMaxQuantised) return kUnsettled;
   }
-  return (at + 1) / 2;
+  return reader.bytesUsed();
 }
 
 }  // namespace
@@ -262,18 +247,11 @@ void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std
                         SampleRecord* out) {
   // The linear prediction as running sums: q[i] − q[i − 1] = (q[i − 1] − q[i − 2]) + r, and
   // q[1] − q[0] = r, the same integers as decode()'s; the three channels in registers.
-  std::size_t at = 0;
-  auto residual = [&]() -> std::int64_t {
-    const std::uint32_t n = nibbleAt(bytes, at++);
-    if (n != kEscape) {
-      return static_cast<std::int64_t>(n) - static_cast<std::int64_t>((n & 8u) << 1);
-    }
-    const std::uint32_t length = nibbleAt(bytes, at++);
-    std::uint64_t z = 0;
-    for (std::uint32_t k = 0; k <= length; ++k) {
-      z |= std::uint64_t{nibbleAt(bytes, at++)} << (4 * k);
-    }
-    return unzigzag(z);
+  NibbleReader<false> reader(bytes, 0);
+  auto residual = [&reader] {
+    std::int64_t r = 0;
+    (void)reader.residual(r);  // unchecked: always reads
+    return r;
   };
   std::int64_t x = block.first[0];
   std::int64_t y = block.first[1];
@@ -281,8 +259,7 @@ void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std
   std::int64_t dx = 0;
   std::int64_t dy = 0;
   std::int64_t dyaw = 0;
-  out[0] = {static_cast<double>(x) * kPositionQuantum, static_cast<double>(y) * kPositionQuantum,
-            static_cast<double>(yaw) * kYawQuantum};
+  out[0] = dequantise({x, y, yaw});
   for (std::uint32_t i = 1; i < count; ++i) {
     dx += residual();
     dy += residual();
@@ -290,8 +267,7 @@ void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std
     x += dx;
     y += dy;
     yaw += dyaw;
-    out[i] = {static_cast<double>(x) * kPositionQuantum, static_cast<double>(y) * kPositionQuantum,
-              static_cast<double>(yaw) * kYawQuantum};
+    out[i] = dequantise({x, y, yaw});
   }
 }
 
