@@ -29,12 +29,18 @@ bool segmentsCross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
+constexpr double kNoStop = std::numeric_limits<double>::infinity();
+
 // The largest gap of q's vertices beyond an edge line of polygon p (over p's outward edge
 // normals). Where positive, q's core lies at least that far from p's: a lower bound on their
-// distance.
-double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q) {
-  double best = -std::numeric_limits<double>::infinity();
-  for (int i = 0; i < p.size(); ++i) {
+// distance. `from` is a gap already known (the largest is at least it), and once the largest
+// reaches `stop` it is returned as soon as found: a caller asking whether it reaches `stop`
+// needs no more.
+double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
+                     double from = -std::numeric_limits<double>::infinity(),
+                     double stop = kNoStop) {
+  double best = from;
+  for (int i = 0; i < p.size() && best < stop; ++i) {
     const Vec2& v0 = p.vertex(i);
     const Vec2& v1 = p.vertex((i + 1) % p.size());
     const Vec2 edge = v1 - v0;
@@ -52,9 +58,11 @@ double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q) {
 
 // Separating-axis depth of polygon cores: the largest gap over both polygons' edge normals;
 // negative means the cores overlap by at least −depth along every edge axis (the penetration).
-// Cores with fewer than 3 vertices have no area and use edge-based distance instead.
-double satDepth(const RoundedConvex& a, const RoundedConvex& b) {
-  return std::max(edgeNormalGap(a, b), edgeNormalGap(b, a));
+// Cores with fewer than 3 vertices have no area and use edge-based distance instead. With
+// `stop`, a depth of at least `stop` may be returned as soon as one is found (edgeNormalGap).
+double satDepth(const RoundedConvex& a, const RoundedConvex& b, double stop = kNoStop) {
+  return edgeNormalGap(b, a, edgeNormalGap(a, b, -std::numeric_limits<double>::infinity(), stop),
+                       stop);
 }
 
 // The distance between two cores past the separating-axis test: 0 if one holds a vertex of the
@@ -279,10 +287,12 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   const double rounding = a.radius() + b.radius();
   const bool polygons = a.size() >= 3 && b.size() >= 3;
   if (polygons) {
-    const double sat = satDepth(a, b);
+    // Both tests below answer false for a depth of at least this, however much larger.
+    const bool unrounded = rounding == 0.0 && tolerance >= 0.0;
+    const double sat = satDepth(a, b, unrounded ? -tolerance : rounding - tolerance);
     // Without rounding, a positive gap is the distance's lower bound only: a negative tolerance
     // (closer than −tolerance) needs the closest features below.
-    if (rounding == 0.0 && tolerance >= 0.0) return sat < -tolerance;
+    if (unrounded) return sat < -tolerance;
     // The cores' gap along an edge normal is a lower bound on their distance, so a gap of at
     // least the rounding less the tolerance settles it without the closest features.
     if (sat >= rounding - tolerance) return false;
@@ -294,9 +304,10 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   // A point or segment core against a polygon: the polygon's edge normals may already show the
   // cores apart by the rounding less the tolerance.
   double gap = -std::numeric_limits<double>::infinity();
-  if (a.size() >= 3) gap = edgeNormalGap(a, b);
-  if (b.size() >= 3) gap = std::max(gap, edgeNormalGap(b, a));
-  if (gap > 0.0 && gap >= rounding - tolerance) return false;
+  const double settles = std::max(rounding - tolerance, std::numeric_limits<double>::denorm_min());
+  if (a.size() >= 3) gap = edgeNormalGap(a, b, gap, settles);
+  if (b.size() >= 3) gap = edgeNormalGap(b, a, gap, settles);
+  if (gap >= settles) return false;
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
   return true;  // a point or segment core across another core, with a negligible rounding

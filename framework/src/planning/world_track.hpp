@@ -121,7 +121,8 @@ class WorldTrack {
       : X_WH0_(X_WH0),
         result_(std::move(result)),
         world_(result_.size()),
-        known_(result_.size(), 0) {}
+        known_(result_.size(), 0),
+        sampleBounds_(result_.bounded ? result_.size() : 0) {}
 
   /// poseAtTravel() of the world trajectory. The last answer is kept: consecutive sweeps share
   /// the travel where one ends and the next begins.
@@ -135,13 +136,14 @@ class WorldTrack {
   /// at(s).translation(), without the rotation.
   Vec2 positionAt(double s) const {
     const std::size_t n = result_.size();
-    if (s <= result_.travel(0)) return sample(0).p;
-    if (s >= result_.travel(n - 1)) return sample(n - 1).p;
+    if (s <= result_.travel(0)) return sample(0).translation();
+    if (s >= result_.travel(n - 1)) return sample(n - 1).translation();
     const std::size_t upper = firstAtOrAbove(s);
+    if (result_.travel(upper) == s) return sample(upper).translation();
     const std::size_t lower = upper - 1;
     const double span = result_.travel(upper) - result_.travel(lower);
-    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
-    return (1 - w) * sample(lower).p + w * sample(upper).p;
+    const double w = (s - result_.travel(lower)) / span;
+    return (1 - w) * sample(lower).translation() + w * sample(upper).translation();
   }
 
   bool bounded() const { return result_.bounded; }
@@ -249,21 +251,31 @@ class WorldTrack {
 
  private:
   // at(t), then (for a bounded prediction) the bound's poses at t in the world; returns how many.
-  // The bound's first pose is the prediction itself: at a sample's travel, that sample's.
+  // The bound's first pose is the prediction itself: at a sample's travel, that sample's (at(t)
+  // is), elsewhere the source's pose at t besides the interpolation.
+  // A sample's bound poses are kept: the sweeps of neighbouring stretches and the segment
+  // checks read the same samples again.
   int posesAt(double t, std::array<Pose2, kMaxBoundPoses + 1>& out) const {
     out[0] = at(t);
     if (!result_.bounded) return 1;
     const std::size_t i = firstAtOrAbove(t);
-    const bool onSample = i < result_.size() && result_.travel(i) == t;
-    PlanarBoundPoses bound;
-    const int n = result_.planarBoundsAt(t, bound, !onSample);
-    int count = 1;
-    if (onSample) out[static_cast<std::size_t>(count++)] = sample(i).pose();
-    for (int j = 0; j < n; ++j) {
-      out[static_cast<std::size_t>(count++)] =
-          bound[static_cast<std::size_t>(j)].composedAfter(X_WH0_).pose();
+    if (i < result_.size() && result_.travel(i) == t) {
+      SampleBound& kept = sampleBounds_[i];
+      if (kept.count < 0) kept.count = worldBoundsAt(t, false, kept.poses.data());
+      std::copy_n(kept.poses.begin(), kept.count, out.begin() + 1);
+      return 1 + kept.count;
     }
-    return count;
+    return 1 + worldBoundsAt(t, true, out.data() + 1);
+  }
+
+  // The bound's poses at t in the world (with the source's own pose at t where `withPose`);
+  // returns how many were written to `out`.
+  int worldBoundsAt(double t, bool withPose, Pose2* out) const {
+    PlanarBoundPoses bound;
+    const int n = result_.planarBoundsAt(t, bound, withPose);
+    for (int j = 0; j < n; ++j)
+      out[j] = bound[static_cast<std::size_t>(j)].composedAfter(X_WH0_).pose();
+    return n;
   }
 
   // A box in the world holding positionAt(t) for every t in [a, b], from the prediction's own
@@ -287,17 +299,21 @@ class WorldTrack {
     return true;
   }
 
+  // At a sample's travel, that sample (its trigonometry computed once); between two, the pose
+  // interpolated linearly, the yaw along the shorter turn.
   Pose2 interpolatedAt(double s) const {
     const std::size_t n = result_.size();
-    if (s <= result_.travel(0)) return sample(0).pose();
-    if (s >= result_.travel(n - 1)) return sample(n - 1).pose();
+    if (s <= result_.travel(0)) return sample(0);
+    if (s >= result_.travel(n - 1)) return sample(n - 1);
     const std::size_t upper = firstAtOrAbove(s);
+    if (result_.travel(upper) == s) return sample(upper);
     const std::size_t lower = upper - 1;
     const double span = result_.travel(upper) - result_.travel(lower);
-    const double w = span > 0 ? (s - result_.travel(lower)) / span : 1.0;
-    const PlanarPose& a = sample(lower);
-    const PlanarPose& b = sample(upper);
-    return Pose2((1 - w) * a.p + w * b.p, a.yaw + w * wrapAngle(b.yaw - a.yaw));
+    const double w = (s - result_.travel(lower)) / span;
+    const Pose2& a = sample(lower);
+    const Pose2& b = sample(upper);
+    return Pose2((1 - w) * a.translation() + w * b.translation(),
+                 a.yaw() + w * wrapAngle(b.yaw() - a.yaw()));
   }
 
   // The first sample with travel ≥ s (std::lower_bound's answer). The checks read travels in
@@ -330,11 +346,11 @@ class WorldTrack {
     return lo;
   }
 
-  // Sample i in the world, as X_WH0 * pose(i) gives its numbers (without their trigonometry,
-  // which no reader needs).
-  const PlanarPose& sample(std::size_t i) const {
+  // Sample i in the world, as X_WH0 * pose(i) gives its numbers (the looked-up pose's own
+  // trigonometry left out; the world pose's computed once, for the footprints placed there).
+  const Pose2& sample(std::size_t i) const {
     if (!known_[i]) {
-      world_[i] = result_.planarPose(i).composedAfter(X_WH0_);
+      world_[i] = result_.planarPose(i).composedAfter(X_WH0_).pose();
       known_[i] = 1;
     }
     return world_[i];
@@ -342,8 +358,13 @@ class WorldTrack {
 
   Pose2 X_WH0_;
   LazyPushResult result_;
-  mutable std::vector<PlanarPose> world_;
+  mutable std::vector<Pose2> world_;
   mutable std::vector<char> known_;
+  struct SampleBound {
+    std::array<Pose2, kMaxBoundPoses> poses;
+    int count = -1;  // -1: not yet computed
+  };
+  mutable std::vector<SampleBound> sampleBounds_;  // per sample, bounded predictions only
   mutable std::vector<double> scratch_;   // travelsIn's answer for one check (no allocation each)
   mutable std::optional<double> lastAt_;  // the travel of the last at(), whose pose is lastPose_
   mutable Pose2 lastPose_;
