@@ -13,6 +13,7 @@
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/pushdb/push_table.hpp"
+#include "geometry/sin_cos.hpp"
 #include "pushdb/refined_rows.hpp"
 #include "pushdb/table_storage.hpp"
 #include "pushdb/trajectory_codec.hpp"
@@ -152,8 +153,7 @@ Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
   const double arc = hi - lo;
   if (!(arc < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
   auto turned = [&](double angle) {
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
+    const auto [s, c] = detail::sinCos(angle);
     return Vec2(c * dx - s * dy, s * dx + c * dy);
   };
   const Vec2 a = turned(lo);
@@ -378,12 +378,11 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method, int level
 
 // The body-offset prediction from a row: X = P · δ with δ = G⁻¹·Q (G the row's contact pose, Q
 // the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the free
-// travel is added along x. One sine and cosine per row.
+// travel is added along x. One sine and cosine per row (detail::sinCos).
 PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) const {
   const SampleRecord P = rowSample(c.row, table_->storedSpacing(), contactTravel);
   const double turn = P.yaw - c.yawK;
-  const double cs = std::cos(turn);
-  const double sn = std::sin(turn);
+  const auto [sn, cs] = detail::sinCos(turn);
   return Raw{P.x + cs * c.dx - sn * c.dy + freeTravel_, P.y + sn * c.dx + cs * c.dy,
              turn + X_HO_.yaw()};
 }
