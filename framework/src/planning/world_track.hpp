@@ -5,8 +5,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <memory>
+#include <new>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "clutterplan/collision/planar_convex.hpp"
@@ -120,9 +125,8 @@ class WorldTrack {
   WorldTrack(const Pose2& X_WH0, LazyPushResult result)
       : X_WH0_(X_WH0),
         result_(std::move(result)),
-        world_(result_.size()),
-        known_(result_.size(), 0),
-        sampleBounds_(result_.bounded ? result_.size() : 0) {}
+        world_(new std::byte[result_.size() * sizeof(Pose2)]),
+        known_(result_.size(), 0) {}
 
   /// poseAtTravel() of the world trajectory. The last answer is kept: consecutive sweeps share
   /// the travel where one ends and the next begins.
@@ -260,9 +264,15 @@ class WorldTrack {
     if (!result_.bounded) return 1;
     const std::size_t i = firstAtOrAbove(t);
     if (i < result_.size() && result_.travel(i) == t) {
-      SampleBound& kept = sampleBounds_[i];
-      if (kept.count < 0) kept.count = worldBoundsAt(t, false, kept.poses.data());
-      std::copy_n(kept.poses.begin(), kept.count, out.begin() + 1);
+      if (keptBounds_.empty()) keptBounds_.resize(result_.size());
+      KeptBound& kept = keptBounds_[i];
+      if (kept.first < 0) {
+        std::array<Pose2, kMaxBoundPoses> poses;
+        kept.count = worldBoundsAt(t, false, poses.data());
+        kept.first = static_cast<std::int32_t>(keptPoses_.size());
+        keptPoses_.insert(keptPoses_.end(), poses.begin(), poses.begin() + kept.count);
+      }
+      std::copy_n(keptPoses_.begin() + kept.first, kept.count, out.begin() + 1);
       return 1 + kept.count;
     }
     return 1 + worldBoundsAt(t, true, out.data() + 1);
@@ -349,22 +359,30 @@ class WorldTrack {
   // Sample i in the world, as X_WH0 * pose(i) gives its numbers (the looked-up pose's own
   // trigonometry left out; the world pose's computed once, for the footprints placed there).
   const Pose2& sample(std::size_t i) const {
+    std::byte* slot = world_.get() + i * sizeof(Pose2);
     if (!known_[i]) {
-      world_[i] = result_.planarPose(i).composedAfter(X_WH0_).pose();
+      ::new (static_cast<void*>(slot)) Pose2(result_.planarPose(i).composedAfter(X_WH0_).pose());
       known_[i] = 1;
     }
-    return world_[i];
+    return *std::launder(reinterpret_cast<const Pose2*>(slot));
   }
 
   Pose2 X_WH0_;
   LazyPushResult result_;
-  mutable std::vector<Pose2> world_;
+  // The samples moved to the world, each placed in its slot as it is made (known_): most never
+  // are, so the slots are left unset, not filled with a long trajectory's worth of poses for
+  // every track.
+  static_assert(std::is_trivially_destructible_v<Pose2>);
+  std::unique_ptr<std::byte[]> world_;
   mutable std::vector<char> known_;
-  struct SampleBound {
-    std::array<Pose2, kMaxBoundPoses> poses;
-    int count = -1;  // -1: not yet computed
+  // A bounded prediction's samples' bound poses, as computed: where each sample's are in
+  // keptPoses_ (first −1: not yet), sized on first use; most samples are never read.
+  struct KeptBound {
+    std::int32_t first = -1;
+    std::int32_t count = 0;
   };
-  mutable std::vector<SampleBound> sampleBounds_;  // per sample, bounded predictions only
+  mutable std::vector<KeptBound> keptBounds_;
+  mutable std::vector<Pose2> keptPoses_;
   mutable std::vector<double> scratch_;   // travelsIn's answer for one check (no allocation each)
   mutable std::optional<double> lastAt_;  // the travel of the last at(), whose pose is lastPose_
   mutable Pose2 lastPose_;
