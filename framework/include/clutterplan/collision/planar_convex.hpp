@@ -3,6 +3,7 @@
 // rounded by a radius (a disc is a point with a radius, a swept disc a segment with one), with
 // exact separation distance. The FCL-backed functions in collision.hpp answer the same
 // questions for the API and for validation; tests check the two agree.
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -40,6 +41,17 @@ class CLUTTERPLAN_API RoundedConvex {
   static constexpr int kMaxOutlineVertices = kMaxVertices / 2;
 
   RoundedConvex() = default;
+  /// A copy of `other`, which copies the vertices in use only (a region has room for
+  /// kMaxVertices, 2 kB).
+  RoundedConvex(const RoundedConvex& other) noexcept { *this = other; }
+  /// Becomes a copy of `other`, copying the vertices in use only.
+  RoundedConvex& operator=(const RoundedConvex& other) noexcept {
+    std::copy_n(other.core_.begin(), other.count_, core_.begin());
+    count_ = other.count_;
+    radius_ = other.radius_;
+    bounds_ = other.bounds_;
+    return *this;
+  }
   /// A shape placed in the world. Polygons with more than kMaxOutlineVertices vertices are
   /// rejected (InvalidArgument), so a swept polygon always fits.
   static RoundedConvex fromShape(const Shape& shape, const Pose2& X_WS);
@@ -67,7 +79,9 @@ class CLUTTERPLAN_API RoundedConvex {
 
   friend class ShapeOutline;
 
-  std::array<Vec2, kMaxVertices> core_{};
+  // Vertices [0, count_) are the core; the rest are left unset (not zeroed: regions are made
+  // and copied in hot loops).
+  std::array<Vec2, kMaxVertices> core_;
   int count_ = 0;
   double radius_ = 0.0;
   Aabb bounds_;
