@@ -13,7 +13,6 @@
 #include "clutterplan/collision/collision.hpp"
 #include "clutterplan/core/error.hpp"
 #include "clutterplan/pushdb/push_table.hpp"
-#include "geometry/sin_cos.hpp"
 #include "pushdb/refined_rows.hpp"
 #include "pushdb/table_storage.hpp"
 #include "pushdb/trajectory_codec.hpp"
@@ -153,7 +152,8 @@ Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
   const double arc = hi - lo;
   if (!(arc < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
   auto turned = [&](double angle) {
-    const auto [s, c] = detail::sinCos(angle);
+    const double c = std::cos(angle);
+    const double s = std::sin(angle);
     return Vec2(c * dx - s * dy, s * dx + c * dy);
   };
   const Vec2 a = turned(lo);
@@ -378,11 +378,12 @@ PushQuery PushTable::query(const Pose2& X_HO, PushLookupMethod method, int level
 
 // The body-offset prediction from a row: X = P · δ with δ = G⁻¹·Q (G the row's contact pose, Q
 // the query's), i.e. p_X = p_P + R(θ_P − θ_G)(p_Q − p_G), θ_X = θ_P + θ_Q − θ_G; then the free
-// travel is added along x. One sine and cosine per row (detail::sinCos).
+// travel is added along x. One sine and cosine per row.
 PushQuery::Raw PushQuery::fromCorner(const Corner& c, double contactTravel) const {
   const SampleRecord P = rowSample(c.row, table_->storedSpacing(), contactTravel);
   const double turn = P.yaw - c.yawK;
-  const auto [sn, cs] = detail::sinCos(turn);
+  const double cs = std::cos(turn);
+  const double sn = std::sin(turn);
   return Raw{P.x + cs * c.dx - sn * c.dy + freeTravel_, P.y + sn * c.dx + cs * c.dy,
              turn + X_HO_.yaw()};
 }
