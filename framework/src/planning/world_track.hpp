@@ -283,8 +283,9 @@ class WorldTrack {
   int worldBoundsAt(double t, bool withPose, Pose2* out) const {
     PlanarBoundPoses bound;
     const int n = result_.planarBoundsAt(t, bound, withPose);
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < n; ++j) {
       out[j] = bound[static_cast<std::size_t>(j)].composedAfter(X_WH0_).pose();
+    }
     return n;
   }
 
@@ -372,7 +373,8 @@ class WorldTrack {
   // The samples moved to the world, each placed in its slot as it is made (known_): most never
   // are, so the slots are left unset, not filled with a long trajectory's worth of poses for
   // every track.
-  static_assert(std::is_trivially_destructible_v<Pose2>);
+  static_assert(std::is_trivially_destructible_v<Pose2> &&
+                alignof(Pose2) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
   std::unique_ptr<std::byte[]> world_;
   mutable std::vector<char> known_;
   // A bounded prediction's samples' bound poses, as computed: where each sample's are in
