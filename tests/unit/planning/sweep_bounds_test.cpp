@@ -2,7 +2,8 @@
 // holds its region, so where two bounds are apart the regions cannot overlap, and the bound of a
 // sweep's points is the bound of their hull. And the broad phase's box of a stretch
 // (WorldTrack::reachBox), made from the table's rows without a lookup, holds every footprint of
-// the stretch.
+// the stretch. A track keeps the poses it made (its samples in the world, a bound's poses at
+// them): what it answers does not depend on what was read before.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -102,6 +103,58 @@ TEST(SweepBounds, AReachBoxHoldsEveryFootprintOfItsStretch) {
     }
   }
   EXPECT_GT(stretches, 10000);
+}
+
+// Sweeps read in either order, by two tracks of the same prediction, bounded or not, give the
+// same points and radius bit for bit; at a sample's travel the track's pose is that sample moved
+// to the world.
+TEST(WorldTrack, AnswersTheSameWhateverWasReadBefore) {
+  std::mt19937_64 rng(59);
+  std::uniform_real_distribution<double> place(-0.5, 0.5);
+  std::uniform_real_distribution<double> turn(-kPi, kPi);
+  int compared = 0;
+  int boundedCompared = 0;
+  for (const Shape& shape : testing::propertyShapes()) {
+    const ShapeOutline outline(shape);
+    const auto table = testing::paperTable(shape, PressureDistribution::kCenter);
+    testing::RandomPushQueries queries(table, 61, 0.05, 0.3);
+    for (int i = 0; i < 60; ++i) {
+      const auto draw = queries.next();
+      if (!draw) continue;
+      const Pose2 X_WH0(place(rng), place(rng), turn(rng));
+      auto query = std::make_shared<const PushQuery>(table->query(draw->X_HO));
+      for (const bool bounded : {false, true}) {
+        LazyPushResult result(query, draw->distance, 1e-3);
+        result.bounded = bounded;
+        const WorldTrack forward(X_WH0, result);
+        const WorldTrack backward(X_WH0, result);
+        std::vector<double> starts;
+        for (double a = 0.0; a < draw->distance; a += 5e-3) starts.push_back(a);
+        std::vector<WorldTrack::Sweep> ahead(starts.size());
+        std::vector<WorldTrack::Sweep> behind(starts.size());
+        for (std::size_t k = 0; k < starts.size(); ++k) {
+          forward.sweep(starts[k], std::min(draw->distance, starts[k] + 5e-3), outline, ahead[k]);
+        }
+        for (std::size_t k = starts.size(); k-- > 0;) {
+          backward.sweep(starts[k], std::min(draw->distance, starts[k] + 5e-3), outline, behind[k]);
+        }
+        for (std::size_t k = 0; k < starts.size(); ++k) {
+          ASSERT_EQ(ahead[k].span.points, behind[k].span.points)
+              << toString(shape.type()) << " draw " << i << " stretch " << k;
+          ASSERT_EQ(ahead[k].radius, behind[k].radius);
+          ++(bounded ? boundedCompared : compared);
+        }
+        for (std::size_t s = 0; s < result.size(); s += 7) {
+          const PlanarPose expected = result.planarPose(s).composedAfter(X_WH0);
+          const Pose2 got = backward.at(result.travel(s));
+          ASSERT_EQ(got.translation(), expected.p) << "sample " << s;
+          ASSERT_EQ(got.yaw(), expected.yaw) << "sample " << s;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_GT(boundedCompared, 1000);
 }
 
 }  // namespace
