@@ -6,6 +6,7 @@
 // them): what it answers does not depend on what was read before.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -66,42 +67,55 @@ TEST(SweepBounds, RegionsWhoseBoundsAreApartDoNotOverlap) {
   EXPECT_GT(overlapping, 1000);
 }
 
-TEST(SweepBounds, AReachBoxHoldsEveryFootprintOfItsStretch) {
-  std::mt19937_64 rng(41);
+// Calls fn(shape, outline, draw index, draw, X_WH0, query) for `draws` random pushes of each
+// property shape's table (queries drawn from `querySeed`), the hand starting at a random pose in
+// the world (from `placeSeed`).
+template <typename Fn>
+void forEachPlacedPush(std::uint64_t placeSeed, std::uint64_t querySeed, int draws, Fn&& fn) {
+  std::mt19937_64 rng(placeSeed);
   std::uniform_real_distribution<double> place(-0.5, 0.5);
   std::uniform_real_distribution<double> turn(-kPi, kPi);
-  int stretches = 0;
   for (const Shape& shape : testing::propertyShapes()) {
     const ShapeOutline outline(shape);
     const auto table = testing::paperTable(shape, PressureDistribution::kCenter);
-    testing::RandomPushQueries queries(table, 43, 0.05, 0.3);
-    for (int i = 0; i < 150; ++i) {
+    testing::RandomPushQueries queries(table, querySeed, 0.05, 0.3);
+    for (int i = 0; i < draws; ++i) {
       const auto draw = queries.next();
       if (!draw) continue;
       const Pose2 X_WH0(place(rng), place(rng), turn(rng));
-      auto query = std::make_shared<const PushQuery>(table->query(draw->X_HO));
-      // A looked-up prediction, and the same poses as a whole trajectory (the engine's kind).
-      const LazyPushResult lookedUp(query, draw->distance, 1e-3);
-      PushResult whole;
-      whole.trajectory = query->trajectory(draw->distance);
-      for (const LazyPushResult& result : {lookedUp, LazyPushResult(whole)}) {
-        const WorldTrack track(X_WH0, result);
-        for (double a = 0.0; a < draw->distance; a += 5e-3) {
-          const double b = std::min(draw->distance, a + 5e-3);
-          Aabb box;
-          WorldTrack::Sweep unused;
-          ASSERT_FALSE(track.reachBox(a, b, outline, box, unused));
-          ++stretches;
-          for (int k = 0; k <= 20; ++k) {
-            const Aabb footprint = outline.placed(track.at(a + (b - a) * k / 20.0)).bounds();
-            ASSERT_TRUE(box.min.x() <= footprint.min.x() && box.min.y() <= footprint.min.y() &&
-                        box.max.x() >= footprint.max.x() && box.max.y() >= footprint.max.y())
-                << toString(shape.type()) << " stretch [" << a << ", " << b << "], draw " << i;
-          }
-        }
-      }
+      const auto query = std::make_shared<const PushQuery>(table->query(draw->X_HO));
+      fn(shape, outline, i, *draw, X_WH0, query);
     }
   }
+}
+
+TEST(SweepBounds, AReachBoxHoldsEveryFootprintOfItsStretch) {
+  int stretches = 0;
+  forEachPlacedPush(
+      41, 43, 150,
+      [&](const Shape& shape, const ShapeOutline& outline, int i, const auto& draw,
+          const Pose2& X_WH0, const auto& query) {
+        // A looked-up prediction, and the same poses as a whole trajectory (the engine's kind).
+        const LazyPushResult lookedUp(query, draw.distance, 1e-3);
+        PushResult whole;
+        whole.trajectory = query->trajectory(draw.distance);
+        for (const LazyPushResult& result : {lookedUp, LazyPushResult(whole)}) {
+          const WorldTrack track(X_WH0, result);
+          for (double a = 0.0; a < draw.distance; a += 5e-3) {
+            const double b = std::min(draw.distance, a + 5e-3);
+            Aabb box;
+            WorldTrack::Sweep unused;
+            ASSERT_FALSE(track.reachBox(a, b, outline, box, unused));
+            ++stretches;
+            for (int k = 0; k <= 20; ++k) {
+              const Aabb footprint = outline.placed(track.at(a + (b - a) * k / 20.0)).bounds();
+              ASSERT_TRUE(box.min.x() <= footprint.min.x() && box.min.y() <= footprint.min.y() &&
+                          box.max.x() >= footprint.max.x() && box.max.y() >= footprint.max.y())
+                  << toString(shape.type()) << " stretch [" << a << ", " << b << "], draw " << i;
+            }
+          }
+        }
+      });
   EXPECT_GT(stretches, 10000);
 }
 
@@ -109,50 +123,42 @@ TEST(SweepBounds, AReachBoxHoldsEveryFootprintOfItsStretch) {
 // same points and radius bit for bit; at a sample's travel the track's pose is that sample moved
 // to the world.
 TEST(WorldTrack, AnswersTheSameWhateverWasReadBefore) {
-  std::mt19937_64 rng(59);
-  std::uniform_real_distribution<double> place(-0.5, 0.5);
-  std::uniform_real_distribution<double> turn(-kPi, kPi);
   int compared = 0;
   int boundedCompared = 0;
-  for (const Shape& shape : testing::propertyShapes()) {
-    const ShapeOutline outline(shape);
-    const auto table = testing::paperTable(shape, PressureDistribution::kCenter);
-    testing::RandomPushQueries queries(table, 61, 0.05, 0.3);
-    for (int i = 0; i < 60; ++i) {
-      const auto draw = queries.next();
-      if (!draw) continue;
-      const Pose2 X_WH0(place(rng), place(rng), turn(rng));
-      auto query = std::make_shared<const PushQuery>(table->query(draw->X_HO));
-      for (const bool bounded : {false, true}) {
-        LazyPushResult result(query, draw->distance, 1e-3);
-        result.bounded = bounded;
-        const WorldTrack forward(X_WH0, result);
-        const WorldTrack backward(X_WH0, result);
-        std::vector<double> starts;
-        for (double a = 0.0; a < draw->distance; a += 5e-3) starts.push_back(a);
-        std::vector<WorldTrack::Sweep> ahead(starts.size());
-        std::vector<WorldTrack::Sweep> behind(starts.size());
-        for (std::size_t k = 0; k < starts.size(); ++k) {
-          forward.sweep(starts[k], std::min(draw->distance, starts[k] + 5e-3), outline, ahead[k]);
-        }
-        for (std::size_t k = starts.size(); k-- > 0;) {
-          backward.sweep(starts[k], std::min(draw->distance, starts[k] + 5e-3), outline, behind[k]);
-        }
-        for (std::size_t k = 0; k < starts.size(); ++k) {
-          ASSERT_EQ(ahead[k].span.points, behind[k].span.points)
-              << toString(shape.type()) << " draw " << i << " stretch " << k;
-          ASSERT_EQ(ahead[k].radius, behind[k].radius);
-          ++(bounded ? boundedCompared : compared);
-        }
-        for (std::size_t s = 0; s < result.size(); s += 7) {
-          const PlanarPose expected = result.planarPose(s).composedAfter(X_WH0);
-          const Pose2 got = backward.at(result.travel(s));
-          ASSERT_EQ(got.translation(), expected.p) << "sample " << s;
-          ASSERT_EQ(got.yaw(), expected.yaw) << "sample " << s;
-        }
-      }
-    }
-  }
+  forEachPlacedPush(59, 61, 60,
+                    [&](const Shape& shape, const ShapeOutline& outline, int i, const auto& draw,
+                        const Pose2& X_WH0, const auto& query) {
+                      for (const bool bounded : {false, true}) {
+                        LazyPushResult result(query, draw.distance, 1e-3);
+                        result.bounded = bounded;
+                        const WorldTrack forward(X_WH0, result);
+                        const WorldTrack backward(X_WH0, result);
+                        std::vector<double> starts;
+                        for (double a = 0.0; a < draw.distance; a += 5e-3) starts.push_back(a);
+                        std::vector<WorldTrack::Sweep> ahead(starts.size());
+                        std::vector<WorldTrack::Sweep> behind(starts.size());
+                        for (std::size_t k = 0; k < starts.size(); ++k) {
+                          forward.sweep(starts[k], std::min(draw.distance, starts[k] + 5e-3),
+                                        outline, ahead[k]);
+                        }
+                        for (std::size_t k = starts.size(); k-- > 0;) {
+                          backward.sweep(starts[k], std::min(draw.distance, starts[k] + 5e-3),
+                                         outline, behind[k]);
+                        }
+                        for (std::size_t k = 0; k < starts.size(); ++k) {
+                          ASSERT_EQ(ahead[k].span.points, behind[k].span.points)
+                              << toString(shape.type()) << " draw " << i << " stretch " << k;
+                          ASSERT_EQ(ahead[k].radius, behind[k].radius);
+                          ++(bounded ? boundedCompared : compared);
+                        }
+                        for (std::size_t s = 0; s < result.size(); s += 7) {
+                          const PlanarPose expected = result.planarPose(s).composedAfter(X_WH0);
+                          const Pose2 got = backward.at(result.travel(s));
+                          ASSERT_EQ(got.translation(), expected.p) << "sample " << s;
+                          ASSERT_EQ(got.yaw(), expected.yaw) << "sample " << s;
+                        }
+                      }
+                    });
   EXPECT_GT(compared, 1000);
   EXPECT_GT(boundedCompared, 1000);
 }
