@@ -35,10 +35,11 @@ constexpr double kNoStop = std::numeric_limits<double>::infinity();
 // normals). Where positive, q's core lies at least that far from p's: a lower bound on their
 // distance. `from` is a gap already known (the largest is at least it), and once the largest
 // reaches `stop` it is returned as soon as found: a caller asking whether it reaches `stop`
-// needs no more.
-double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
-                     double from = -std::numeric_limits<double>::infinity(),
-                     double stop = kNoStop) {
+// needs no more. With kNormal, `*normal` receives the edge normal of each larger gap found
+// (untouched if none exceeds `from`).
+template <bool kNormal>
+double edgeNormalGapOf(const RoundedConvex& p, const RoundedConvex& q, double from, double stop,
+                       Vec2* normalOut) {
   double best = from;
   for (int i = 0; i < p.size() && best < stop; ++i) {
     const Vec2& v0 = p.vertex(i);
@@ -51,9 +52,33 @@ double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
     for (int j = 0; j < q.size(); ++j) {
       minProjection = std::min(minProjection, normal.dot(q.vertex(j) - v0));
     }
+    if constexpr (kNormal) {
+      if (minProjection > best) *normalOut = normal;
+    }
     best = std::max(best, minProjection);
   }
   return best;
+}
+double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
+                     double from = -std::numeric_limits<double>::infinity(),
+                     double stop = kNoStop) {
+  return edgeNormalGapOf<false>(p, q, from, stop, nullptr);
+}
+
+// The largest edge-normal gap between the cores over a's normals and then b's (from `from`,
+// stopping at `stop` as edgeNormalGap does), with the normal that gives it turned to point from a
+// to b; `normal` is untouched where no gap exceeds `from`.
+double edgeNormalGapWithAxis(const RoundedConvex& a, const RoundedConvex& b, double from,
+                             double stop, Vec2& normal) {
+  double gap = from;
+  if (a.size() >= 3) gap = edgeNormalGapOf<true>(a, b, gap, stop, &normal);
+  if (b.size() >= 3) {
+    Vec2 fromB = Vec2::Zero();
+    const double gapB = edgeNormalGapOf<true>(b, a, gap, stop, &fromB);
+    if (gapB > gap) normal = -fromB;
+    gap = gapB;
+  }
+  return gap;
 }
 
 // Separating-axis depth of polygon cores: the largest gap over both polygons' edge normals;
@@ -311,6 +336,30 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
   return true;  // a point or segment core across another core, with a negligible rounding
+}
+
+bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance,
+                        Vec2& apartAlong) {
+  if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
+  const double rounding = a.radius() + b.radius();
+  // The gap that settles the answer as false (overlapsDeeperThan above stops at the same): the
+  // normal is reported only for such a gap, and only where it is positive.
+  const bool polygons = a.size() >= 3 && b.size() >= 3;
+  const bool unrounded = polygons && rounding == 0.0 && tolerance >= 0.0;
+  const double stop =
+      unrounded  ? -tolerance
+      : polygons ? rounding - tolerance
+                 : std::max(rounding - tolerance, std::numeric_limits<double>::denorm_min());
+  Vec2 normal = Vec2::Zero();
+  const double gap =
+      edgeNormalGapWithAxis(a, b, -std::numeric_limits<double>::infinity(), stop, normal);
+  if (gap >= stop && gap > 0.0) {
+    apartAlong = normal;
+    return false;
+  }
+  // Not settled by a positive gap: the answer without the direction (the cheap tests above
+  // are repeated; this is the rare case).
+  return overlapsDeeperThan(a, b, tolerance);
 }
 
 }  // namespace clutterplan

@@ -144,6 +144,62 @@ TEST(OverlapDepth, AgreesWithItsDefinitionForHullsOfManyEdges) {
   EXPECT_GT(cases[1], 10000);
 }
 
+// Where overlapsDeeperThan reports a direction, its answer is the same as without one, it is false,
+// and the direction is a unit vector along which the cores lie apart by the rounding less the
+// tolerance (apartAlong); the step 4c search tries such directions first on other pairs.
+TEST(OverlapDepth, ReportsADirectionThatShowsThemApart) {
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> shift(-0.07, 0.07);
+  int reported = 0;
+  int notReported = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const RoundedConvex a = randomRegion(rng, Vec2::Zero(), i % 2 == 0 ? 9 : 60);
+    const RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)), i % 2 == 0 ? 9 : 60);
+    for (double tolerance : kTolerances) {
+      Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+      const bool deeper = overlapsDeeperThan(a, b, tolerance, axis);
+      ASSERT_EQ(deeper, overlapsDeeperThan(a, b, tolerance)) << "case " << i;
+      if (std::isnan(axis.x())) {
+        ++notReported;
+        continue;
+      }
+      ++reported;
+      ASSERT_FALSE(deeper) << "case " << i;
+      ASSERT_NEAR(axis.norm(), 1.0, 1e-12) << "case " << i;
+      ASSERT_TRUE(apartAlong(spanAlong(a.vertices(), axis), spanAlong(b.vertices(), axis),
+                             a.radius() + b.radius(), tolerance))
+          << "case " << i << ", tolerance " << tolerance;
+    }
+  }
+  EXPECT_GT(reported, 5000);
+  EXPECT_GT(notReported, 10000);
+}
+
+// A direction that apartAlong accepts shows the regions overlapping no deeper than the tolerance,
+// whichever direction it is (here random ones, most of which show nothing).
+TEST(OverlapDepth, AnyDirectionApartAlongAcceptsIsACertificate) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> shift(-0.1, 0.1);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  int accepted = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const RoundedConvex a = randomRegion(rng, Vec2::Zero());
+    const RoundedConvex b = randomRegion(rng, Vec2(shift(rng), shift(rng)));
+    const double turn = angle(rng);
+    const Vec2 u(std::cos(turn), std::sin(turn));
+    for (double tolerance : kTolerances) {
+      if (!apartAlong(spanAlong(a.vertices(), u), spanAlong(b.vertices(), u),
+                      a.radius() + b.radius(), tolerance)) {
+        continue;
+      }
+      ++accepted;
+      ASSERT_FALSE(reference(a, b, tolerance)) << "case " << i << ", tolerance " << tolerance;
+      ASSERT_FALSE(overlapsDeeperThan(a, b, tolerance)) << "case " << i;
+    }
+  }
+  EXPECT_GT(accepted, 20000);
+}
+
 // overlapDepth is exact for polygon cores and for cores apart, a lower bound otherwise; moved
 // by less than it less a tolerance, in any direction, two regions still overlap deeper than the
 // tolerance (the start-pose search skips its steps on this).

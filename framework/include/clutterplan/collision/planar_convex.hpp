@@ -5,6 +5,8 @@
 // questions for the API and for validation; tests check the two agree.
 #include <algorithm>
 #include <array>
+#include <limits>
+#include <span>
 #include <vector>
 
 #include "clutterplan/core/export.hpp"
@@ -69,6 +71,10 @@ class CLUTTERPLAN_API RoundedConvex {
   int size() const { return count_; }
   /// Core vertex `i` for i in [0, size()) [m]; unchecked.
   const Vec2& vertex(int i) const { return core_[static_cast<std::size_t>(i)]; }
+  /// The core vertices in use.
+  std::span<const Vec2> vertices() const {
+    return {core_.data(), static_cast<std::size_t>(count_)};
+  }
   /// Radius of the disc the core is rounded by [m] (0 for a polygon).
   double radius() const { return radius_; }
   /// Bounding box of the whole region, rounding included.
@@ -134,6 +140,36 @@ CLUTTERPLAN_API double separation(const RoundedConvex& a, const RoundedConvex& b
 /// A negative tolerance asks whether they come closer than −tolerance.
 CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b,
                                         double tolerance);
+/// The same answer; where it is false because an edge normal of one core shows the cores apart
+/// by at least ra + rb − tolerance (and by more than nothing), that normal is written to
+/// `apartAlong`, turned to point from a to b (unit). Otherwise `apartAlong` is left as it was.
+/// Callers that test many similar pairs try the last such direction first (apartAlong()).
+CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b,
+                                        double tolerance, Vec2& apartAlong);
+
+/// The least and the largest projection of a set of points on a direction [m].
+struct AxisSpan {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+};
+/// The span of `points` on the unit direction `u`.
+inline AxisSpan spanAlong(std::span<const Vec2> points, const Vec2& u) {
+  AxisSpan out;
+  for (const Vec2& p : points) {
+    const double d = u.dot(p);
+    out.lo = std::min(out.lo, d);
+    out.hi = std::max(out.hi, d);
+  }
+  return out;
+}
+/// Whether two regions whose cores span `a` and `b` along a unit direction (b beyond a) are
+/// shown apart by it: b's least projection exceeds a's largest by at least `rounding` (the sum
+/// of their radii) less `tolerance`, and by more than nothing. Where true, overlapsDeeperThan is
+/// false for them: a projection on any direction bounds the cores' distance from below.
+inline bool apartAlong(const AxisSpan& a, const AxisSpan& b, double rounding, double tolerance) {
+  const double gap = b.lo - a.hi;
+  return gap > 0.0 && gap >= rounding - tolerance;
+}
 
 /// How deep the regions overlap: a lower bound on the shortest translation of one that leaves
 /// them no longer overlapping (their penetration depth), exact where both cores are polygons;
