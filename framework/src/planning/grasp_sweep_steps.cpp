@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <span>
 
 #include "clutterplan/collision/collision.hpp"
 #include "grasp_evaluation.hpp"
@@ -61,15 +63,18 @@ class MoverSweep {
         ids_(ids),
         pairChecked_(moving.size() * moving.size(), 0),
         pairTolerance_(pairChecked_.size(), kPredictionOverlapTolerance),
+        leastPairTolerance_(kPredictionOverlapTolerance + std::max(clearance, 0.0)),
         boxes_(moving.size() * pressureCount_),
         sweeps_(boxes_.size()),
         swept_(boxes_.size(), 0),
         hulls_(boxes_.size()),
+        projected_(boxes_.size()),
         movingMask_(context.sampleCount(), 0),
         moverBoxes_(moving.size()),
         objectBoxes_(scene_.objects.size()),
         objectNear_(scene_.objects.size(), 0),
         moversOf_(scene_.objects.size()),
+        objectSlot_(scene_.objects.size(), 0),
         objectSpans_(scene_.objects.size()),
         meets_(pressureCount_, 0),
         standingDiagonals_(static_cast<std::size_t>(context.obstacleCount()) +
@@ -83,6 +88,13 @@ class MoverSweep {
       }
       moversOf_[m.object].push_back(i);
     }
+    for (std::size_t slot = 0; slot < movingObjects_.size(); ++slot) {
+      objectSlot_[movingObjects_[slot]] = slot;
+    }
+    pairAxes_.assign(movingObjects_.size() * movingObjects_.size(),
+                     Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
+    standingAxes_.assign(movingObjects_.size() * standingDiagonals_.size(),
+                         Vec2::Constant(std::numeric_limits<double>::quiet_NaN()));
     // Pairs of moving samples that overlap before the push are inconsistent hypotheses, not a
     // prediction. Both footprints of a pair that is checked are grown by the clearance.
     for (std::size_t m = 0; m < moving.size(); ++m) {
@@ -115,6 +127,7 @@ class MoverSweep {
             if (swept_[i]) sweeps_[i].grow(clearance_);
           }
           hulls_[i].reset();
+          projected_[i].axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
         }
         moverBoxes_[m] = Aabb{};
         for (std::size_t p = 0; p < pressureCount_; ++p) {
@@ -166,7 +179,8 @@ class MoverSweep {
           const RoundedConvex& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
           if (sweptBounds(i).overlaps(obstacle.bounds()) &&
               sweeps_[i].diagonals.overlaps(standingDiagonals(static_cast<std::size_t>(id))) &&
-              overlapsDeeperThan(hullOf(i), obstacle, kPredictionOverlapTolerance)) {
+              meetsStanding(i, obstacle, standingAxis(mover.object, id),
+                            kPredictionOverlapTolerance)) {
             const double tolerance = standingTolerance(mover, obstacle);
             if (tolerance > kPredictionOverlapTolerance &&
                 !overlapsDeeperThan(hullOf(i), obstacle, tolerance)) {
@@ -189,8 +203,8 @@ class MoverSweep {
         if (object == mover.object ||
             !sweptBounds(i).overlaps(context_.objectHull(object).bounds()) ||
             !sweeps_[i].diagonals.overlaps(standingDiagonals(static_cast<std::size_t>(id))) ||
-            !overlapsDeeperThan(hullOf(i), context_.objectHull(object),
-                                kPredictionOverlapTolerance)) {
+            !meetsStanding(i, context_.objectHull(object), standingAxis(mover.object, id),
+                           kPredictionOverlapTolerance)) {
           continue;
         }
         const std::size_t samples = context_.samplesOf(object).size();
@@ -200,7 +214,8 @@ class MoverSweep {
           // something it hits (tested second: the sweep misses most samples near it).
           const auto& other = context_.objectRegion(object, k);
           if (!other.bounds().overlaps(boxes_[i]) ||
-              !overlapsDeeperThan(hullOf(i), other, kPredictionOverlapTolerance) ||
+              !meetsStanding(i, other, standingAxis(mover.object, id),
+                             kPredictionOverlapTolerance) ||
               overlapsDeeperThan(context_.objectRegion(mover.object, mover.sample), other,
                                  kPredictionOverlapTolerance)) {
             continue;
@@ -232,8 +247,9 @@ class MoverSweep {
         continue;
       }
       // Then the other object's every sample and distribution at once: a sweep of m whose
-      // eight-sided bound misses theirs misses each of them (N·P tests, not N²·P², where two
-      // objects move side by side).
+      // eight-sided bound misses theirs misses each of them, and so does one that the direction
+      // last found between the two objects shows apart from all of theirs (N·P tests, not
+      // N²·P², where two objects move side by side).
       const std::size_t other = moving_[n].object;
       if (other != metObject) {
         metObject = other;
@@ -254,7 +270,7 @@ class MoverSweep {
           const double tolerance = pairTolerance_[m * moving_.size() + n];
           if (!boxes_[a].overlaps(boxes_[b]) || !sweptBounds(a).overlaps(sweptBounds(b)) ||
               !sweeps_[a].diagonals.overlaps(sweeps_[b].diagonals) ||
-              !overlapsDeeperThan(hullOf(a), hullOf(b), tolerance)) {
+              !sweepsMeet(a, b, pairAxis(mover.object, other), tolerance)) {
             continue;
           }
           if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving_[n].trajectories[q],
@@ -266,6 +282,64 @@ class MoverSweep {
       }
     }
     return std::nullopt;
+  }
+
+  // Whether the sweeps of mover × pressure a and b overlap deeper than `tolerance` (their hulls,
+  // overlapsDeeperThan). Two objects that move side by side meet in their boxes at nearly every
+  // pair of samples and stretch, and are apart in nearly all: the direction that last showed a
+  // pair of theirs apart (`axis`, NaN: none yet) is tried first, on the sweeps' points, before
+  // any hull is made or scanned.
+  bool sweepsMeet(std::size_t a, std::size_t b, Vec2& axis, double tolerance) {
+    const WorldTrack::Sweep& one = sweeps_[a];
+    const WorldTrack::Sweep& two = sweeps_[b];
+    if (!std::isnan(axis.x()) &&
+        apartAlong(spanOf(a, axis), spanOf(b, axis), one.radius + two.radius, tolerance)) {
+      return false;
+    }
+    return overlapsDeeperThan(hullOf(a), hullOf(b), tolerance, axis);
+  }
+
+  // The span of sweep i's points along `u`, kept for the last direction asked: a mover is tested
+  // against every sample of another object along one direction, and each of those against every
+  // sample of the first.
+  const AxisSpan& spanOf(std::size_t i, const Vec2& u) {
+    Projected& kept = projected_[i];
+    if (!(kept.axis == u)) {
+      kept.axis = u;
+      kept.span = spanAlong(sweepPoints(i), u);
+    }
+    return kept.span;
+  }
+
+  // Whether the sweep of mover × pressure i overlaps a standing region deeper than `tolerance`
+  // (its hull, overlapsDeeperThan): as sweepsMeet, the direction that last showed this mover's
+  // object apart from that standing region's object (`axis`) is tried first.
+  bool meetsStanding(std::size_t i, const RoundedConvex& region, Vec2& axis, double tolerance) {
+    if (!std::isnan(axis.x()) && apartAlong(spanOf(i, axis), spanAlong(region.vertices(), axis),
+                                            sweeps_[i].radius + region.radius(), tolerance)) {
+      return false;
+    }
+    return overlapsDeeperThan(hullOf(i), region, tolerance, axis);
+  }
+
+  // The direction last found between a moving object's sweeps and a standing region (an
+  // obstacle, or a standing object's samples or their hull; by objectGrid id).
+  Vec2& standingAxis(std::size_t object, int id) {
+    return standingAxes_[objectSlot_[object] * standingDiagonals_.size() +
+                         static_cast<std::size_t>(id)];
+  }
+
+  // The points whose hull, rounded by the sweep's radius, is the region hullOf(i) tests: the
+  // sweep's own, or the hull's vertices where the hull would stand in for too many (a box).
+  std::span<const Vec2> sweepPoints(std::size_t i) {
+    const auto& points = sweeps_[i].span.points;
+    if (points.size() <= static_cast<std::size_t>(RoundedConvex::kMaxVertices)) return points;
+    return hullOf(i).vertices();
+  }
+
+  // The direction last found between two moving objects' sweeps (scene indices, one < two).
+  Vec2& pairAxis(std::size_t one, std::size_t two) {
+    return pairAxes_[objectSlot_[one] * movingObjects_.size() + objectSlot_[two]];
   }
 
   // The box of the sweep of mover × pressure i over this stretch (its footprints as placed,
@@ -286,6 +360,9 @@ class MoverSweep {
   struct ObjectSpan {
     Aabb box;
     DiagonalSpan diagonals;
+    double radius = 0.0;  // the largest of the sweeps'
+    Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // along: NaN, none yet
+    AxisSpan along;  // the sweeps' points' span along `axis`
   };
   const ObjectSpan& objectSpan(std::size_t object) {
     auto& span = objectSpans_[object];
@@ -296,10 +373,28 @@ class MoverSweep {
           const std::size_t i = m * pressureCount_ + p;
           span->box.extend(sweptBounds(i));
           span->diagonals.extend(sweeps_[i].diagonals);
+          span->radius = std::max(span->radius, sweeps_[i].radius);
         }
       }
     }
     return *span;
+  }
+  // The span along `u` of the points of every sweep of a moving object, this stretch (after
+  // objectSpan()), kept for the last direction asked.
+  const AxisSpan& objectSpanAlong(std::size_t object, const Vec2& u) {
+    ObjectSpan& span = *objectSpans_[object];
+    if (!(span.axis == u)) {
+      span.axis = u;
+      span.along = AxisSpan{};
+      for (std::size_t m : moversOf_[object]) {
+        for (std::size_t p = 0; p < pressureCount_; ++p) {
+          const AxisSpan& one = spanOf(m * pressureCount_ + p, u);
+          span.along.lo = std::min(span.along.lo, one.lo);
+          span.along.hi = std::max(span.along.hi, one.hi);
+        }
+      }
+    }
+    return span.along;
   }
 
   // The diagonal span of an obstacle's region or of a standing object's region around all its
@@ -411,20 +506,31 @@ class MoverSweep {
   // Per pair of movers [m · M + n]: the overlap their grown footprints may have (the clearance
   // once, twice where they start within it of each other; the tolerance without one).
   std::vector<double> pairTolerance_;
+  const double leastPairTolerance_;  // the least of pairTolerance_ any pair checked can have
   // Per mover and pressure [m · P + p], for one stretch: the broad-phase box, and the sweep and
   // its hull, made only where the box meets something.
   std::vector<Aabb> boxes_;
   std::vector<WorldTrack::Sweep> sweeps_;
   std::vector<char> swept_;
   std::vector<std::optional<RoundedConvex>> hulls_;
-  std::vector<char> movingMask_;  // per object sample (PlanningContext::sampleIndex): it moves
+  struct Projected {
+    Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // NaN: none
+    AxisSpan span;
+  };
+  std::vector<Projected> projected_;  // per mover and pressure, one stretch: spanOf()'s last
+  std::vector<char> movingMask_;      // per object sample (PlanningContext::sampleIndex): it moves
   std::vector<std::size_t> movingObjects_;  // the objects with a moving sample, each once
   std::vector<Aabb> moverBoxes_;  // per mover, for one stretch: around boxes_ of every pressure
   // Per moving object (scene index), for one stretch: around its movers' boxes, and whether an
   // obstacle or another object's samples lie in it.
   std::vector<Aabb> objectBoxes_;
   std::vector<char> objectNear_;
-  std::vector<std::vector<std::size_t>> moversOf_;      // per object: its movers (in moving_)
+  std::vector<std::vector<std::size_t>> moversOf_;  // per object: its movers (in moving_)
+  std::vector<std::size_t> objectSlot_;  // per moving object: its index in movingObjects_
+  // Per pair of moving objects [slot · K + slot]: the direction that last showed two of their
+  // sweeps apart (sweepsMeet), kept across samples, distributions and stretches.
+  std::vector<Vec2> pairAxes_;
+  std::vector<Vec2> standingAxes_;  // [slot · (obstacles + objects) + objectGrid id], the same
   std::vector<std::optional<ObjectSpan>> objectSpans_;  // per moving object, one stretch
   std::vector<char> meets_;  // moverHit(): per distribution of m, it meets the other object
   std::vector<std::optional<DiagonalSpan>> standingDiagonals_;  // per objectGrid id
