@@ -113,51 +113,89 @@ class MoverSweep {
 
   /// The first meeting along the push, in travel order of the stretches.
   std::optional<SweepHit> firstHit() {
-    for (int k = 1; k <= steps_; ++k) {
-      from_ = std::min(d_, (k - 1) * step_);
-      s_ = std::min(d_, k * step_);
-      for (std::size_t m = 0; m < moving_.size(); ++m) {
-        for (std::size_t p = 0; p < pressureCount_; ++p) {
-          const std::size_t i = m * pressureCount_ + p;
-          swept_[i] = moving_[m].trajectories[p].reachBox(
-              from_, s_, context_.objectOutline(moving_[m].object), boxes_[i], sweeps_[i]);
-          if (clearance_ > 0.0) {
-            boxes_[i].min -= Vec2::Constant(clearance_);
-            boxes_[i].max += Vec2::Constant(clearance_);
-            if (swept_[i]) sweeps_[i].grow(clearance_);
-          }
-          hulls_[i].reset();
-          projected_[i].axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    for (int first = 1; first <= steps_; first += kStretchesPerProbe) {
+      const int last = std::min(steps_, first + kStretchesPerProbe - 1);
+      // A run of stretches is probed at once first: where nothing meets anything over the whole
+      // run (no region it sweeps meets anything), nothing does over any stretch of it, so only
+      // runs that meet something are searched stretch by stretch.
+      if (last > first && !meetsAnything(first - 1, last)) continue;
+      for (int k = first; k <= last; ++k) {
+        beginStretch(k - 1, k);
+        for (std::size_t m = 0; m < moving_.size(); ++m) {
+          if (auto hit = standingHit(m)) return hit;
+          if (auto hit = moverHit(m)) return hit;
         }
-        moverBoxes_[m] = Aabb{};
-        for (std::size_t p = 0; p < pressureCount_; ++p) {
-          moverBoxes_[m].extend(boxes_[m * pressureCount_ + p]);
-        }
-      }
-      // One box around each moving object's every sample and distribution: an object whose box
-      // meets nothing standing skips the test of each of its samples.
-      for (std::size_t object : movingObjects_) {
-        objectBoxes_[object] = Aabb{};
-        objectSpans_[object].reset();
-      }
-      for (std::size_t m = 0; m < moving_.size(); ++m) {
-        objectBoxes_[moving_[m].object].extend(moverBoxes_[m]);
-      }
-      for (std::size_t object : movingObjects_) {
-        context_.objectGrid().query(objectBoxes_[object], ids_);
-        const int own = context_.obstacleCount() + static_cast<int>(object);
-        objectNear_[object] =
-            std::any_of(ids_.begin(), ids_.end(), [own](int id) { return id != own; });
-      }
-      for (std::size_t m = 0; m < moving_.size(); ++m) {
-        if (auto hit = standingHit(m)) return hit;
-        if (auto hit = moverHit(m)) return hit;
       }
     }
     return std::nullopt;
   }
 
  private:
+  // Stretches probed at once (firstHit). A probe's regions are made with the footprints at its
+  // stretches' ends too (breaks_), so each holds those of its stretches and the probe answers
+  // nothing differently; it saves the per-stretch tests where movers pass close to things that
+  // they do not meet (objects pushed side by side, their samples).
+  static constexpr int kStretchesPerProbe = 4;
+  // A probe's regions and boxes are grown by this too [m]: a region of the same footprints made
+  // with another reference yaw may differ in its radius's last bit.
+  static constexpr double kProbeSlack = 1e-9;
+
+  // Whether, from stretch `from` (exclusive, in steps) to `to`, any mover's regions meet
+  // anything as the search tests them (before its segment-by-segment checks), or a mover leaves
+  // the support. Where one does, the stretches are searched one by one, every mover again.
+  bool meetsAnything(int from, int to) {
+    beginStretch(from, to);
+    probing_ = true;
+    bool meets = false;
+    for (std::size_t m = 0; m < moving_.size() && !meets; ++m) {
+      meets = standingHit(m).has_value() || moverHit(m).has_value();
+    }
+    probing_ = false;
+    return meets;
+  }
+
+  // Travel from `from` steps to `to` steps (at most d), with every per-stretch bound made anew.
+  void beginStretch(int from, int to) {
+    from_ = std::min(d_, from * step_);
+    s_ = std::min(d_, to * step_);
+    breaks_.clear();
+    for (int k = from + 1; k < to; ++k) breaks_.push_back(std::min(d_, k * step_));
+    grow_ = clearance_ + (to - from > 1 ? kProbeSlack : 0.0);
+    for (std::size_t m = 0; m < moving_.size(); ++m) {
+      for (std::size_t p = 0; p < pressureCount_; ++p) {
+        const std::size_t i = m * pressureCount_ + p;
+        swept_[i] = moving_[m].trajectories[p].reachBox(
+            from_, s_, context_.objectOutline(moving_[m].object), boxes_[i], sweeps_[i], breaks_);
+        if (grow_ > 0.0) {
+          boxes_[i].min -= Vec2::Constant(grow_);
+          boxes_[i].max += Vec2::Constant(grow_);
+          if (swept_[i]) sweeps_[i].grow(grow_);
+        }
+        hulls_[i].reset();
+        projected_[i].axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+      }
+      moverBoxes_[m] = Aabb{};
+      for (std::size_t p = 0; p < pressureCount_; ++p) {
+        moverBoxes_[m].extend(boxes_[m * pressureCount_ + p]);
+      }
+    }
+    // One box around each moving object's every sample and distribution: an object whose box
+    // meets nothing standing skips the test of each of its samples.
+    for (std::size_t object : movingObjects_) {
+      objectBoxes_[object] = Aabb{};
+      objectSpans_[object].reset();
+    }
+    for (std::size_t m = 0; m < moving_.size(); ++m) {
+      objectBoxes_[moving_[m].object].extend(moverBoxes_[m]);
+    }
+    for (std::size_t object : movingObjects_) {
+      context_.objectGrid().query(objectBoxes_[object], ids_);
+      const int own = context_.obstacleCount() + static_cast<int>(object);
+      objectNear_[object] =
+          std::any_of(ids_.begin(), ids_.end(), [own](int id) { return id != own; });
+    }
+  }
+
   // Mover m leaving the support, or meeting an obstacle or a standing object, in this stretch.
   std::optional<SweepHit> standingHit(std::size_t m) {
     const auto& mover = moving_[m];
@@ -165,7 +203,7 @@ class MoverSweep {
     for (std::size_t p = 0; p < pressureCount_; ++p) {
       if (!mover.moved[p]) continue;
       if (scene_.support.extent) {
-        if (auto at = mover.trajectories[p].leaves(*scene_.support.extent, from_, s_)) {
+        if (auto at = mover.trajectories[p].leaves(*scene_.support.extent, from_, s_, breaks_)) {
           return SweepHit{m, p, std::nullopt, {}, std::nullopt, *at, true, true};
         }
       }
@@ -186,6 +224,7 @@ class MoverSweep {
                 !overlapsDeeperThan(hullOf(i), obstacle, tolerance)) {
               continue;
             }
+            if (probing_) return SweepHit{};
             if (auto at = segmentHit(mover.trajectories[p], outline, obstacle, tolerance)) {
               return SweepHit{m,
                               p,
@@ -225,6 +264,7 @@ class MoverSweep {
               !overlapsDeeperThan(hullOf(i), other, tolerance)) {
             continue;
           }
+          if (probing_) return SweepHit{};
           if (auto at = segmentHit(mover.trajectories[p], outline, other, tolerance)) {
             return SweepHit{m,      p,          std::nullopt, scene_.objects[object].name,
                             object, at->travel, false,        at->touches};
@@ -273,6 +313,7 @@ class MoverSweep {
               !sweepsMeet(a, b, pairAxis(mover.object, other), tolerance)) {
             continue;
           }
+          if (probing_) return SweepHit{};
           if (auto at = pairSegmentHit(mover.trajectories[p], outline, moving_[n].trajectories[q],
                                        context_.objectOutline(moving_[n].object), tolerance)) {
             return SweepHit{m,          p,     std::make_pair(n, q), {}, std::nullopt,
@@ -425,11 +466,11 @@ class MoverSweep {
     track.sweep(travels, count, outline, out);
     out.grow(clearance_);
   }
-  // The same over this stretch.
+  // The same over this stretch (a probe's grown by kProbeSlack too).
   void grownSweep(const WorldTrack& track, const ShapeOutline& outline,
                   WorldTrack::Sweep& out) const {
-    track.sweep(from_, s_, outline, out);
-    out.grow(clearance_);
+    track.sweep(from_, s_, outline, out, breaks_);
+    out.grow(grow_);
   }
 
   // Whether two footprints at the start come within the clearance of each other.
@@ -536,6 +577,12 @@ class MoverSweep {
   std::vector<std::optional<DiagonalSpan>> standingDiagonals_;  // per objectGrid id
   double from_ = 0.0;  // the stretch [from_, s_] being checked
   double s_ = 0.0;
+  bool probing_ = false;  // meetsAnything(): a meeting region is the answer, not its segments
+  // The ends of the stretches inside [from_, s_] (a probe's): its regions are made with the
+  // footprints there too, so that each holds the regions of those stretches.
+  std::vector<double> breaks_;
+  double grow_ = 0.0;  // what the stretch's boxes and sweeps are grown by: the clearance, and
+                       // kProbeSlack in a probe
 };
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 #include <optional>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -153,21 +154,34 @@ class WorldTrack {
   bool bounded() const { return result_.bounded; }
 
   /// The travels a check over [a, b] must see: a, every trajectory sample strictly between, b
-  /// (between two of them the prediction moves linearly, as at() interpolates).
-  void travelsIn(double a, double b, std::vector<double>& out) const {
+  /// (between two of them the prediction moves linearly, as at() interpolates), and `breaks`
+  /// strictly between (ascending; a check over a run of stretches sees their ends too, so that
+  /// its region holds each of theirs), in order.
+  void travelsIn(double a, double b, std::vector<double>& out,
+                 std::span<const double> breaks = {}) const {
     out.clear();
     out.push_back(a);
+    auto brk = breaks.begin();
+    auto addBreaksBelow = [&](double t) {
+      for (; brk != breaks.end() && *brk < t; ++brk) {
+        if (*brk > out.back()) out.push_back(*brk);
+      }
+    };
     for (std::size_t i = firstAtOrAbove(a); i < result_.size() && result_.travel(i) < b; ++i) {
-      if (result_.travel(i) > a) out.push_back(result_.travel(i));
+      if (result_.travel(i) <= a) continue;
+      addBreaksBelow(result_.travel(i));
+      out.push_back(result_.travel(i));
     }
+    addBreaksBelow(b);
     if (b > a) out.push_back(b);
   }
 
   /// The first travel in [a, b] at which the centre of mass is outside `rect` (for a bounded
   /// prediction: any pose of its bound, or within the bound's margin of an edge). Checking the
   /// samples is enough: between them the centre moves on a straight line and `rect` is convex.
-  std::optional<double> leaves(const WorldRect& rect, double a, double b) const {
-    travelsIn(a, b, scratch_);
+  std::optional<double> leaves(const WorldRect& rect, double a, double b,
+                               std::span<const double> breaks = {}) const {
+    travelsIn(a, b, scratch_, breaks);
     for (double t : scratch_) {
       if (!result_.bounded) {
         if (!rect.contains(positionAt(t))) return t;
@@ -186,15 +200,18 @@ class WorldTrack {
   struct Sweep;
   /// A box holding every footprint from travel a to b, for the broad phase: the centres' box
   /// grown by the outline's reach (any turn). For a bounded prediction it is the box of its
-  /// sweep, which `made` then holds (returns true), so the caller need not make it again.
-  bool reachBox(double a, double b, const ShapeOutline& outline, Aabb& box, Sweep& made) const {
+  /// sweep, which `made` then holds (returns true), so the caller need not make it again. With
+  /// `breaks` (ascending, strictly inside), the sweep of a bounded prediction sees them too;
+  /// the box of a longer stretch holds those of the stretches in it either way.
+  bool reachBox(double a, double b, const ShapeOutline& outline, Aabb& box, Sweep& made,
+                std::span<const double> breaks = {}) const {
     if (result_.bounded) {
-      sweep(a, b, outline, made);
+      sweep(a, b, outline, made, breaks);
       box = made.bounds;
       return true;
     }
     if (!samplesBox(a, b, box)) {
-      travelsIn(a, b, scratch_);
+      travelsIn(a, b, scratch_, breaks);
       box = Aabb{};
       for (double t : scratch_) {
         const Vec2 p = positionAt(t);
@@ -225,8 +242,9 @@ class WorldTrack {
       diagonals.grow(c);
     }
   };
-  void sweep(double a, double b, const ShapeOutline& outline, Sweep& out) const {
-    travelsIn(a, b, scratch_);
+  void sweep(double a, double b, const ShapeOutline& outline, Sweep& out,
+             std::span<const double> breaks = {}) const {
+    travelsIn(a, b, scratch_, breaks);
     sweep(scratch_.data(), static_cast<int>(scratch_.size()), outline, out);
   }
   void sweep(const double* travels, int count, const ShapeOutline& outline, Sweep& out) const {

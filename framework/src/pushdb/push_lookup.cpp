@@ -145,12 +145,14 @@ RowSampleBounds rowSampleBounds(const pushdb_detail::RowData& row, double spacin
   return out;
 }
 
-// A box around R(θ)·d for every θ in [lo, hi]: the arc's chord grown by its sagitta
-// r(1 − cos(Δ/2)) ≤ rΔ²/8; any direction (±r) for arcs of half a turn or more.
+// The box of R(θ)·d over every θ in [lo, hi]: the arc's ends and, of the four axis directions,
+// those it passes (for an arc under half a turn, a direction lies between its ends where it is
+// counter-clockwise of the first and clockwise of the second); any direction (±r) for arcs of
+// half a turn or more. Exact there, so the box of a shorter arc inside is inside it (a run of
+// stretches boxed at once holds the box of each, MoverSweep's probes).
 Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
   const double r = std::hypot(dx, dy);
-  const double arc = hi - lo;
-  if (!(arc < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
+  if (!(hi - lo < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
   auto turned = [&](double angle) {
     const double c = std::cos(angle);
     const double s = std::sin(angle);
@@ -158,8 +160,12 @@ Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
   };
   const Vec2 a = turned(lo);
   const Vec2 b = turned(hi);
-  const double sagitta = 0.125 * r * arc * arc;
-  return Aabb{a.cwiseMin(b) - Vec2::Constant(sagitta), a.cwiseMax(b) + Vec2::Constant(sagitta)};
+  Aabb out{a.cwiseMin(b), a.cwiseMax(b)};
+  if (a.y() <= 0.0 && b.y() >= 0.0) out.max.x() = r;   // passes +x
+  if (a.x() >= 0.0 && b.x() <= 0.0) out.max.y() = r;   // passes +y
+  if (a.y() >= 0.0 && b.y() <= 0.0) out.min.x() = -r;  // passes −x
+  if (a.x() <= 0.0 && b.x() >= 0.0) out.min.y() = -r;  // passes −y
+  return out;
 }
 
 // Callers often prepare the same pose again (a push and then its trajectory): the contact

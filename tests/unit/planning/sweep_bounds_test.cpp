@@ -3,9 +3,12 @@
 // sweep's points is the bound of their hull. And the broad phase's box of a stretch
 // (WorldTrack::reachBox), made from the table's rows without a lookup, holds every footprint of
 // the stretch. A track keeps the poses it made (its samples in the world, a bound's poses at
-// them): what it answers does not depend on what was read before.
+// them): what it answers does not depend on what was read before. A run of stretches swept at
+// once holds the sweeps of each of them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -161,6 +164,67 @@ TEST(WorldTrack, AnswersTheSameWhateverWasReadBefore) {
                     });
   EXPECT_GT(compared, 1000);
   EXPECT_GT(boundedCompared, 1000);
+}
+
+// Step 4c probes four stretches at once (MoverSweep::meetsAnything) and searches them one by one
+// only where the probe's regions meet something. A probe sweeps with its stretches' ends as
+// breaks, so its sweep holds every footprint point of each stretch's sweep (the same numbers)
+// with at least its radius, and its reach box holds theirs: what the probe misses, they miss (to
+// the last bits of a radius or a box made from other numbers; the search grows a probe by 1 nm).
+TEST(WorldTrack, ARunOfStretchesHoldsTheSweepsOfEach) {
+  constexpr double kStep = 3.7e-3;  // stretch ends between samples (1 mm apart)
+  int runs = 0;
+  int boundedRuns = 0;
+  forEachPlacedPush(
+      67, 71, 40,
+      [&](const Shape& shape, const ShapeOutline& outline, int i, const auto& draw,
+          const Pose2& X_WH0, const auto& query) {
+        for (const bool bounded : {false, true}) {
+          LazyPushResult result(query, draw.distance, 1e-3);
+          result.bounded = bounded;
+          const WorldTrack track(X_WH0, result);
+          const int steps = static_cast<int>(std::ceil(draw.distance / kStep - 1e-9));
+          for (int first = 0; first < steps; first += 4) {
+            const int last = std::min(steps, first + 4);
+            std::vector<double> breaks;
+            for (int k = first + 1; k < last; ++k)
+              breaks.push_back(std::min(draw.distance, k * kStep));
+            const double a = std::min(draw.distance, first * kStep);
+            const double b = std::min(draw.distance, last * kStep);
+            WorldTrack::Sweep run;
+            Aabb runBox;
+            track.reachBox(a, b, outline, runBox, run, breaks);
+            track.sweep(a, b, outline, run, breaks);
+            std::vector<double> travels;
+            track.travelsIn(a, b, travels, breaks);
+            ASSERT_TRUE(std::is_sorted(travels.begin(), travels.end()));
+            ASSERT_EQ(std::adjacent_find(travels.begin(), travels.end()), travels.end());
+            for (int k = first; k < last; ++k) {
+              const double from = std::min(draw.distance, k * kStep);
+              const double to = std::min(draw.distance, (k + 1) * kStep);
+              WorldTrack::Sweep one;
+              Aabb box;
+              track.reachBox(from, to, outline, box, one);
+              track.sweep(from, to, outline, one);
+              for (const Vec2& point : one.span.points) {
+                ASSERT_NE(std::find(run.span.points.begin(), run.span.points.end(), point),
+                          run.span.points.end())
+                    << toString(shape.type()) << " draw " << i << " stretch " << k
+                    << (bounded ? ", bounded" : "");
+              }
+              ASSERT_GE(run.radius, one.radius - 1e-15);
+              const Aabb grown{runBox.min - Vec2::Constant(1e-12),
+                               runBox.max + Vec2::Constant(1e-12)};
+              ASSERT_TRUE(grown.min.x() <= box.min.x() && grown.min.y() <= box.min.y() &&
+                          grown.max.x() >= box.max.x() && grown.max.y() >= box.max.y())
+                  << toString(shape.type()) << " draw " << i << " stretch " << k;
+            }
+            ++(bounded ? boundedRuns : runs);
+          }
+        }
+      });
+  EXPECT_GT(runs, 500);
+  EXPECT_GT(boundedRuns, 500);
 }
 
 }  // namespace
