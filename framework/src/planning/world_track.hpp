@@ -161,19 +161,15 @@ class WorldTrack {
                  std::span<const double> breaks = {}) const {
     out.clear();
     out.push_back(a);
-    auto brk = breaks.begin();
-    auto addBreaksBelow = [&](double t) {
-      for (; brk != breaks.end() && *brk < t; ++brk) {
-        if (*brk > out.back()) out.push_back(*brk);
-      }
-    };
     for (std::size_t i = firstAtOrAbove(a); i < result_.size() && result_.travel(i) < b; ++i) {
-      if (result_.travel(i) <= a) continue;
-      addBreaksBelow(result_.travel(i));
-      out.push_back(result_.travel(i));
+      if (result_.travel(i) > a) out.push_back(result_.travel(i));
     }
-    addBreaksBelow(b);
     if (b > a) out.push_back(b);
+    for (double t : breaks) {
+      if (!(t > a && t < b)) continue;
+      const auto at = std::lower_bound(out.begin(), out.end(), t);
+      if (*at != t) out.insert(at, t);  // at is before b's entry: t < b
+    }
   }
 
   /// The first travel in [a, b] at which the centre of mass is outside `rect` (for a bounded
