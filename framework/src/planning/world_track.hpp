@@ -289,7 +289,21 @@ class WorldTrack {
       std::copy_n(keptPoses_.begin() + kept.first, kept.count, out.begin() + 1);
       return 1 + kept.count;
     }
-    return 1 + worldBoundsAt(t, true, out.data() + 1);
+    // Between samples (a stretch's end): the last few are kept, as a probe and then its
+    // stretches, and each stretch and the next, read the same ends.
+    if (!between_) between_ = std::make_unique<std::array<BetweenPoses, 4>>();
+    for (const BetweenPoses& kept : *between_) {
+      if (kept.travel == t) {
+        std::copy_n(kept.poses.begin(), kept.count, out.begin() + 1);
+        return 1 + kept.count;
+      }
+    }
+    BetweenPoses& slot = (*between_)[betweenNext_];
+    betweenNext_ = (betweenNext_ + 1) % between_->size();
+    slot.count = worldBoundsAt(t, true, slot.poses.data());
+    slot.travel = t;
+    std::copy_n(slot.poses.begin(), slot.count, out.begin() + 1);
+    return 1 + slot.count;
   }
 
   // The bound's poses at t in the world (with the source's own pose at t where `withPose`);
@@ -399,6 +413,14 @@ class WorldTrack {
   };
   mutable std::vector<KeptBound> keptBounds_;
   mutable std::vector<Pose2> keptPoses_;
+  // A bounded prediction's bound poses at the last travels between samples read (NaN: none).
+  struct BetweenPoses {
+    double travel = std::numeric_limits<double>::quiet_NaN();
+    int count = 0;
+    std::array<Pose2, kMaxBoundPoses> poses;
+  };
+  mutable std::unique_ptr<std::array<BetweenPoses, 4>> between_;
+  mutable std::size_t betweenNext_ = 0;
   mutable std::vector<double> scratch_;   // travelsIn's answer for one check (no allocation each)
   mutable std::optional<double> lastAt_;  // the travel of the last at(), whose pose is lastPose_
   mutable Pose2 lastPose_;
