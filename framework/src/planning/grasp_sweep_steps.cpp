@@ -118,7 +118,9 @@ class MoverSweep {
       // A run of stretches is probed at once first: where nothing meets anything over the whole
       // run (no region it sweeps meets anything), nothing does over any stretch of it, so only
       // runs that meet something are searched stretch by stretch.
-      if (last > first && !meetsAnything(first - 1, last)) continue;
+      if (last > first && moving_.size() >= kMoversToProbe && !meetsAnything(first - 1, last)) {
+        continue;
+      }
       for (int k = first; k <= last; ++k) {
         beginStretch(k - 1, k);
         for (std::size_t m = 0; m < moving_.size(); ++m) {
@@ -136,6 +138,9 @@ class MoverSweep {
   // nothing differently; it saves the per-stretch tests where movers pass close to things that
   // they do not meet (objects pushed side by side, their samples).
   static constexpr int kStretchesPerProbe = 4;
+  // Probes pay where many movers pass close to things (each sample of an uncertain object is
+  // one); with a few, most runs meet something and a probe costs more than it saves.
+  static constexpr std::size_t kMoversToProbe = 8;
   // A probe's regions and boxes are grown by this too [m]: a region of the same footprints made
   // with another reference yaw may differ in its radius's last bit.
   static constexpr double kProbeSlack = 1e-9;
