@@ -149,8 +149,8 @@ CLUTTERPLAN_API bool overlapsDeeperThan(const RoundedConvex& a, const RoundedCon
 
 /// The least and the largest projection of a set of points on a direction [m].
 struct AxisSpan {
-  double lo = std::numeric_limits<double>::infinity();
-  double hi = -std::numeric_limits<double>::infinity();
+  double lo = std::numeric_limits<double>::infinity();   ///< the least (∞: no points) [m]
+  double hi = -std::numeric_limits<double>::infinity();  ///< the largest (−∞: no points) [m]
 };
 /// The span of `points` on the unit direction `u`.
 inline AxisSpan spanAlong(std::span<const Vec2> points, const Vec2& u) {
