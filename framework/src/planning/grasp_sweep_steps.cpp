@@ -63,7 +63,6 @@ class MoverSweep {
         ids_(ids),
         pairChecked_(moving.size() * moving.size(), 0),
         pairTolerance_(pairChecked_.size(), kPredictionOverlapTolerance),
-        leastPairTolerance_(kPredictionOverlapTolerance + std::max(clearance, 0.0)),
         boxes_(moving.size() * pressureCount_),
         sweeps_(boxes_.size()),
         swept_(boxes_.size(), 0),
@@ -292,9 +291,8 @@ class MoverSweep {
         continue;
       }
       // Then the other object's every sample and distribution at once: a sweep of m whose
-      // eight-sided bound misses theirs misses each of them, and so does one that the direction
-      // last found between the two objects shows apart from all of theirs (N·P tests, not
-      // N²·P², where two objects move side by side).
+      // eight-sided bound misses theirs misses each of them (N·P tests, not N²·P², where two
+      // objects move side by side).
       const std::size_t other = moving_[n].object;
       if (other != metObject) {
         metObject = other;
@@ -406,9 +404,6 @@ class MoverSweep {
   struct ObjectSpan {
     Aabb box;
     DiagonalSpan diagonals;
-    double radius = 0.0;  // the largest of the sweeps'
-    Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());  // along: NaN, none yet
-    AxisSpan along;  // the sweeps' points' span along `axis`
   };
   const ObjectSpan& objectSpan(std::size_t object) {
     auto& span = objectSpans_[object];
@@ -419,28 +414,10 @@ class MoverSweep {
           const std::size_t i = m * pressureCount_ + p;
           span->box.extend(sweptBounds(i));
           span->diagonals.extend(sweeps_[i].diagonals);
-          span->radius = std::max(span->radius, sweeps_[i].radius);
         }
       }
     }
     return *span;
-  }
-  // The span along `u` of the points of every sweep of a moving object, this stretch (after
-  // objectSpan()), kept for the last direction asked.
-  const AxisSpan& objectSpanAlong(std::size_t object, const Vec2& u) {
-    ObjectSpan& span = *objectSpans_[object];
-    if (!(span.axis == u)) {
-      span.axis = u;
-      span.along = AxisSpan{};
-      for (std::size_t m : moversOf_[object]) {
-        for (std::size_t p = 0; p < pressureCount_; ++p) {
-          const AxisSpan& one = spanOf(m * pressureCount_ + p, u);
-          span.along.lo = std::min(span.along.lo, one.lo);
-          span.along.hi = std::max(span.along.hi, one.hi);
-        }
-      }
-    }
-    return span.along;
   }
 
   // The diagonal span of an obstacle's region or of a standing object's region around all its
@@ -552,7 +529,6 @@ class MoverSweep {
   // Per pair of movers [m · M + n]: the overlap their grown footprints may have (the clearance
   // once, twice where they start within it of each other; the tolerance without one).
   std::vector<double> pairTolerance_;
-  const double leastPairTolerance_;  // the least of pairTolerance_ any pair checked can have
   // Per mover and pressure [m · P + p], for one stretch: the broad-phase box, and the sweep and
   // its hull, made only where the box meets something.
   std::vector<Aabb> boxes_;
