@@ -65,17 +65,20 @@ double edgeNormalGap(const RoundedConvex& p, const RoundedConvex& q,
   return edgeNormalGapOf<false>(p, q, from, stop, nullptr);
 }
 
-// The largest edge-normal gap between the cores over a's normals and then b's (from `from`,
-// stopping at `stop` as edgeNormalGap does), with the normal that gives it turned to point from a
-// to b; `normal` is untouched where no gap exceeds `from`.
-double edgeNormalGapWithAxis(const RoundedConvex& a, const RoundedConvex& b, double from,
-                             double stop, Vec2& normal) {
-  double gap = from;
-  if (a.size() >= 3) gap = edgeNormalGapOf<true>(a, b, gap, stop, &normal);
+// The largest edge-normal gap between the cores, over a's normals (if a is a polygon) and then
+// b's, stopping at `stop` as edgeNormalGap does: for two polygons, satDepth(a, b, stop). With
+// kNormal, `*normal` receives the normal that gives it, turned to point from a to b (untouched
+// where neither core is a polygon).
+template <bool kNormal>
+double edgeNormalGaps(const RoundedConvex& a, const RoundedConvex& b, double stop, Vec2* normal) {
+  double gap = -std::numeric_limits<double>::infinity();
+  if (a.size() >= 3) gap = edgeNormalGapOf<kNormal>(a, b, gap, stop, normal);
   if (b.size() >= 3) {
     Vec2 fromB = Vec2::Zero();
-    const double gapB = edgeNormalGapOf<true>(b, a, gap, stop, &fromB);
-    if (gapB > gap) normal = -fromB;
+    const double gapB = edgeNormalGapOf<kNormal>(b, a, gap, stop, &fromB);
+    if constexpr (kNormal) {
+      if (gapB > gap) *normal = -fromB;
+    }
     gap = gapB;
   }
   return gap;
@@ -307,20 +310,35 @@ double overlapDepth(const RoundedConvex& a, const RoundedConvex& b) {
   return rounding - coreDistance(a, b);
 }
 
-bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance) {
+namespace {
+
+// overlapsDeeperThan; with kNormal, where the answer is false because an edge normal shows the
+// cores apart by a positive gap of at least what settles it, that normal goes to `*apartAlong`.
+template <bool kNormal>
+bool overlapsDeeperThanOf(const RoundedConvex& a, const RoundedConvex& b, double tolerance,
+                          Vec2* apartAlong) {
   if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
   const double rounding = a.radius() + b.radius();
   const bool polygons = a.size() >= 3 && b.size() >= 3;
+  Vec2 normal = Vec2::Zero();
+  // False, settled by `gap` along `normal`: reported where the gap is positive.
+  auto apart = [&](double gap) {
+    if constexpr (kNormal) {
+      if (gap > 0.0) *apartAlong = normal;
+    }
+    return false;
+  };
   if (polygons) {
     // Both tests below answer false for a depth of at least this, however much larger.
     const bool unrounded = rounding == 0.0 && tolerance >= 0.0;
-    const double sat = satDepth(a, b, unrounded ? -tolerance : rounding - tolerance);
+    const double sat =
+        edgeNormalGaps<kNormal>(a, b, unrounded ? -tolerance : rounding - tolerance, &normal);
     // Without rounding, a positive gap is the distance's lower bound only: a negative tolerance
     // (closer than −tolerance) needs the closest features below.
-    if (unrounded) return sat < -tolerance;
+    if (unrounded) return sat < -tolerance || apart(sat);
     // The cores' gap along an edge normal is a lower bound on their distance, so a gap of at
     // least the rounding less the tolerance settles it without the closest features.
-    if (sat >= rounding - tolerance) return false;
+    if (sat >= rounding - tolerance) return apart(sat);
     if (sat <= 0.0) return rounding > tolerance || rounding - sat > tolerance;
     return featureDistance(a, b) < rounding - tolerance;
   }
@@ -328,38 +346,23 @@ bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double t
   // grown by a hair), were answered above by the cores' own penetration plus the rounding.
   // A point or segment core against a polygon: the polygon's edge normals may already show the
   // cores apart by the rounding less the tolerance.
-  double gap = -std::numeric_limits<double>::infinity();
   const double settles = std::max(rounding - tolerance, std::numeric_limits<double>::denorm_min());
-  if (a.size() >= 3) gap = edgeNormalGap(a, b, gap, settles);
-  if (b.size() >= 3) gap = edgeNormalGap(b, a, gap, settles);
-  if (gap >= settles) return false;
+  const double gap = edgeNormalGaps<kNormal>(a, b, settles, &normal);
+  if (gap >= settles) return apart(gap);
   const double distance = coreDistance(a, b);
   if (distance > 0.0 || rounding > tolerance) return distance < rounding - tolerance;
   return true;  // a point or segment core across another core, with a negligible rounding
 }
 
+}  // namespace
+
+bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance) {
+  return overlapsDeeperThanOf<false>(a, b, tolerance, nullptr);
+}
+
 bool overlapsDeeperThan(const RoundedConvex& a, const RoundedConvex& b, double tolerance,
                         Vec2& apartAlong) {
-  if (!a.bounds().overlaps(b.bounds(), -tolerance)) return false;
-  const double rounding = a.radius() + b.radius();
-  // The gap that settles the answer as false (overlapsDeeperThan above stops at the same): the
-  // normal is reported only for such a gap, and only where it is positive.
-  const bool polygons = a.size() >= 3 && b.size() >= 3;
-  const bool unrounded = polygons && rounding == 0.0 && tolerance >= 0.0;
-  const double stop =
-      unrounded  ? -tolerance
-      : polygons ? rounding - tolerance
-                 : std::max(rounding - tolerance, std::numeric_limits<double>::denorm_min());
-  Vec2 normal = Vec2::Zero();
-  const double gap =
-      edgeNormalGapWithAxis(a, b, -std::numeric_limits<double>::infinity(), stop, normal);
-  if (gap >= stop && gap > 0.0) {
-    apartAlong = normal;
-    return false;
-  }
-  // Not settled by a positive gap: the answer without the direction (the cheap tests above
-  // are repeated; this is the rare case).
-  return overlapsDeeperThan(a, b, tolerance);
+  return overlapsDeeperThanOf<true>(a, b, tolerance, &apartAlong);
 }
 
 }  // namespace clutterplan
