@@ -104,6 +104,22 @@ Extent yExtent(const Points& points) {
   return e;
 }
 
+// The extent across the fingers of the whole outline at X_HO (no clipping): a polygon's vertices,
+// or a disc's 64-gon.
+Extent outlineYExtent(const LocalOutline& outline, const Pose2& X_HO) {
+  Extent e;
+  auto add = [&e](double y) {
+    e.low = std::min(e.low, y);
+    e.high = std::max(e.high, y);
+  };
+  if (outline.radius) {
+    for (const Vec2& u : unitDiscPolygon()) add(X_HO.y() + *outline.radius * u.y());
+  } else {
+    for (const Vec2& v : outline.vertices) add((X_HO * v).y());
+  }
+  return e;
+}
+
 // The x-interval of the points within kFingerContactBand of the face at y = face (where a finger
 // pressing on that face touches).
 Extent contactSpan(const Points& points, double face) {
@@ -248,6 +264,14 @@ FingerClosing closeFingersOn(const Hand& hand, const Shape& object, double c, do
   Points points;
   for (const PushSample& sample : pushed.trajectory) {
     const Pose2 X_HOt = X_HF * sample.X_H0O;
+    // The part along the fingers lies within the whole outline's extent across them: where that
+    // does not reach the face (by far more than rounding moves a clipped point), neither does it.
+    constexpr double kSlack = 1e-9;
+    const Extent whole = outlineYExtent(outline, X_HOt);
+    if (leftFirst ? whole.low > -half + first + sample.travel + kSlack
+                  : whole.high < half - first - sample.travel - kSlack) {
+      continue;
+    }
     touchPoints(outline, X_HOt, g->fingerLength, points);
     if (points.empty()) continue;
     const Extent e = yExtent(points);

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -85,6 +87,13 @@ class HandAtYaw {
   struct Candidate {
     Aabb shifts;  // translations of the hand from `from` at which the boxes can meet
     int id;       // staticGrid() id
+    // The direction that last showed the part apart from it (NaN: none yet), and what that
+    // test found along it: the gap between their cores is margin − shift · axis at any shift
+    // (the part's core moves with the hand), and they are shown apart while it exceeds their
+    // rounding less the tolerance (apartAlong). The search steps by less than most gaps.
+    mutable Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    mutable double margin = 0.0;
+    mutable double rounding = 0.0;
   };
   struct Part {
     const ShapeOutline* outline;
@@ -117,13 +126,28 @@ class HandAtYaw {
         shift.y() < c.shifts.min.y() || shift.y() > c.shifts.max.y()) {
       return false;
     }
+    // Shown apart along the kept direction, with room for the placement's rounding (far more
+    // than it moves a projection, so that no pose so answered overlaps).
+    constexpr double kSlack = 1e-9;
+    if (!std::isnan(c.axis.x())) {
+      const double gap = c.margin - shift.dot(c.axis) - kSlack;
+      if (gap > 0.0 && gap >= c.rounding - kContactTolerance) return false;
+    }
     if (&part != placedPart_) {
       part.outline->placeInto(part.rotation, part.offset + p_WH, region_);
       placedPart_ = &part;
     }
     const RoundedConvex& other = regionOf(c.id);
-    return region_.bounds().overlaps(other.bounds()) &&
-           overlapsDeeperThan(region_, other, kContactTolerance);
+    if (!region_.bounds().overlaps(other.bounds())) return false;
+    Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (overlapsDeeperThan(region_, other, kContactTolerance, axis)) return true;
+    if (!std::isnan(axis.x())) {
+      c.axis = axis;
+      c.margin = spanAlong(other.vertices(), axis).lo - spanAlong(region_.vertices(), axis).hi +
+                 shift.dot(axis);
+      c.rounding = region_.radius() + other.radius();
+    }
+    return false;
   }
 
   const PlanningContext& context_;

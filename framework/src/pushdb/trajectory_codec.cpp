@@ -248,11 +248,6 @@ void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std
   // The linear prediction as running sums: q[i] − q[i − 1] = (q[i − 1] − q[i − 2]) + r, and
   // q[1] − q[0] = r, the same integers as decode()'s; the three channels in registers.
   NibbleReader<false> reader(bytes, 0);
-  auto residual = [&reader] {
-    std::int64_t r = 0;
-    (void)reader.residual(r);  // unchecked: always reads
-    return r;
-  };
   std::int64_t x = block.first[0];
   std::int64_t y = block.first[1];
   std::int64_t yaw = block.first[2];
@@ -260,14 +255,49 @@ void decodeTrustedBlock(const BlockRecord& block, std::uint32_t count, const std
   std::int64_t dy = 0;
   std::int64_t dyaw = 0;
   out[0] = dequantise({x, y, yaw});
-  for (std::uint32_t i = 1; i < count; ++i) {
-    dx += residual();
-    dy += residual();
-    dyaw += residual();
+  auto next = [&](std::int64_t rx, std::int64_t ry, std::int64_t ryaw, std::uint32_t i) {
+    dx += rx;
+    dy += ry;
+    dyaw += ryaw;
     x += dx;
     y += dy;
     yaw += dyaw;
     out[i] = dequantise({x, y, yaw});
+  };
+  std::uint32_t i = 1;
+  while (i < count) {
+    if constexpr (std::endian::native == std::endian::little) {
+      // Every residual takes a nibble at least, so where 16 lie ahead in the block a word read
+      // here stays within it: the samples of its first 15 nibbles that hold no escape (as
+      // scanBlock finds them) are decoded from the word at once.
+      if (3 * (count - i) >= 16) {
+        constexpr std::uint64_t kEights = 0x8888888888888888ull;
+        constexpr std::uint64_t kOnes = 0x1111111111111111ull;
+        const std::size_t at = reader.position();
+        std::uint64_t word = 0;
+        std::memcpy(&word, bytes + (at >> 1), sizeof word);
+        word >>= 4 * (at & 1u);
+        const std::uint64_t flipped = word ^ kEights;
+        const std::uint64_t escapes = (flipped - kOnes) & ~flipped & kEights;
+        const int run = escapes == 0 ? 15 : std::min(15, std::countr_zero(escapes) / 4);
+        const auto samples = std::min(static_cast<std::uint32_t>(run / 3), count - i);
+        auto nibble = [](std::uint64_t n) {  // a short residual: the nibble's two's complement
+          return static_cast<std::int64_t>(n) - static_cast<std::int64_t>((n & 8u) << 1);
+        };
+        for (std::uint32_t k = 0; k < samples; ++k, word >>= 12) {
+          next(nibble(word & 0xFu), nibble((word >> 4) & 0xFu), nibble((word >> 8) & 0xFu), i++);
+        }
+        reader.skip(3 * std::size_t{samples});
+        if (samples > 0) continue;
+      }
+    }
+    std::int64_t rx = 0;
+    std::int64_t ry = 0;
+    std::int64_t ryaw = 0;
+    (void)reader.residual(rx);  // unchecked: always reads
+    (void)reader.residual(ry);
+    (void)reader.residual(ryaw);
+    next(rx, ry, ryaw, i++);
   }
 }
 
