@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "clutterplan/collision/collision.hpp"
 
@@ -25,11 +26,47 @@ std::string sampleSuffix(std::size_t sample) {
 
 double firstTouch(const RoundedConvex& part, const Vec2& direction, double d,
                   const RoundedConvex& other, double tolerance) {
+  // The bisection's tests, each answered without making the sweep where what earlier tests
+  // found settles it. Far more than rounding moves a vertex or a projection, so that no travel
+  // so answered would be answered otherwise by its test.
+  constexpr double kSlack = 1e-9;
+  const double rounding = part.radius() + other.radius();
+  // A direction that showed a sweep apart from `other`, with the part's core span along it and
+  // other's least projection: the sweep of travel s spans the part's and the part's moved by
+  // s·(direction · axis), so it is still shown apart where the gap after that exceeds the
+  // rounding less the tolerance (apartAlong).
+  Vec2 axis = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  AxisSpan partSpan;
+  double otherLo = 0.0;
+  // Every sweep of at least this travel overlaps deeper than the tolerance: a longer sweep holds
+  // a shorter one, and one shorter by δ lies within δ of it, so overlaps at most δ less deep.
+  double overlapsFrom = std::numeric_limits<double>::infinity();
+  auto overlapsAt = [&](double s) {
+    if (!std::isnan(axis.x())) {
+      const double moved = s * direction.dot(axis);
+      const double gap = otherLo - std::max(partSpan.hi, partSpan.hi + moved) - kSlack;
+      if (gap > 0.0 && gap >= rounding - tolerance) return false;
+    }
+    if (s >= overlapsFrom) return true;
+    const RoundedConvex swept = RoundedConvex::swept(part, s * direction);
+    Vec2 apart = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (overlapsDeeperThan(swept, other, tolerance, apart)) {
+      const double margin = overlapDepth(swept, other) - tolerance - kSlack;
+      if (margin > 0.0) overlapsFrom = std::min(overlapsFrom, s - margin);
+      return true;
+    }
+    if (!std::isnan(apart.x())) {
+      axis = apart;
+      partSpan = spanAlong(part.vertices(), apart);
+      otherLo = spanAlong(other.vertices(), apart).lo;
+    }
+    return false;
+  };
   double lo = 0.0;
   double hi = d;
   for (int i = 0; i < 20; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (overlapsDeeperThan(RoundedConvex::swept(part, mid * direction), other, tolerance)) {
+    if (overlapsAt(mid)) {
       hi = mid;
     } else {
       lo = mid;
