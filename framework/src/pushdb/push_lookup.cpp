@@ -145,27 +145,23 @@ RowSampleBounds rowSampleBounds(const pushdb_detail::RowData& row, double spacin
   return out;
 }
 
-// The box of R(θ)·d over every θ in [lo, hi]: the arc's ends and, of the four axis directions,
-// those it passes (for an arc under half a turn, a direction lies between its ends where it is
-// counter-clockwise of the first and clockwise of the second); any direction (±r) for arcs of
-// half a turn or more. Exact there, so the box of a shorter arc inside is inside it (a run of
-// stretches boxed at once holds the box of each, MoverSweep's probes).
+// A box holding R(θ)·d for every θ in [lo, hi]: R(θ_mid)·d grown by half the arc's length, as no
+// point of the arc is farther from its middle (one sine and cosine, where the arc's own box
+// takes two); any direction (±|d|) for arcs of half a turn or more. The box of a shorter arc
+// inside lies inside it (its middle is at most the difference of their half-lengths from this
+// one's), so a run of stretches boxed at once holds the box of each (MoverSweep's probes), up
+// to the rounding their slack covers.
 Aabb turnedOffsetBounds(double dx, double dy, double lo, double hi) {
-  const double r = std::hypot(dx, dy);
+  // Far more than the rounding of the length, the sine and the cosine moves the box.
+  constexpr double kRounding = 1e-12;
+  const double r = std::sqrt(dx * dx + dy * dy) + kRounding;
   if (!(hi - lo < kPi)) return Aabb{Vec2(-r, -r), Vec2(r, r)};
-  auto turned = [&](double angle) {
-    const double c = std::cos(angle);
-    const double s = std::sin(angle);
-    return Vec2(c * dx - s * dy, s * dx + c * dy);
-  };
-  const Vec2 a = turned(lo);
-  const Vec2 b = turned(hi);
-  Aabb out{a.cwiseMin(b), a.cwiseMax(b)};
-  if (a.y() <= 0.0 && b.y() >= 0.0) out.max.x() = r;   // passes +x
-  if (a.x() >= 0.0 && b.x() <= 0.0) out.max.y() = r;   // passes +y
-  if (a.y() >= 0.0 && b.y() <= 0.0) out.min.x() = -r;  // passes −x
-  if (a.x() <= 0.0 && b.x() >= 0.0) out.min.y() = -r;  // passes −y
-  return out;
+  const double mid = 0.5 * (lo + hi);
+  const double c = std::cos(mid);
+  const double s = std::sin(mid);
+  const Vec2 middle(c * dx - s * dy, s * dx + c * dy);
+  const Vec2 grow = Vec2::Constant(0.5 * r * (hi - lo) + kRounding);
+  return Aabb{middle - grow, middle + grow};
 }
 
 // Callers often prepare the same pose again (a push and then its trajectory): the contact
