@@ -573,6 +573,18 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
   const Vec2 sweep = d_ * direction;
   Regions parts;
   const int partCount = handRegions(context_, X_WH0_, parts);
+  // Where the hand first touches `other` that a sweep of it meets: the earliest touch of any of
+  // its parts (a finger may reach it well before the palm whose sweep found it).
+  auto touchOf = [&](const RoundedConvex& other) {
+    double at = d_;
+    for (int q = 0; q < partCount; ++q) {
+      const RoundedConvex& part = parts[static_cast<std::size_t>(q)];
+      if (overlapsDeeperThan(RoundedConvex::swept(part, sweep), other, kContactTolerance)) {
+        at = std::min(at, firstTouch(part, direction, d_, other, kContactTolerance));
+      }
+    }
+    return at;
+  };
   for (int p = 0; p < partCount; ++p) {
     const RoundedConvex& part = parts[static_cast<std::size_t>(p)];
     const RoundedConvex swept = RoundedConvex::swept(part, sweep);
@@ -581,7 +593,7 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
       if (id < context_.obstacleCount()) {
         const auto& obstacle = context_.obstacleRegion(static_cast<std::size_t>(id));
         if (overlapsDeeperThan(swept, obstacle, kContactTolerance)) {
-          const double at = firstTouch(part, direction, d_, obstacle, kContactTolerance);
+          const double at = touchOf(obstacle);
           return reject(reason::kHandHitsObstacle,
                         fmt::format("hand hits '{}' after {:.3f} m",
                                     scene_.obstacles[static_cast<std::size_t>(id)].name, at));
@@ -593,7 +605,7 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
       if (!overlapsDeeperThan(swept, other, kContactTolerance)) continue;
       if (ref.object == targetIndex_ || ref.object == sceneTarget_) {
         if (!policy_.targetMayMove || ref.object != targetIndex_) {
-          const double at = firstTouch(part, direction, d_, other, kContactTolerance);
+          const double at = touchOf(other);
           return reject(
               reason::kTargetMoves,
               fmt::format("hand touches the target '{}' after {:.3f} m{}",
@@ -602,7 +614,7 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
         continue;
       }
       if (!policy_.othersMayMove) {
-        const double at = firstTouch(part, direction, d_, other, kContactTolerance);
+        const double at = touchOf(other);
         return reject(reason::kTouchesOtherObject,
                       fmt::format("hand touches '{}' after {:.3f} m{}",
                                   scene_.objects[ref.object].name, at, sampleSuffix(ref.sample)),

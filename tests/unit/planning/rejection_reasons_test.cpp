@@ -3,6 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "clutterplan/collision/collision.hpp"
+#include "clutterplan/collision/planar_convex.hpp"
 #include "clutterplan/io/scene_loader.hpp"
 #include "clutterplan/planning/grasp_evaluator.hpp"
 #include "test_paths.hpp"
@@ -105,6 +112,52 @@ TEST(GraspEvaluation, PushGraspMayNotTouchOthersButClutterGraspMay) {
   EXPECT_TRUE(canMoves);
 }
 
+// The travel a rejection names is where the hand first touches what it names: swept a little
+// less far from the start pose, no part overlaps it; a little farther, one does (checked on
+// random cans and approaches, against the regions the library's own overlap test compares).
+TEST(GraspEvaluation, TheNamedTravelIsTheHandsFirstTouch) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> lateral(-0.12, 0.12);
+  std::uniform_real_distribution<double> ahead(0.05, 0.22);
+  std::uniform_real_distribution<double> radius(0.01, 0.04);
+  std::uniform_real_distribution<double> approach(-30.0, 30.0);
+  int named = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    Scene scene = openTable();
+    const double deg = approach(rng);
+    const Pose2 X_WT = scene.objects[0].X_WO;
+    const double yaw = degToRad(deg);
+    const Vec2 along(std::cos(yaw), std::sin(yaw));
+    const Vec2 across(-along.y(), along.x());
+    const Vec2 at = X_WT.translation() - ahead(rng) * along + lateral(rng) * across;
+    scene.objects.push_back(
+        {"can", Circle(radius(rng)), Pose2(at.x(), at.y(), 0.0), false, {}, {}});
+    const auto e = evaluate(scene, deg, 0.0, kPush);
+    if (e.reasonCode != reason::kTouchesOtherObject) continue;
+    const std::string prefix = "hand touches 'can' after ";
+    ASSERT_EQ(e.reason.rfind(prefix, 0), 0u) << e.reason;
+    const double travel = std::stod(e.reason.substr(prefix.size()));
+    const RoundedConvex can =
+        RoundedConvex::fromShape(scene.objects[1].shape, scene.objects[1].X_WO);
+    auto touchesBy = [&](double s) {
+      for (const HandPart& part : scene.hand.parts()) {
+        const RoundedConvex placed =
+            RoundedConvex::fromShape(part.placed.shape, e.action.X_WH_start * part.placed.X_PS);
+        if (overlapsDeeperThan(RoundedConvex::swept(placed, std::max(0.0, s) * along), can,
+                               kContactTolerance)) {
+          return true;
+        }
+      }
+      return false;
+    };
+    // The sentence rounds to the millimetre.
+    EXPECT_FALSE(touchesBy(travel - 1.5e-3)) << "trial " << trial << ": " << e.reason;
+    EXPECT_TRUE(touchesBy(travel + 1.5e-3)) << "trial " << trial << ": " << e.reason;
+    ++named;
+  }
+  EXPECT_GT(named, 50);
+}
+
 TEST(GraspEvaluation, StaticGraspMayNotMoveTheTarget) {
   Scene scene = openTable();
   // 12 cm deep: with the palm against its back face its centre is still ahead of the 5 cm
@@ -160,8 +213,8 @@ TEST(GraspEvaluation, UncertaintySamplesAreSeededAndIndependentOfOtherObjects) {
   scene.objects[0].uncertainty = PoseUncertainty{0.01, 0.01, 0.1};
   scene.planner.uncertaintySamples = 5;
   PlanningContext a(scene, std::make_shared<DirectPushModel>());
-  scene.objects.push_back({"far", Circle(0.02), Pose2(1.0, 1.0, 0.0), false,
-                           PoseUncertainty{0.01, 0.01, 0.1}, {}});
+  scene.objects.push_back(
+      {"far", Circle(0.02), Pose2(1.0, 1.0, 0.0), false, PoseUncertainty{0.01, 0.01, 0.1}, {}});
   PlanningContext b(scene, std::make_shared<DirectPushModel>());
   ASSERT_EQ(a.samplesOf(0).size(), 6u);
   for (std::size_t k = 0; k < 6; ++k) {
