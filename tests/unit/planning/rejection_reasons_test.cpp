@@ -1,5 +1,6 @@
-// Each reason a grasp is rejected, the Fig. 6 rejections of the paper's Fig. 5 grasp, and
-// uncertainty rejecting a grasp that works without it. Predictions come from the engine directly.
+// Each reason a grasp is rejected, the Fig. 6 rejections of the paper's Fig. 5 grasp, the travel
+// a rejection names, and uncertainty rejecting a grasp that works without it. Predictions come
+// from the engine directly.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
