@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
+#include <utility>
 
 #include "clutterplan/collision/collision.hpp"
 #include "grasp_evaluation.hpp"
@@ -573,14 +575,35 @@ bool GraspEvaluation::handSweep(std::vector<std::pair<std::size_t, std::size_t>>
   const Vec2 sweep = d_ * direction;
   Regions parts;
   const int partCount = handRegions(context_, X_WH0_, parts);
-  // Where the hand first touches `other` that a sweep of it meets: the earliest touch of any of
-  // its parts (a finger may reach it well before the palm whose sweep found it).
+  // Where the hand first touches `other`: the earliest touch of any part (a finger may reach it
+  // well before the palm whose sweep found it). A part as far from it as the earliest touch so
+  // far touches it no earlier (the hand moves at unit speed), and one whose sweep to there
+  // misses it neither; the nearest part is searched first.
   auto touchOf = [&](const RoundedConvex& other) {
-    double at = d_;
+    // How far each part is from it at least: the gap between their boxes along x or y.
+    std::array<std::pair<double, int>, kMaxHandParts> nearest;
     for (int q = 0; q < partCount; ++q) {
+      const Aabb& a = parts[static_cast<std::size_t>(q)].bounds();
+      const Aabb& b = other.bounds();
+      const double gap = std::max({0.0, a.min.x() - b.max.x(), b.min.x() - a.max.x(),
+                                   a.min.y() - b.max.y(), b.min.y() - a.max.y()});
+      nearest[static_cast<std::size_t>(q)] = {gap, q};
+    }
+    for (int i = 1; i < partCount; ++i) {  // a few parts: insertion
+      for (int j = i;
+           j > 0 && nearest[static_cast<std::size_t>(j)] < nearest[static_cast<std::size_t>(j - 1)];
+           --j) {
+        std::swap(nearest[static_cast<std::size_t>(j)], nearest[static_cast<std::size_t>(j - 1)]);
+      }
+    }
+    double at = d_;
+    for (int i = 0; i < partCount; ++i) {
+      const auto [gap, q] = nearest[static_cast<std::size_t>(i)];
+      if (gap >= at) break;
       const RoundedConvex& part = parts[static_cast<std::size_t>(q)];
-      if (overlapsDeeperThan(RoundedConvex::swept(part, sweep), other, kContactTolerance)) {
-        at = std::min(at, firstTouch(part, direction, d_, other, kContactTolerance));
+      if (overlapsDeeperThan(RoundedConvex::swept(part, at * direction), other,
+                             kContactTolerance)) {
+        at = firstTouch(part, direction, at, other, kContactTolerance);
       }
     }
     return at;
