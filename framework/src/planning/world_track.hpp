@@ -229,7 +229,9 @@ class WorldTrack {
     double radius = 0.0;
     Aabb bounds;
     DiagonalSpan diagonals;  ///< of the hull of span.points grown by radius
-    RoundedConvex region() const { return RoundedConvex::hullOfPoints(span.points, radius); }
+    RoundedConvex region() const {
+      return RoundedConvex::hullOfPoints(std::span<const Vec2>(span.points), radius);
+    }
     /// The same region grown by `c` all round (its box and diagonals too).
     void grow(double c) {
       radius += c;

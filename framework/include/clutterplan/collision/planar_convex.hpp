@@ -66,6 +66,8 @@ class CLUTTERPLAN_API RoundedConvex {
   /// The hull of `points` (at least one) rounded by `radius`, with the same bounding-box
   /// stand-in as hullOf.
   static RoundedConvex hullOfPoints(std::vector<Vec2> points, double radius);
+  /// The same, of points it copies (into room kept per thread, so that none is allocated).
+  static RoundedConvex hullOfPoints(std::span<const Vec2> points, double radius);
 
   /// Number of core vertices (1 for a disc; 0 for a default-constructed region).
   int size() const { return count_; }

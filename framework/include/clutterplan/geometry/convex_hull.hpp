@@ -16,5 +16,8 @@ inline constexpr double kPolygonDegeneracy = 1e-9;
 /// gives a rectangle, whatever the rounding of its corners). Fewer than 3 distinct points give
 /// the distinct points.
 CLUTTERPLAN_API std::vector<Vec2> convexHull(std::vector<Vec2> points);
+/// convexHull(points) written into `hull`, whose room is reused (for callers that make many
+/// hulls); `points` is sorted and left without duplicates.
+CLUTTERPLAN_API void convexHullInto(std::vector<Vec2>& points, std::vector<Vec2>& hull);
 
 }  // namespace clutterplan
