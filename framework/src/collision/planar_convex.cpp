@@ -237,37 +237,21 @@ RoundedConvex RoundedConvex::hullOf(const RoundedConvex* regions, int count, dou
   return hullOfPoints(std::move(points), radius + margin);
 }
 
-namespace {
+RoundedConvex RoundedConvex::hullOfPoints(std::vector<Vec2> points, double radius) {
+  return hullOfPoints(std::span<const Vec2>(points), radius);
+}
 
-// The hull of `points` (made into `hull`) rounded by `radius`, with hullOf's bounding-box
-// stand-in where it has more than RoundedConvex::kMaxVertices vertices.
-void roundedHull(std::vector<Vec2>& points, std::vector<Vec2>& hull) {
+RoundedConvex RoundedConvex::hullOfPoints(std::span<const Vec2> points, double radius) {
   if (points.empty()) throw InvalidArgument("a hull of points needs at least one point");
-  convexHullInto(points, hull);
-  if (static_cast<int>(hull.size()) > RoundedConvex::kMaxVertices) {
+  thread_local std::vector<Vec2> copied;
+  thread_local std::vector<Vec2> hull;
+  copied.assign(points.begin(), points.end());
+  convexHullInto(copied, hull);
+  if (static_cast<int>(hull.size()) > kMaxVertices) {
     Aabb box;
     for (const Vec2& v : hull) box.extend(Aabb{v, v});
     hull = {box.min, Vec2(box.max.x(), box.min.y()), box.max, Vec2(box.min.x(), box.max.y())};
   }
-}
-
-}  // namespace
-
-RoundedConvex RoundedConvex::hullOfPoints(std::vector<Vec2> points, double radius) {
-  thread_local std::vector<Vec2> hull;
-  roundedHull(points, hull);
-  RoundedConvex out;
-  out.radius_ = radius;
-  for (const Vec2& v : hull) out.core_[static_cast<std::size_t>(out.count_++)] = v;
-  out.finish();
-  return out;
-}
-
-RoundedConvex RoundedConvex::hullOfPoints(std::span<const Vec2> points, double radius) {
-  thread_local std::vector<Vec2> copied;
-  thread_local std::vector<Vec2> hull;
-  copied.assign(points.begin(), points.end());
-  roundedHull(copied, hull);
   RoundedConvex out;
   out.radius_ = radius;
   for (const Vec2& v : hull) out.core_[static_cast<std::size_t>(out.count_++)] = v;
